@@ -60,6 +60,9 @@ void check_plan(const vp::scenario& s, const stl::formula& f, const vp::result& 
   for (int k = 0; k <= N; ++k)
     BOOST_TEST(ws.contains(r.states(0, k), r.states(1, k), r.states(2, k)));
   BOOST_TEST(r.quadratic_cost == r.accelerations.squaredNorm());
+  // Segment safety (the default): consecutive samples share a side of every avoided box.
+  auto split = vp::split_lazy(f);
+  BOOST_TEST(vp::enforce_violations(split, r.states, 0.0, true, 0) == 0);
 }
 
 vp::options quick() {

@@ -11,6 +11,15 @@
 /// path satisfies every conjunct at every step — it is then a feasible point of the full model,
 /// which the planner completes and hands to the solver as its first incumbent.
 ///
+/// With segment safety the last of those rounds is the hard one: the path has to turn every
+/// corner with a sample on the far side, and a search over all remaining choices at once is
+/// slow. So the planner first asks only the samples to be safe (a relaxation, and fast), then
+/// repairs that path: each segment it already keeps safe is *committed* to an alternative that
+/// holds at both of its ends (a convex constraint, no binary), and only the steps around an
+/// unsafe segment keep their choice. That small MILP's answer is a plan of the full model. The
+/// commitments restrict rather than relax, so if that MILP is infeasible the free
+/// neighbourhood is widened, and in the end the plain rounds take over.
+///
 /// A conjunct is lazy when it is `G[a,b] ψ` with ψ a disjunction whose alternatives are
 /// predicates or conjunctions of predicates (convex sets): `outside(box)`, or unions of
 /// half-spaces. A step k is satisfied when some alternative holds at k with the required
@@ -34,6 +43,16 @@ struct lazy_conjunct {
   stl::interval window;
   std::vector<std::vector<stl::predicate>> alternatives;  ///< ψ's disjuncts as conjunctions
   std::vector<bool> enforced;                             ///< per step a..b
+  /// Per segment a+i → a+i+1: the alternative both its ends are held to, or −1.
+  std::vector<int> committed;
+
+  /// Step i lies in committed convex sets on every side it has a segment: it needs no choice.
+  bool held(int i) const {
+    const int m = static_cast<int>(committed.size());
+    const bool left = i > 0 && committed[static_cast<std::size_t>(i) - 1] >= 0;
+    const bool right = i < m && committed[static_cast<std::size_t>(i)] >= 0;
+    return (left || right) && (left || i == 0) && (right || i == m);
+  }
 };
 
 /// Splits a specification into lazy conjuncts and the rest (both in negation normal form).
@@ -93,6 +112,7 @@ inline lazy_split split_lazy(const stl::formula& spec) {
       l.body = g->child;
       l.window = g->window;
       l.enforced.assign(static_cast<std::size_t>(g->window.width() + 1), false);
+      l.committed.assign(static_cast<std::size_t>(g->window.width()), -1);
       out.lazy.push_back(std::move(l));
     } else {
       out.rest.push_back(f);
@@ -102,19 +122,38 @@ inline lazy_split split_lazy(const stl::formula& spec) {
 }
 
 /// The specification with each lazy conjunct enforced at its enforced steps only: runs of
-/// enforced steps become `G[s,e] ψ`.
+/// enforced steps become `G[s,e] ψ`, runs of segments committed to one alternative
+/// `G[s,e+1]` of that alternative's conjunction. An enforced step between two committed
+/// segments already lies in a convex set and needs no choice.
 inline stl::formula relaxed_spec(const lazy_split& s) {
   std::vector<stl::formula> parts = s.rest;
   for (const auto& l : s.lazy) {
     const int n = static_cast<int>(l.enforced.size());
+    auto chooses = [&](int i) {
+      return l.enforced[static_cast<std::size_t>(i)] && !l.held(i);
+    };
     for (int i = 0; i < n;) {
-      if (!l.enforced[static_cast<std::size_t>(i)]) {
+      if (!chooses(i)) {
         ++i;
         continue;
       }
       int j = i;
-      while (j + 1 < n && l.enforced[static_cast<std::size_t>(j) + 1]) ++j;
+      while (j + 1 < n && chooses(j + 1)) ++j;
       parts.push_back(stl::always(l.body, l.window.a + i, l.window.a + j));
+      i = j + 1;
+    }
+    const int m = static_cast<int>(l.committed.size());
+    for (int i = 0; i < m;) {
+      const int alt = l.committed[static_cast<std::size_t>(i)];
+      if (alt < 0) {
+        ++i;
+        continue;
+      }
+      int j = i;
+      while (j + 1 < m && l.committed[static_cast<std::size_t>(j) + 1] == alt) ++j;
+      std::vector<stl::formula> conj;
+      for (const auto& p : l.alternatives[static_cast<std::size_t>(alt)]) conj.emplace_back(p);
+      parts.push_back(stl::always(stl::conjunction(conj), l.window.a + i, l.window.a + j + 1));
       i = j + 1;
     }
   }
@@ -156,6 +195,48 @@ inline int enforce_violations(lazy_split& s, const Eigen::MatrixXd& states, doub
     }
   }
   return added;
+}
+
+/// Drops every commitment: the rounds are relaxations again.
+inline void clear_commitments(lazy_split& s) {
+  for (auto& l : s.lazy) std::fill(l.committed.begin(), l.committed.end(), -1);
+}
+
+/// The repair (see the file comment) of a path whose samples are all safe: the steps within
+/// `spread` of a segment that no single alternative keeps safe are enforced and left free;
+/// every other segment is committed to the alternative with the largest margin at both ends.
+/// Returns the number of unsafe segments (0: the path is already a plan).
+inline int commit_safe_segments(lazy_split& s, const Eigen::MatrixXd& states, double threshold,
+                                int spread) {
+  int unsafe = 0;
+  for (auto& l : s.lazy) {
+    const int a = l.window.a;
+    const int m = static_cast<int>(l.committed.size());
+    const int last = static_cast<int>(states.cols()) - 1;
+    std::vector<int> best(static_cast<std::size_t>(m), -1);
+    std::vector<bool> free(static_cast<std::size_t>(m) + 1, false);
+    for (int i = 0; i < m && a + i + 1 <= last; ++i) {
+      double margin = -std::numeric_limits<double>::infinity();
+      for (std::size_t q = 0; q < l.alternatives.size(); ++q) {
+        const double v = std::min(detail::alternative_value(l.alternatives[q], states, a + i),
+                                  detail::alternative_value(l.alternatives[q], states, a + i + 1));
+        if (v >= threshold && v > margin) {
+          margin = v;
+          best[static_cast<std::size_t>(i)] = static_cast<int>(q);
+        }
+      }
+      if (best[static_cast<std::size_t>(i)] >= 0) continue;
+      ++unsafe;
+      for (int j = std::max(0, i - spread); j <= std::min(m, i + 1 + spread); ++j)
+        free[static_cast<std::size_t>(j)] = l.enforced[static_cast<std::size_t>(j)] = true;
+    }
+    for (int i = 0; i < m; ++i)
+      l.committed[static_cast<std::size_t>(i)] =
+          free[static_cast<std::size_t>(i)] && free[static_cast<std::size_t>(i) + 1]
+              ? -1
+              : best[static_cast<std::size_t>(i)];
+  }
+  return unsafe;
 }
 
 }  // namespace vernacopter::plan

@@ -33,6 +33,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "../milp/qp.hpp"
 #include "../milp/solve.hpp"
@@ -147,6 +148,47 @@ inline std::optional<std::vector<double>> complete(const problem& p, const Eigen
   return std::move(r.x);
 }
 
+/// The repair of a path whose samples pass every lazy conjunct (lazy.hpp): commit the safe
+/// segments, solve the small MILP around the unsafe ones, widen the free neighbourhood
+/// (doubling it, three tries) when that fails. `round` is the result that gave `path`. On
+/// success `split` has the repair's enforced steps (and no commitments) and the repaired path
+/// with its round's result is returned; it violates nothing with segment safety. On failure
+/// `split` is as it was.
+template <class Remaining, class Log>
+std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(
+    const scenario& s, lazy_split& split, const Eigen::MatrixXd& path, const milp::result& round,
+    const options& o, milp::options mo, double pass, Remaining remaining, solver_stats& stats, Log log) {
+  mo.feasibility_only = true;
+  for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 3; ++attempt, spread *= 2) {
+    lazy_split trial = split;
+    const int unsafe = commit_safe_segments(trial, path, pass, spread);
+    if (unsafe == 0) return std::pair{path, round};  // already segment-safe
+    if (remaining() <= 0) break;
+    ++stats.lazy_rounds;
+    problem q = build_problem(s, relaxed_spec(trial), o);
+    mo.time_limit = remaining();
+    const milp::result rr = milp::solve(q.model, mo);
+    stats.nodes += rr.nodes;
+    stats.lp_iterations += rr.lp_iterations;
+    std::optional<Eigen::MatrixXd> st;
+    if (rr.has_solution()) st = model::states(q.vars, rr.x);
+    clear_commitments(trial);
+    const bool ok = st && enforce_violations(trial, *st, pass, true, 0) == 0;
+    if (o.verbosity > 0)
+      log() << "repair round " << stats.lazy_rounds << ": " << unsafe << " unsafe segments, "
+            << q.model.num_integer() << " binaries within " << spread << " steps, "
+            << (ok ? "repaired, L1 " + std::to_string(rr.objective)
+                   : std::string(milp::to_string(rr.status)))
+            << "\n";
+    if (ok) {
+      split = std::move(trial);
+      return std::pair{std::move(*st), rr};
+    }
+    if (rr.status != milp::status::infeasible) break;  // out of time or trouble
+  }
+  return std::nullopt;
+}
+
 /// The polish model: binaries fixed at their rounded values, Σ‖a‖² as the objective; with a
 /// robustness column, r may not fall (much) below what the MILP reached.
 inline milp::model polish_model(const problem& p, std::span<const double> x) {
@@ -226,15 +268,26 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   if (!split.lazy.empty()) {
     // Rounds are relaxations of the full model (same margin), so a round's optimum that
     // violates nothing is the full optimum. Unenforced steps pass at the solvers' tolerance
-    // below the margin, which the completion and the full model accept as well.
-    const options& lo = o;
+    // below the margin, which the completion and the full model accept as well. With segment
+    // safety the first rounds check samples only and their path is then repaired (lazy.hpp).
+    options lo = o;
+    bool samples_only = o.segment_safety;  // phase A: sample-safe relaxations, then repairs
+    lo.segment_safety = !samples_only;
     const double pass = o.margin - 1e-6;
     milp::options mlo = mo;
     mlo.on_progress = nullptr;
     mlo.verbosity = 0;
+    auto log = [&]() -> std::ostream& { return o.log ? *o.log : std::clog; };
     Eigen::MatrixXd best_states;  // the best path that violates nothing
     double best_cost = milp::inf;
-    bool improving = false;  // phase: false = any plan, true = cheaper plans
+    double lower = -milp::inf;  // every round is a relaxation: its bound holds for the whole
+    bool improving = false;     // phase: false = any plan, true = cheaper plans
+    auto accept = [&](const Eigen::MatrixXd& st, double cost) {
+      if (cost >= best_cost) return;
+      best_states = st;
+      best_cost = cost;
+      if (!std::isfinite(r.stats.first_plan_seconds)) r.stats.first_plan_seconds = since(t0);
+    };
     for (;;) {
       ++r.stats.lazy_rounds;
       problem q = build_problem(s, relaxed_spec(split), lo);
@@ -243,11 +296,13 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
       if (improving) {
         // The best path so far, completed on this round's model, as its incumbent.
         if (auto x0 = detail::complete(q, best_states, mlo)) q.model.set_initial_solution(*x0);
-        mlo.time_limit = remaining();
+        // A sample-safe round leaves time to repair what it finds.
+        mlo.time_limit = samples_only ? 0.6 * remaining() : remaining();
       }
       const milp::result rr = milp::solve(q.model, mlo);
       r.stats.nodes += rr.nodes;
       r.stats.lp_iterations += rr.lp_iterations;
+      if (std::isfinite(rr.bound)) lower = std::max(lower, rr.bound);
       if (!rr.has_solution()) {
         if (!improving) {
           mr = rr;  // infeasible (a relaxation: so is the whole), limit or error
@@ -256,29 +311,42 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
         break;  // improving: out of time, keep the best path
       }
       const Eigen::MatrixXd st = model::states(q.vars, rr.x);
-      const int added = enforce_violations(split, st, pass, o.segment_safety, o.lazy_spread);
+      const int added = enforce_violations(split, st, pass, lo.segment_safety, o.lazy_spread);
       if (o.verbosity > 0)
-        (o.log ? *o.log : std::clog)
-            << "lazy round " << r.stats.lazy_rounds << (improving ? " (improve): " : ": ")
-            << q.model.num_integer() << " binaries, L1 " << rr.objective << ", "
-            << (added ? std::to_string(added) + " steps added" : std::string("no violation"))
-            << ", " << since(t0) << " s\n";
-      if (added == 0 && rr.objective < best_cost) {
-        best_states = st;
-        best_cost = rr.objective;
-        if (!improving) r.stats.first_plan_seconds = since(t0);
-        r.stats.gap = rr.gap;
-        r.stats.milp_bound = rr.bound;
-      }
+        log() << "lazy round " << r.stats.lazy_rounds << (improving ? " (improve): " : ": ")
+              << q.model.num_integer() << " binaries, L1 " << rr.objective << ", "
+              << (added ? std::to_string(added) + " steps added" : std::string("no violation"))
+              << (lo.segment_safety ? "" : " (samples only)") << ", " << since(t0) << " s\n";
       if (added > 0) continue;
-      // No violation: this path is a plan. Optimal for the round's relaxation means optimal
-      // for the full problem too.
-      if (improving && rr.status == milp::status::optimal) {
-        r.stats.gap = rr.gap;
-        break;
+      const bool round_optimal = rr.status == milp::status::optimal;
+      if (samples_only) {
+        // The samples are safe; make the segments safe near where they are not.
+        options ro = lo;
+        ro.segment_safety = true;
+        milp::options mro = mlo;
+        mro.feasibility_only = !improving;
+        if (auto fixed = detail::repair(s, split, st, rr, ro, mro, pass, remaining, r.stats, log))
+          accept(fixed->first, fixed->second.objective);
+        // A segment-safe plan, a search of the cheaper ones that tightens the bound. Without
+        // a plan (no repair worked) the segment-safe rounds look for one.
+        if (improving || best_states.cols() == 0) {
+          samples_only = false;
+          lo.segment_safety = true;
+          if (improving && !round_optimal) break;  // out of time
+          continue;
+        }
+      } else {
+        // No violation: this path is a plan. Optimal for the round's relaxation means
+        // optimal for the full problem too.
+        accept(st, rr.objective);
+        if (improving) break;  // optimal, or out of time
       }
-      if (o.first_plan_only || improving || remaining() <= 0) break;
+      if (o.first_plan_only || remaining() <= 0) break;
       improving = true;
+    }
+    if (best_states.cols() > 0) {
+      r.stats.milp_bound = std::min(lower, best_cost);
+      r.stats.gap = std::abs(best_cost - r.stats.milp_bound) / std::max(1e-9, std::abs(best_cost));
     }
     if (!solved && best_states.cols() > 0) {
       milp::options mc = mlo;
