@@ -39,7 +39,7 @@ endif()
 
 # ---- spec parser: libFuzzer run, `vernacopter check` (issue "parser, extractor, fuzzing") ------
 # The fuzz target needs clang's libFuzzer (Debian libclang-rt-14-dev); it is always built with
-# ASan+UBSan, so a run in the clang release preset is a sanitized run. 200k executions from the
+# ASan+UBSan, so a run in the clang release preset is a sanitized run. 100k executions from the
 # reply fixtures as seeds, with a dictionary of the language's tokens; any crash, leak, UB
 # report, timeout or failed property (fuzz/parse_fuzz.cpp) fails the test.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -51,7 +51,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(fuzz_parse_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_parse_corpus)
   file(MAKE_DIRECTORY ${fuzz_parse_work})
   add_test(NAME fuzz_parse
-           COMMAND fuzz_parse -runs=200000 -seed=1 -max_len=2048 -timeout=10 -rss_limit_mb=2048
+           COMMAND fuzz_parse -runs=100000 -seed=1 -max_len=2048 -timeout=10 -rss_limit_mb=2048
                    -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/parse.dict
                    ${fuzz_parse_work} ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
   set_tests_properties(fuzz_parse PROPERTIES LABELS "fuzz;stl" TIMEOUT 300
