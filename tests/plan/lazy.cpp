@@ -3,6 +3,7 @@
 #include <vernacopter/stl/robustness.hpp>
 
 #include <boost/test/unit_test.hpp>
+#include <random>
 
 namespace vp = vernacopter::plan;
 namespace stl = vernacopter::stl;
@@ -29,7 +30,9 @@ Eigen::MatrixXd through(std::initializer_list<std::pair<double, double>> xy) {
 
 /// Left of the post, left again, past its far y face, then beyond it: every sample is
 /// outside, but the segment 1 → 2 crosses the post's corner region.
-Eigen::MatrixXd corner_cut() { return through({{0, 0}, {0.5, 0}, {1.5, 1.5}, {3, 1.5}}); }
+Eigen::MatrixXd corner_cut() {
+  return through({{0, 0}, {0.5, 0}, {1.5, 1.5}, {3, 1.5}});
+}
 
 }  // namespace
 
@@ -62,9 +65,9 @@ BOOST_AUTO_TEST_CASE(commitments_fix_the_safe_segments_and_free_the_unsafe_one) 
   auto s = vp::split_lazy(spec);
   BOOST_TEST(vp::commit_safe_segments(s, corner_cut(), 0.0, 0) == 1);
   const auto& l = s.lazy[0];
-  BOOST_TEST(l.committed[0] >= 0);  // both ends left of the post
+  BOOST_TEST(l.committed[0] >= 0);   // both ends left of the post
   BOOST_TEST(l.committed[1] == -1);  // the unsafe segment
-  BOOST_TEST(l.committed[2] >= 0);  // both ends past the far y face
+  BOOST_TEST(l.committed[2] >= 0);   // both ends past the far y face
   BOOST_TEST(l.committed[0] != l.committed[2]);
   BOOST_TEST(l.held(0));
   BOOST_TEST(!l.held(1));
@@ -106,6 +109,30 @@ BOOST_AUTO_TEST_CASE(spread_frees_the_neighbours_and_a_safe_path_is_all_committe
   for (int c : t.lazy[0].committed) BOOST_TEST(c >= 0);
   for (int i = 0; i < 4; ++i) BOOST_TEST(t.lazy[0].held(i));
   BOOST_TEST(t.lazy[0].enforced == (std::vector<bool>(4, false)));
+}
+
+BOOST_AUTO_TEST_CASE(strengthened_untils_imply_the_spec_on_random_paths) {
+  // ρ(G[0,b] φ ∧ F[a,b] ψ) ≤ ρ(φ U[a,b] ψ): the witness with the best ψ has φ on [0, b] ⊇ [0, j].
+  auto sc = post_scene();
+  sc.add("key", {-1.0, 0.0, 1.5, 2.5, 0.0, 2.0});
+  const auto spec = stl::parse("(outside(post) U[2,6] inside(key)) & F[0,8] x >= 2.5", sc);
+  const auto strong = vp::strengthen_untils(spec);
+  BOOST_REQUIRE(strong.has_value());
+  const auto split = vp::split_lazy(*strong);
+  BOOST_REQUIRE(split.lazy.size() == 1u);  // G[0,6] outside(post) is lazy now
+  BOOST_TEST(split.lazy[0].window.b == 6);
+  BOOST_TEST(!vp::strengthen_untils(stl::parse("G[0,3] outside(post)", sc)).has_value());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-1.5, 3.5);
+  int satisfied = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::MatrixXd st = Eigen::MatrixXd::Zero(6, 9);
+    for (int k = 0; k < 9; ++k) st(0, k) = pos(rng), st(1, k) = pos(rng), st(2, k) = 1.0;
+    const double weak = stl::robustness(spec, st), hard = stl::robustness(*strong, st);
+    BOOST_TEST(hard <= weak);
+    satisfied += hard >= 0;
+  }
+  BOOST_TEST(satisfied > 0);  // the property was not only checked on failing paths
 }
 
 BOOST_AUTO_TEST_SUITE_END()

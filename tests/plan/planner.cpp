@@ -107,6 +107,21 @@ BOOST_AUTO_TEST_CASE(treasure_hunt_gpt4o_spec) {
   BOOST_TEST(r.stats.binaries < 4248);
 }
 
+BOOST_AUTO_TEST_CASE(treasure_hunt_until_spec) {
+  // The door avoided until the key, as an until: the first plan comes from the stronger spec
+  // with a lazy G over the until's window, and must satisfy the until itself.
+  const auto s = paper("treasure_hunt");
+  const auto f = spec_file(s, "treasure_hunt_until.txt");
+  const auto r = vp::solve(s, f, quick());
+  BOOST_TEST_INFO(r.message);
+  BOOST_REQUIRE(r.status == vp::status::satisfied);
+  check_plan(s, f, r);
+  const auto t = vp::check_tasks(r.path(), s);
+  BOOST_TEST_INFO(t.text());
+  BOOST_TEST(t.goal_reaching);
+  BOOST_TEST(t.collision_free);
+}
+
 BOOST_AUTO_TEST_CASE(until_keeps_out_of_the_door_until_the_key) {
   // A door wall between the start and the goal, the key on the start's side: the direct way
   // goes through the door, the spec forbids it before the key.

@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "../stl/builders.hpp"
@@ -129,9 +130,7 @@ inline stl::formula relaxed_spec(const lazy_split& s) {
   std::vector<stl::formula> parts = s.rest;
   for (const auto& l : s.lazy) {
     const int n = static_cast<int>(l.enforced.size());
-    auto chooses = [&](int i) {
-      return l.enforced[static_cast<std::size_t>(i)] && !l.held(i);
-    };
+    auto chooses = [&](int i) { return l.enforced[static_cast<std::size_t>(i)] && !l.held(i); };
     for (int i = 0; i < n;) {
       if (!chooses(i)) {
         ++i;
@@ -195,6 +194,29 @@ inline int enforce_violations(lazy_split& s, const Eigen::MatrixXd& states, doub
     }
   }
   return added;
+}
+
+/// A stronger specification for a first plan: each top-level `φ U[a,b] ψ` becomes
+/// `G[0,b] φ ∧ F[a,b] ψ`. Every witness j ≤ b then has φ on [0, j], so a plan of the result
+/// is a plan of `spec`; the converse fails (φ may not hold after the witness), so its
+/// infeasibility proves nothing. The gain: with φ an avoidance, G[0,b] φ is lazy.
+/// nullopt if `spec` has no such until.
+inline std::optional<stl::formula> strengthen_untils(const stl::formula& spec) {
+  const stl::formula nnf = stl::to_nnf(spec);
+  std::vector<stl::formula> parts{nnf};
+  if (const auto* c =
+          std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&nnf.node().value))
+    parts = c->children;
+  bool changed = false;
+  for (auto& f : parts)
+    if (const auto* u =
+            std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&f.node().value)) {
+      f = stl::conjunction({stl::always(u->left, 0, u->window.b),
+                            stl::eventually(u->right, u->window.a, u->window.b)});
+      changed = true;
+    }
+  if (!changed) return std::nullopt;
+  return stl::conjunction(parts);
 }
 
 /// Drops every commitment: the rounds are relaxations again.

@@ -12,9 +12,13 @@
 ///     options::lazy_avoidance (the default) the `G[a,b] outside(box)`-like conjuncts are
 ///     enforced lazily (lazy.hpp): rounds of relaxations, first for any plan, then for the
 ///     cheapest, each adding the steps where the path violates a conjunct, until a round's path
-///     violates nothing; that path is then completed to a point of the full model. An
-///     infeasible round proves infeasibility; an optimal round that violates nothing is the
-///     full optimum. Without lazy conjuncts (or if completion fails) the full model is solved;
+///     violates nothing; that path is then completed to a point of the full model. With segment
+///     safety the rounds first check samples only and repair the segments of their path
+///     afterwards. An infeasible round proves infeasibility; an optimal round that violates
+///     nothing is the full optimum. A top-level `φ U[a,b] ψ` gets its first plan from the
+///     stronger `G[0,b] φ ∧ F[a,b] ψ` (lazy when φ is an avoidance); the rounds of the spec
+///     itself then improve it. Without lazy conjuncts (or if completion fails) the full model
+///     is solved, from the first plan if there is one;
 ///  3. polish: the binaries fixed at their values (lo = hi), the objective replaced by
 ///     Σ_k ‖a_k‖² (the paper's cost), solved by the QP (milp::solve_qp) — every constraint is
 ///     kept, so the plan's logic does not change, only its smoothness; if the polish fails or
@@ -29,6 +33,8 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -155,9 +161,12 @@ inline std::optional<std::vector<double>> complete(const problem& p, const Eigen
 /// with its round's result is returned; it violates nothing with segment safety. On failure
 /// `split` is as it was.
 template <class Remaining, class Log>
-std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(
-    const scenario& s, lazy_split& split, const Eigen::MatrixXd& path, const milp::result& round,
-    const options& o, milp::options mo, double pass, Remaining remaining, solver_stats& stats, Log log) {
+std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const scenario& s, lazy_split& split,
+                                                               const Eigen::MatrixXd& path,
+                                                               const milp::result& round,
+                                                               const options& o, milp::options mo,
+                                                               double pass, Remaining remaining,
+                                                               solver_stats& stats, Log log) {
   mo.feasibility_only = true;
   for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 3; ++attempt, spread *= 2) {
     lazy_split trial = split;
@@ -187,6 +196,111 @@ std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(
     if (rr.status != milp::status::infeasible) break;  // out of time or trouble
   }
   return std::nullopt;
+}
+
+/// What a lazy search needs from solve(): the scenario, options, the MILP options, the clock
+/// and the statistics to add to.
+struct lazy_context {
+  const scenario& s;
+  const options& o;
+  const milp::options& mo;
+  std::function<double()> remaining, elapsed;
+  solver_stats& stats;
+  std::ostream& log() const { return o.log ? *o.log : std::clog; }
+};
+
+/// A lazy search's answer: the best path that violates nothing (none: no columns), its L1
+/// cost, the best bound of the relaxations (valid for the whole spec of the split), and the
+/// result of a round without a solution in the any-plan phase (an infeasible round proves
+/// the spec infeasible).
+struct lazy_outcome {
+  Eigen::MatrixXd best_states;
+  double best_cost = milp::inf;
+  double lower = -milp::inf;
+  std::optional<milp::result> terminal;
+};
+
+/// The lazy rounds (see the file comment and lazy.hpp) over `split`, from `incumbent` (a plan
+/// of the split's spec, its bound ignored) if given. With segment safety the rounds check samples
+/// only and their paths are repaired, until a repair fails; then they check segments too.
+inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
+                                const lazy_outcome* incumbent, bool first_only) {
+  const options& o = c.o;
+  lazy_outcome out;
+  options lo = o;
+  bool samples_only = o.segment_safety;  // phase A: sample-safe relaxations, then repairs
+  lo.segment_safety = !samples_only;
+  const double pass = o.margin - 1e-6;
+  milp::options mlo = c.mo;
+  mlo.on_progress = nullptr;
+  mlo.verbosity = 0;
+  bool improving = false;  // phase: false = any plan, true = cheaper plans
+  auto accept = [&](const Eigen::MatrixXd& st, double cost) {
+    if (cost >= out.best_cost) return;
+    out.best_states = st;
+    out.best_cost = cost;
+    if (!std::isfinite(c.stats.first_plan_seconds)) c.stats.first_plan_seconds = c.elapsed();
+  };
+  if (incumbent) {
+    out.best_states = incumbent->best_states;
+    out.best_cost = incumbent->best_cost;
+    improving = true;
+  }
+  for (;;) {
+    ++c.stats.lazy_rounds;
+    problem q = build_problem(c.s, relaxed_spec(split), lo);
+    mlo.feasibility_only = !improving;
+    mlo.time_limit = c.remaining();
+    if (improving) {
+      // The best path so far, completed on this round's model, as its incumbent.
+      if (auto x0 = complete(q, out.best_states, mlo)) q.model.set_initial_solution(*x0);
+      // A sample-safe round leaves time to repair what it finds.
+      mlo.time_limit = samples_only ? 0.6 * c.remaining() : c.remaining();
+    }
+    const milp::result rr = milp::solve(q.model, mlo);
+    c.stats.nodes += rr.nodes;
+    c.stats.lp_iterations += rr.lp_iterations;
+    if (std::isfinite(rr.bound)) out.lower = std::max(out.lower, rr.bound);
+    if (!rr.has_solution()) {
+      if (!improving) out.terminal = rr;
+      break;  // improving: out of time, keep the best path
+    }
+    const Eigen::MatrixXd st = model::states(q.vars, rr.x);
+    const int added = enforce_violations(split, st, pass, lo.segment_safety, o.lazy_spread);
+    if (o.verbosity > 0)
+      c.log() << "lazy round " << c.stats.lazy_rounds << (improving ? " (improve): " : ": ")
+              << q.model.num_integer() << " binaries, L1 " << rr.objective << ", "
+              << (added ? std::to_string(added) + " steps added" : std::string("no violation"))
+              << (lo.segment_safety ? "" : " (samples only)") << ", " << c.elapsed() << " s\n";
+    if (added > 0) continue;
+    const bool round_optimal = rr.status == milp::status::optimal;
+    if (samples_only) {
+      // The samples are safe; make the segments safe near where they are not.
+      options ro = lo;
+      ro.segment_safety = true;
+      milp::options mro = mlo;
+      mro.feasibility_only = !improving;
+      if (auto fixed = repair(c.s, split, st, rr, ro, mro, pass, c.remaining, c.stats,
+                              [&]() -> std::ostream& { return c.log(); }))
+        accept(fixed->first, fixed->second.objective);
+      // A segment-safe plan, a search of the cheaper ones that tightens the bound. Without
+      // a plan (no repair worked) the segment-safe rounds look for one.
+      if (improving || out.best_states.cols() == 0) {
+        samples_only = false;
+        lo.segment_safety = true;
+        if (improving && !round_optimal) break;  // out of time
+        continue;
+      }
+    } else {
+      // No violation: this path is a plan. Optimal for the round's relaxation means
+      // optimal for the full problem too.
+      accept(st, rr.objective);
+      if (improving) break;  // optimal, or out of time
+    }
+    if (first_only || c.remaining() <= 0) break;
+    improving = true;
+  }
+  return out;
 }
 
 /// The polish model: binaries fixed at their rounded values, Σ‖a‖² as the objective; with a
@@ -265,108 +379,56 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   bool solved = false;
   lazy_split split;
   if (o.lazy_avoidance && o.robustness_weight == 0) split = split_lazy(spec);
-  if (!split.lazy.empty()) {
-    // Rounds are relaxations of the full model (same margin), so a round's optimum that
-    // violates nothing is the full optimum. Unenforced steps pass at the solvers' tolerance
-    // below the margin, which the completion and the full model accept as well. With segment
-    // safety the first rounds check samples only and their path is then repaired (lazy.hpp).
-    options lo = o;
-    bool samples_only = o.segment_safety;  // phase A: sample-safe relaxations, then repairs
-    lo.segment_safety = !samples_only;
-    const double pass = o.margin - 1e-6;
-    milp::options mlo = mo;
-    mlo.on_progress = nullptr;
-    mlo.verbosity = 0;
-    auto log = [&]() -> std::ostream& { return o.log ? *o.log : std::clog; };
-    Eigen::MatrixXd best_states;  // the best path that violates nothing
-    double best_cost = milp::inf;
-    double lower = -milp::inf;  // every round is a relaxation: its bound holds for the whole
-    bool improving = false;     // phase: false = any plan, true = cheaper plans
-    auto accept = [&](const Eigen::MatrixXd& st, double cost) {
-      if (cost >= best_cost) return;
-      best_states = st;
-      best_cost = cost;
-      if (!std::isfinite(r.stats.first_plan_seconds)) r.stats.first_plan_seconds = since(t0);
-    };
-    for (;;) {
-      ++r.stats.lazy_rounds;
-      problem q = build_problem(s, relaxed_spec(split), lo);
-      mlo.feasibility_only = !improving;
-      mlo.time_limit = remaining();
-      if (improving) {
-        // The best path so far, completed on this round's model, as its incumbent.
-        if (auto x0 = detail::complete(q, best_states, mlo)) q.model.set_initial_solution(*x0);
-        // A sample-safe round leaves time to repair what it finds.
-        mlo.time_limit = samples_only ? 0.6 * remaining() : remaining();
-      }
-      const milp::result rr = milp::solve(q.model, mlo);
-      r.stats.nodes += rr.nodes;
-      r.stats.lp_iterations += rr.lp_iterations;
-      if (std::isfinite(rr.bound)) lower = std::max(lower, rr.bound);
-      if (!rr.has_solution()) {
-        if (!improving) {
-          mr = rr;  // infeasible (a relaxation: so is the whole), limit or error
-          solved = true;
-        }
-        break;  // improving: out of time, keep the best path
-      }
-      const Eigen::MatrixXd st = model::states(q.vars, rr.x);
-      const int added = enforce_violations(split, st, pass, lo.segment_safety, o.lazy_spread);
-      if (o.verbosity > 0)
-        log() << "lazy round " << r.stats.lazy_rounds << (improving ? " (improve): " : ": ")
-              << q.model.num_integer() << " binaries, L1 " << rr.objective << ", "
-              << (added ? std::to_string(added) + " steps added" : std::string("no violation"))
-              << (lo.segment_safety ? "" : " (samples only)") << ", " << since(t0) << " s\n";
-      if (added > 0) continue;
-      const bool round_optimal = rr.status == milp::status::optimal;
-      if (samples_only) {
-        // The samples are safe; make the segments safe near where they are not.
-        options ro = lo;
-        ro.segment_safety = true;
-        milp::options mro = mlo;
-        mro.feasibility_only = !improving;
-        if (auto fixed = detail::repair(s, split, st, rr, ro, mro, pass, remaining, r.stats, log))
-          accept(fixed->first, fixed->second.objective);
-        // A segment-safe plan, a search of the cheaper ones that tightens the bound. Without
-        // a plan (no repair worked) the segment-safe rounds look for one.
-        if (improving || best_states.cols() == 0) {
-          samples_only = false;
-          lo.segment_safety = true;
-          if (improving && !round_optimal) break;  // out of time
-          continue;
-        }
-      } else {
-        // No violation: this path is a plan. Optimal for the round's relaxation means
-        // optimal for the full problem too.
-        accept(st, rr.objective);
-        if (improving) break;  // optimal, or out of time
-      }
-      if (o.first_plan_only || remaining() <= 0) break;
-      improving = true;
+  const detail::lazy_context ctx{s, o, mo, remaining, [&] { return since(t0); }, r.stats};
+  std::optional<detail::lazy_outcome> first;
+  if (o.lazy_avoidance && o.robustness_weight == 0)
+    if (auto strong = strengthen_untils(spec)) {
+      // The untils' left sides held up to the window's end: a stronger spec with lazy
+      // avoidance, whose plan is a first plan of this one (lazy.hpp).
+      if (o.verbosity > 0) ctx.log() << "first plan with the untils strengthened\n";
+      first = detail::lazy_search(ctx, split_lazy(*strong), nullptr, true);
+      first->lower = -milp::inf;  // a bound of the stronger spec, not of this one
+      first->terminal.reset();    // and its infeasibility proves nothing
+      if (first->best_states.cols() == 0) first.reset();
     }
-    if (best_states.cols() > 0) {
-      r.stats.milp_bound = std::min(lower, best_cost);
-      r.stats.gap = std::abs(best_cost - r.stats.milp_bound) / std::max(1e-9, std::abs(best_cost));
+  if (!split.lazy.empty() && !(first && o.first_plan_only)) {
+    detail::lazy_outcome out =
+        detail::lazy_search(ctx, split, first ? &*first : nullptr, o.first_plan_only);
+    if (out.terminal) {
+      mr = *out.terminal;  // infeasible (a relaxation: so is the whole), limit or error
+      solved = !first || mr.status == milp::status::infeasible;
     }
-    if (!solved && best_states.cols() > 0) {
-      milp::options mc = mlo;
-      mc.feasibility_only = true;
-      mc.time_limit = std::max(0.5, remaining());
-      if (auto x = detail::complete(p, best_states, mc)) {
-        mr.status = r.stats.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
-        mr.x = std::move(*x);
-        mr.objective = p.model.objective_value(mr.x);
-        mr.gap = r.stats.gap;
-        mr.bound = r.stats.milp_bound;
-        solved = true;
-      }
-      // Otherwise (tolerances at a face, say) the full model is solved from scratch below.
+    if (out.best_states.cols() > 0) first = std::move(out);
+  }
+  if (!solved && first) {
+    const detail::lazy_outcome& out = *first;
+    r.stats.milp_bound = std::min(out.lower, out.best_cost);
+    r.stats.gap =
+        std::abs(out.best_cost - r.stats.milp_bound) / std::max(1e-9, std::abs(out.best_cost));
+    milp::options mc = mo;
+    mc.on_progress = nullptr;
+    mc.verbosity = 0;
+    mc.feasibility_only = true;
+    mc.time_limit = std::max(0.5, remaining());
+    std::optional<std::vector<double>> x = detail::complete(p, out.best_states, mc);
+    if (x && split.lazy.empty() && !o.first_plan_only && remaining() > 0) {
+      p.model.set_initial_solution(*x);  // no lazy rounds to improve it: the full model will
+    } else if (x) {
+      mr.status = r.stats.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
+      mr.x = std::move(*x);
+      mr.objective = p.model.objective_value(mr.x);
+      mr.gap = r.stats.gap;
+      mr.bound = r.stats.milp_bound;
+      solved = true;
     }
+    // Otherwise (tolerances at a face, say) the full model is solved from scratch below.
   }
   if (!solved) {
     mo.time_limit = std::max(0.5, remaining());
+    const double start = since(t0);
     mr = milp::solve(p.model, mo);
-    r.stats.first_plan_seconds = mr.first_incumbent_seconds;
+    if (!std::isfinite(r.stats.first_plan_seconds))
+      r.stats.first_plan_seconds = start + mr.first_incumbent_seconds;
     r.stats.nodes += mr.nodes;
     r.stats.lp_iterations += mr.lp_iterations;
     r.stats.gap = mr.gap;
