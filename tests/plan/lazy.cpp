@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(commitments_fix_the_safe_segments_and_free_the_unsafe_one) 
   const auto sc = post_scene();
   const auto spec = stl::parse("G[0,3] outside(post)", sc);
   auto s = vp::split_lazy(spec);
-  BOOST_TEST(vp::commit_safe_segments(s, corner_cut(), 0.0, 0) == 1);
+  BOOST_TEST(vp::commit_segments(s, corner_cut(), 0.0, 0) == 1);
   const auto& l = s.lazy[0];
   BOOST_TEST(l.committed[0] >= 0);   // both ends left of the post
   BOOST_TEST(l.committed[1] == -1);  // the unsafe segment
@@ -98,14 +98,14 @@ BOOST_AUTO_TEST_CASE(commitments_fix_the_safe_segments_and_free_the_unsafe_one) 
 BOOST_AUTO_TEST_CASE(spread_frees_the_neighbours_and_a_safe_path_is_all_committed) {
   const auto sc = post_scene();
   auto s = vp::split_lazy(stl::parse("G[0,3] outside(post)", sc));
-  BOOST_TEST(vp::commit_safe_segments(s, corner_cut(), 0.0, 1) == 1);
+  BOOST_TEST(vp::commit_segments(s, corner_cut(), 0.0, 1) == 1);
   // Steps 0..3 are all within one step of the unsafe segment: nothing is committed.
   BOOST_TEST(s.lazy[0].committed == (std::vector<int>(3, -1)));
   BOOST_TEST(s.lazy[0].enforced == (std::vector<bool>(4, true)));
 
   auto t = vp::split_lazy(stl::parse("G[0,3] outside(post)", sc));
   const auto safe = through({{0, 0}, {0.5, 0}, {0.5, 1.5}, {3, 1.5}});
-  BOOST_TEST(vp::commit_safe_segments(t, safe, 0.0, 2) == 0);
+  BOOST_TEST(vp::commit_segments(t, safe, 0.0, 2) == 0);
   for (int c : t.lazy[0].committed) BOOST_TEST(c >= 0);
   for (int i = 0; i < 4; ++i) BOOST_TEST(t.lazy[0].held(i));
   BOOST_TEST(t.lazy[0].enforced == (std::vector<bool>(4, false)));

@@ -224,13 +224,15 @@ inline void clear_commitments(lazy_split& s) {
   for (auto& l : s.lazy) std::fill(l.committed.begin(), l.committed.end(), -1);
 }
 
-/// The repair (see the file comment) of a path whose samples are all safe: the steps within
-/// `spread` of a segment that no single alternative keeps safe are enforced and left free;
-/// every other segment is committed to the alternative with the largest margin at both ends.
-/// Returns the number of unsafe segments (0: the path is already a plan).
-inline int commit_safe_segments(lazy_split& s, const Eigen::MatrixXd& states, double threshold,
-                                int spread) {
-  int unsafe = 0;
+/// The neighbourhoods of the repair (see the file comment) and of the improvement: a segment
+/// is *loose* when no alternative keeps both its ends at `threshold` (unsafe), or, with
+/// `near` > `threshold`, when the best one keeps less than `near` (it passes close to the
+/// box). The steps within `spread` of a loose segment are enforced and left free; every
+/// other segment is committed to its alternative with the largest margin. Returns the number
+/// of loose segments (0 with `near` = `threshold`: the path is already a plan).
+inline int commit_segments(lazy_split& s, const Eigen::MatrixXd& states, double threshold,
+                           int spread, double near = -std::numeric_limits<double>::infinity()) {
+  int loose = 0;
   for (auto& l : s.lazy) {
     const int a = l.window.a;
     const int m = static_cast<int>(l.committed.size());
@@ -247,8 +249,8 @@ inline int commit_safe_segments(lazy_split& s, const Eigen::MatrixXd& states, do
           best[static_cast<std::size_t>(i)] = static_cast<int>(q);
         }
       }
-      if (best[static_cast<std::size_t>(i)] >= 0) continue;
-      ++unsafe;
+      if (best[static_cast<std::size_t>(i)] >= 0 && margin >= near) continue;
+      ++loose;
       for (int j = std::max(0, i - spread); j <= std::min(m, i + 1 + spread); ++j)
         free[static_cast<std::size_t>(j)] = l.enforced[static_cast<std::size_t>(j)] = true;
     }
@@ -258,7 +260,7 @@ inline int commit_safe_segments(lazy_split& s, const Eigen::MatrixXd& states, do
               ? -1
               : best[static_cast<std::size_t>(i)];
   }
-  return unsafe;
+  return loose;
 }
 
 }  // namespace vernacopter::plan

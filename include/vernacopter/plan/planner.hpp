@@ -170,7 +170,7 @@ std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const scenario& s
   mo.feasibility_only = true;
   for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 3; ++attempt, spread *= 2) {
     lazy_split trial = split;
-    const int unsafe = commit_safe_segments(trial, path, pass, spread);
+    const int unsafe = commit_segments(trial, path, pass, spread);
     if (unsafe == 0) return std::pair{path, round};  // already segment-safe
     if (remaining() <= 0) break;
     ++stats.lazy_rounds;
@@ -220,6 +220,49 @@ struct lazy_outcome {
   std::optional<milp::result> terminal;
 };
 
+/// Local search around the best plan (lazy.hpp's commit_segments): every segment keeps the
+/// side of each box it is on, except near a box (margin below `near`), where the path may
+/// change sides. Each such MILP's answer is a plan of the spec; solved again around each
+/// improvement, with a wider `near` once there is none, until `reserve` seconds are left.
+inline void improve_near(const lazy_context& c, const lazy_split& split, lazy_outcome& out,
+                         double pass, double reserve) {
+  milp::options mo = c.mo;
+  mo.on_progress = nullptr;
+  mo.verbosity = 0;
+  mo.feasibility_only = false;
+  lazy_split unchecked = split;  // every step of every conjunct is checked against it
+  for (auto& l : unchecked.lazy) std::fill(l.enforced.begin(), l.enforced.end(), false);
+  for (double near : {0.3, 0.6, 1.2}) {  // metres
+    for (;;) {
+      if (c.remaining() <= reserve) return;
+      lazy_split trial = split;
+      const int loose = commit_segments(trial, out.best_states, pass, 1, near);
+      if (loose == 0) break;
+      ++c.stats.lazy_rounds;
+      problem q = build_problem(c.s, relaxed_spec(trial), c.o);
+      mo.time_limit = c.remaining() - reserve;
+      if (auto x0 = complete(q, out.best_states, mo)) q.model.set_initial_solution(*x0);
+      // A round that cannot prove its neighbourhood's optimum soon still hands on its best.
+      mo.time_limit = std::min(c.remaining() - reserve, std::max(0.5, 0.2 * c.remaining()));
+      const milp::result rr = milp::solve(q.model, mo);
+      c.stats.nodes += rr.nodes;
+      c.stats.lp_iterations += rr.lp_iterations;
+      if (!rr.has_solution()) return;
+      const Eigen::MatrixXd st = model::states(q.vars, rr.x);
+      lazy_split check = unchecked;
+      const bool ok = enforce_violations(check, st, pass, c.o.segment_safety, 0) == 0;
+      const bool better = ok && rr.objective < out.best_cost - 1e-6 * std::max(1.0, out.best_cost);
+      if (c.o.verbosity > 0)
+        c.log() << "local round " << c.stats.lazy_rounds << ": free within " << near
+                << " m of a box, " << q.model.num_integer() << " binaries, L1 " << rr.objective
+                << (better ? " (better)" : "") << ", " << c.elapsed() << " s\n";
+      if (!better) break;
+      out.best_states = st;
+      out.best_cost = rr.objective;
+    }
+  }
+}
+
 /// The lazy rounds (see the file comment and lazy.hpp) over `split`, from `incumbent` (a plan
 /// of the split's spec, its bound ignored) if given. With segment safety the rounds check samples
 /// only and their paths are repaired, until a repair fails; then they check segments too.
@@ -246,7 +289,13 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
     out.best_cost = incumbent->best_cost;
     improving = true;
   }
+  bool searched_near = false;
   for (;;) {
+    if (improving && !searched_near && !first_only) {
+      // Cheaper plans near the first one, then rounds that may find others and tighten the bound.
+      searched_near = true;
+      improve_near(c, split, out, pass, 0.4 * c.remaining());
+    }
     ++c.stats.lazy_rounds;
     problem q = build_problem(c.s, relaxed_spec(split), lo);
     mlo.feasibility_only = !improving;
