@@ -39,7 +39,7 @@ endif()
 
 # ---- spec parser: libFuzzer run, `vernacopter check` (issue "parser, extractor, fuzzing") ------
 # The fuzz target needs clang's libFuzzer (Debian libclang-rt-14-dev); it is always built with
-# ASan+UBSan, so a run in the clang release preset is a sanitized run. 100k executions from the
+# ASan+UBSan (CI runs it in the sanitize preset, whose compiler is clang++). 100k executions from the
 # reply fixtures as seeds, with a dictionary of the language's tokens; any crash, leak, UB
 # report, timeout or failed property (fuzz/parse_fuzz.cpp) fails the test.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
