@@ -31,10 +31,13 @@ struct instance {
   stl::formula spec;
 };
 
+/// `name` is a spec fixture of tests/data/specs/; its scenario is the name without the last
+/// `_` part (treasure_hunt_until: the treasure hunt, the door as an until).
 instance load(const std::string& name) {
   instance i;
-  i.scenario = plan::load_scenario(source_dir / "share" / "scenarios" / (name + ".json"));
-  std::ifstream in(source_dir / "tests" / "data" / "specs" / (name + "_gpt4o.txt"));
+  const std::string scene = name.substr(0, name.rfind('_'));
+  i.scenario = plan::load_scenario(source_dir / "share" / "scenarios" / (scene + ".json"));
+  std::ifstream in(source_dir / "tests" / "data" / "specs" / (name + ".txt"));
   std::stringstream text;
   text << in.rdbuf();
   i.spec = stl::parse(text.str(), i.scenario.scene());
@@ -93,21 +96,20 @@ void planning(benchmark::State& state, const std::string& name, bool first_plan_
   state.counters["collision_free"] = t.collision_free;
 }
 
-BENCHMARK_CAPTURE(encoding, reach_avoid_standard, "reach_avoid", false);
-BENCHMARK_CAPTURE(encoding, reach_avoid_logarithmic, "reach_avoid", true);
-BENCHMARK_CAPTURE(encoding, treasure_hunt_standard, "treasure_hunt", false);
-BENCHMARK_CAPTURE(encoding, treasure_hunt_logarithmic, "treasure_hunt", true);
-BENCHMARK_CAPTURE(planning, reach_avoid_first_plan, "reach_avoid", true)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(planning, treasure_hunt_first_plan, "treasure_hunt", true)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(planning, reach_avoid_10s, "reach_avoid", false)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(planning, treasure_hunt_10s, "treasure_hunt", false)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(encoding, reach_avoid_standard, "reach_avoid_gpt4o", false);
+BENCHMARK_CAPTURE(encoding, reach_avoid_logarithmic, "reach_avoid_gpt4o", true);
+BENCHMARK_CAPTURE(encoding, treasure_hunt_standard, "treasure_hunt_gpt4o", false);
+BENCHMARK_CAPTURE(encoding, treasure_hunt_logarithmic, "treasure_hunt_gpt4o", true);
+BENCHMARK_CAPTURE(encoding, treasure_hunt_until_standard, "treasure_hunt_until", false);
+// Single solves, repeated: the first plan is the figure the targets name.
+#define VERNACOPTER_PLAN_BENCH(label, spec, first)                                        \
+  BENCHMARK_CAPTURE(planning, label, spec, first)->Iterations(1)->Repetitions(3)->Unit( \
+      benchmark::kSecond)
+VERNACOPTER_PLAN_BENCH(reach_avoid_first_plan, "reach_avoid_gpt4o", true);
+VERNACOPTER_PLAN_BENCH(treasure_hunt_first_plan, "treasure_hunt_gpt4o", true);
+VERNACOPTER_PLAN_BENCH(treasure_hunt_until_first_plan, "treasure_hunt_until", true);
+VERNACOPTER_PLAN_BENCH(reach_avoid_10s, "reach_avoid_gpt4o", false);
+VERNACOPTER_PLAN_BENCH(treasure_hunt_10s, "treasure_hunt_gpt4o", false);
+VERNACOPTER_PLAN_BENCH(treasure_hunt_until_10s, "treasure_hunt_until", false);
 
 }  // namespace

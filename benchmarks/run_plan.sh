@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Planner figures for the paper's two scenarios with the GPT-4o specifications
-# (tests/data/specs/*_gpt4o.txt): our encoding's size next to stlpy's, the bundled solver's
+# (tests/data/specs/*_gpt4o.txt, and the treasure hunt with the door as an until): our encoding's size next to stlpy's, the bundled solver's
 # first plan and 10 s plan (bench_plan), then cbc and HiGHS (npm `highs`, see benchmarks/milp)
 # on the very model the planner builds, exported by `vernacopter solve --export-mps/-lp`.
 # Wall-clock figures: run on an idle machine.
@@ -34,9 +34,9 @@ echo "## the same models with other solvers (time limit $limit s)"
 echo
 echo "| scenario | solver | status | objective (L1) | first solution [s] | wall [s] |"
 echo "|---|---|---|---|---|---|"
-for name in reach_avoid treasure_hunt; do
-  spec="$(cat "$root/tests/data/specs/${name}_gpt4o.txt")"
-  "$build/tools/vernacopter" solve --scenario "$name" --first-plan --quiet --json \
+for name in reach_avoid_gpt4o treasure_hunt_gpt4o treasure_hunt_until; do
+  spec="$(cat "$root/tests/data/specs/$name.txt")"
+  "$build/tools/vernacopter" solve --scenario "${name%_*}" --first-plan --quiet --json \
     --export-mps "$work/$name.mps" --export-lp "$work/$name.lp" "$spec" > "$work/$name.json" || true
   if command -v cbc >/dev/null; then
     start=$(date +%s.%N)

@@ -112,3 +112,34 @@ if(VERNACOPTER_BUILD_TOOLS)
                        tool_check_help tool_check_installed PROPERTIES LABELS "tool;stl")
 endif()
 # ---- end of spec parser ---------------------------------------------------------------------
+
+# ---- `vernacopter solve`: a plan, an infeasible spec, bad specs and scenarios ----------------
+if(VERNACOPTER_BUILD_TOOLS)
+  set(specs ${CMAKE_CURRENT_SOURCE_DIR}/data/specs)
+  add_test(NAME tool_solve_reach_avoid_json
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0 -DJSON_STATUS=satisfied
+                   -DARGS=solve|--scenario|reach_avoid|--first-plan|--json|-
+                   -DSTDIN=${specs}/reach_avoid_gpt4o.txt -P ${check_cli})
+  add_test(NAME tool_solve_infeasible
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1
+                   "-DARGS=solve|--scenario|reach_avoid|F[0,35] inside(obstacle1) & G[0,35] outside(obstacle1)"
+                   "-DEXPECT_STDOUT=status: infeasible.*cannot all hold together.*F\\[0,35\\] inside\\(obstacle1\\)"
+                   -P ${check_cli})
+  add_test(NAME tool_solve_invalid_caret
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1
+                   "-DARGS=solve|--scenario|reach_avoid|F[0,35] inside(goall)"
+                   "-DEXPECT_STDOUT=status: invalid_spec\nline 1, column 16: unknown object 'goall'.*did you mean 'goal'\\?\n  F\\[0,35\\] inside\\(goall\\)\n                 \\^\n"
+                   -P ${check_cli})
+  add_test(NAME tool_solve_invalid_json
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1 -DJSON_STATUS=invalid_spec
+                   -DJSON_LINE=1 -DJSON_COLUMN=23
+                   "-DARGS=solve|--scenario|reach_avoid|--json|F[0,35] inside(goal) &"
+                   -P ${check_cli})
+  add_test(NAME tool_solve_unknown_scenario
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DARGS=solve|--scenario|nowhere|F[0,3] x >= 1"
+                   "-DEXPECT_STDERR=unknown scenario 'nowhere'" -P ${check_cli})
+  set_tests_properties(tool_solve_reach_avoid_json tool_solve_infeasible tool_solve_invalid_caret
+                       tool_solve_invalid_json tool_solve_unknown_scenario
+                       PROPERTIES LABELS "tool;plan")
+endif()

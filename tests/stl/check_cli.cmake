@@ -1,8 +1,8 @@
-# Runs `vernacopter check ...` and checks its exit status and answer (a CTest, cmake -P).
+# Runs `vernacopter check ...` (or `solve ...`) and checks its exit status and answer (a CTest, cmake -P).
 #   -DTOOL=path -DARGS=a|b|c (arguments, '|'-separated) -DEXPECT_EXIT=n
 #   optional: -DEXPECT_STDOUT=regex -DEXPECT_STDERR=regex -DSTDIN=file
 #             -DJSON_OK=true|false -DJSON_LINE=n -DJSON_COLUMN=n -DJSON_HORIZON=n
-#             -DJSON_MESSAGE=regex
+#             -DJSON_MESSAGE=regex -DJSON_STATUS=word (`solve --json`'s status)
 string(REPLACE "|" ";" args "${ARGS}")
 set(input)
 if(DEFINED STDIN)
@@ -45,6 +45,9 @@ if(DEFINED JSON_COLUMN)
 endif()
 if(DEFINED JSON_HORIZON)
   json_expect(${JSON_HORIZON} horizon)
+endif()
+if(DEFINED JSON_STATUS)
+  json_expect(${JSON_STATUS} status)
 endif()
 if(DEFINED JSON_MESSAGE)
   string(JSON message GET "${out}" error message)

@@ -173,7 +173,10 @@ int run(std::span<const std::string> argv) {
   try {
     f = stl::parse(spec, scene, po);
   } catch (const stl::parse_error& e) {
-    return negative("invalid_spec", e.what());
+    out["error"] = {{"line", e.line()}, {"column", e.column()}, {"message", e.message()}};
+    std::string where = cli::caret_display(cli::line_of(spec, e.line()), e.column());
+    where.pop_back();  // negative() ends the line
+    return negative("invalid_spec", json ? std::string(e.what()) : e.what() + ("\n" + where));
   }
   const std::string text = stl::to_string(f, scene);
   out["formula"] = text;
