@@ -644,14 +644,21 @@ class branch_and_bound {
     }
     (void)nd;
     // Large-neighbourhood searches around the incumbent every 100 nodes (sub-MIPs may use
-    // about as much LP work as the main search): mostly RINS on the node's LP point, every
-    // fourth time local branching.
+    // about twice the LP work of the main search): RINS on the node's LP point after a new
+    // incumbent, otherwise RINS and local branching in turn.
     if (stop_ || !std::isfinite(inc_obj_) || nodes_ % 100 != 0) return;
-    if (sub_iterations_ > lp_.iterations() + 20000) return;
-    if (incumbents_ != rins_seen_ || (nodes_ / 100) % 4 != 3)
+    if (sub_iterations_ > 2 * lp_.iterations() + 20000) return;
+    if (incumbents_ != rins_seen_ || (nodes_ / 100) % 2 == 0) {
       rins(x_);
-    else
-      local_branching(10);
+      return;
+    }
+    // Local branching with an adaptive radius: widened when the neighbourhood was searched
+    // to the end without a better point, narrowed when the sub-MIP ran out of nodes first.
+    const long before = incumbents_;
+    const bool exhausted = local_branching(lb_radius_);
+    if (incumbents_ != before) return;
+    const int most = std::max(10, static_cast<int>(int_cols_.size()) / 4);
+    lb_radius_ = exhausted ? std::min(most, 2 * lb_radius_) : std::max(5, lb_radius_ * 2 / 3);
   }
 
   /// RINS: fix the integer columns where `x` and the incumbent agree and search the rest.
@@ -672,8 +679,9 @@ class branch_and_bound {
   }
 
   /// Local branching: the binaries may differ from the incumbent in at most k places.
-  void local_branching(int k) {
-    if (set_.sub_mip) return;
+  /// Returns true when that neighbourhood was searched to the end.
+  bool local_branching(int k) {
+    if (set_.sub_mip) return false;
     mip_problem sub = prob_;
     sub.lp.col_lo = glo_;
     sub.lp.col_up = gup_;
@@ -687,7 +695,7 @@ class branch_and_bound {
       val.push_back(one ? -1.0 : 1.0);
       ones += one;
     }
-    if (idx.size() <= static_cast<std::size_t>(2 * k)) return;
+    if (idx.size() <= static_cast<std::size_t>(2 * k)) return false;
     // Σ_{inc=1} (1 − z) + Σ_{inc=0} z ≤ k
     auto& lp = sub.lp;
     std::vector<int> start(lp.start.size()), index;
@@ -707,13 +715,14 @@ class branch_and_bound {
     lp.row_lo.push_back(-inf);
     lp.row_up.push_back(k - ones);
     ++lp.rows;
-    sub_search(sub, 'K');
+    return sub_search(sub, 'K');
   }
 
   /// Solves a restricted copy of the problem with a node limit; its solutions are offered here.
-  void sub_search(const mip_problem& sub, char tag) {
+  /// Returns true when the copy was searched to the end (no better point left in it).
+  bool sub_search(const mip_problem& sub, char tag) {
     auto pre = presolve(sub, set_.opt.feasibility_tolerance, set_.opt.integrality_tolerance);
-    if (pre.infeasible) return;
+    if (pre.infeasible) return true;
     search_settings ss = set_;
     ss.sub_mip = true;
     ss.opt.node_limit = 300;
@@ -724,6 +733,7 @@ class branch_and_bound {
     });
     auto r = sub_bnb.run();
     sub_iterations_ += r.lp_iterations;
+    return r.status == milp::status::optimal || r.status == milp::status::infeasible;
   }
 
   /// Root reduced costs: an integer column whose move away from its root bound would push the
@@ -766,6 +776,7 @@ class branch_and_bound {
   std::vector<double> root_x_, root_d_;
   long nodes_ = 0, seq_ = 0, sb_iterations_ = 0, heur_iterations_ = 0, sub_iterations_ = 0;
   long rejected_ = 0, incumbents_ = 0, rins_seen_ = -1;
+  int lb_radius_ = 10;  ///< local branching's k
   double first_incumbent_ = std::nan("");
   double last_log_ = 0.0;
   bool warm_ = false, stop_ = false, limit_hit_ = false, incomplete_ = false, error_ = false;
