@@ -72,14 +72,11 @@ vp::options quick() {
   return o;
 }
 
-}  // namespace
-
-BOOST_AUTO_TEST_SUITE(planner)
-
-BOOST_AUTO_TEST_CASE(reach_avoid_gpt4o_spec) {
-  const auto s = paper("reach_avoid");
-  const auto f = spec_file(s, "reach_avoid_gpt4o.txt");
-  const auto r = vp::solve(s, f, quick());
+/// The first plan of a corpus spec in a paper scene: satisfied, and it passes every check.
+vp::result plan_corpus_spec(const std::string& scene, const std::string& spec) {
+  const auto s = paper(scene);
+  const auto f = spec_file(s, spec);
+  auto r = vp::solve(s, f, quick());
   BOOST_TEST_INFO(r.message);
   BOOST_REQUIRE(r.status == vp::status::satisfied);
   check_plan(s, f, r);
@@ -87,6 +84,15 @@ BOOST_AUTO_TEST_CASE(reach_avoid_gpt4o_spec) {
   BOOST_TEST_INFO(t.text());
   BOOST_TEST(t.goal_reaching);
   BOOST_TEST(t.collision_free);
+  return r;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(planner)
+
+BOOST_AUTO_TEST_CASE(reach_avoid_gpt4o_spec) {
+  const auto r = plan_corpus_spec("reach_avoid", "reach_avoid_gpt4o.txt");
   BOOST_TEST(r.stats.binaries > 0);
   BOOST_TEST(r.stats.binaries < 1728);  // stlpy's one binary per predicate and step
   BOOST_TEST(r.stats.rows > 0);
@@ -94,32 +100,14 @@ BOOST_AUTO_TEST_CASE(reach_avoid_gpt4o_spec) {
 }
 
 BOOST_AUTO_TEST_CASE(treasure_hunt_gpt4o_spec) {
-  const auto s = paper("treasure_hunt");
-  const auto f = spec_file(s, "treasure_hunt_gpt4o.txt");
-  const auto r = vp::solve(s, f, quick());
-  BOOST_TEST_INFO(r.message);
-  BOOST_REQUIRE(r.status == vp::status::satisfied);
-  check_plan(s, f, r);
-  const auto t = vp::check_tasks(r.path(), s);
-  BOOST_TEST_INFO(t.text());
-  BOOST_TEST(t.goal_reaching);
-  BOOST_TEST(t.collision_free);
+  const auto r = plan_corpus_spec("treasure_hunt", "treasure_hunt_gpt4o.txt");
   BOOST_TEST(r.stats.binaries < 4248);
 }
 
 BOOST_AUTO_TEST_CASE(treasure_hunt_until_spec) {
   // The door avoided until the key, as an until: the first plan comes from the stronger spec
   // with a lazy G over the until's window, and must satisfy the until itself.
-  const auto s = paper("treasure_hunt");
-  const auto f = spec_file(s, "treasure_hunt_until.txt");
-  const auto r = vp::solve(s, f, quick());
-  BOOST_TEST_INFO(r.message);
-  BOOST_REQUIRE(r.status == vp::status::satisfied);
-  check_plan(s, f, r);
-  const auto t = vp::check_tasks(r.path(), s);
-  BOOST_TEST_INFO(t.text());
-  BOOST_TEST(t.goal_reaching);
-  BOOST_TEST(t.collision_free);
+  plan_corpus_spec("treasure_hunt", "treasure_hunt_until.txt");
 }
 
 BOOST_AUTO_TEST_CASE(until_keeps_out_of_the_door_until_the_key) {
