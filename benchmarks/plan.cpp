@@ -102,9 +102,11 @@ BENCHMARK_CAPTURE(encoding, treasure_hunt_standard, "treasure_hunt_gpt4o", false
 BENCHMARK_CAPTURE(encoding, treasure_hunt_logarithmic, "treasure_hunt_gpt4o", true);
 BENCHMARK_CAPTURE(encoding, treasure_hunt_until_standard, "treasure_hunt_until", false);
 // Single solves, repeated: the first plan is the figure the targets name.
-#define VERNACOPTER_PLAN_BENCH(label, spec, first)                                        \
-  BENCHMARK_CAPTURE(planning, label, spec, first)->Iterations(1)->Repetitions(3)->Unit( \
-      benchmark::kSecond)
+#define VERNACOPTER_PLAN_BENCH(label, spec, first) \
+  BENCHMARK_CAPTURE(planning, label, spec, first)  \
+      ->Iterations(1)                              \
+      ->Repetitions(3)                             \
+      ->Unit(benchmark::kSecond)
 VERNACOPTER_PLAN_BENCH(reach_avoid_first_plan, "reach_avoid_gpt4o", true);
 VERNACOPTER_PLAN_BENCH(treasure_hunt_first_plan, "treasure_hunt_gpt4o", true);
 VERNACOPTER_PLAN_BENCH(treasure_hunt_until_first_plan, "treasure_hunt_until", true);

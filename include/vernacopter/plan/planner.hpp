@@ -154,50 +154,6 @@ inline std::optional<std::vector<double>> complete(const problem& p, const Eigen
   return std::move(r.x);
 }
 
-/// The repair of a path whose samples pass every lazy conjunct (lazy.hpp): commit the safe
-/// segments, solve the small MILP around the unsafe ones, widen the free neighbourhood
-/// (doubling it, three tries) when that fails. `round` is the result that gave `path`. On
-/// success `split` has the repair's enforced steps (and no commitments) and the repaired path
-/// with its round's result is returned; it violates nothing with segment safety. On failure
-/// `split` is as it was.
-template <class Remaining, class Log>
-std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const scenario& s, lazy_split& split,
-                                                               const Eigen::MatrixXd& path,
-                                                               const milp::result& round,
-                                                               const options& o, milp::options mo,
-                                                               double pass, Remaining remaining,
-                                                               solver_stats& stats, Log log) {
-  mo.feasibility_only = true;
-  for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 3; ++attempt, spread *= 2) {
-    lazy_split trial = split;
-    const int unsafe = commit_segments(trial, path, pass, spread);
-    if (unsafe == 0) return std::pair{path, round};  // already segment-safe
-    if (remaining() <= 0) break;
-    ++stats.lazy_rounds;
-    problem q = build_problem(s, relaxed_spec(trial), o);
-    mo.time_limit = remaining();
-    const milp::result rr = milp::solve(q.model, mo);
-    stats.nodes += rr.nodes;
-    stats.lp_iterations += rr.lp_iterations;
-    std::optional<Eigen::MatrixXd> st;
-    if (rr.has_solution()) st = model::states(q.vars, rr.x);
-    clear_commitments(trial);
-    const bool ok = st && enforce_violations(trial, *st, pass, true, 0) == 0;
-    if (o.verbosity > 0)
-      log() << "repair round " << stats.lazy_rounds << ": " << unsafe << " unsafe segments, "
-            << q.model.num_integer() << " binaries within " << spread << " steps, "
-            << (ok ? "repaired, L1 " + std::to_string(rr.objective)
-                   : std::string(milp::to_string(rr.status)))
-            << "\n";
-    if (ok) {
-      split = std::move(trial);
-      return std::pair{std::move(*st), rr};
-    }
-    if (rr.status != milp::status::infeasible) break;  // out of time or trouble
-  }
-  return std::nullopt;
-}
-
 /// What a lazy search needs from solve(): the scenario, options, the MILP options, the clock
 /// and the statistics to add to.
 struct lazy_context {
@@ -207,7 +163,63 @@ struct lazy_context {
   std::function<double()> remaining, elapsed;
   solver_stats& stats;
   std::ostream& log() const { return o.log ? *o.log : std::clog; }
+  /// The MILP options for the inner solves: no progress callback, no solver log.
+  milp::options quiet() const {
+    milp::options q = mo;
+    q.on_progress = nullptr;
+    q.verbosity = 0;
+    return q;
+  }
+  /// Adds a solve's work to the statistics.
+  void count(const milp::result& r) const {
+    stats.nodes += r.nodes;
+    stats.lp_iterations += r.lp_iterations;
+  }
 };
+
+/// The repair of a path whose samples pass every lazy conjunct (lazy.hpp): commit the safe
+/// segments, solve the small MILP around the unsafe ones, widen the free neighbourhood
+/// (doubling it, three tries) when that fails. Feasibility only: cheaper plans are the local
+/// search's (improve_near). `round` is the result that gave `path`. On success `split` has the
+/// repair's enforced steps (and no commitments) and the repaired path with its round's result
+/// is returned; it violates nothing with segment safety. On failure `split` is as it was.
+inline std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const lazy_context& c,
+                                                                      lazy_split& split,
+                                                                      const Eigen::MatrixXd& path,
+                                                                      const milp::result& round,
+                                                                      double pass) {
+  options o = c.o;
+  o.segment_safety = true;
+  milp::options mo = c.quiet();
+  mo.feasibility_only = true;
+  for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 3; ++attempt, spread *= 2) {
+    lazy_split trial = split;
+    const int unsafe = commit_segments(trial, path, pass, spread);
+    if (unsafe == 0) return std::pair{path, round};  // already segment-safe
+    if (c.remaining() <= 0) break;
+    ++c.stats.lazy_rounds;
+    problem q = build_problem(c.s, relaxed_spec(trial), o);
+    mo.time_limit = c.remaining();
+    const milp::result rr = milp::solve(q.model, mo);
+    c.count(rr);
+    std::optional<Eigen::MatrixXd> st;
+    if (rr.has_solution()) st = model::states(q.vars, rr.x);
+    clear_commitments(trial);
+    const bool ok = st && enforce_violations(trial, *st, pass, true, 0) == 0;
+    if (o.verbosity > 0)
+      c.log() << "repair round " << c.stats.lazy_rounds << ": " << unsafe << " unsafe segments, "
+              << q.model.num_integer() << " binaries within " << spread << " steps, "
+              << (ok ? "repaired, L1 " + std::to_string(rr.objective)
+                     : std::string(milp::to_string(rr.status)))
+              << "\n";
+    if (ok) {
+      split = std::move(trial);
+      return std::pair{std::move(*st), rr};
+    }
+    if (rr.status != milp::status::infeasible) break;  // out of time or trouble
+  }
+  return std::nullopt;
+}
 
 /// A lazy search's answer: the best path that violates nothing (none: no columns), its L1
 /// cost, the best bound of the relaxations (valid for the whole spec of the split), and the
@@ -226,9 +238,7 @@ struct lazy_outcome {
 /// improvement, with a wider `near` once there is none, until `reserve` seconds are left.
 inline void improve_near(const lazy_context& c, const lazy_split& split, lazy_outcome& out,
                          double pass, double reserve) {
-  milp::options mo = c.mo;
-  mo.on_progress = nullptr;
-  mo.verbosity = 0;
+  milp::options mo = c.quiet();
   mo.feasibility_only = false;
   lazy_split unchecked = split;  // every step of every conjunct is checked against it
   for (auto& l : unchecked.lazy) std::fill(l.enforced.begin(), l.enforced.end(), false);
@@ -245,8 +255,7 @@ inline void improve_near(const lazy_context& c, const lazy_split& split, lazy_ou
       // A round that cannot prove its neighbourhood's optimum soon still hands on its best.
       mo.time_limit = std::min(c.remaining() - reserve, std::max(0.5, 0.2 * c.remaining()));
       const milp::result rr = milp::solve(q.model, mo);
-      c.stats.nodes += rr.nodes;
-      c.stats.lp_iterations += rr.lp_iterations;
+      c.count(rr);
       if (!rr.has_solution()) return;
       const Eigen::MatrixXd st = model::states(q.vars, rr.x);
       lazy_split check = unchecked;
@@ -274,9 +283,7 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
   bool samples_only = o.segment_safety;  // phase A: sample-safe relaxations, then repairs
   lo.segment_safety = !samples_only;
   const double pass = o.margin - 1e-6;
-  milp::options mlo = c.mo;
-  mlo.on_progress = nullptr;
-  mlo.verbosity = 0;
+  milp::options mlo = c.quiet();
   bool improving = false;  // phase: false = any plan, true = cheaper plans
   auto accept = [&](const Eigen::MatrixXd& st, double cost) {
     if (cost >= out.best_cost) return;
@@ -307,8 +314,7 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
       mlo.time_limit = samples_only ? 0.6 * c.remaining() : c.remaining();
     }
     const milp::result rr = milp::solve(q.model, mlo);
-    c.stats.nodes += rr.nodes;
-    c.stats.lp_iterations += rr.lp_iterations;
+    c.count(rr);
     if (std::isfinite(rr.bound)) out.lower = std::max(out.lower, rr.bound);
     if (!rr.has_solution()) {
       if (!improving) out.terminal = rr;
@@ -325,12 +331,7 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
     const bool round_optimal = rr.status == milp::status::optimal;
     if (samples_only) {
       // The samples are safe; make the segments safe near where they are not.
-      options ro = lo;
-      ro.segment_safety = true;
-      milp::options mro = mlo;
-      mro.feasibility_only = !improving;
-      if (auto fixed = repair(c.s, split, st, rr, ro, mro, pass, c.remaining, c.stats,
-                              [&]() -> std::ostream& { return c.log(); }))
+      if (auto fixed = repair(c, split, st, rr, pass))
         accept(fixed->first, fixed->second.objective);
       // A segment-safe plan, a search of the cheaper ones that tightens the bound. Without
       // a plan (no repair worked) the segment-safe rounds look for one.
@@ -426,11 +427,12 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   // conjuncts, or if completion fails, the full model is solved directly.
   milp::result mr;
   bool solved = false;
+  const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   lazy_split split;
-  if (o.lazy_avoidance && o.robustness_weight == 0) split = split_lazy(spec);
+  if (lazy) split = split_lazy(spec);
   const detail::lazy_context ctx{s, o, mo, remaining, [&] { return since(t0); }, r.stats};
   std::optional<detail::lazy_outcome> first;
-  if (o.lazy_avoidance && o.robustness_weight == 0)
+  if (lazy)
     if (auto strong = strengthen_untils(spec)) {
       // The untils' left sides held up to the window's end: a stronger spec with lazy
       // avoidance, whose plan is a first plan of this one (lazy.hpp).
@@ -454,9 +456,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
     r.stats.milp_bound = std::min(out.lower, out.best_cost);
     r.stats.gap =
         std::abs(out.best_cost - r.stats.milp_bound) / std::max(1e-9, std::abs(out.best_cost));
-    milp::options mc = mo;
-    mc.on_progress = nullptr;
-    mc.verbosity = 0;
+    milp::options mc = ctx.quiet();
     mc.feasibility_only = true;
     mc.time_limit = std::max(0.5, remaining());
     std::optional<std::vector<double>> x = detail::complete(p, out.best_states, mc);
