@@ -2,10 +2,11 @@
 /// \file
 /// LP-based branch and bound over a presolved MILP (minimisation form).
 ///
-/// Search: best-bound node selection with depth-first plunges (the child in the rounding
-/// direction is solved next, warm from its parent's basis without a refactorization; the other
-/// child is queued with a copy of the parent basis). Plunging stops when a child is pruned, or,
-/// once an incumbent exists, when the child's bound is in the worse half of the gap.
+/// Search: best-bound node selection with depth-first plunges (the child with the smaller
+/// pseudo-cost estimate, up-branches of binaries favoured, is solved next, warm from its parent's
+/// basis without a refactorization; the other child is queued with a copy of the parent basis).
+/// Plunging stops when a child is pruned, or, once an incumbent exists, when the child's bound is
+/// in the worse half of the gap.
 ///
 /// Nodes: bound changes are a chain shared with the ancestors; at a node the integer bounds are
 /// rebuilt from the root's, propagated (propagate.hpp) and only integer bounds that differ are
@@ -514,8 +515,13 @@ class branch_and_bound {
     auto basis = std::make_shared<const lp_basis>(lp_.basis());
     down->basis = basis;
     up->basis = basis;
-    // Preferred child first: the rounding direction.
-    if (f >= 0.5) return {up, down};
+    // Plunge first into the child whose pseudo-cost estimate is smaller; for a binary the up
+    // estimate counts half: z = 1 commits to a choice (a face, a time) that propagation then
+    // carries through the model, while z = 0 mostly moves the LP's weight to a sibling.
+    const bool binary = glo_[j] == 0.0 && gup_[j] == 1.0;
+    const double cost_down = pc_.cost(j, false) * f;
+    const double cost_up = pc_.cost(j, true) * (1 - f) * (binary ? 0.5 : 1.0);
+    if (cost_up <= cost_down) return {up, down};
     return {down, up};
   }
 
@@ -644,10 +650,10 @@ class branch_and_bound {
     }
     (void)nd;
     // Large-neighbourhood searches around the incumbent every 100 nodes (sub-MIPs may use
-    // about twice the LP work of the main search): RINS on the node's LP point after a new
+    // about as much LP work as the main search): RINS on the node's LP point after a new
     // incumbent, otherwise RINS and local branching in turn.
     if (stop_ || !std::isfinite(inc_obj_) || nodes_ % 100 != 0) return;
-    if (sub_iterations_ > 2 * lp_.iterations() + 20000) return;
+    if (sub_iterations_ > lp_.iterations() + 20000) return;
     if (incumbents_ != rins_seen_ || (nodes_ / 100) % 2 == 0) {
       rins(x_);
       return;

@@ -12,7 +12,9 @@
 ///     coefficient a_z > 0, if the row is slack by d = b − maxact(rest) when z = 0, then a_z and
 ///     b both shrink by d (mirrored for a_z < 0). This turns a loose big-M into the tight one
 ///     the variable bounds allow and leaves the integer points unchanged;
-///   - fixed columns are substituted out; empty columns are fixed at their best finite bound.
+///   - fixed columns are substituted out; empty columns are fixed at their best finite bound;
+///   - dual fixing (see detail::dual_fix): in big-M models a face row that is redundant for
+///     the reachable positions frees its binary, which then settles the whole disjunction.
 ///
 /// Tightened bounds are kept as explicit bounds of the reduced problem, so every reduction that
 /// relies on them stays valid.
@@ -33,6 +35,7 @@ struct presolve_result {
   std::vector<int> original_col;  ///< reduced column -> original column
   std::vector<double> fixed;      ///< per original column: its value if removed, else NaN
   int removed_rows = 0, removed_cols = 0, tightened_bounds = 0, tightened_coefficients = 0;
+  int dual_fixed = 0;  ///< columns fixed by dual fixing (counted among removed_cols too)
 
   /// A reduced-space point as an original-space point.
   std::vector<double> expand(std::span<const double> x) const {
@@ -126,6 +129,39 @@ inline int tighten_coefficients(presolve_row& r, const std::vector<double>& lo,
   return changed;
 }
 
+/// Dual fixing: a column that no row stops from moving towards the bound its cost prefers
+/// (no "locks" in that direction) can sit at that bound in some optimal solution, so it is
+/// fixed there. Moving it never violates a row, so every solution of the reduced problem is
+/// one of the original. Returns the number of columns fixed.
+inline int dual_fix(const std::vector<presolve_row>& rows, const std::vector<char>& alive,
+                    const std::vector<double>& cost, std::vector<double>& lo,
+                    std::vector<double>& up) {
+  const std::size_t n = lo.size();
+  std::vector<int> down_locks(n, 0), up_locks(n, 0);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!alive[i]) continue;
+    const bool has_up = std::isfinite(rows[i].up), has_lo = std::isfinite(rows[i].lo);
+    for (std::size_t t = 0; t < rows[i].index.size(); ++t) {
+      const auto j = static_cast<std::size_t>(rows[i].index[t]);
+      const bool pos = rows[i].value[t] > 0;
+      if (pos ? has_up : has_lo) ++up_locks[j];
+      if (pos ? has_lo : has_up) ++down_locks[j];
+    }
+  }
+  int fixed = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (lo[j] == up[j]) continue;
+    if (cost[j] >= 0 && down_locks[j] == 0 && std::isfinite(lo[j])) {
+      up[j] = lo[j];
+      ++fixed;
+    } else if (cost[j] <= 0 && up_locks[j] == 0 && std::isfinite(up[j])) {
+      lo[j] = up[j];
+      ++fixed;
+    }
+  }
+  return fixed;
+}
+
 }  // namespace detail
 
 inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1e-6,
@@ -156,7 +192,7 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
   }
   const std::vector<double> lo0 = lo, up0 = up;
   std::vector<char> alive_row(rows.size(), 1);
-  for (int pass = 0; pass < 6; ++pass) {
+  for (int pass = 0; pass < 16; ++pass) {
     bool changed = false;
     // Singleton rows -> bounds (exactly, without the propagation threshold).
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -228,7 +264,9 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
         alive_row[i] = 0;
       }
     }
-    if (!changed) break;
+    const int dual = detail::dual_fix(rows, alive_row, p.lp.cost, lo, up);
+    res.dual_fixed += dual;
+    if (!changed && dual == 0) break;
   }
   for (int j = 0; j < n; ++j)
     if (lo[j] != lo0[j] || up[j] != up0[j]) ++res.tightened_bounds;

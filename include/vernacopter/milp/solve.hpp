@@ -101,8 +101,8 @@ inline result solve(const model& m, const options& opt = {}) {
         << m.num_rows() << " rows, " << m.num_nonzeros()
         << " nonzeros; presolve: " << pre.removed_rows << " rows and " << pre.removed_cols
         << " columns removed, " << pre.tightened_bounds << " bounds and "
-        << pre.tightened_coefficients << " coefficients tightened"
-        << (pre.infeasible ? " (infeasible)" : "") << '\n';
+        << pre.tightened_coefficients << " coefficients tightened, " << pre.dual_fixed
+        << " columns dual-fixed" << (pre.infeasible ? " (infeasible)" : "") << '\n';
   }
   result res;
   auto finish = [&](result& r) {

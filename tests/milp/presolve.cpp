@@ -1,0 +1,145 @@
+#include <vernacopter/milp/presolve.hpp>
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace vernacopter::milp;
+
+namespace {
+
+/// Objective of x, or inf when x leaves the column bounds or violates a row.
+double value_at(const mip_problem& p, const std::vector<double>& x) {
+  const auto& lp = p.lp;
+  std::vector<double> act(static_cast<std::size_t>(lp.rows), 0.0);
+  double f = lp.offset;
+  for (int j = 0; j < lp.cols; ++j) {
+    if (x[j] < lp.col_lo[j] || x[j] > lp.col_up[j]) return inf;
+    f += lp.cost[j] * x[j];
+    for (int k = lp.start[j]; k < lp.start[j + 1]; ++k) act[lp.index[k]] += lp.value[k] * x[j];
+  }
+  for (int i = 0; i < lp.rows; ++i)
+    if (act[i] < lp.row_lo[i] - 1e-9 || act[i] > lp.row_up[i] + 1e-9) return inf;
+  return f;
+}
+
+/// Smallest objective over every 0/1 point of a pure-binary problem (inf when none is
+/// feasible), and a point that attains it: the truth the reductions must keep.
+double brute_force(const mip_problem& p, std::vector<double>* argmin = nullptr) {
+  const int n = p.lp.cols;
+  double best = inf;
+  std::vector<double> x(static_cast<std::size_t>(n));
+  for (long mask = 0; mask < (1L << n); ++mask) {
+    for (int j = 0; j < n; ++j) x[j] = static_cast<double>((mask >> j) & 1);
+    const double f = value_at(p, x);
+    if (f < best) {
+      best = f;
+      if (argmin) *argmin = x;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(milp_presolve)
+
+// A one-axis box avoidance whose lower face cannot be reached: p ∈ [0, 2], box [3, 4],
+// "p ≤ 3 or p ≥ 4" with big-M 7. The "below" row holds for every reachable p, so its binary is
+// free to be 1 (dual fixing), which satisfies the disjunction; the other binary then can only
+// be 0 (propagation: p ≥ 4 is out of reach).
+BOOST_AUTO_TEST_CASE(dual_fixing_settles_a_disjunction_with_an_unreachable_face) {
+  model m("unreachable_face");
+  const int p = m.add_continuous("p", 0, 2, 1.0);
+  const int below = m.add_binary("below");
+  const int above = m.add_binary("above");
+  m.add_row("below_face", -inf, 3 + 7, {{p, 1}, {below, 7}});
+  m.add_row("above_face", 4 - 7, inf, {{p, 1}, {above, -7}});
+  m.add_row("avoid", 1, inf, {{below, 1}, {above, 1}});
+  const auto pre = presolve(mip_problem::from_model(m));
+  BOOST_REQUIRE(!pre.infeasible);
+  BOOST_CHECK_EQUAL(pre.dual_fixed, 1);
+  BOOST_CHECK_EQUAL(pre.reduced.num_integer(), 0);
+  BOOST_CHECK_EQUAL(pre.reduced.lp.rows, 0);
+  const auto x = pre.expand(std::vector<double>(pre.reduced.lp.cols, 0.0));
+  BOOST_CHECK_EQUAL(x[below], 1.0);
+  BOOST_CHECK_EQUAL(x[above], 0.0);
+  BOOST_CHECK_LE(m.check(x).max(), 1e-9);
+  BOOST_CHECK_EQUAL(m.objective_value(x), 0.0);  // p at its best bound
+}
+
+// Locks in both directions (an equality) or a cost that pulls against the free direction keep
+// a column in the problem.
+BOOST_AUTO_TEST_CASE(dual_fixing_leaves_locked_columns) {
+  model m("locked");
+  const int x = m.add_binary("x", -1.0);  // wants up
+  const int y = m.add_binary("y", 1.0);   // wants down
+  const int z = m.add_binary("z", 1.0);   // wants down
+  m.add_row("eq", 1, 1, {{x, 1}, {y, 1}});
+  m.add_row("cover", 1, inf, {{z, 1}, {x, 1}, {y, 1}, {m.add_binary("w", 2.0), 1}});
+  const auto pre = presolve(mip_problem::from_model(m));
+  BOOST_REQUIRE(!pre.infeasible);
+  // x and y are locked both ways by the equality; z and w only by "cover" (down-locks) and
+  // their costs pull down, so none may be fixed.
+  BOOST_CHECK_EQUAL(pre.dual_fixed, 0);
+  BOOST_CHECK_EQUAL(pre.reduced.num_integer(), 4);
+}
+
+// Property: on random pure-binary problems, with zero costs and one-sided rows common so that
+// dual fixing fires often, the reduced problem has the same optimum as the original, and its
+// optimal point expands to a feasible original point of that value (both by enumeration).
+BOOST_AUTO_TEST_CASE(random_binary_problems_keep_their_optimum) {
+  std::mt19937 rng(20261215);
+  std::uniform_int_distribution<int> coef(-3, 3), pick(0, 99), size(3, 10);
+  int fired = 0, infeasible = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    model m("random_binary");
+    const int n = size(rng), rows = size(rng) / 2 + 1;
+    std::vector<double> point;
+    for (int j = 0; j < n; ++j) {
+      m.add_binary("", pick(rng) < 40 ? 0.0 : coef(rng));
+      point.push_back(pick(rng) < 50 ? 0.0 : 1.0);
+    }
+    for (int i = 0; i < rows; ++i) {
+      std::vector<int> idx;
+      std::vector<double> val;
+      double act = 0.0;
+      for (int j = 0; j < n; ++j)
+        if (pick(rng) < 40)
+          idx.push_back(j), val.push_back(coef(rng)), act += val.back() * point[j];
+      const double slack = pick(rng) < 20 ? -1.0 : std::abs(coef(rng));  // some infeasible
+      if (pick(rng) % 2)
+        m.add_row("", -inf, act + slack, idx, val);
+      else
+        m.add_row("", act - slack, inf, idx, val);
+    }
+    const auto full = mip_problem::from_model(m);
+    const double truth = brute_force(full);
+    const auto pre = presolve(full);
+    fired += pre.dual_fixed > 0;
+    BOOST_TEST_CONTEXT("trial " << trial) {
+      if (pre.infeasible) {
+        ++infeasible;
+        BOOST_CHECK(std::isinf(truth));
+        continue;
+      }
+      const auto& red = pre.reduced;
+      BOOST_REQUIRE_LE(red.lp.cols, n);
+      BOOST_CHECK_EQUAL(brute_force(red), truth);
+      if (std::isinf(truth)) continue;
+      // The reduced optimum, expanded, is an optimal point of the original.
+      std::vector<double> arg;
+      brute_force(red, &arg);
+      const auto orig = pre.expand(arg);
+      BOOST_CHECK_LE(m.check(orig).max(), 1e-9);
+      BOOST_CHECK_SMALL(m.objective_value(orig) - truth, 1e-9);
+    }
+  }
+  BOOST_TEST_MESSAGE("dual fixing fired in " << fired << " of 1500, presolve infeasible "
+                                             << infeasible);
+  BOOST_CHECK_GT(fired, 300);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
