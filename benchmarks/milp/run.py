@@ -41,9 +41,22 @@ def stream(cmd, timeout):
     return (None if killed else proc.returncode), lines, time.monotonic() - t0
 
 
-def answer(status="error", objective=None, first=None, optimal=None, wall=None, note=""):
+def answer(status="error", objective=None, first=None, optimal=None, wall=None, note="",
+           bound=None):
+    """One solve's outcome. bound: the solver's final dual bound (the objective when optimal)."""
+    if status == "optimal" and bound is None:
+        bound = objective
     return {"status": status, "objective": objective, "first": first, "optimal": optimal,
-            "wall": wall, "note": note}
+            "wall": wall, "note": note, "bound": bound}
+
+
+def gap(r):
+    """Relative gap |objective − bound| / |objective|, the same formula for every solver."""
+    if r["objective"] is None or r["bound"] is None:
+        return None
+    if not (math.isfinite(r["objective"]) and math.isfinite(r["bound"])):
+        return None
+    return abs(r["objective"] - r["bound"]) / max(1e-9, abs(r["objective"]))
 
 
 def run_ours(tool, model, limit):
@@ -55,7 +68,8 @@ def run_ours(tool, model, limit):
             st = j["status"]
             return answer(st, j.get("objective"), j.get("first_incumbent_seconds"),
                           j.get("seconds") if st == "optimal" else None, wall,
-                          j.get("message", "") if st not in ("optimal", "feasible") else "")
+                          j.get("message", "") if st not in ("optimal", "feasible") else "",
+                          j.get("bound"))
     if rc is None:
         return answer("killed", wall=wall, note="no answer within the grace time")
     return answer("error", wall=wall, note="exit %s, no JSON" % rc)
@@ -63,6 +77,7 @@ def run_ours(tool, model, limit):
 
 CBC_INCUMBENT = re.compile(r"Cbc00(04|12)I|Cbc0038I.*[Ss]olution found|Cbc0045I")
 CBC_SECONDS = re.compile(r"\(([\d.]+) seconds\)")
+CBC_BOUND = re.compile(r"best possible (\S+?)\)?[ ,]")
 
 
 def run_cbc(cbc, model, limit, scratch):
@@ -93,8 +108,13 @@ def run_cbc(cbc, model, limit, scratch):
     if head.startswith("Unbounded"):
         return answer("unbounded", wall=wall)
     if head.startswith("Stopped"):
+        bound = None
+        for _, l in lines:
+            b = CBC_BOUND.search(l)
+            if b:
+                bound = float(b.group(1))
         if first is not None:
-            return answer("feasible", obj, first, None, wall)
+            return answer("feasible", obj, first, None, wall, bound=bound)
         return answer("limit", wall=wall)
     return answer("error", wall=wall, note=head)
 
@@ -125,7 +145,13 @@ def run_glpsol(glpsol, model, limit, scratch):
     if stat == "o":
         return answer("optimal", obj, first if first is not None else wall, wall, wall)
     if stat == "f":
-        return answer("feasible", obj, first, None, wall)
+        # Progress lines: "+ ITER: >>>>> OBJ >= BOUND GAP (..)" or "+ ITER: mip = OBJ >= BOUND".
+        bound = None
+        for _, l in lines:
+            b = re.search(r">=\s+(-?[\d.]+e[-+]\d+)", l)
+            if b:
+                bound = float(b.group(1))
+        return answer("feasible", obj, first, None, wall, bound=bound)
     if stat == "n":
         return answer("infeasible", wall=wall)
     if "TIME LIMIT EXCEEDED" in text:
@@ -141,7 +167,8 @@ def run_highs(model, limit):
             j = json.loads(l)
             st = j["status"]
             return answer(st, j.get("objective"), j.get("first_incumbent_seconds"),
-                          j.get("seconds") if st == "optimal" else None, wall, j.get("message", ""))
+                          j.get("seconds") if st == "optimal" else None, wall, j.get("message", ""),
+                          j.get("bound"))
     if rc is None:
         return answer("killed", wall=wall, note="no answer within the grace time")
     return answer("error", wall=wall, note="exit %s, no JSON" % rc)
@@ -194,9 +221,9 @@ def main():
     print("time limit %g s per solve; times in seconds (wall clock); '!' marks an objective"
           " that differs from the best proven optimum by more than 1e-6 relative" % a.time_limit)
     print()
-    print("| model | size (rows x cols, ints) | solver | status | objective | first incumbent |"
-          " optimal | wall |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| model | size (rows x cols, ints) | solver | status | objective | bound | gap |"
+          " first incumbent | optimal | wall |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name in models:
         opt = [results[(name, s)]["objective"] for s in solvers
                if results[(name, s)]["status"] == "optimal"
@@ -209,8 +236,10 @@ def main():
                     abs(r["objective"] - ref) > 1e-6 * max(1.0, abs(ref))):
                 obj += " !"
             status = r["status"] + (" (%s)" % r["note"][:60] if r["note"] else "")
-            print("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                name, sizes.get(name, ""), s, status, obj, fmt(r["first"], 3),
+            g = gap(r)
+            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                name, sizes.get(name, ""), s, status, obj, fmt(r["bound"], 6),
+                "-" if g is None else "%.1f%%" % (100 * g), fmt(r["first"], 3),
                 fmt(r["optimal"], 3), fmt(r["wall"], 3)))
     if a.json:
         with open(a.json, "w") as f:

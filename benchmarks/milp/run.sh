@@ -2,6 +2,7 @@
 # Compares the bundled MILP solver with cbc, glpsol and HiGHS (npm `highs`, WebAssembly) on the
 # benchmark set that milp_gen_models writes: planning-shaped models and a few classic MILPs.
 # One solve at a time, same time limit for all; prints a Markdown table of status, objective,
+# final bound and gap (one formula for every solver: |objective − bound| / |objective|),
 # time to first incumbent, time to optimal, wall time.
 #
 # usage: benchmarks/milp/run.sh [--build DIR] [--time-limit S] [--quick] [--solvers LIST]
@@ -27,7 +28,7 @@ while [ $# -gt 0 ]; do
     --quick) quick="--quick"; shift ;;
     --solvers) solvers="$2"; shift 2 ;;
     --json) json=(--json "$2"); shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
