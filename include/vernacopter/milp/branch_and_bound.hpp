@@ -2,11 +2,12 @@
 /// \file
 /// LP-based branch and bound over a presolved MILP (minimisation form).
 ///
-/// Search: best-bound node selection with depth-first plunges (the child with the smaller
-/// pseudo-cost estimate, up-branches of binaries favoured, is solved next, warm from its parent's
-/// basis without a refactorization; the other child is queued with a copy of the parent basis).
-/// Plunging stops when a child is pruned, or, once an incumbent exists, when the child's bound is
-/// in the worse half of the gap.
+/// Search: best-bound node selection, but once an incumbent exists every third pick is by best
+/// estimate (the bound plus the pseudo-cost price of rounding the rest). Depth-first plunges:
+/// the child with the smaller pseudo-cost estimate (up-branches of binaries favoured) is solved
+/// next, warm from its parent's basis without a refactorization; the other child is queued with
+/// a copy of the parent basis. Plunging stops when a child is pruned, or, once an incumbent
+/// exists, when the child's bound is in the worse half of the gap.
 ///
 /// Nodes: bound changes are a chain shared with the ancestors; at a node the integer bounds are
 /// rebuilt from the root's, propagated (propagate.hpp) and only integer bounds that differ are
@@ -149,8 +150,9 @@ class branch_and_bound {
     while (!stop_) {
       if (!current) {
         if (open_.empty()) break;
-        current = open_.top();
-        open_.pop();
+        // Once there is an incumbent, every third pick is by best estimate: it reaches
+        // leaves the best-bound order would leave for later.
+        current = open_.pop(std::isfinite(inc_obj_) && ++picks_ % 3 == 0);
         warm_ = false;
       }
       if (current->bound >= threshold()) {
@@ -237,13 +239,67 @@ class branch_and_bound {
     std::shared_ptr<const lp_basis> basis;
     int branch_col = -1;
     bool branch_up = false;
-    double distance = 0.0;  ///< fractionality removed by the branching that made this node
+    double distance = 0.0;   ///< fractionality removed by the branching that made this node
+    double estimate = -inf;  ///< bound plus the pseudo-cost price of rounding what is left
+    bool taken = false;      ///< popped from one order of node_queue (lazy deletion)
   };
-  struct worse {
-    bool operator()(const std::shared_ptr<node>& a, const std::shared_ptr<node>& b) const {
-      if (a->bound != b->bound) return a->bound > b->bound;
-      return a->seq > b->seq;  // older first: deterministic
+  /// Open nodes in two orders, best bound and best estimate; a node taken through one order
+  /// is skipped when it surfaces in the other.
+  class node_queue {
+   public:
+    void push(std::shared_ptr<node> n) {
+      if (n->taken) {  // back again (a limit hit): a fresh entry, the stale one stays skipped
+        n = std::make_shared<node>(*n);
+        n->taken = false;
+      }
+      by_bound_.push(n);
+      by_estimate_.push(n);
+      ++size_;
     }
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    const std::shared_ptr<node>& top() const {
+      purge(by_bound_);
+      return by_bound_.top();
+    }
+    std::shared_ptr<node> pop(bool by_estimate) {
+      auto n = by_estimate ? take(by_estimate_) : take(by_bound_);
+      n->taken = true;
+      --size_;
+      return n;
+    }
+
+   private:
+    struct worse_bound {
+      bool operator()(const std::shared_ptr<node>& a, const std::shared_ptr<node>& b) const {
+        if (a->bound != b->bound) return a->bound > b->bound;
+        return a->seq > b->seq;  // older first: deterministic
+      }
+    };
+    struct worse_estimate {
+      bool operator()(const std::shared_ptr<node>& a, const std::shared_ptr<node>& b) const {
+        if (a->estimate != b->estimate) return a->estimate > b->estimate;
+        return a->seq > b->seq;
+      }
+    };
+    template <class Q>
+    static void purge(Q& q) {
+      while (!q.empty() && q.top()->taken) q.pop();
+    }
+    template <class Q>
+    static std::shared_ptr<node> take(Q& q) {
+      purge(q);
+      auto n = q.top();
+      q.pop();
+      return n;
+    }
+    mutable std::priority_queue<std::shared_ptr<node>, std::vector<std::shared_ptr<node>>,
+                                worse_bound>
+        by_bound_;
+    mutable std::priority_queue<std::shared_ptr<node>, std::vector<std::shared_ptr<node>>,
+                                worse_estimate>
+        by_estimate_;
+    std::size_t size_ = 0;
   };
 
   clock::time_point now() const { return clock::now(); }
@@ -428,6 +484,7 @@ class branch_and_bound {
           limit_hit_ = true;
           stop_ = true;
           auto again = std::make_shared<node>(nd);
+          again->taken = false;
           open_.push(again);
           return {};
         }
@@ -507,6 +564,14 @@ class branch_and_bound {
       c->seq = ++seq_;
       c->branch_col = j;
     }
+    double price = 0.0;  // pseudo-cost price of rounding every fractional column
+    for (int k : frac_) {
+      const double fk = x_[k] - std::floor(x_[k]);
+      price += std::min(pc_.cost(k, false) * fk, pc_.cost(k, true) * (1 - fk));
+    }
+    price -= std::min(pc_.cost(j, false) * f, pc_.cost(j, true) * (1 - f));
+    down->estimate = obj + price + pc_.cost(j, false) * f;
+    up->estimate = obj + price + pc_.cost(j, true) * (1 - f);
     down->changes = std::make_shared<change>(change{nd.changes, j, lo_[j], std::floor(v)});
     down->distance = f;
     up->changes = std::make_shared<change>(change{nd.changes, j, std::ceil(v), up_[j]});
@@ -751,8 +816,6 @@ class branch_and_bound {
     for (int j : int_cols_) {
       double d = root_d_[j];
       if (std::abs(d) < 1e-7) continue;
-      auto st = lp_.status(j);
-      (void)st;
       double xr = root_x_[j];
       if (d > 0 && std::abs(xr - glo_[j]) < 1e-9) {
         double nu = glo_[j] + std::floor(room / d + 1e-9);
@@ -773,7 +836,8 @@ class branch_and_bound {
   std::optional<simplex> polish_lp_;
   std::vector<double> glo_, gup_, lo_, up_, x_;
   std::vector<int> int_cols_, frac_;
-  std::priority_queue<std::shared_ptr<node>, std::vector<std::shared_ptr<node>>, worse> open_;
+  node_queue open_;
+  long picks_ = 0;
   double inc_obj_ = inf;
   std::vector<double> inc_x_;
   double objective_step_ = 0.0;
