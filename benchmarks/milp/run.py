@@ -78,6 +78,18 @@ def run_ours(tool, model, limit):
 CBC_INCUMBENT = re.compile(r"Cbc00(04|12)I|Cbc0038I.*[Ss]olution found|Cbc0045I")
 CBC_SECONDS = re.compile(r"\(([\d.]+) seconds\)")
 CBC_BOUND = re.compile(r"best possible (\S+?)\)?[ ,]")
+# glpsol progress: "+ ITER: >>>>> OBJ >= BOUND GAP (..)" or "+ ITER: mip = OBJ >= BOUND".
+GLPSOL_BOUND = re.compile(r">=\s+(-?[\d.]+e[-+]\d+)")
+
+
+def last_number(lines, pattern):
+    """The number in the last log line that matches pattern (its first group), or None."""
+    found = None
+    for _, l in lines:
+        m = pattern.search(l)
+        if m:
+            found = float(m.group(1))
+    return found
 
 
 def run_cbc(cbc, model, limit, scratch):
@@ -108,13 +120,8 @@ def run_cbc(cbc, model, limit, scratch):
     if head.startswith("Unbounded"):
         return answer("unbounded", wall=wall)
     if head.startswith("Stopped"):
-        bound = None
-        for _, l in lines:
-            b = CBC_BOUND.search(l)
-            if b:
-                bound = float(b.group(1))
         if first is not None:
-            return answer("feasible", obj, first, None, wall, bound=bound)
+            return answer("feasible", obj, first, None, wall, bound=last_number(lines, CBC_BOUND))
         return answer("limit", wall=wall)
     return answer("error", wall=wall, note=head)
 
@@ -145,13 +152,7 @@ def run_glpsol(glpsol, model, limit, scratch):
     if stat == "o":
         return answer("optimal", obj, first if first is not None else wall, wall, wall)
     if stat == "f":
-        # Progress lines: "+ ITER: >>>>> OBJ >= BOUND GAP (..)" or "+ ITER: mip = OBJ >= BOUND".
-        bound = None
-        for _, l in lines:
-            b = re.search(r">=\s+(-?[\d.]+e[-+]\d+)", l)
-            if b:
-                bound = float(b.group(1))
-        return answer("feasible", obj, first, None, wall, bound=bound)
+        return answer("feasible", obj, first, None, wall, bound=last_number(lines, GLPSOL_BOUND))
     if stat == "n":
         return answer("infeasible", wall=wall)
     if "TIME LIMIT EXCEEDED" in text:

@@ -483,9 +483,7 @@ class branch_and_bound {
         case lp_status::iteration_limit: {
           limit_hit_ = true;
           stop_ = true;
-          auto again = std::make_shared<node>(nd);
-          again->taken = false;
-          open_.push(again);
+          open_.push(std::make_shared<node>(nd));
           return {};
         }
         case lp_status::error:
@@ -564,14 +562,15 @@ class branch_and_bound {
       c->seq = ++seq_;
       c->branch_col = j;
     }
-    double price = 0.0;  // pseudo-cost price of rounding every fractional column
+    const double cost_down = pc_.cost(j, false) * f, cost_up = pc_.cost(j, true) * (1 - f);
+    double price = 0.0;  // pseudo-cost price of rounding the other fractional columns
     for (int k : frac_) {
       const double fk = x_[k] - std::floor(x_[k]);
       price += std::min(pc_.cost(k, false) * fk, pc_.cost(k, true) * (1 - fk));
     }
-    price -= std::min(pc_.cost(j, false) * f, pc_.cost(j, true) * (1 - f));
-    down->estimate = obj + price + pc_.cost(j, false) * f;
-    up->estimate = obj + price + pc_.cost(j, true) * (1 - f);
+    price -= std::min(cost_down, cost_up);
+    down->estimate = obj + price + cost_down;
+    up->estimate = obj + price + cost_up;
     down->changes = std::make_shared<change>(change{nd.changes, j, lo_[j], std::floor(v)});
     down->distance = f;
     up->changes = std::make_shared<change>(change{nd.changes, j, std::ceil(v), up_[j]});
@@ -584,9 +583,7 @@ class branch_and_bound {
     // estimate counts half: z = 1 commits to a choice (a face, a time) that propagation then
     // carries through the model, while z = 0 mostly moves the LP's weight to a sibling.
     const bool binary = glo_[j] == 0.0 && gup_[j] == 1.0;
-    const double cost_down = pc_.cost(j, false) * f;
-    const double cost_up = pc_.cost(j, true) * (1 - f) * (binary ? 0.5 : 1.0);
-    if (cost_up <= cost_down) return {up, down};
+    if (cost_up * (binary ? 0.5 : 1.0) <= cost_down) return {up, down};
     return {down, up};
   }
 
