@@ -9,13 +9,19 @@ option(VERNACOPTER_BUILD_TESTS "Build the Boost.Test suites" ${PROJECT_IS_TOP_LE
 option(VERNACOPTER_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VERNACOPTER_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(VERNACOPTER_BUILD_TOOLS "Build the vernacopter command-line program" ${PROJECT_IS_TOP_LEVEL})
-option(VERNACOPTER_WITH_HTTP "Build the libcurl chat backend" OFF)
+# Install rules only when this is the top-level project (as {fmt} does): a parent that pulls
+# vernacopter in with add_subdirectory or FetchContent decides what it installs.
+option(VERNACOPTER_INSTALL "Generate the install rules" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 
-# The library: headers only. Everything that needs a compiled dependency is a separate target.
+# The library: headers only, Eigen and Boost. Headers that need another dependency get a
+# target of their own that declares it, so a consumer never relies on what happens to sit in
+# /usr/include:
+#   vernacopter::vernacopter  everything but the two below
+#   vernacopter::json         plan/scenario_json.hpp (reading scenario files): + nlohmann/json
 add_library(vernacopter INTERFACE)
 add_library(vernacopter::vernacopter ALIAS vernacopter)
 target_compile_features(vernacopter INTERFACE cxx_std_20)
@@ -23,6 +29,14 @@ target_include_directories(vernacopter INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vernacopter INTERFACE Eigen3::Eigen Boost::headers)
+
+find_package(nlohmann_json 3 QUIET)
+if(nlohmann_json_FOUND)
+  add_library(vernacopter_json INTERFACE)
+  add_library(vernacopter::json ALIAS vernacopter_json)
+  set_target_properties(vernacopter_json PROPERTIES EXPORT_NAME json)
+  target_link_libraries(vernacopter_json INTERFACE vernacopter nlohmann_json::nlohmann_json)
+endif()
 
 # Warnings for our own targets only; users of the installed headers choose their own.
 add_library(vernacopter_warnings INTERFACE)
@@ -44,16 +58,22 @@ if(VERNACOPTER_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
 
-install(TARGETS vernacopter EXPORT vernacopterTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY share/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
-install(EXPORT vernacopterTargets NAMESPACE vernacopter::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vernacopter)
-configure_package_config_file(cmake/vernacopterConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/vernacopterConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vernacopter)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/vernacopterConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
-install(FILES ${PROJECT_BINARY_DIR}/vernacopterConfig.cmake
-              ${PROJECT_BINARY_DIR}/vernacopterConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vernacopter)
+if(VERNACOPTER_INSTALL)
+  set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/vernacopter)
+  # One export set per dependency set: the package config loads a component's targets only
+  # after finding what that component needs.
+  install(TARGETS vernacopter EXPORT vernacopterTargets)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY share/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
+  install(EXPORT vernacopterTargets NAMESPACE vernacopter:: DESTINATION ${config_dir})
+  if(TARGET vernacopter_json)
+    install(TARGETS vernacopter_json EXPORT vernacopterJsonTargets)
+    install(EXPORT vernacopterJsonTargets NAMESPACE vernacopter:: DESTINATION ${config_dir})
+  endif()
+  configure_package_config_file(cmake/vernacopterConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/vernacopterConfig.cmake INSTALL_DESTINATION ${config_dir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/vernacopterConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${PROJECT_BINARY_DIR}/vernacopterConfig.cmake
+                ${PROJECT_BINARY_DIR}/vernacopterConfigVersion.cmake DESTINATION ${config_dir})
+endif()

@@ -7,6 +7,7 @@
 //   bench_plan --benchmark_filter=encoding      sizes only (fast)
 //   bench_plan                                  sizes, first plan, default 10 s plan
 #include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/plan/task_check.hpp>
 #include <vernacopter/stl/parse.hpp>
 

@@ -2,5 +2,5 @@ file(GLOB vernacopter_examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 foreach(src IN LISTS vernacopter_examples)
   get_filename_component(name ${src} NAME_WE)
   add_executable(example_${name} ${src})
-  target_link_libraries(example_${name} PRIVATE vernacopter::vernacopter vernacopter_warnings)
+  target_link_libraries(example_${name} PRIVATE vernacopter::json vernacopter_warnings)
 endforeach()

@@ -8,7 +8,7 @@
 // the task, 1 otherwise, 2 for bad arguments or files.
 #include <vernacopter/plan/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/plan/task_check.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>

@@ -1,28 +1,73 @@
-# One Boost.Test executable per file: tests/<area>/<name>.cpp mirrors include/vernacopter/<area>/<name>.hpp
-# (or names the concern it tests). New files are picked up without editing this list.
+# The Boost.Test suites: tests/<area>/<name>.cpp mirrors include/vernacopter/<area>/<name>.hpp (or
+# names the concern it tests). New files are picked up without editing this file.
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
 add_library(vernacopter_test_main STATIC test_main.cpp)
-target_link_libraries(vernacopter_test_main PUBLIC vernacopter::vernacopter vernacopter_warnings
+target_link_libraries(vernacopter_test_main PUBLIC vernacopter::json vernacopter_warnings
                       Boost::unit_test_framework)
 target_compile_definitions(vernacopter_test_main PUBLIC BOOST_TEST_DYN_LINK
   VERNACOPTER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VERNACOPTER_SHARE_DIR="${VERNACOPTER_SHARE_DIR}"
   VERNACOPTER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
-file(GLOB_RECURSE vernacopter_test_sources CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
-# Fuzz targets are libFuzzer programs, not Boost.Test suites (see extra_tests.cmake).
-list(FILTER vernacopter_test_sources EXCLUDE REGEX "/fuzz/")
-foreach(src IN LISTS vernacopter_test_sources)
-  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
-  string(REGEX REPLACE "\\.cpp$" "" name ${rel})
-  string(REPLACE "/" "_" name ${name})
-  add_executable(test_${name} ${src})
-  target_link_libraries(test_${name} PRIVATE vernacopter_test_main)
-  add_test(NAME ${name} COMMAND test_${name})
-  set_tests_properties(${name} PROPERTIES LABELS "${name}")
+# One executable per area (tests/<area>/*.cpp), built as one translation unit (a unity build):
+# the solver and planner headers are parsed and compiled once per area, not once per file. For
+# that, each file's content lives in a namespace named after it (<area>_<file>_test). Every file
+# is still its own CTest test, <area>_<file>, which runs that file's top-level suites.
+option(VERNACOPTER_UNITY_TESTS "Build each test area as one translation unit" ON)
+file(GLOB vernacopter_test_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS vernacopter_test_areas)
+  get_filename_component(area ${dir} NAME)
+  # Fuzz targets are libFuzzer programs, not Boost.Test suites (see extra_tests.cmake).
+  if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "fuzz")
+    continue()
+  endif()
+  file(GLOB area_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT area_sources)
+    continue()
+  endif()
+  add_executable(test_${area} ${area_sources})
+  target_link_libraries(test_${area} PRIVATE vernacopter_test_main)
+  set_target_properties(test_${area} PROPERTIES UNITY_BUILD ${VERNACOPTER_UNITY_TESTS}
+                                                UNITY_BUILD_BATCH_SIZE 0)
+  foreach(src IN LISTS area_sources)
+    get_filename_component(file ${src} NAME_WE)
+    file(STRINGS ${src} suite_lines REGEX "^BOOST_AUTO_TEST_SUITE\\([a-z_0-9]+\\)")
+    if(NOT suite_lines)
+      message(FATAL_ERROR "${src}: put its tests in a BOOST_AUTO_TEST_SUITE (ctest runs a file's suites)")
+    endif()
+    set(suites)
+    foreach(line IN LISTS suite_lines)
+      string(REGEX REPLACE "^BOOST_AUTO_TEST_SUITE\\(([a-z_0-9]+)\\).*" "\\1" suite "${line}")
+      list(APPEND suites ${suite})
+    endforeach()
+    list(JOIN suites ":" filter)
+    add_test(NAME ${area}_${file} COMMAND test_${area} --run_test=${filter})
+    set_tests_properties(${area}_${file} PROPERTIES LABELS "${area}_${file}")
+  endforeach()
 endforeach()
 
 # Extra tests that are not one-file suites (install consumer, fuzz runs, tool runs) live here.
 include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake OPTIONAL)
+
+# ---- every public header compiles on its own (as Boost.Hana's test/ does) ----------------------
+# One generated translation unit per header, holding nothing but its #include: a header that
+# uses what it does not include fails here. Off in the sanitize preset (it checks the text of
+# the headers, not their behaviour, so one build is enough).
+option(VERNACOPTER_HEADER_CHECK "Compile every public header on its own" ON)
+if(VERNACOPTER_HEADER_CHECK)
+  file(GLOB_RECURSE vernacopter_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+       ${PROJECT_SOURCE_DIR}/include/vernacopter/*.hpp)
+  set(header_check_sources)
+  foreach(header IN LISTS vernacopter_headers)
+    string(REGEX REPLACE "[/.]" "_" stem ${header})
+    set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.cpp)
+    file(CONFIGURE OUTPUT ${src} CONTENT "#include <${header}>\n")
+    list(APPEND header_check_sources ${src})
+  endforeach()
+  add_library(header_check OBJECT ${header_check_sources})
+  target_link_libraries(header_check PRIVATE vernacopter::json vernacopter_warnings)
+  if(TARGET vernacopter_agent)
+    target_link_libraries(header_check PRIVATE vernacopter::agent)
+  endif()
+endif()

@@ -1,17 +1,26 @@
 # ---- install check (issue "STL core") -------------------------------------------------------
 # Installs the library from this source tree into a scratch prefix and builds and runs the
-# consumer project tests/install/ against it with find_package(vernacopter CONFIG).
+# consumer project tests/install/ against it with find_package(vernacopter CONFIG). These check
+# packaging, not behaviour: one build (the release preset) runs them.
+option(VERNACOPTER_PACKAGING_TESTS "Install and add_subdirectory consumer tests" ON)
+if(VERNACOPTER_PACKAGING_TESTS)
 add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
                  -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
-set_tests_properties(install_consumer PROPERTIES LABELS "install" TIMEOUT 600)
+# The same library pulled into a parent project with add_subdirectory (tests/subdirectory/).
+add_test(NAME subdirectory_consumer
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/subdirectory_check
+                 -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/subdirectory/run.cmake)
+set_tests_properties(install_consumer subdirectory_consumer PROPERTIES LABELS "install" TIMEOUT 600)
+endif()
 # ---- end install check ----------------------------------------------------------------------
 
 # ---- `vernacopter milp`: exit codes, JSON answer, solution file, line-numbered errors ---------
-# (only where the subcommand exists: tools/vernacopter/milp.cpp lands with the solver)
-if(VERNACOPTER_BUILD_TOOLS AND EXISTS ${PROJECT_SOURCE_DIR}/tools/vernacopter/milp.cpp)
+if(VERNACOPTER_BUILD_TOOLS)
   set(milp_cli_check ${CMAKE_CURRENT_SOURCE_DIR}/milp/cli_check.cmake)
   set(milp_data ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
   add_test(NAME tool_milp_mps_optimal

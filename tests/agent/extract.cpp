@@ -5,6 +5,8 @@
 #include <string>
 #include <vernacopter/agent/extract.hpp>
 
+namespace agent_extract_test {
+
 namespace agent = vernacopter::agent;
 using source = agent::extracted_spec::source;
 
@@ -96,3 +98,5 @@ BOOST_AUTO_TEST_CASE(empty_brackets_give_an_empty_spec) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace agent_extract_test

@@ -8,6 +8,8 @@
 
 #include "../stl/random_formula.hpp"
 
+namespace encode_bounds_test {
+
 using namespace vernacopter;
 
 namespace {
@@ -127,3 +129,5 @@ BOOST_AUTO_TEST_CASE(temporal_bounds_by_hand) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace encode_bounds_test

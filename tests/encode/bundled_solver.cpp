@@ -15,6 +15,8 @@
 
 #include "../stl/random_formula.hpp"
 
+namespace encode_bundled_solver_test {
+
 using namespace vernacopter;
 
 namespace {
@@ -106,3 +108,5 @@ BOOST_AUTO_TEST_CASE(encode_bundled_solver_absent) {
 }
 
 #endif
+
+}  // namespace encode_bundled_solver_test

@@ -10,6 +10,8 @@
 #include "../stl/random_formula.hpp"
 #include "cbc.hpp"
 
+namespace encode_encode_test {
+
 using namespace vernacopter;
 using encode::disjunction_encoding;
 using encode::testing::have_cbc;
@@ -373,3 +375,5 @@ BOOST_AUTO_TEST_CASE(segment_safety_forbids_corner_cutting) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace encode_encode_test

@@ -11,6 +11,8 @@
 
 #include "cbc.hpp"
 
+namespace encode_planning_test {
+
 using namespace vernacopter;
 using encode::testing::have_cbc;
 using encode::testing::run_cbc;
@@ -89,3 +91,5 @@ BOOST_AUTO_TEST_CASE(most_robust_plan_matches_evaluator) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace encode_planning_test

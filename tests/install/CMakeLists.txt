@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(vernacopter_install_consumer LANGUAGES CXX)
 
-find_package(vernacopter 0.1 CONFIG REQUIRED)
+find_package(vernacopter 0.1 CONFIG REQUIRED COMPONENTS json)
 message(STATUS "vernacopter found in ${vernacopter_DIR}")
 if(DEFINED EXPECTED_PREFIX)
   # Guard against picking up a build tree or a system copy instead of the fresh install.
@@ -20,5 +20,8 @@ if(DEFINED EXPECTED_PREFIX)
   endif()
 endif()
 
+# The core target alone must be enough for the formulas, the solver and the planner.
 add_executable(consumer consumer.cxx)
 target_link_libraries(consumer PRIVATE vernacopter::vernacopter)
+add_executable(consumer_json consumer_json.cxx)
+target_link_libraries(consumer_json PRIVATE vernacopter::json)

@@ -1,7 +1,10 @@
-// A user's program against the installed headers: the snippet, its values printed
-// and checked. Exit status 0 when every check holds.
+// A user's program against the installed headers, linking only vernacopter::vernacopter (Eigen
+// and Boost): the README's snippet with its values printed and checked, and the planner and the
+// solver on a scene built in code. Exit status 0 when every check holds.
 #include <cmath>
 #include <cstdio>
+#include <vernacopter/milp/solve.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl.hpp>
 
 using namespace vernacopter::stl;
@@ -83,6 +86,31 @@ int main() {
     std::printf("35 samples: no error  MISMATCH\n");
     ++failures;
   }
+
+  // The solver: max x + y with x + 2y <= 4, x and y integers in [0, 3]: x = 3, y = 0.
+  namespace milp = vernacopter::milp;
+  milp::model m;
+  m.set_sense(milp::objective_sense::maximize);
+  const int xv = m.add_integer("x", 0, 3, 1.0);
+  const int yv = m.add_integer("y", 0, 3, 1.0);
+  m.add_row("cap", -milp::inf, 4.0, {{xv, 1.0}, {yv, 2.0}});
+  const milp::result mr = milp::solve(m);
+  expect("milp optimum of x + y", mr.objective, 3.0);
+
+  // The planner: from the origin into a box 2 m away within 10 steps, around nothing.
+  namespace plan = vernacopter::plan;
+  plan::scenario sc;
+  sc.name = "consumer";
+  sc.start = {0.0, 0.0, 1.0};
+  sc.horizon_seconds = 7.0;
+  sc.dt = 0.7;
+  sc.max_speed = 1.0;
+  sc.max_acceleration = 2.0;
+  sc.workspace = box{-5, 5, -5, 5, 0, 5};
+  sc.objects.push_back({"target", plan::role::goal, box{1.5, 2.5, -0.5, 0.5, 0.5, 1.5}});
+  const plan::result pr = plan::solve(sc, eventually(inside(sc.box("target")), 0, 10));
+  expect("planner status satisfied", pr.status == plan::status::satisfied, 1.0);
+  expect("planner robustness >= 0", pr.robustness >= 0, 1.0);
 
   std::printf("%s\n", failures ? "FAILED" : "all values as expected");
   return failures ? 1 : 0;

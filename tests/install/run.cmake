@@ -34,7 +34,31 @@ step("configure the library" ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}
 step("build the library" ${CMAKE_COMMAND} --build "${WORK_DIR}/library")
 step("install the library" ${CMAKE_COMMAND} --install "${WORK_DIR}/library")
 step("configure the consumer" ${CMAKE_COMMAND} -S "${CMAKE_CURRENT_LIST_DIR}"
-     -B "${WORK_DIR}/consumer" ${generator_args} ${compiler_args} -DCMAKE_BUILD_TYPE=Release
+     -B "${WORK_DIR}/consumer" ${generator_args} ${compiler_args} -DCMAKE_BUILD_TYPE=Debug
      "-DCMAKE_PREFIX_PATH=${prefix}" "-DEXPECTED_PREFIX=${prefix}")
 step("build the consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")
 step("run the consumer" "${WORK_DIR}/consumer/consumer")
+step("run the JSON consumer" "${WORK_DIR}/consumer/consumer_json" "${prefix}/share/vernacopter/scenarios")
+
+# Every library a header includes must be one its target declares: the core headers may use
+# the standard library, Eigen and Boost; scenario_json.hpp adds nlohmann/json; agent/ adds
+# nlohmann/json and libcurl. Anything else would compile here only because it happens to sit
+# in /usr/include.
+file(GLOB_RECURSE installed_headers RELATIVE "${prefix}/include" "${prefix}/include/vernacopter/*.hpp")
+foreach(header IN LISTS installed_headers)
+  set(allowed "Eigen|boost")
+  if(header MATCHES "^vernacopter/plan/scenario_json\\.hpp$")
+    set(allowed "Eigen|boost|nlohmann")
+  elseif(header MATCHES "^vernacopter/agent/")
+    set(allowed "Eigen|boost|nlohmann|curl")
+  endif()
+  file(STRINGS "${prefix}/include/${header}" includes REGEX "^#include <[^>]+/")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^#include <([^/>]+)/.*" "\\1" top "${line}")
+    if(NOT top MATCHES "^(vernacopter|${allowed})$")
+      message(FATAL_ERROR "install check: ${header} includes <${top}/...>, which its target does not declare")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH installed_headers count)
+message(STATUS "install check: the includes of ${count} installed headers are declared")

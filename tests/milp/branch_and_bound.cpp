@@ -7,6 +7,8 @@
 #include "cbc_oracle.hpp"
 #include "planning_model.hpp"
 
+namespace milp_branch_and_bound_test {
+
 using namespace vernacopter::milp;
 using testing::planning_spec;
 using testing::planning_vars;
@@ -131,3 +133,5 @@ BOOST_AUTO_TEST_CASE(node_limit_reports_a_checked_incumbent_and_an_honest_bound)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_branch_and_bound_test

@@ -13,6 +13,8 @@
 #include "oracle_support.hpp"
 #include "random_models.hpp"
 
+namespace milp_lp_format_test {
+
 using namespace vernacopter::milp;
 using vernacopter::test::check_same_model;
 using namespace vernacopter::test::hand;
@@ -346,3 +348,5 @@ BOOST_AUTO_TEST_CASE(cbc_and_glpsol_solve_a_knapsack_like_enumeration) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_lp_format_test

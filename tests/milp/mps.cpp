@@ -13,6 +13,8 @@
 #include "oracle_support.hpp"
 #include "random_models.hpp"
 
+namespace milp_mps_test {
+
 using namespace vernacopter::milp;
 using vernacopter::test::check_same_model;
 using namespace vernacopter::test::hand;
@@ -408,3 +410,5 @@ BOOST_AUTO_TEST_CASE(cbc_and_glpsol_report_infeasible_and_unbounded) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_mps_test

@@ -12,6 +12,8 @@
 #include "oracle_support.hpp"
 #include "random_models.hpp"
 
+namespace milp_oracle_test {
+
 using namespace vernacopter::milp;
 namespace t = vernacopter::test;
 
@@ -107,3 +109,5 @@ BOOST_AUTO_TEST_CASE(random_lps_match_cbc_and_glpsol) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_oracle_test

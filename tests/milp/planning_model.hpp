@@ -6,6 +6,7 @@
 #include <vernacopter/milp/model.hpp>
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace vernacopter::milp::testing {
@@ -31,6 +32,16 @@ struct planning_vars {
 };
 
 /// Builds the model; variables p (positions), v, a per step and axis; minimises Σ|a|.
+/// "p3_1" for ("p", 3, 1). Built by appending: `"p" + std::to_string(k) + ...` trips a false
+/// -Wrestrict warning of g++ 12 at -O3 (GCC bug 105329).
+inline std::string indexed_name(const char* prefix, long long a, long long b) {
+  std::string s(prefix);
+  s += std::to_string(a);
+  s += '_';
+  s += std::to_string(b);
+  return s;
+}
+
 inline model planning_model(const planning_spec& s, planning_vars* out = nullptr) {
   model m("planning");
   const int D = s.dims, N = s.steps;
@@ -40,15 +51,15 @@ inline model planning_model(const planning_spec& s, planning_vars* out = nullptr
     for (int d = 0; d < D; ++d) {
       double plo = s.workspace.lo[d], phi = s.workspace.hi[d];
       if (k == 0) plo = phi = s.start[d];
-      pv.p[k][d] = m.add_continuous("p" + std::to_string(k) + "_" + std::to_string(d), plo, phi);
+      pv.p[k][d] = m.add_continuous(indexed_name("p", k, d), plo, phi);
       double vm = k == 0 ? 0.0 : s.vmax;
-      pv.v[k][d] = m.add_continuous("v" + std::to_string(k) + "_" + std::to_string(d), -vm, vm);
+      pv.v[k][d] = m.add_continuous(indexed_name("v", k, d), -vm, vm);
     }
   for (int k = 0; k < N; ++k)
     for (int d = 0; d < D; ++d) {
       pv.a[k][d] =
-          m.add_continuous("a" + std::to_string(k) + "_" + std::to_string(d), -s.amax, s.amax);
-      int t = m.add_continuous("t" + std::to_string(k) + "_" + std::to_string(d), 0, inf, 1.0);
+          m.add_continuous(indexed_name("a", k, d), -s.amax, s.amax);
+      int t = m.add_continuous(indexed_name("t", k, d), 0, inf, 1.0);
       m.add_row("", 0, inf, {{t, 1}, {pv.a[k][d], -1}});
       m.add_row("", 0, inf, {{t, 1}, {pv.a[k][d], 1}});
       m.add_row("", 0, 0, {{pv.p[k + 1][d], 1}, {pv.p[k][d], -1}, {pv.v[k][d], -s.dt}});
@@ -63,11 +74,11 @@ inline model planning_model(const planning_spec& s, planning_vars* out = nullptr
         int x = pv.p[k][d];
         double wlo = s.workspace.lo[d], whi = s.workspace.hi[d];
         // below: x <= lo - margin + M (1 - z), M = whi - (lo - margin)
-        int zl = m.add_binary("zl" + std::to_string(o) + "_" + std::to_string(k));
+        int zl = m.add_binary(indexed_name("zl", o, k));
         double c = b.lo[d] - s.margin, M = whi - c;
         m.add_row("", -inf, c + M, {{x, 1}, {zl, M}});
         // above: x >= hi + margin - M (1 - z), M = (hi + margin) - wlo
-        int zh = m.add_binary("zh" + std::to_string(o) + "_" + std::to_string(k));
+        int zh = m.add_binary(indexed_name("zh", o, k));
         double c2 = b.hi[d] + s.margin, M2 = c2 - wlo;
         m.add_row("", c2 - M2, inf, {{x, 1}, {zh, -M2}});
         sum.emplace_back(zl, 1.0);
@@ -85,7 +96,7 @@ inline model planning_model(const planning_spec& s, planning_vars* out = nullptr
     std::vector<int> idx;
     std::vector<double> val;
     for (int k = 1; k <= N; ++k) {
-      int z = m.add_binary("g" + std::to_string(g) + "_" + std::to_string(k));
+      int z = m.add_binary(indexed_name("g", g, k));
       idx.push_back(z), val.push_back(1.0);
       for (int d = 0; d < D; ++d) {
         int x = pv.p[k][d];

@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+namespace milp_presolve_test {
+
 using namespace vernacopter::milp;
 
 namespace {
@@ -143,3 +145,5 @@ BOOST_AUTO_TEST_CASE(random_binary_problems_keep_their_optimum) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_presolve_test

@@ -21,6 +21,8 @@
 
 #include <unistd.h>
 
+namespace milp_qp_test {
+
 namespace m = vernacopter::milp;
 using m::inf;
 
@@ -781,3 +783,5 @@ BOOST_AUTO_TEST_CASE(planning_polish_keeps_every_constraint) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_qp_test

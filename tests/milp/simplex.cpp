@@ -6,6 +6,8 @@
 
 #include "cbc_oracle.hpp"
 
+namespace milp_simplex_test {
+
 using namespace vernacopter::milp;
 
 namespace {
@@ -216,3 +218,5 @@ BOOST_AUTO_TEST_CASE(random_lps_against_cbc) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_simplex_test

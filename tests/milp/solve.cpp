@@ -7,6 +7,8 @@
 
 #include "cbc_oracle.hpp"
 
+namespace milp_solve_test {
+
 using namespace vernacopter::milp;
 
 namespace {
@@ -282,3 +284,5 @@ BOOST_AUTO_TEST_CASE(add_row_merges_duplicates_in_first_occurrence_order) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace milp_solve_test

@@ -7,6 +7,8 @@
 
 #include "../encode/cbc.hpp"
 
+namespace model_double_integrator_test {
+
 using namespace vernacopter;
 using encode::testing::have_cbc;
 using encode::testing::run_cbc;
@@ -162,3 +164,5 @@ BOOST_AUTO_TEST_CASE(rejects_inconsistent_parameters) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace model_double_integrator_test

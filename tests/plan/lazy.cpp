@@ -5,6 +5,8 @@
 #include <boost/test/unit_test.hpp>
 #include <random>
 
+namespace plan_lazy_test {
+
 namespace vp = vernacopter::plan;
 namespace stl = vernacopter::stl;
 
@@ -136,3 +138,5 @@ BOOST_AUTO_TEST_CASE(strengthened_untils_imply_the_spec_on_random_paths) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_lazy_test

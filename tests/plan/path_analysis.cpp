@@ -3,6 +3,8 @@
 #include <boost/test/unit_test.hpp>
 #include <random>
 
+namespace plan_path_analysis_test {
+
 namespace vp = vernacopter::plan;
 using vernacopter::stl::box;
 
@@ -162,3 +164,5 @@ BOOST_AUTO_TEST_CASE(path_from_states_uses_dt) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_path_analysis_test

@@ -1,4 +1,5 @@
 #include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/plan/task_check.hpp>
 #include <vernacopter/stl/parse.hpp>
 
@@ -8,6 +9,8 @@
 #include <sstream>
 
 #include "../encode/cbc.hpp"
+
+namespace plan_planner_test {
 
 namespace vp = vernacopter::plan;
 namespace stl = vernacopter::stl;
@@ -250,3 +253,5 @@ BOOST_AUTO_TEST_CASE(start_outside_a_bounds_conjunct_is_infeasible) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_planner_test

@@ -1,10 +1,12 @@
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+namespace plan_scenario_test {
 
 namespace vp = vernacopter::plan;
 namespace fs = std::filesystem;
@@ -197,3 +199,5 @@ BOOST_AUTO_TEST_CASE(load_prefixes_file_name) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_scenario_test

@@ -3,6 +3,8 @@
 #include <boost/test/unit_test.hpp>
 #include <string>
 
+namespace plan_task_check_test {
+
 namespace vp = vernacopter::plan;
 using vernacopter::stl::box;
 
@@ -116,3 +118,5 @@ BOOST_AUTO_TEST_CASE(scene_without_keys_needs_goals_only) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_task_check_test

@@ -6,6 +6,8 @@
 #include <type_traits>
 #include <vernacopter/stl.hpp>
 
+namespace stl_builders_test {
+
 using namespace vernacopter::stl;
 namespace hana = boost::hana;
 
@@ -200,3 +202,5 @@ BOOST_AUTO_TEST_CASE(builders_check_their_arguments) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_builders_test

@@ -5,6 +5,8 @@
 #include <limits>
 #include <vernacopter/stl.hpp>
 
+namespace stl_constexpr_test {
+
 using namespace vernacopter::stl;
 
 namespace {
@@ -109,3 +111,5 @@ BOOST_AUTO_TEST_CASE(constexpr_evaluation_still_throws_at_run_time) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_constexpr_test

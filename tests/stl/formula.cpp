@@ -8,6 +8,8 @@
 
 #include "random_formula.hpp"
 
+namespace stl_formula_test {
+
 using namespace vernacopter::stl;
 
 namespace {
@@ -145,3 +147,5 @@ BOOST_AUTO_TEST_CASE(compile_time_and_runtime_give_bit_identical_signals) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_formula_test

@@ -7,6 +7,8 @@
 #include "random_formula.hpp"
 #include "reference.hpp"
 
+namespace stl_measure_test {
+
 using namespace vernacopter::stl;
 using namespace vernacopter::stl::testing;
 
@@ -65,3 +67,5 @@ BOOST_AUTO_TEST_CASE(horizon_is_what_the_definition_reads) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_measure_test

@@ -8,6 +8,8 @@
 
 #include "random_formula.hpp"
 
+namespace stl_nnf_test {
+
 using namespace vernacopter::stl;
 using namespace vernacopter::stl::testing;
 namespace hana = boost::hana;
@@ -115,3 +117,5 @@ BOOST_AUTO_TEST_CASE(nnf_preserves_robustness_on_inexact_values) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_nnf_test

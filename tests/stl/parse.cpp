@@ -11,6 +11,8 @@
 
 #include "random_formula.hpp"
 
+namespace stl_parse_test {
+
 namespace stl = vernacopter::stl;
 using stl::formula;
 
@@ -536,3 +538,5 @@ BOOST_AUTO_TEST_CASE(find_closest_and_errors) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_parse_test

@@ -12,9 +12,11 @@
 #include <string>
 #include <vector>
 #include <vernacopter/agent/extract.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
+
+namespace stl_parse_corpus_test {
 
 namespace fs = std::filesystem;
 namespace stl = vernacopter::stl;
@@ -237,3 +239,5 @@ BOOST_AUTO_TEST_CASE(recorded_transcripts) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_parse_corpus_test

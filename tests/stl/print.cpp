@@ -4,6 +4,8 @@
 #include <boost/test/unit_test.hpp>
 #include <vernacopter/stl.hpp>
 
+namespace stl_print_test {
+
 using namespace vernacopter::stl;
 
 namespace {
@@ -76,3 +78,5 @@ BOOST_AUTO_TEST_CASE(boxes_print_as_their_faces) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_print_test

@@ -8,6 +8,8 @@
 #include <vector>
 #include <vernacopter/stl.hpp>
 
+namespace stl_robustness_test {
+
 using namespace vernacopter::stl;
 
 namespace {
@@ -332,3 +334,5 @@ BOOST_AUTO_TEST_CASE(the_issue_snippet) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_robustness_test

@@ -11,6 +11,8 @@
 #include "random_formula.hpp"
 #include "reference.hpp"
 
+namespace stl_robustness_property_test {
+
 using namespace vernacopter::stl;
 using namespace vernacopter::stl::testing;
 
@@ -268,3 +270,5 @@ BOOST_AUTO_TEST_CASE(reversed_intervals_are_rejected) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_robustness_property_test

@@ -8,6 +8,8 @@
 #include <vector>
 #include <vernacopter/stl/window.hpp>
 
+namespace stl_window_test {
+
 using vernacopter::stl::detail::max_op;
 using vernacopter::stl::detail::min_op;
 using vernacopter::stl::detail::sliding;
@@ -98,3 +100,5 @@ BOOST_AUTO_TEST_CASE(long_input_wide_windows) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace stl_window_test

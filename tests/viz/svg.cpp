@@ -1,3 +1,4 @@
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/viz/svg.hpp>
 
 #include <boost/property_tree/ptree.hpp>
@@ -5,6 +6,8 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <sstream>
+
+namespace viz_svg_test {
 
 namespace vp = vernacopter::plan;
 namespace vz = vernacopter::viz;
@@ -133,3 +136,5 @@ BOOST_AUTO_TEST_CASE(paper_scenes_render_and_write) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace viz_svg_test

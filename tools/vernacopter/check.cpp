@@ -11,22 +11,21 @@
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/agent/extract.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
 
 #include "args.hpp"
 #include "command.hpp"
+#include "output.hpp"
 #include "spec_input.hpp"
 
-namespace {
+namespace check_command {
 
 namespace cli = vernacopter::cli;
 namespace stl = vernacopter::stl;
 namespace plan = vernacopter::plan;
-namespace agent = vernacopter::agent;
 
 constexpr const char* help_text =
     R"(usage: vernacopter check --scenario NAME_OR_FILE [--seconds] [--json] (SPEC | --reply FILE | -)
@@ -66,102 +65,50 @@ exit status: 0 a valid specification; 1 an invalid one (or a reply without one);
 an unknown or malformed scenario, or a file that cannot be read.
 )";
 
-std::string number(double v) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, res.ptr);
-}
-
-/// JSON text; invalid UTF-8 in the input (echoed in messages) is replaced, never fatal.
-std::string dump(const nlohmann::json& j) {
-  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
 int run(std::span<const std::string> argv) {
   cli::args a(argv, {"--seconds", "--json", "--help"}, {"--scenario", "--reply"});
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
   }
-  auto usage = [](const std::string& why) {
-    std::cerr << "vernacopter check: " << why << " (see vernacopter check --help)\n";
-    return cli::exit_usage;
-  };
-  const auto scenario_arg = a.value("--scenario");
-  if (!scenario_arg) return usage("--scenario is required");
-  const auto reply_file = a.value("--reply");
-  const auto& pos = a.positional();
-  if (reply_file && !pos.empty()) return usage("give either SPEC, '-' or --reply FILE, not both");
-  if (!reply_file && pos.empty()) return usage("no specification: give SPEC, '-' or --reply FILE");
-  if (pos.size() > 1)
-    for (const auto& p : pos)
-      if (p == "-") return usage("'-' (read standard input) cannot be combined with SPEC");
-
-  const auto loaded = cli::load_scenario_arg("check", *scenario_arg);
-  if (!loaded) return cli::exit_usage;
-  const plan::scenario& sc = *loaded;
-
-  // The input text: a spec, or a reply to extract one from.
-  const auto read = cli::read_spec_input("check", reply_file, pos);
-  if (!read) return cli::exit_usage;
-  const std::string& input = *read;
+  const auto in = cli::read_command_input("check", a);
+  if (!in) return cli::exit_usage;
+  const plan::scenario& sc = in->scenario;
+  const bool reply = in->is_reply;
 
   const bool json = a.flag("--json");
+  const cli::spec_reading spec = cli::read_spec(in->text, reply, sc, a.flag("--seconds"));
   nlohmann::json out;
-  std::string spec = input;
-  if (reply_file) {
-    try {
-      spec = agent::extract_spec(input).spec;
-      out["spec"] = spec;
-    } catch (const agent::extract_error& e) {
-      if (json) {
-        out["ok"] = false;
-        out["error"] = {{"line", 0}, {"column", 0}, {"message", e.what()}};
-        std::cout << dump(out) << '\n';
-      } else {
-        std::cout << "error: " << e.what() << '\n';
-      }
-      return cli::exit_negative;
-    }
-  }
-
-  const stl::scene scene(sc.boxes());
-  stl::parse_options options;
-  options.seconds = a.flag("--seconds");
-  options.dt = sc.dt;
-  options.horizon = sc.steps();
-  try {
-    const stl::formula f = stl::parse(spec, scene, options);
-    const std::string text = stl::to_string(f, scene);
-    const int h = stl::horizon(f);
-    if (json) {
-      out["ok"] = true;
-      out["formula"] = text;
-      out["horizon"] = h;
-      std::cout << dump(out) << '\n';
-    } else {
-      std::cout << text << "\nhorizon: " << h << " steps (" << number(h * sc.dt)
-                << " s at dt = " << number(sc.dt) << " s; scenario " << sc.name
-                << " has N = " << sc.steps() << ")\n";
-    }
-    return cli::exit_ok;
-  } catch (const stl::parse_error& e) {
+  if (reply && (spec.formula || spec.error->line > 0)) out["spec"] = spec.spec;
+  if (spec.error) {
+    const cli::spec_error& e = *spec.error;
     if (json) {
       out["ok"] = false;
-      out["error"] = {{"line", e.line()},         {"column", e.column()},
-                      {"message", e.message()},   {"found", e.found()},
-                      {"expected", e.expected()}, {"suggestions", e.suggestions()}};
-      std::cout << dump(out) << '\n';
+      out["error"] = e.to_json();
+      std::cout << cli::dump(out) << '\n';
     } else {
-      if (reply_file) std::cout << "specification: " << spec << '\n';
-      std::cout << "error: " << e.what() << '\n'
-                << cli::caret_display(cli::line_of(spec, e.line()), e.column());
+      if (reply && e.line > 0) std::cout << "specification: " << spec.spec << '\n';
+      std::cout << "error: " << e.what << '\n' << e.caret;
     }
     return cli::exit_negative;
   }
+  const stl::scene scene = sc.scene();
+  const std::string text = stl::to_string(*spec.formula, scene);
+  const int h = stl::horizon(*spec.formula);
+  if (json) {
+    out["ok"] = true;
+    out["formula"] = text;
+    out["horizon"] = h;
+    std::cout << cli::dump(out) << '\n';
+  } else {
+    std::cout << text << "\nhorizon: " << h << " steps (" << cli::number(h * sc.dt)
+              << " s at dt = " << cli::number(sc.dt) << " s; scenario " << sc.name
+              << " has N = " << sc.steps() << ")\n";
+  }
+  return cli::exit_ok;
 }
 
 const bool registered = cli::register_command(
     "check", {"parse and check a specification (or a chat reply) against a scenario", run});
 
-}  // namespace
+}  // namespace check_command

@@ -6,7 +6,7 @@
 
 #include "command.hpp"
 
-namespace {
+namespace main_command {
 
 void print_usage(std::ostream& os) {
   os << "usage: vernacopter <command> [options]\n\ncommands:\n";
@@ -16,23 +16,23 @@ void print_usage(std::ostream& os) {
   os << "\n`vernacopter <command> --help` describes a command.\n";
 }
 
-}  // namespace
+}  // namespace main_command
 
 int main(int argc, char** argv) {
   using namespace vernacopter::cli;
   if (argc < 2) {
-    print_usage(std::cerr);
+    main_command::print_usage(std::cerr);
     return exit_usage;
   }
   std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
-    print_usage(std::cout);
+    main_command::print_usage(std::cout);
     return exit_ok;
   }
   auto it = commands().find(name);
   if (it == commands().end()) {
     std::cerr << "vernacopter: unknown command '" << name << "'\n\n";
-    print_usage(std::cerr);
+    main_command::print_usage(std::cerr);
     return exit_usage;
   }
   std::vector<std::string> args(argv + 2, argv + argc);

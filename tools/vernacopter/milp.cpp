@@ -14,8 +14,9 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "output.hpp"
 
-namespace {
+namespace milp_command {
 
 namespace milp = vernacopter::milp;
 namespace cli = vernacopter::cli;
@@ -44,10 +45,7 @@ a solver error.
 )";
 
 std::string number_text(double v) {
-  if (std::isnan(v)) return "-";
-  std::ostringstream os;
-  os << std::setprecision(12) << v;
-  return os.str();
+  return std::isnan(v) ? "-" : cli::number(v, 12);
 }
 
 int run(std::span<const std::string> argv) {
@@ -118,7 +116,7 @@ int run(std::span<const std::string> argv) {
     j["first_incumbent_seconds"] = r.first_incumbent_seconds;
     j["message"] = r.message;
     // NaN and infinities become null.
-    std::cout << j.dump() << '\n';
+    std::cout << cli::dump(j) << '\n';
   } else {
     std::cout << "status     " << milp::to_string(r.status) << '\n'
               << "objective  " << number_text(r.has_solution() ? r.objective : NAN) << '\n'
@@ -142,4 +140,4 @@ int run(std::span<const std::string> argv) {
 [[maybe_unused]] const bool registered =
     cli::register_command("milp", {"solve an MPS or LP model file with the bundled solver", run});
 
-}  // namespace
+}  // namespace milp_command

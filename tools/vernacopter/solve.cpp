@@ -1,6 +1,5 @@
 // `vernacopter solve`: plans a specification in a scenario and reports the verified result,
 // the path in words, the task checks, and optionally JSON, an SVG plot and the MILP itself.
-#include <charconv>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -10,11 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/agent/extract.hpp>
 #include <vernacopter/milp/model_file.hpp>
 #include <vernacopter/plan/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/plan/task_check.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
@@ -23,15 +21,16 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "output.hpp"
+#include "plan_json.hpp"
 #include "spec_input.hpp"
 
-namespace {
+namespace solve_command {
 
 namespace cli = vernacopter::cli;
 namespace stl = vernacopter::stl;
 namespace plan = vernacopter::plan;
 namespace milp = vernacopter::milp;
-namespace agent = vernacopter::agent;
 namespace viz = vernacopter::viz;
 
 constexpr const char* help_text =
@@ -77,22 +76,6 @@ plan that fails verification); 2 bad usage, an unknown or malformed scenario, or
 cannot be read or written.
 )";
 
-std::string number(double v) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, res.ptr);
-}
-
-/// JSON text; invalid UTF-8 echoed from the input is replaced, never fatal.
-std::string dump(const nlohmann::json& j, int indent = -1) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-/// A JSON number, or null for NaN and infinities (which JSON cannot hold).
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
 int run(std::span<const std::string> argv) {
   cli::args a(argv, {"--seconds", "--json", "--help", "--first-plan", "--no-polish", "--quiet"},
               {"--scenario", "--reply", "--time-limit", "--out", "--svg", "--export-mps",
@@ -101,16 +84,7 @@ int run(std::span<const std::string> argv) {
     std::cout << help_text;
     return cli::exit_ok;
   }
-  auto usage = [](const std::string& why) {
-    std::cerr << "vernacopter solve: " << why << " (see vernacopter solve --help)\n";
-    return cli::exit_usage;
-  };
-  const auto scenario_arg = a.value("--scenario");
-  if (!scenario_arg) return usage("--scenario is required");
-  const auto reply_file = a.value("--reply");
-  const auto& pos = a.positional();
-  if (reply_file && !pos.empty()) return usage("give either SPEC, '-' or --reply FILE, not both");
-  if (!reply_file && pos.empty()) return usage("no specification: give SPEC, '-' or --reply FILE");
+  auto usage = [](const std::string& why) { return cli::usage_error("solve", why); };
   plan::options opt;
   opt.time_limit = a.number("--time-limit", opt.time_limit);
   if (!(opt.time_limit > 0)) return usage("--time-limit must be positive");
@@ -120,32 +94,16 @@ int run(std::span<const std::string> argv) {
   opt.polish = !a.flag("--no-polish");
   const bool json = a.flag("--json");
 
-  const auto loaded = cli::load_scenario_arg("solve", *scenario_arg);
-  if (!loaded) return cli::exit_usage;
-  const plan::scenario& sc = *loaded;
+  const auto in = cli::read_command_input("solve", a);
+  if (!in) return cli::exit_usage;
+  const plan::scenario& sc = in->scenario;
+  const bool reply = in->is_reply;
 
-  const auto read = cli::read_spec_input("solve", reply_file, pos);
-  if (!read) return cli::exit_usage;
-  const std::string& input = *read;
-
-  // Every field present whatever happens, so readers need no special cases.
-  nlohmann::json out = {{"scenario", sc.name},    {"status", "error"},
-                        {"message", ""},          {"robustness", nullptr},
-                        {"goal_reaching", false}, {"collision_free", false},
-                        {"binaries", 0},          {"rows", 0},
-                        {"columns", 0},           {"solve_seconds", 0.0},
-                        {"path_analysis", ""},    {"waypoints", nlohmann::json::array()}};
+  nlohmann::json out = cli::empty_plan_json(sc);
   auto emit_json = [&]() -> bool {
-    if (json) std::cout << dump(out) << '\n';
-    if (auto file = a.value("--out")) {
-      std::ofstream f(*file, std::ios::binary);
-      f << dump(out, 1) << '\n';
-      if (!f) {
-        std::cerr << "vernacopter solve: cannot write " << *file << '\n';
-        return false;
-      }
-    }
-    return true;
+    if (json) std::cout << cli::dump(out) << '\n';
+    const auto file = a.value("--out");
+    return !file || cli::write_json_file("solve", *file, out);
   };
   auto negative = [&](const std::string& status, const std::string& message) {
     out["status"] = status;
@@ -154,36 +112,23 @@ int run(std::span<const std::string> argv) {
     return emit_json() ? cli::exit_negative : cli::exit_usage;
   };
 
-  std::string spec = input;
-  if (reply_file) {
-    try {
-      spec = agent::extract_spec(input).spec;
-      out["spec"] = spec;
-    } catch (const agent::extract_error& e) {
-      return negative("invalid_spec", e.what());
-    }
+  const cli::spec_reading spec = cli::read_spec(in->text, reply, sc, a.flag("--seconds"));
+  if (reply && (spec.formula || spec.error->line > 0)) out["spec"] = spec.spec;
+  if (spec.error) {
+    const cli::spec_error& e = *spec.error;
+    if (e.line > 0) out["error"] = e.to_json();
+    std::string where = e.caret;
+    if (!where.empty()) where.pop_back();  // negative() ends the line
+    return negative("invalid_spec", json || where.empty() ? e.what : e.what + "\n" + where);
   }
-
+  const stl::formula& f = *spec.formula;
   const stl::scene scene = sc.scene();
-  stl::parse_options po;
-  po.seconds = a.flag("--seconds");
-  po.dt = sc.dt;
-  po.horizon = sc.steps();
-  stl::formula f;
-  try {
-    f = stl::parse(spec, scene, po);
-  } catch (const stl::parse_error& e) {
-    out["error"] = {{"line", e.line()}, {"column", e.column()}, {"message", e.message()}};
-    std::string where = cli::caret_display(cli::line_of(spec, e.line()), e.column());
-    where.pop_back();  // negative() ends the line
-    return negative("invalid_spec", json ? std::string(e.what()) : e.what() + ("\n" + where));
-  }
   const std::string text = stl::to_string(f, scene);
   out["formula"] = text;
   out["horizon"] = stl::horizon(f);
   if (!json) {
-    std::cout << "scenario: " << sc.name << " (N = " << sc.steps() << " steps of " << number(sc.dt)
-              << " s)\nformula: " << text << '\n';
+    std::cout << "scenario: " << sc.name << " (N = " << sc.steps() << " steps of "
+              << cli::number(sc.dt) << " s)\nformula: " << text << '\n';
   }
 
   // The model as the planner builds it, for other solvers.
@@ -217,38 +162,13 @@ int run(std::span<const std::string> argv) {
   }
   const plan::result r = plan::solve(sc, f, opt);
   const auto& st = r.stats;
-  out["status"] = std::string(plan::to_string(r.status));
-  out["message"] = r.message;
-  out["robustness"] = num(r.robustness);
-  out["binaries"] = st.binaries;
-  out["rows"] = st.rows;
-  out["columns"] = st.columns;
-  out["nodes"] = st.nodes;
-  out["gap"] = num(st.gap);
-  out["first_plan_seconds"] = num(st.first_plan_seconds);
-  out["solve_seconds"] = st.seconds;
-  out["polished"] = st.polished;
-  out["effort"] = num(r.effort);
-  out["quadratic_cost"] = num(r.quadratic_cost);
-  if (r.has_plan()) {
-    const plan::path p = r.path();
-    const auto analysis = plan::analyze_path(p, sc);
-    const auto tasks = plan::check_tasks(p, sc);
-    out["goal_reaching"] = tasks.goal_reaching;
-    out["collision_free"] = tasks.collision_free;
-    out["task_problems"] = tasks.problems;
-    out["path_analysis"] = analysis.text();
-    auto& w = out["waypoints"];
-    auto& v = out["velocities"];
-    for (Eigen::Index k = 0; k < r.states.cols(); ++k) {
-      w.push_back({static_cast<double>(k) * r.dt, r.states(0, k), r.states(1, k), r.states(2, k)});
-      v.push_back({r.states(3, k), r.states(4, k), r.states(5, k)});
-    }
+  if (const auto rep = cli::add_plan_json(out, r, sc)) {
+    const plan::path& p = rep->path;
     if (auto svg = a.value("--svg")) {
       try {
         viz::svg_options so;
         so.title = sc.title + " — " + std::string(plan::to_string(r.status)) + ", robustness " +
-                   number(r.robustness);
+                   cli::number(r.robustness);
         viz::write_svg(*svg, sc, {{&p, "plan", "#1f5fbf"}}, so);
       } catch (const std::exception& e) {
         std::cerr << "vernacopter solve: " << e.what() << '\n';
@@ -257,37 +177,23 @@ int run(std::span<const std::string> argv) {
     }
     if (!json) {
       std::cout << "status: " << plan::to_string(r.status)
-                << "\nrobustness: " << number(r.robustness) << " (independent check)\n"
+                << "\nrobustness: " << cli::number(r.robustness) << " (independent check)\n"
                 << "solver: " << st.binaries << " binaries, " << st.rows << " rows, " << st.columns
-                << " columns; first plan " << number(st.first_plan_seconds) << " s, " << st.nodes
-                << " nodes, gap " << number(st.gap) << ", "
-                << (st.polished ? "polished" : "not polished") << ", " << number(st.seconds)
+                << " columns; first plan " << cli::number(st.first_plan_seconds) << " s, "
+                << st.nodes << " nodes, gap " << cli::number(st.gap) << ", "
+                << (st.polished ? "polished" : "not polished") << ", " << cli::number(st.seconds)
                 << " s in all\n"
-                << "cost: sum |a| = " << number(r.effort)
-                << ", sum |a|^2 = " << number(r.quadratic_cost) << '\n'
-                << analysis.text() << tasks.text();
+                << "cost: sum |a| = " << cli::number(r.effort)
+                << ", sum |a|^2 = " << cli::number(r.quadratic_cost) << '\n'
+                << rep->analysis.text() << rep->tasks.text();
       if (r.status != plan::status::satisfied) std::cout << r.message << '\n';
       if (auto svg = a.value("--svg")) std::cout << "plot written to " << *svg << '\n';
     }
   } else {
-    if (r.diagnosis) {
-      const auto& d = *r.diagnosis;
-      nlohmann::json dj;
-      dj["conjuncts"] = d.conjuncts;
-      dj["conflict"] = d.conflict;
-      dj["culprits"] = d.culprits;
-      dj["window_fixes"] = nlohmann::json::array();
-      for (const auto& fix : d.window_fixes)
-        dj["window_fixes"].push_back(
-            {{"conjunct", fix.conjunct}, {"end", fix.end}, {"seconds", fix.seconds}});
-      dj["complete"] = d.complete;
-      dj["text"] = d.text;
-      out["diagnosis"] = dj;
-    }
     if (!json)
       std::cout << "status: " << plan::to_string(r.status) << '\n'
                 << "solver: " << st.binaries << " binaries, " << st.rows << " rows, " << st.columns
-                << " columns, " << st.nodes << " nodes, " << number(st.seconds) << " s\n"
+                << " columns, " << st.nodes << " nodes, " << cli::number(st.seconds) << " s\n"
                 << r.message << '\n';
   }
   if (!emit_json()) return cli::exit_usage;
@@ -297,4 +203,4 @@ int run(std::span<const std::string> argv) {
 const bool registered =
     cli::register_command("solve", {"plan a trajectory for a specification and verify it", run});
 
-}  // namespace
+}  // namespace solve_command

@@ -1,7 +1,7 @@
 #pragma once
-// What `check` and `solve` share: loading --scenario, reading the spec text from SPEC words,
-// '-' (standard input) or --reply FILE ('-' again for standard input), and showing where a
-// spec's error is.
+// The path every spec-taking subcommand shares: load --scenario, read the input (SPEC words,
+// '-' for standard input, or --reply FILE, '-' again for standard input), extract the spec from
+// a reply, parse it against the scenario, and describe an error (caret or JSON) one way.
 // Failures are printed as "vernacopter <command>: ..." and reported as an empty optional, so
 // the caller exits with exit_usage.
 
@@ -14,8 +14,14 @@
 #include <string_view>
 #include <vector>
 
-#include <vernacopter/plan/scenario.hpp>
+#include <nlohmann/json.hpp>
 
+#include <vernacopter/agent/extract.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/stl/parse.hpp>
+
+#include "args.hpp"
+#include "command.hpp"
 #include "scenario_dirs.hpp"
 
 namespace vernacopter::cli {
@@ -95,6 +101,99 @@ inline std::string caret_display(std::string_view line, int column) {
   }
   if (to < chars.size()) shown += "...";
   return "  " + shown + "\n  " + marks + "^\n";
+}
+
+/// A specification that could not be read: a reply without one (line 0) or a parse error.
+struct spec_error {
+  std::string what;     ///< the whole message, with the position
+  std::string message;  ///< without it
+  int line = 0, column = 0;
+  std::string found, expected;
+  std::vector<std::string> suggestions;
+  std::string caret;  ///< the offending line with a caret under the column; empty for line 0
+
+  nlohmann::json to_json() const {
+    return {{"line", line},   {"column", column},     {"message", message},
+            {"found", found}, {"expected", expected}, {"suggestions", suggestions}};
+  }
+};
+
+/// The specification of one run: its text (extracted when the input is a reply) and either
+/// the formula or what is wrong with it.
+struct spec_reading {
+  std::string spec;
+  std::optional<stl::formula> formula;
+  std::optional<spec_error> error;
+};
+
+/// Extracts the spec from `input` when it is a chat reply, then parses it against `sc` (times
+/// in steps unless suffixed with s, or all in seconds with `seconds`).
+inline spec_reading read_spec(const std::string& input, bool is_reply, const plan::scenario& sc,
+                              bool seconds) {
+  spec_reading r;
+  r.spec = input;
+  if (is_reply) {
+    try {
+      r.spec = agent::extract_spec(input).spec;
+    } catch (const agent::extract_error& e) {
+      r.error = spec_error{e.what(), e.what(), 0, 0, "", "", {}, ""};
+      return r;
+    }
+  }
+  stl::parse_options po;
+  po.seconds = seconds;
+  po.dt = sc.dt;
+  po.horizon = sc.steps();
+  try {
+    r.formula = stl::parse(r.spec, sc.scene(), po);
+  } catch (const stl::parse_error& e) {
+    r.error = spec_error{e.what(),        e.message(),
+                         e.line(),        e.column(),
+                         e.found(),       e.expected(),
+                         e.suggestions(), caret_display(line_of(r.spec, e.line()), e.column())};
+  }
+  return r;
+}
+
+/// Prints a usage error of `command` and gives the exit status for it.
+inline int usage_error(std::string_view command, const std::string& why) {
+  std::cerr << "vernacopter " << command << ": " << why << " (see vernacopter " << command
+            << " --help)\n";
+  return exit_usage;
+}
+
+/// What a spec-taking command was given: the scenario and the input text, a spec or (with
+/// --reply) a chat reply.
+struct command_input {
+  plan::scenario scenario;
+  std::string text;
+  bool is_reply = false;
+};
+
+/// Reads --scenario and the spec (SPEC words, '-' or --reply FILE) of `command`; nullopt when
+/// they are missing or cannot be read, after saying why on stderr (exit with exit_usage).
+inline std::optional<command_input> read_command_input(std::string_view command, const args& a) {
+  const auto scenario_arg = a.value("--scenario");
+  const auto reply_file = a.value("--reply");
+  const auto& pos = a.positional();
+  const char* wrong = nullptr;
+  if (!scenario_arg)
+    wrong = "--scenario is required";
+  else if (reply_file && !pos.empty())
+    wrong = "give either SPEC, '-' or --reply FILE, not both";
+  else if (!reply_file && pos.empty())
+    wrong = "no specification: give SPEC, '-' or --reply FILE";
+  else if (pos.size() > 1 && std::find(pos.begin(), pos.end(), "-") != pos.end())
+    wrong = "'-' (read standard input) cannot be combined with SPEC";
+  if (wrong) {
+    usage_error(command, wrong);
+    return std::nullopt;
+  }
+  auto sc = load_scenario_arg(command, *scenario_arg);
+  if (!sc) return std::nullopt;
+  auto text = read_spec_input(command, reply_file, pos);
+  if (!text) return std::nullopt;
+  return command_input{std::move(*sc), std::move(*text), reply_file.has_value()};
 }
 
 }  // namespace vernacopter::cli

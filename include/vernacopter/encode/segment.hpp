@@ -14,7 +14,7 @@
 /// sample-wise encoding covers the segments.
 
 #include "../stl/formula.hpp"
-#include "../stl/operators.hpp"
+#include "../stl/lattice.hpp"
 
 namespace vernacopter::encode {
 

@@ -1,5 +1,7 @@
 #pragma once
 /// \file
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
+///
 /// LP-based branch and bound over a presolved MILP (minimisation form).
 ///
 /// Search: best-bound node selection, but once an incumbent exists every third pick is by best
@@ -31,12 +33,14 @@
 /// Determinism: all choices depend on the data only; time limits are the only source of
 /// run-to-run differences.
 
-#include <vernacopter/milp/heuristics.hpp>
-#include <vernacopter/milp/presolve.hpp>
-#include <vernacopter/milp/propagate.hpp>
-#include <vernacopter/milp/pseudocost.hpp>
-#include <vernacopter/milp/result.hpp>
-#include <vernacopter/milp/simplex.hpp>
+#include "heuristics.hpp"
+#include "node.hpp"
+#include "options.hpp"
+#include "presolve.hpp"
+#include "propagate.hpp"
+#include "pseudocost.hpp"
+#include "result.hpp"
+#include "simplex.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -46,7 +50,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -101,16 +104,6 @@ class branch_and_bound {
     if (integral) objective_step_ = 1.0;
     for (int j = 0; j < n; ++j)
       if (p.integer[j]) int_cols_.push_back(j);
-  }
-
-  /// A known feasible point (already verified by the caller), e.g. the model's initial
-  /// solution.
-  void set_incumbent(std::vector<double> x, double objective) {
-    if (objective < inc_obj_) {
-      inc_obj_ = objective;
-      inc_x_ = std::move(x);
-      note_incumbent('I');
-    }
   }
 
   /// Only solutions with objective below c are of interest (e.g. a known point's value).
@@ -226,81 +219,9 @@ class branch_and_bound {
  private:
   using clock = std::chrono::steady_clock;
 
-  struct change {
-    std::shared_ptr<const change> parent;
-    int col;
-    double lo, up;
-  };
-  struct node {
-    double bound = -inf;
-    int depth = 0;
-    long seq = 0;
-    std::shared_ptr<const change> changes;
-    std::shared_ptr<const lp_basis> basis;
-    int branch_col = -1;
-    bool branch_up = false;
-    double distance = 0.0;   ///< fractionality removed by the branching that made this node
-    double estimate = -inf;  ///< bound plus the pseudo-cost price of rounding what is left
-    bool taken = false;      ///< popped from one order of node_queue (lazy deletion)
-  };
-  /// Open nodes in two orders, best bound and best estimate; a node taken through one order
-  /// is skipped when it surfaces in the other.
-  class node_queue {
-   public:
-    void push(std::shared_ptr<node> n) {
-      if (n->taken) {  // back again (a limit hit): a fresh entry, the stale one stays skipped
-        n = std::make_shared<node>(*n);
-        n->taken = false;
-      }
-      by_bound_.push(n);
-      by_estimate_.push(n);
-      ++size_;
-    }
-    bool empty() const { return size_ == 0; }
-    std::size_t size() const { return size_; }
-    const std::shared_ptr<node>& top() const {
-      purge(by_bound_);
-      return by_bound_.top();
-    }
-    std::shared_ptr<node> pop(bool by_estimate) {
-      auto n = by_estimate ? take(by_estimate_) : take(by_bound_);
-      n->taken = true;
-      --size_;
-      return n;
-    }
-
-   private:
-    struct worse_bound {
-      bool operator()(const std::shared_ptr<node>& a, const std::shared_ptr<node>& b) const {
-        if (a->bound != b->bound) return a->bound > b->bound;
-        return a->seq > b->seq;  // older first: deterministic
-      }
-    };
-    struct worse_estimate {
-      bool operator()(const std::shared_ptr<node>& a, const std::shared_ptr<node>& b) const {
-        if (a->estimate != b->estimate) return a->estimate > b->estimate;
-        return a->seq > b->seq;
-      }
-    };
-    template <class Q>
-    static void purge(Q& q) {
-      while (!q.empty() && q.top()->taken) q.pop();
-    }
-    template <class Q>
-    static std::shared_ptr<node> take(Q& q) {
-      purge(q);
-      auto n = q.top();
-      q.pop();
-      return n;
-    }
-    mutable std::priority_queue<std::shared_ptr<node>, std::vector<std::shared_ptr<node>>,
-                                worse_bound>
-        by_bound_;
-    mutable std::priority_queue<std::shared_ptr<node>, std::vector<std::shared_ptr<node>>,
-                                worse_estimate>
-        by_estimate_;
-    std::size_t size_ = 0;
-  };
+  using node = detail::node;
+  using change = detail::bound_change;
+  using node_queue = detail::node_queue;
 
   clock::time_point now() const { return clock::now(); }
   double elapsed() const { return std::chrono::duration<double>(now() - set_.start).count(); }
@@ -729,61 +650,22 @@ class branch_and_bound {
     lb_radius_ = exhausted ? std::min(most, 2 * lb_radius_) : std::max(5, lb_radius_ * 2 / 3);
   }
 
-  /// RINS: fix the integer columns where `x` and the incumbent agree and search the rest.
+  /// RINS around `x` (heuristics.hpp), its sub-MIP searched by sub_search.
   void rins(const std::vector<double>& x) {
     if (set_.sub_mip || int_cols_.empty()) return;
     rins_seen_ = incumbents_;
-    mip_problem sub = prob_;
-    sub.lp.col_lo = glo_;
-    sub.lp.col_up = gup_;
-    std::size_t fixed = 0;
-    for (int j : int_cols_)
-      if (std::abs(x[j] - inc_x_[j]) < 0.1) {
-        sub.lp.col_lo[j] = sub.lp.col_up[j] = inc_x_[j];
-        ++fixed;
-      }
-    if (fixed < int_cols_.size() * 3 / 10 || fixed == int_cols_.size()) return;
-    sub_search(sub, 'L');
+    milp::rins(prob_, glo_, gup_, x, inc_x_, int_cols_, sub_mip());
   }
 
-  /// Local branching: the binaries may differ from the incumbent in at most k places.
-  /// Returns true when that neighbourhood was searched to the end.
+  /// Local branching of radius k (heuristics.hpp). Returns true when that neighbourhood was
+  /// searched to the end.
   bool local_branching(int k) {
     if (set_.sub_mip) return false;
-    mip_problem sub = prob_;
-    sub.lp.col_lo = glo_;
-    sub.lp.col_up = gup_;
-    std::vector<int> idx;
-    std::vector<double> val;
-    double ones = 0.0;
-    for (int j : int_cols_) {
-      if (glo_[j] != 0.0 || gup_[j] != 1.0) continue;
-      bool one = inc_x_[j] > 0.5;
-      idx.push_back(j);
-      val.push_back(one ? -1.0 : 1.0);
-      ones += one;
-    }
-    if (idx.size() <= static_cast<std::size_t>(2 * k)) return false;
-    // Σ_{inc=1} (1 − z) + Σ_{inc=0} z ≤ k
-    auto& lp = sub.lp;
-    std::vector<int> start(lp.start.size()), index;
-    std::vector<double> value;
-    std::vector<double> coef(static_cast<std::size_t>(lp.cols), 0.0);
-    for (std::size_t t = 0; t < idx.size(); ++t) coef[idx[t]] = val[t];
-    for (int j = 0; j < lp.cols; ++j) {
-      start[j] = static_cast<int>(index.size());
-      for (int t = lp.start[j]; t < lp.start[j + 1]; ++t)
-        index.push_back(lp.index[t]), value.push_back(lp.value[t]);
-      if (coef[j] != 0.0) index.push_back(lp.rows), value.push_back(coef[j]);
-    }
-    start[lp.cols] = static_cast<int>(index.size());
-    lp.start = std::move(start);
-    lp.index = std::move(index);
-    lp.value = std::move(value);
-    lp.row_lo.push_back(-inf);
-    lp.row_up.push_back(k - ones);
-    ++lp.rows;
-    return sub_search(sub, 'K');
+    return milp::local_branching(prob_, glo_, gup_, inc_x_, int_cols_, k, sub_mip());
+  }
+
+  sub_mip_search sub_mip() {
+    return [this](const mip_problem& sub, char tag) { return sub_search(sub, tag); };
   }
 
   /// Solves a restricted copy of the problem with a node limit; its solutions are offered here.

@@ -15,6 +15,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "../text/number.hpp"
+
 namespace vernacopter::milp {
 
 /// A model file that cannot be read: names the 1-based line where reading stopped.
@@ -62,13 +64,7 @@ inline std::string numbered(std::string_view prefix, std::size_t k) {
   return s;
 }
 
-/// Shortest text that reads back as the same double ("0.1", "1e-07", "-3").
-inline std::string format_number(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  if (ec != std::errc{}) throw std::logic_error("milp: cannot format a number");
-  return std::string(buf, end);
-}
+using text::format_number;
 
 /// A whole token as a number: optional sign, decimal or exponent notation, "inf"/"infinity".
 /// Anything left over makes it not a number.

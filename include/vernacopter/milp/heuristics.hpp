@@ -1,12 +1,14 @@
 #pragma once
 /// \file
-/// Primal heuristics run by branch and bound: rounding, LP diving with propagation, and the
-/// feasibility pump. (RINS, which solves a sub-MIP, lives with the search in
-/// branch_and_bound.hpp.)
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
 ///
-/// All of them leave the LP as they found it (simplex snapshots) and offer candidates through
-/// heuristic_context::submit, which rounds, polishes (re-solves the continuous part with the
-/// integers fixed) and verifies against the original model before anything becomes the
+/// Primal heuristics run by branch and bound: rounding, LP diving with propagation, the
+/// feasibility pump, and two large-neighbourhood searches (RINS, local branching) that hand a
+/// restricted copy of the problem to a sub-MIP search the caller supplies (sub_mip_search).
+///
+/// The LP heuristics leave the LP as they found it (simplex snapshots) and offer candidates
+/// through heuristic_context::submit, which rounds, polishes (re-solves the continuous part with
+/// the integers fixed) and verifies against the original model before anything becomes the
 /// incumbent.
 ///
 /// Diving: repeatedly fix a batch of fractional integer columns (the ones a rule likes best),
@@ -15,9 +17,9 @@
 /// profit from this: a binary the LP already pushes towards 1 selects a face or a goal time,
 /// propagation fixes what the dynamics then imply, and the LP moves the path.
 
-#include <vernacopter/milp/propagate.hpp>
-#include <vernacopter/milp/pseudocost.hpp>
-#include <vernacopter/milp/simplex.hpp>
+#include "propagate.hpp"
+#include "pseudocost.hpp"
+#include "simplex.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -230,6 +232,71 @@ inline bool feasibility_pump(heuristic_context& ctx, int rounds, long max_iterat
   lp.set_costs(c0);
   lp.restore(snap);
   return found;
+}
+
+/// Searches a restricted copy of the problem (a sub-MIP) and offers its solutions as
+/// incumbents; `tag` names the heuristic in the log. Returns true when the copy was searched to
+/// the end (no better point is left in it).
+using sub_mip_search = std::function<bool(const mip_problem& sub, char tag)>;
+
+/// RINS: the integer columns where `x` (an LP point) and the incumbent agree are fixed and the
+/// rest is searched, within the global bounds lo/up. Skipped (false) when fewer than 30 % or
+/// all of them agree: the sub-MIP would be as hard as the problem, or empty.
+inline bool rins(const mip_problem& p, const std::vector<double>& lo, const std::vector<double>& up,
+                 const std::vector<double>& x, const std::vector<double>& incumbent,
+                 const std::vector<int>& int_cols, const sub_mip_search& search) {
+  mip_problem sub = p;
+  sub.lp.col_lo = lo;
+  sub.lp.col_up = up;
+  std::size_t fixed = 0;
+  for (int j : int_cols)
+    if (std::abs(x[j] - incumbent[j]) < 0.1) {
+      sub.lp.col_lo[j] = sub.lp.col_up[j] = incumbent[j];
+      ++fixed;
+    }
+  if (fixed < int_cols.size() * 3 / 10 || fixed == int_cols.size()) return false;
+  return search(sub, 'L');
+}
+
+/// Local branching: the binaries may differ from the incumbent in at most k places (one
+/// added row). Skipped (false) when there are no more than 2k free binaries.
+inline bool local_branching(const mip_problem& p, const std::vector<double>& lo,
+                            const std::vector<double>& up, const std::vector<double>& incumbent,
+                            const std::vector<int>& int_cols, int k, const sub_mip_search& search) {
+  mip_problem sub = p;
+  sub.lp.col_lo = lo;
+  sub.lp.col_up = up;
+  std::vector<int> idx;
+  std::vector<double> val;
+  double ones = 0.0;
+  for (int j : int_cols) {
+    if (lo[j] != 0.0 || up[j] != 1.0) continue;
+    bool one = incumbent[j] > 0.5;
+    idx.push_back(j);
+    val.push_back(one ? -1.0 : 1.0);
+    ones += one;
+  }
+  if (idx.size() <= static_cast<std::size_t>(2 * k)) return false;
+  // Σ_{inc=1} (1 − z) + Σ_{inc=0} z ≤ k
+  auto& lp = sub.lp;
+  std::vector<int> start(lp.start.size()), index;
+  std::vector<double> value;
+  std::vector<double> coef(static_cast<std::size_t>(lp.cols), 0.0);
+  for (std::size_t t = 0; t < idx.size(); ++t) coef[idx[t]] = val[t];
+  for (int j = 0; j < lp.cols; ++j) {
+    start[j] = static_cast<int>(index.size());
+    for (int t = lp.start[j]; t < lp.start[j + 1]; ++t)
+      index.push_back(lp.index[t]), value.push_back(lp.value[t]);
+    if (coef[j] != 0.0) index.push_back(lp.rows), value.push_back(coef[j]);
+  }
+  start[lp.cols] = static_cast<int>(index.size());
+  lp.start = std::move(start);
+  lp.index = std::move(index);
+  lp.value = std::move(value);
+  lp.row_lo.push_back(-inf);
+  lp.row_up.push_back(k - ones);
+  ++lp.rows;
+  return search(sub, 'K');
 }
 
 }  // namespace vernacopter::milp

@@ -1,5 +1,7 @@
 #pragma once
 /// \file
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
+///
 /// Factorization of a simplex basis B: a sparse LU at each refactorization and product-form
 /// updates (one eta column per basis change) in between.
 ///

@@ -1,5 +1,7 @@
 #pragma once
 /// \file
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
+///
 /// MILP presolve: reductions that only need a primal postsolve (solutions are mapped back by
 /// filling in removed columns; no duals are reported).
 ///
@@ -19,7 +21,7 @@
 /// Tightened bounds are kept as explicit bounds of the reduced problem, so every reduction that
 /// relies on them stays valid.
 
-#include <vernacopter/milp/propagate.hpp>
+#include "propagate.hpp"
 
 #include <cmath>
 #include <span>

@@ -1,5 +1,7 @@
 #pragma once
 /// \file
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
+///
 /// Activity-based bound propagation over the rows of a MILP, used by presolve (once, on all
 /// rows) and at every branch-and-bound node and dive step (from the columns whose bounds
 /// changed).
@@ -15,7 +17,7 @@
 /// chains of tiny improvements from looping. A domain is empty when lo > up by more than the
 /// feasibility tolerance.
 
-#include <vernacopter/milp/simplex.hpp>
+#include "problem.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,22 +25,6 @@
 #include <vector>
 
 namespace vernacopter::milp {
-
-/// A MILP in minimisation form: the LP plus which columns are integer.
-struct mip_problem {
-  lp_problem lp;
-  std::vector<char> integer;  ///< per column: 1 for integer (binary included)
-
-  /// From a model: the relaxation (minimisation form) and the integrality flags.
-  static mip_problem from_model(const model& m) {
-    mip_problem p{lp_problem::relaxation(m), {}};
-    for (auto& v : m.variables()) p.integer.push_back(v.type != var_type::continuous);
-    return p;
-  }
-  int num_integer() const {
-    return static_cast<int>(std::count(integer.begin(), integer.end(), char{1}));
-  }
-};
 
 /// Minimum and maximum of a row's activity over box bounds, with infinite terms counted.
 struct activity {
@@ -84,18 +70,7 @@ class propagator {
     row_up_ = lp.row_up;
     cstart_ = lp.start;
     cindex_ = lp.index;
-    rstart_.assign(static_cast<std::size_t>(m_) + 1, 0);
-    for (int i : lp.index) ++rstart_[i + 1];
-    for (int i = 0; i < m_; ++i) rstart_[i + 1] += rstart_[i];
-    rindex_.resize(lp.index.size());
-    rvalue_.resize(lp.index.size());
-    std::vector<int> fill(rstart_.begin(), rstart_.end() - 1);
-    for (int j = 0; j < n_; ++j)
-      for (int k = lp.start[j]; k < lp.start[j + 1]; ++k) {
-        int at = fill[lp.index[k]]++;
-        rindex_[at] = j;
-        rvalue_[at] = lp.value[k];
-      }
+    row_wise_copy(m_, n_, lp.start, lp.index, lp.value, rstart_, rindex_, rvalue_);
     queued_.assign(static_cast<std::size_t>(m_), 0);
   }
 
@@ -184,8 +159,6 @@ class propagator {
   std::span<const int> col_rows(int j) const {
     return {cindex_.data() + cstart_[j], static_cast<std::size_t>(cstart_[j + 1] - cstart_[j])};
   }
-  double row_lower(int i) const { return row_lo_[i]; }
-  double row_upper(int i) const { return row_up_[i]; }
 
  private:
   bool tighten_lower(int j, double v, double& lo, double up) const {

@@ -1,5 +1,7 @@
 #pragma once
 /// \file
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
+///
 /// Pseudo-costs: the average objective gain per unit of fractionality removed when a column is
 /// branched down or up, learned from strong branching and from solved child nodes. A column is
 /// reliable in a direction once it has been observed `reliability` times there; until then the

@@ -1,5 +1,7 @@
 #pragma once
 /// \file
+/// Solver machinery, internal: users call milp::solve (solve.hpp) on a model (model.hpp).
+///
 /// A bounded-variable simplex solver for LP relaxations: dual simplex (dual steepest-edge
 /// pricing, bound-flipping ratio test with Harris tolerances) as the workhorse, a primal simplex
 /// for clean-up and objective changes, on a factorized basis (lu.hpp) with warm starts.
@@ -26,8 +28,9 @@
 /// [0,1], [−1,0], [−1,1], [0,0] for lower-bounded, upper-bounded, free and boxed variables; its
 /// optimum is zero exactly when its final basis is dual feasible for the real bounds.
 
-#include <vernacopter/milp/lu.hpp>
-#include <vernacopter/milp/model.hpp>
+#include "lu.hpp"
+#include "model.hpp"
+#include "problem.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -40,50 +43,6 @@
 #include <vector>
 
 namespace vernacopter::milp {
-
-/// A linear program in column form: minimise offset + cost·x subject to
-/// row_lo ≤ A x ≤ row_up, col_lo ≤ x ≤ col_up. A is stored by columns (CSC).
-struct lp_problem {
-  int rows = 0, cols = 0;
-  std::vector<double> cost, col_lo, col_up, row_lo, row_up;
-  std::vector<int> start{0}, index;
-  std::vector<double> value;
-  double offset = 0.0;
-
-  /// The LP relaxation of m (integrality and quadratic term dropped), as a minimisation:
-  /// the objective is negated for maximisation models.
-  static lp_problem relaxation(const model& m) {
-    lp_problem p;
-    p.rows = m.num_rows();
-    p.cols = m.num_variables();
-    const double sg = m.sense() == objective_sense::maximize ? -1.0 : 1.0;
-    p.offset = sg * m.objective_offset();
-    std::vector<int> count(static_cast<std::size_t>(p.cols) + 1, 0);
-    for (auto& r : m.rows())
-      for (int j : r.index) ++count[static_cast<std::size_t>(j) + 1];
-    p.start.assign(static_cast<std::size_t>(p.cols) + 1, 0);
-    for (int j = 0; j < p.cols; ++j) p.start[j + 1] = p.start[j] + count[j + 1];
-    p.index.resize(static_cast<std::size_t>(p.start.back()));
-    p.value.resize(p.index.size());
-    std::vector<int> fill(p.start.begin(), p.start.end() - 1);
-    for (int i = 0; i < p.rows; ++i) {
-      const auto& r = m.constraint(i);
-      p.row_lo.push_back(r.lower);
-      p.row_up.push_back(r.upper);
-      for (std::size_t k = 0; k < r.index.size(); ++k) {
-        int at = fill[static_cast<std::size_t>(r.index[k])]++;
-        p.index[static_cast<std::size_t>(at)] = i;
-        p.value[static_cast<std::size_t>(at)] = r.value[k];
-      }
-    }
-    for (auto& v : m.variables()) {
-      p.cost.push_back(sg * v.objective);
-      p.col_lo.push_back(v.lower);
-      p.col_up.push_back(v.upper);
-    }
-    return p;
-  }
-};
 
 enum class lp_status : std::uint8_t {
   optimal,
@@ -122,7 +81,6 @@ class simplex {
   int rows() const { return m_; }
   int cols() const { return n_; }
   long iterations() const { return iterations_; }
-  long factorizations() const { return factorizations_; }
   const std::string& message() const { return message_; }
 
   // ---- problem changes (unscaled values) ----------------------------------------------------
@@ -309,19 +267,8 @@ class simplex {
     index_ = p.index;
     value_ = p.value;
     scale();
-    // Row-wise copy for pivot rows.
-    rstart_.assign(static_cast<std::size_t>(m_) + 1, 0);
-    for (int i : index_) ++rstart_[i + 1];
-    for (int i = 0; i < m_; ++i) rstart_[i + 1] += rstart_[i];
-    rindex_.resize(index_.size());
-    rvalue_.resize(index_.size());
-    std::vector<int> fill(rstart_.begin(), rstart_.end() - 1);
-    for (int j = 0; j < n_; ++j)
-      for (int k = start_[j]; k < start_[j + 1]; ++k) {
-        int at = fill[index_[k]]++;
-        rindex_[at] = j;
-        rvalue_[at] = value_[k];
-      }
+    // Row-wise copy (of the scaled matrix) for pivot rows.
+    row_wise_copy(m_, n_, start_, index_, value_, rstart_, rindex_, rvalue_);
     lo_.resize(static_cast<std::size_t>(N_));
     up_.resize(static_cast<std::size_t>(N_));
     cost_.assign(static_cast<std::size_t>(N_), 0.0);
@@ -395,7 +342,6 @@ class simplex {
   }
 
   bool refactor() {
-    ++factorizations_;
     auto column = [this](int k, std::vector<int>& idx, std::vector<double>& val) {
       int j = basic_[k];
       if (j >= n_) {
@@ -882,7 +828,7 @@ class simplex {
   bool need_factor_ = true, primal_dirty_ = true, dual_dirty_ = true, confirmed_ = false;
   bool shifted_ = false;  ///< wcost_ differs from cost_ (Harris cost shifts)
   lp_limits limits_;
-  long iterations_ = 0, start_iterations_ = 0, factorizations_ = 0;
+  long iterations_ = 0, start_iterations_ = 0;
   std::string message_;
   // scratch
   std::vector<double> work_, rho_, row_, col_, tau_, tmp_, tmp2_;

@@ -21,12 +21,13 @@
 ///     unsupported model, with the reason in result::message;
 ///   - the model's initial solution, if feasible, is the first incumbent.
 
-#include <vernacopter/milp/branch_and_bound.hpp>
-#include <vernacopter/milp/model.hpp>
-#include <vernacopter/milp/presolve.hpp>
-#include <vernacopter/milp/result.hpp>
+#include "branch_and_bound.hpp"
+#include "model.hpp"
+#include "presolve.hpp"
+#include "options.hpp"
+#include "result.hpp"
 #if __has_include(<vernacopter/milp/qp.hpp>)
-#include <vernacopter/milp/qp.hpp>
+#include "qp.hpp"
 #define VERNACOPTER_MILP_HAVE_QP 1
 #endif
 

@@ -29,7 +29,6 @@
 
 #include "../milp/solve.hpp"
 #include "../stl/builders.hpp"
-#include "../stl/lexer.hpp"  // print_scene.hpp uses its max_name_length without including it
 #include "../stl/measure.hpp"
 #include "../stl/print.hpp"
 #include "../stl/print_scene.hpp"

@@ -30,6 +30,7 @@
 
 #include "../encode/encode.hpp"
 #include "../milp/model.hpp"
+#include "../milp/options.hpp"
 #include "../milp/result.hpp"
 #include "../model/double_integrator.hpp"
 #include "../stl/builders.hpp"

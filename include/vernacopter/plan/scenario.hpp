@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Scenarios: the scene (named boxes with roles), the start state, the horizon and the
-/// vehicle limits of one planning problem, read from a JSON file such as
-/// share/scenarios/treasure_hunt.json.
+/// vehicle limits of one planning problem. Reading them from JSON files is scenario_json.hpp's
+/// (the only header of the planner that needs nlohmann/json).
 ///
 ///     plan::scenario s = plan::load_scenario(plan::find_scenario("treasure_hunt", dirs));
 ///     int N = s.steps();                        // floor(T / dt): 100 for 70 s at 0.7 s
@@ -32,25 +32,16 @@
 ///
 /// Every malformed input is a `scenario_error` whose message names the origin and the key
 /// path of the offending value, e.g. `bad.json: objects[3].box: y min 2 exceeds y max 1`.
-///
-/// This header depends on nlohmann/json; stl.hpp does not include it.
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <optional>
-#include <span>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "../stl/box.hpp"
 #include "../stl/scene.hpp"
@@ -144,244 +135,5 @@ struct scenario {
 
   friend bool operator==(const scenario&, const scenario&) = default;
 };
-
-namespace detail {
-
-inline std::string format_number(double v) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-inline bool is_identifier(std::string_view s) {
-  if (s.empty()) return false;
-  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
-  if (!alpha(s.front())) return false;
-  return std::all_of(s.begin(), s.end(),
-                     [&](char c) { return alpha(c) || (c >= '0' && c <= '9'); });
-}
-
-/// Reads the JSON value tree, remembering where it is so that every error says so.
-class scenario_reader {
- public:
-  explicit scenario_reader(std::string origin) : origin_(std::move(origin)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw scenario_error(origin_ + ": " + (path.empty() ? "" : path + ": ") + what);
-  }
-
-  static std::string type_name(const nlohmann::json& j) { return j.type_name(); }
-
-  const nlohmann::json& member(const nlohmann::json& obj, const std::string& path,
-                               const char* key) const {
-    auto it = obj.find(key);
-    if (it == obj.end()) fail(path, std::string("missing key '") + key + "'");
-    return *it;
-  }
-
-  void only_keys(const nlohmann::json& obj, const std::string& path,
-                 std::initializer_list<std::string_view> allowed) const {
-    for (auto it = obj.begin(); it != obj.end(); ++it)
-      if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(path, "unknown key '" + it.key() + "' (expected one of: " + list + ")");
-      }
-  }
-
-  double number(const nlohmann::json& j, const std::string& path) const {
-    if (!j.is_number()) fail(path, "expected a number, found " + type_name(j));
-    double v = j.get<double>();
-    if (!std::isfinite(v)) fail(path, "expected a finite number");
-    return v;
-  }
-
-  double positive(const nlohmann::json& j, const std::string& path) const {
-    double v = number(j, path);
-    if (!(v > 0)) fail(path, "must be positive, got " + format_number(v));
-    return v;
-  }
-
-  std::string text(const nlohmann::json& j, const std::string& path) const {
-    if (!j.is_string()) fail(path, "expected a string, found " + type_name(j));
-    return j.get<std::string>();
-  }
-
-  template <std::size_t N>
-  std::array<double, N> numbers(const nlohmann::json& j, const std::string& path) const {
-    if (!j.is_array())
-      fail(path, "expected an array of " + std::to_string(N) + " numbers, found " + type_name(j));
-    if (j.size() != N)
-      fail(path, "expected " + std::to_string(N) + " numbers, found " + std::to_string(j.size()));
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) out[i] = number(j[i], path + "[" + std::to_string(i) + "]");
-    return out;
-  }
-
-  stl::box box(const nlohmann::json& j, const std::string& path) const {
-    auto v = numbers<6>(j, path);
-    static constexpr std::array<char, 3> axis{'x', 'y', 'z'};
-    for (std::size_t a = 0; a < 3; ++a)
-      if (v[2 * a] > v[2 * a + 1])
-        fail(path, std::string(1, axis[a]) + " min " + format_number(v[2 * a]) + " exceeds " +
-                       std::string(1, axis[a]) + " max " + format_number(v[2 * a + 1]));
-    return {v[0], v[1], v[2], v[3], v[4], v[5]};
-  }
-
-  scenario read(const nlohmann::json& root) const {
-    if (!root.is_object())
-      fail("", "expected a JSON object at the top level, found " + type_name(root));
-    only_keys(root, "",
-              {"name", "title", "command", "start", "start_velocity", "horizon_s", "dt",
-               "max_speed", "max_acceleration", "workspace", "objects"});
-    scenario s;
-    s.name = text(member(root, "", "name"), "name");
-    if (!is_identifier(s.name)) fail("name", "'" + s.name + "' is not an identifier");
-    s.title = root.contains("title") ? text(root["title"], "title") : s.name;
-    s.command = root.contains("command") ? text(root["command"], "command") : "";
-    s.start = numbers<3>(member(root, "", "start"), "start");
-    if (root.contains("start_velocity"))
-      s.start_velocity = numbers<3>(root["start_velocity"], "start_velocity");
-    s.horizon_seconds = positive(member(root, "", "horizon_s"), "horizon_s");
-    s.dt = positive(member(root, "", "dt"), "dt");
-    if (s.steps() < 1)
-      fail("dt", "dt " + format_number(s.dt) + " exceeds the horizon " +
-                     format_number(s.horizon_seconds) + " s: no step fits");
-    s.max_speed = positive(member(root, "", "max_speed"), "max_speed");
-    s.max_acceleration = positive(member(root, "", "max_acceleration"), "max_acceleration");
-    s.workspace = box(member(root, "", "workspace"), "workspace");
-    if (!s.workspace.contains(s.start[0], s.start[1], s.start[2]))
-      fail("start", "the start position lies outside the workspace");
-    for (std::size_t i = 0; i < 3; ++i)
-      if (std::abs(s.start_velocity[i]) > s.max_speed)
-        fail("start_velocity[" + std::to_string(i) + "]",
-             "speed " + format_number(s.start_velocity[i]) + " exceeds max_speed " +
-                 format_number(s.max_speed));
-
-    const auto& objs = member(root, "", "objects");
-    if (!objs.is_array()) fail("objects", "expected an array, found " + type_name(objs));
-    for (std::size_t i = 0; i < objs.size(); ++i) {
-      const std::string path = "objects[" + std::to_string(i) + "]";
-      const auto& o = objs[i];
-      if (!o.is_object()) fail(path, "expected an object, found " + type_name(o));
-      only_keys(o, path, {"name", "role", "box"});
-      object obj;
-      obj.name = text(member(o, path, "name"), path + ".name");
-      if (!is_identifier(obj.name))
-        fail(path + ".name", "'" + obj.name +
-                                 "' is not an identifier (letters, digits, underscores; "
-                                 "specs refer to objects by name)");
-      if (s.find(obj.name)) fail(path + ".name", "duplicate object name '" + obj.name + "'");
-      std::string r = text(member(o, path, "role"), path + ".role");
-      auto parsed = parse_role(r);
-      if (!parsed) {
-        std::string list;
-        for (auto n : role_names) list += (list.empty() ? "" : ", ") + std::string(n);
-        fail(path + ".role", "unknown role '" + r + "' (expected one of: " + list + ")");
-      }
-      obj.role = *parsed;
-      obj.box = box(member(o, path, "box"), path + ".box");
-      s.objects.push_back(std::move(obj));
-    }
-    return s;
-  }
-
- private:
-  std::string origin_;
-};
-
-/// "line L, column C" of a byte offset, for JSON syntax errors.
-inline std::string line_column(std::string_view text, std::size_t byte) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n')
-      ++line, col = 1;
-    else
-      ++col;
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(col);
-}
-
-}  // namespace detail
-
-/// Parses the scenario in `json`; `origin` (a file name, say) prefixes every error message.
-inline scenario parse_scenario(std::string_view json, std::string_view origin = "scenario") {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(json.begin(), json.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is one past the offending character.
-    std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    std::string what = e.what();
-    if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw scenario_error(std::string(origin) + ": invalid JSON at " +
-                         detail::line_column(json, at) + ": " + what);
-  } catch (const nlohmann::json::exception& e) {
-    // Numbers out of double range are rejected by the parser itself.
-    std::string what = e.what();
-    if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw scenario_error(std::string(origin) + ": invalid JSON: " + what);
-  }
-  return detail::scenario_reader(std::string(origin)).read(root);
-}
-
-/// Reads and parses a scenario file.
-inline scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw scenario_error(file.string() + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string());
-}
-
-/// The scenario names (file stems of *.json) in `dirs`, sorted, without repeats.
-inline std::vector<std::string> available_scenarios(std::span<const std::filesystem::path> dirs) {
-  std::vector<std::string> names;
-  for (const auto& d : dirs) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(d, ec)) continue;
-    for (const auto& e : std::filesystem::directory_iterator(d, ec))
-      if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  names.erase(std::unique(names.begin(), names.end()), names.end());
-  return names;
-}
-
-/// Resolves a scenario argument. Something that looks like a file (contains a path separator
-/// or ends in .json) must exist as given; a bare name such as `treasure_hunt` is looked up as
-/// `<dir>/treasure_hunt.json` in `search_dirs`, first match wins, and if none matches the
-/// error lists the names that do exist.
-inline std::filesystem::path find_scenario(std::string_view name_or_file,
-                                           std::span<const std::filesystem::path> search_dirs) {
-  const std::filesystem::path arg{std::string(name_or_file)};
-  std::error_code ec;
-  const bool looks_like_file =
-      name_or_file.find('/') != std::string_view::npos || arg.extension() == ".json";
-  if (looks_like_file) {
-    if (std::filesystem::is_regular_file(arg, ec)) return arg;
-    throw scenario_error(std::string(name_or_file) + ": no such scenario file");
-  }
-  if (name_or_file.empty()) throw scenario_error("empty scenario name");
-  for (const auto& d : search_dirs) {
-    auto candidate = d / (std::string(name_or_file) + ".json");
-    if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
-  }
-  // A file in the working directory named exactly so (without .json) still counts.
-  if (std::filesystem::is_regular_file(arg, ec)) return arg;
-  // Built piecewise: g++ 12 warns falsely (-Wrestrict) on a chain of + here.
-  std::string msg = "unknown scenario '";
-  msg += name_or_file;
-  msg += '\'';
-  auto names = available_scenarios(search_dirs);
-  if (names.empty()) {
-    msg += "; no scenarios found in";
-    for (const auto& d : search_dirs) msg.append(" ").append(d.string());
-  } else {
-    msg += "; available:";
-    for (const auto& n : names) msg.append(" ").append(n);
-  }
-  throw scenario_error(msg);
-}
 
 }  // namespace vernacopter::plan

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "../text/identifier.hpp"
 #include "parse_error.hpp"
 
 namespace vernacopter::stl {
@@ -171,10 +172,8 @@ class lexer {
 
  private:
   static bool is_digit(char c) { return c >= '0' && c <= '9'; }
-  static bool is_name_start(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-  }
-  static bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
+  static bool is_name_start(char c) { return text::is_identifier_start(c); }
+  static bool is_name_char(char c) { return text::is_identifier_char(c); }
 
   [[noreturn]] static void fail(const token& at, const std::string& message, std::string_view found,
                                 const std::string& expected = "") {

@@ -6,7 +6,7 @@
 /// - compile time: children are other node types, n-ary children a `boost::hana::tuple`, and
 ///   the whole formula is one type (`conjunction<hana::tuple<predicate, always<...>>>`);
 /// - run time: children are `formula` (see formula.hpp), n-ary children `std::vector<formula>`.
-/// Evaluators (robustness.hpp, horizon.hpp, print.hpp, nnf.hpp, the MILP encoder) are written
+/// Evaluators (robustness.hpp, measure.hpp, print.hpp, nnf.hpp, the MILP encoder) are written
 /// once over these templates.
 ///
 /// Time is discrete: samples k = 0..N, `dt` apart. Windows [a, b] are inclusive step offsets,

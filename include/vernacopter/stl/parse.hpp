@@ -69,6 +69,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../text/number.hpp"
 #include "box.hpp"
 #include "builders.hpp"
 #include "formula.hpp"
@@ -688,11 +689,7 @@ class parser {
     return b;
   }
 
-  static std::string number(double v) {
-    char buf[32];
-    auto res = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, res.ptr);
-  }
+  static std::string number(double v) { return text::format_number(v); }
 
   double parse_signed_number(const std::string& what) {
     double sign = 1;

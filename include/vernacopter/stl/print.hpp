@@ -25,17 +25,16 @@
 #include <charconv>
 #include <string>
 
+#include "../text/number.hpp"
 #include "formula.hpp"
-#include "operators.hpp"
+#include "lattice.hpp"
 
 namespace vernacopter::stl {
 
 namespace detail {
 
 inline void print_number(std::string& out, double v) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
+  text::append_number(out, v);
 }
 
 inline void print(std::string& out, const predicate& p) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "builders.hpp"
+#include "lexer.hpp"
 #include "print.hpp"
 #include "scene.hpp"
 
@@ -68,24 +69,15 @@ class scene_names {
     std::size_t k = 0;
     for_each_child(t, [&](const predicate& p) { out[k++] = p; });
   }
-  static bool is_identifier(const std::string& n) {
-    auto start = [](char c) {
-      return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-    };
-    if (n.empty() || !start(n[0])) return false;
-    for (char c : n)
-      if (!start(c) && !(c >= '0' && c <= '9')) return false;
-    return true;
-  }
   // A name prints bare when it is an identifier, else in quotes the parser's strings allow.
   static bool printable(const std::string& n) {
     if (n.empty() || n.size() > max_name_length) return false;
-    if (is_identifier(n)) return true;
+    if (text::is_identifier(n)) return true;
     if (n.find('\n') != std::string::npos) return false;
     return n.find('"') == std::string::npos || n.find('\'') == std::string::npos;
   }
   static std::string quoted(const std::string& n) {
-    if (is_identifier(n)) return n;
+    if (text::is_identifier(n)) return n;
     const char q = n.find('"') == std::string::npos ? '"' : '\'';
     return q + n + q;
   }

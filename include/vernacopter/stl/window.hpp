@@ -12,7 +12,7 @@
 /// and costs several times more). Ties resolve to the earliest index, as a left-to-right
 /// loop over the window would (this matters only for the sign of a zero).
 
-#include "operators.hpp"
+#include "lattice.hpp"
 
 namespace vernacopter::stl::detail {
 

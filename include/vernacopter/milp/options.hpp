@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// What a solve is asked: limits, tolerances, logging and the progress callback.
+
+#include <functional>
+#include <limits>
+#include <ostream>
+
+namespace vernacopter::milp {
+
+/// A snapshot for progress reporting, passed to options::on_progress about once a second
+/// and at every new incumbent.
+struct progress {
+  double seconds = 0.0;
+  long nodes = 0;
+  long open_nodes = 0;
+  long lp_iterations = 0;
+  double incumbent = std::numeric_limits<double>::infinity();  ///< in the model's sense
+  double bound = -std::numeric_limits<double>::infinity();
+  double gap = std::numeric_limits<double>::infinity();
+};
+
+struct options {
+  double time_limit = std::numeric_limits<double>::infinity();  ///< seconds, wall clock
+  long node_limit = std::numeric_limits<long>::max();
+  double relative_gap = 1e-4;  ///< |incumbent - bound| / max(1e-9, |incumbent|)
+  double absolute_gap = 1e-6;
+  bool feasibility_only = false;  ///< stop at the first incumbent
+  int verbosity = 0;              ///< 0 silent, 1 a log line about every second, 2 more detail
+  std::ostream* log = nullptr;    ///< where log lines go; std::clog when null
+  std::function<void(const progress&)> on_progress;
+  double feasibility_tolerance = 1e-6;  ///< rows and bounds, absolute, after unscaling
+  double integrality_tolerance = 1e-6;
+};
+
+}  // namespace vernacopter::milp

@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// What the planner (planner.hpp) answers: the status, the plan (states, accelerations, its
+/// independently evaluated robustness and costs) and the figures of the run.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "../milp/result.hpp"
+#include "diagnose.hpp"
+#include "path.hpp"
+
+namespace vernacopter::plan {
+
+/// satisfied: a plan whose independently evaluated robustness is ≥ 0. infeasible: the solver
+/// proved that no plan exists (see result::diagnosis). limit: the time limit passed before any
+/// plan was found. invalid_spec: the specification does not fit the scenario (its horizon is
+/// longer than the plan, say). unverified: the solver returned a plan that fails the
+/// independent check (a numerical failure; the plan is still in the result for inspection).
+/// error: the solver failed (result::message says how).
+enum class status { satisfied, infeasible, limit, invalid_spec, unverified, error };
+
+constexpr std::string_view to_string(status s) {
+  switch (s) {
+    case status::satisfied:
+      return "satisfied";
+    case status::infeasible:
+      return "infeasible";
+    case status::limit:
+      return "limit";
+    case status::invalid_spec:
+      return "invalid_spec";
+    case status::unverified:
+      return "unverified";
+    case status::error:
+      return "error";
+  }
+  return "error";
+}
+
+/// Figures of one planning run.
+struct solver_stats {
+  int rows = 0;
+  int columns = 0;
+  int binaries = 0;  ///< integer columns of the model (all from the encoding)
+  std::size_t nonzeros = 0;
+  double largest_big_m = 0;  ///< the largest M of the encoding
+  long nodes = 0;            ///< branch-and-bound nodes
+  long lp_iterations = 0;
+  milp::status milp_status = milp::status::error;
+  double milp_seconds = 0;
+  double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();
+  double gap = std::numeric_limits<double>::infinity();  ///< of the L1 objective
+  double milp_objective = std::numeric_limits<double>::quiet_NaN();
+  double milp_bound = std::numeric_limits<double>::quiet_NaN();
+  bool polished = false;  ///< the returned path is the QP polish's
+  double polish_seconds = 0;
+  int lazy_rounds = 0;  ///< relaxations solved by lazy avoidance (0 if not used)
+  double seconds = 0;   ///< the whole solve() call, diagnosis included
+};
+
+struct result {
+  plan::status status = status::error;
+  std::string message;  ///< what went wrong, for every status but satisfied
+  double dt = 0;
+  int steps = 0;                  ///< N
+  Eigen::MatrixXd states;         ///< 6 × (N+1): x y z vx vy vz per sample; empty if no plan
+  Eigen::MatrixXd accelerations;  ///< 3 × N
+  /// ρ(spec, 0) of `states` by the robustness evaluator; NaN without a plan.
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  double effort = std::numeric_limits<double>::quiet_NaN();          ///< Σ_k Σ_i |a_k,i|
+  double quadratic_cost = std::numeric_limits<double>::quiet_NaN();  ///< Σ_k ‖a_k‖²
+  solver_stats stats;
+  std::optional<plan::diagnosis> diagnosis;  ///< for status infeasible, if asked
+
+  bool has_plan() const { return states.cols() > 0; }
+  auto positions() const { return states.topRows(3); }
+  auto velocities() const { return states.bottomRows(3); }
+  /// The plan as timed waypoints (sample k at k·dt).
+  plan::path path() const { return path_from_states(states, dt); }
+};
+
+}  // namespace vernacopter::plan

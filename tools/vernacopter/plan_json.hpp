@@ -1,0 +1,89 @@
+#pragma once
+// The JSON form of a planner result, shared by every subcommand that plans (solve, and the
+// agent, simulation and evaluation commands built on it): every field is present whatever
+// happened, so that scripts need no special cases.
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <vernacopter/plan/path_analysis.hpp>
+#include <vernacopter/plan/result.hpp>
+#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/task_check.hpp>
+
+#include "output.hpp"
+
+namespace vernacopter::cli {
+
+/// The fields of a run that has not planned yet (status error until it does).
+inline nlohmann::json empty_plan_json(const plan::scenario& sc) {
+  return {{"scenario", sc.name},    {"status", "error"},
+          {"message", ""},          {"robustness", nullptr},
+          {"goal_reaching", false}, {"collision_free", false},
+          {"binaries", 0},          {"rows", 0},
+          {"columns", 0},           {"solve_seconds", 0.0},
+          {"path_analysis", ""},    {"waypoints", nlohmann::json::array()}};
+}
+
+inline nlohmann::json to_json(const plan::diagnosis& d) {
+  nlohmann::json dj;
+  dj["conjuncts"] = d.conjuncts;
+  dj["conflict"] = d.conflict;
+  dj["culprits"] = d.culprits;
+  dj["window_fixes"] = nlohmann::json::array();
+  for (const auto& fix : d.window_fixes)
+    dj["window_fixes"].push_back(
+        {{"conjunct", fix.conjunct}, {"end", fix.end}, {"seconds", fix.seconds}});
+  dj["complete"] = d.complete;
+  dj["text"] = d.text;
+  return dj;
+}
+
+/// A plan's path with its analysis and task checks, computed once for the JSON and the text.
+struct plan_report {
+  plan::path path;
+  plan::path_analysis analysis;
+  plan::task_report tasks;
+};
+
+/// Adds what `r` says to `out`: status, figures, and with a plan the task checks, the path in
+/// words and the waypoints (returned too); without one the diagnosis, if there is one.
+inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan::result& r,
+                                                const plan::scenario& sc) {
+  const auto& st = r.stats;
+  out["status"] = std::string(plan::to_string(r.status));
+  out["message"] = r.message;
+  out["robustness"] = num(r.robustness);
+  out["binaries"] = st.binaries;
+  out["rows"] = st.rows;
+  out["columns"] = st.columns;
+  out["nodes"] = st.nodes;
+  out["gap"] = num(st.gap);
+  out["first_plan_seconds"] = num(st.first_plan_seconds);
+  out["solve_seconds"] = st.seconds;
+  out["polished"] = st.polished;
+  out["effort"] = num(r.effort);
+  out["quadratic_cost"] = num(r.quadratic_cost);
+  if (!r.has_plan()) {
+    if (r.diagnosis) out["diagnosis"] = to_json(*r.diagnosis);
+    return std::nullopt;
+  }
+  plan_report rep{r.path(), {}, {}};
+  rep.analysis = plan::analyze_path(rep.path, sc);
+  rep.tasks = plan::check_tasks(rep.path, sc);
+  out["goal_reaching"] = rep.tasks.goal_reaching;
+  out["collision_free"] = rep.tasks.collision_free;
+  out["task_problems"] = rep.tasks.problems;
+  out["path_analysis"] = rep.analysis.text();
+  auto& w = out["waypoints"];
+  auto& v = out["velocities"];
+  for (Eigen::Index k = 0; k < r.states.cols(); ++k) {
+    w.push_back({static_cast<double>(k) * r.dt, r.states(0, k), r.states(1, k), r.states(2, k)});
+    v.push_back({r.states(3, k), r.states(4, k), r.states(5, k)});
+  }
+  return rep;
+}
+
+}  // namespace vernacopter::cli
