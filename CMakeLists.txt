@@ -9,7 +9,8 @@ option(VERNACOPTER_BUILD_TESTS "Build the Boost.Test suites" ${PROJECT_IS_TOP_LE
 option(VERNACOPTER_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VERNACOPTER_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(VERNACOPTER_BUILD_TOOLS "Build the vernacopter command-line program" ${PROJECT_IS_TOP_LEVEL})
-option(VERNACOPTER_WITH_HTTP "Build the libcurl chat backend" OFF)
+option(VERNACOPTER_WITH_HTTP "Build the agent layer (vernacopter::agent: libcurl chat backend, loops)"
+       ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,6 +31,23 @@ target_compile_options(vernacopter_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 set(VERNACOPTER_SHARE_DIR "${PROJECT_SOURCE_DIR}/share")
 
+# ---- agent layer (issue 11): chat backends, prompts, the VernaCopter loops --------------------
+# Headers under include/vernacopter/agent/; only this target pulls in libcurl and nlohmann/json.
+if(VERNACOPTER_WITH_HTTP)
+  find_package(CURL REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(vernacopter_agent INTERFACE)
+  add_library(vernacopter::agent ALIAS vernacopter_agent)
+  set_target_properties(vernacopter_agent PROPERTIES EXPORT_NAME agent)
+  target_link_libraries(vernacopter_agent INTERFACE vernacopter::vernacopter CURL::libcurl
+                        nlohmann_json::nlohmann_json)
+  # Code that can do without the HTTP backend (the `plan` command, tests) asks for it by this.
+  target_compile_definitions(vernacopter_agent INTERFACE VERNACOPTER_AGENT_HTTP=1)
+  install(TARGETS vernacopter_agent EXPORT vernacopterTargets)
+endif()
+install(DIRECTORY share/vernacopter/prompts DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
+# ---- end agent layer --------------------------------------------------------------------------
+
 if(VERNACOPTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -42,6 +60,10 @@ if(VERNACOPTER_BUILD_BENCHMARKS)
 endif()
 if(VERNACOPTER_BUILD_TOOLS)
   add_subdirectory(tools)
+  # `vernacopter plan` (tools/vernacopter/plan.cpp) uses the HTTP backend when it is built.
+  if(TARGET vernacopter_agent)
+    target_link_libraries(vernacopter_cli PRIVATE vernacopter::agent)
+  endif()
 endif()
 
 install(TARGETS vernacopter EXPORT vernacopterTargets)

@@ -1,0 +1,798 @@
+#pragma once
+/// \file
+/// The VernaCopter loops (paper Section III) over any chat backend:
+///
+///  1. planning assistant: the command goes to the model, whose reply must hold a spec
+///     (`extract_spec`); a reply without one is nudged, at most `max_nudges` times (none when
+///     the backend refused on purpose: a deterministic translator would refuse again);
+///  2. syntax checker: a spec that does not parse, or that the planner finds infeasible or
+///     unfit, is first repaired deterministically (repair.hpp: object names, window ends),
+///     then sent to the model with the precise facts (line, column, caret and message; the
+///     planner's diagnosis of conflicting conjuncts and of the window end that would work),
+///     at most `syntax_rounds` model rounds;
+///  3. semantic checker: the planned path in words (plan::analyze_path), the spec and the
+///     command go to the model; its verdict is read strictly (verdict.hpp) and a rejection
+///     goes back to the planning assistant, at most `semantic_rounds` rounds, then the run
+///     ends `rejected`.
+///
+/// One-shot: `agent::run(config, backend, scenario, command)`. Conversation:
+/// `agent::converse(config, backend, scenario, person)`: the person talks with the
+/// assistant; a reply with a spec ends a turn and is planned; the person accepts the path or
+/// not; an accepted segment is kept and the next one starts from its final state, velocity
+/// included. The conventional baseline (`approach::conventional`) asks the model for
+/// waypoints instead (waypoints.hpp) and judges them by the same task checks.
+///
+/// Both return a `run_record` with everything a caller reports or saves: the status, the
+/// spec, the path (and the planner's states), task checks, every backend call, every
+/// attempt, counts and timings (record.hpp writes it as JSON).
+///
+/// Without a model behind the backend (`backend::has_model()` false: the offline
+/// translator), the syntax checker repairs deterministically only and the semantic check
+/// is skipped; the record says so (`semantic_note`), and no verdict is invented.
+///
+/// Statuses: satisfied (a verified plan, accepted by the semantic checker when it ran),
+/// infeasible (no plan exists for the last spec, syntax rounds spent), invalid_spec (the
+/// last spec never parsed), limit (the planner's time ran out without a plan), rejected
+/// (semantic rounds spent, or the person rejected the last path), no_spec (no reply held a
+/// spec), transcript_exhausted (a replay ran out), error (a backend or solver failure;
+/// `backend_failed` tells the first apart).
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "../plan/path_analysis.hpp"
+#include "../plan/planner.hpp"
+#include "../plan/scenario.hpp"
+#include "../plan/task_check.hpp"
+#include "../stl/parse.hpp"
+#include "../stl/print_scene.hpp"
+#include "backend.hpp"
+#include "extract.hpp"
+#include "prompts.hpp"
+#include "repair.hpp"
+#include "verdict.hpp"
+#include "waypoints.hpp"
+
+namespace vernacopter::agent {
+
+enum class run_status {
+  satisfied,
+  infeasible,
+  invalid_spec,
+  limit,
+  rejected,
+  no_spec,
+  transcript_exhausted,
+  error
+};
+
+constexpr std::string_view to_string(run_status s) {
+  switch (s) {
+    case run_status::satisfied:
+      return "satisfied";
+    case run_status::infeasible:
+      return "infeasible";
+    case run_status::invalid_spec:
+      return "invalid_spec";
+    case run_status::limit:
+      return "limit";
+    case run_status::rejected:
+      return "rejected";
+    case run_status::no_spec:
+      return "no_spec";
+    case run_status::transcript_exhausted:
+      return "transcript_exhausted";
+    case run_status::error:
+      return "error";
+  }
+  return "error";
+}
+
+enum class approach { vernacopter, conventional };
+/// How bare numbers in a spec's windows read: our prompts ask for seconds; the recorded
+/// corpus (and `stl::to_string`) writes steps.
+enum class time_unit { seconds, steps };
+
+struct run_config {
+  agent::approach approach = approach::vernacopter;
+  bool syntax_checker = true;
+  bool semantic_checker = true;
+  int max_nudges = 10;
+  int syntax_rounds = 5;
+  int semantic_rounds = 5;
+  time_unit times = time_unit::seconds;
+  chat_options chat;
+  plan::options planner;
+  prompt_set prompts;
+  /// What happens, for a person watching (replies, specs, statuses); null: silent.
+  std::ostream* log = nullptr;
+};
+
+struct call_record {
+  agent::purpose purpose = purpose::planner;
+  int segment = 0;
+  std::string reply;
+  double seconds = 0;
+  int tries = 1;
+  std::optional<long> prompt_tokens, completion_tokens;
+  std::string note;
+};
+
+/// One spec (or waypoint list) that the loop tried: parsed, repaired, planned, judged.
+struct attempt_record {
+  int segment = 0;
+  std::string source;   ///< planner, repair, syntax_checker
+  std::string spec;     ///< the text given to the parser
+  std::string formula;  ///< normalised (stl::to_string), when it parsed
+  std::string error;    ///< why it did not parse
+  std::string repair;   ///< the deterministic repair made after this attempt
+  std::string planner_status;  ///< plan::status, empty if not planned
+  std::string message;         ///< the planner's message (diagnosis included)
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  double planner_seconds = 0;
+  std::string verdict;       ///< accepted, rejected, no_verdict, skipped; empty: not judged
+  std::string verdict_text;  ///< the checker's reasoning
+};
+
+struct segment_record {
+  int index = 0;
+  std::string command;  ///< the person's words this segment plans
+  std::string spec, formula;
+  std::array<double, 3> start{}, start_velocity{};
+  double time_offset = 0;  ///< seconds from the start of the run
+  Eigen::MatrixXd states;  ///< 6 × (N+1), segment-local; empty for the conventional baseline
+  plan::path path;         ///< segment-local times
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  plan::task_report tasks;
+  std::string analysis;
+  std::string verdict;
+  bool accepted = false;
+};
+
+struct run_record {
+  run_status status = run_status::error;
+  std::string reason;
+  bool backend_failed = false;  ///< the backend could not be used (bad URL, key, unreachable)
+  std::string backend, model, mode, approach, scenario, times;
+  bool syntax_checker = false, semantic_checker = false;
+  std::string semantic_note;  ///< why the semantic checker did not run, when it did not
+  std::vector<std::string> commands;
+  conversation messages;  ///< the planning assistant's conversation
+  std::vector<call_record> calls;
+  std::vector<attempt_record> attempts;
+  std::vector<segment_record> segments;  ///< accepted (conversation) / final (one-shot)
+  /// The final result: the accepted segments end to end, or else the last planned one.
+  std::string spec, formula;
+  double dt = 0;
+  Eigen::MatrixXd states;  ///< 6 × samples, all segments; empty for the conventional baseline
+  plan::path path;
+  double robustness = std::numeric_limits<double>::quiet_NaN();  ///< the least over segments
+  bool goal_reaching = false, collision_free = false;
+  std::vector<std::string> task_problems;
+  std::string path_analysis;
+  int llm_calls = 0, syntax_rounds = 0, semantic_rounds = 0, nudges = 0, repairs = 0;
+  double seconds = 0, llm_seconds = 0, planner_seconds = 0;
+  long prompt_tokens = 0, completion_tokens = 0;
+  bool tokens_reported = false;
+
+  /// A satisfied plan that passes both task checks.
+  bool success() const {
+    return status == run_status::satisfied && goal_reaching && collision_free;
+  }
+};
+
+/// The person in conversation mode.
+class person {
+ public:
+  virtual ~person() = default;
+  /// The person's next words; nothing: the session ends.
+  virtual std::optional<std::string> say() = 0;
+  /// Whether the person accepts this planned segment.
+  virtual bool accept(const segment_record& s) = 0;
+};
+
+/// A person at a terminal (or a pipe): `quit`, `exit` or the end of input end the session;
+/// empty lines are skipped; y/yes and n/no answer the acceptance question.
+class stream_person : public person {
+ public:
+  stream_person(std::istream& in, std::ostream& out) : in_(in), out_(out) {}
+  std::optional<std::string> say() override {
+    std::string line;
+    for (;;) {
+      out_ << "you> " << std::flush;
+      if (!std::getline(in_, line)) {
+        out_ << '\n';
+        return std::nullopt;
+      }
+      const std::string t = detail::trim(line);
+      if (t == "quit" || t == "exit") return std::nullopt;
+      if (!t.empty()) return t;
+    }
+  }
+  bool accept(const segment_record&) override {
+    std::string line;
+    for (;;) {
+      out_ << "accept this path? [y/n] " << std::flush;
+      if (!std::getline(in_, line)) return false;
+      std::string t = detail::trim(line);
+      for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (t == "y" || t == "yes") return true;
+      if (t == "n" || t == "no") return false;
+    }
+  }
+
+ private:
+  std::istream& in_;
+  std::ostream& out_;
+};
+
+namespace detail {
+
+inline std::string caret_line(std::string_view text, int line, int column) {
+  std::size_t b = 0;
+  for (int l = 1; l < line && b < text.size(); ++l) {
+    const std::size_t nl = text.find('\n', b);
+    if (nl == std::string_view::npos) return {};
+    b = nl + 1;
+  }
+  std::size_t e = text.find('\n', b);
+  if (e == std::string_view::npos) e = text.size();
+  std::string shown(text.substr(b, e - b)), marks;
+  int col = 1;
+  for (std::size_t i = 0; i < shown.size() && col < column; ++i)
+    if ((static_cast<unsigned char>(shown[i]) & 0xC0) != 0x80) {
+      marks += shown[i] == '\t' ? '\t' : ' ';
+      ++col;
+    }
+  return "  " + shown + "\n  " + marks + "^\n";
+}
+
+inline std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+inline std::string point(const Eigen::MatrixXd& st, Eigen::Index row0, Eigen::Index k) {
+  return "(" + fmt(st(row0, k)) + ", " + fmt(st(row0 + 1, k)) + ", " + fmt(st(row0 + 2, k)) + ")";
+}
+
+/// One run of the loops: the state that run() and converse() share.
+class session {
+ public:
+  session(const run_config& c, backend& b, const plan::scenario& s, std::string mode)
+      : c_(c), b_(b), s_(s), t0_(std::chrono::steady_clock::now()) {
+    r_.backend = b.name();
+    r_.model = b.has_model() ? c.chat.model : "";
+    r_.mode = std::move(mode);
+    r_.approach = c.approach == approach::vernacopter ? "vernacopter" : "conventional";
+    r_.scenario = s.name;
+    r_.times = c.times == time_unit::seconds ? "seconds" : "steps";
+    r_.syntax_checker = c.syntax_checker;
+    r_.semantic_checker = c.semantic_checker;
+    r_.dt = s.dt;
+    if (c.semantic_checker && !b.has_model())
+      r_.semantic_note =
+          "skipped: the " + b.name() +
+          " backend has no model to judge the path; the independent robustness check and the "
+          "task checks stand";
+  }
+
+  run_record& record() { return r_; }
+
+  // ---- one-shot -----------------------------------------------------------------------------
+
+  void one_shot(std::string_view command) {
+    r_.commands.emplace_back(command);
+    const std::string& prompt = c_.approach == approach::conventional
+                                    ? c_.prompts.conventional
+                                    : c_.prompts.planner_one_shot;
+    r_.messages.push_back(system_message(fill(prompt, prompt_values(s_))));
+    r_.messages.push_back(person_message(std::string(command)));
+    show("command: " + std::string(command) + "\n");
+    outcome o;
+    if (auto spec = ask_for_spec())
+      o = pursue(s_, std::string(command), *spec, 0);
+    else
+      o = {run_status::no_spec, no_spec_reason_, std::nullopt};
+    finish(o, false);
+  }
+
+  // ---- conversation -------------------------------------------------------------------------
+
+  void talk(person& p) {
+    r_.messages.push_back(system_message(fill(c_.approach == approach::conventional
+                                                  ? c_.prompts.conventional
+                                                  : c_.prompts.planner_conversation,
+                                              prompt_values(s_))));
+    plan::scenario seg = s_;
+    std::string command;  // the person's words since the last accepted segment
+    std::optional<outcome> last;
+    bool person_rejected = false;
+    double offset = 0;
+    for (;;) {
+      std::optional<std::string> words = p.say();
+      if (!words) break;
+      r_.commands.push_back(*words);
+      command += (command.empty() ? "" : "\n") + *words;
+      r_.messages.push_back(person_message(*words));
+      const chat_reply reply = chat(purpose::planner, r_.messages);
+      r_.messages.push_back(assistant_message(reply.text));
+      std::string spec;
+      try {
+        spec = extract(reply.text);
+      } catch (const extract_error&) {
+        show("assistant: " + reply.text + "\n");
+        continue;  // a question or an explanation: the person answers
+      }
+      show("assistant: " + reasoning_of(reply.text) + "\n");
+      const int index = static_cast<int>(r_.segments.size());
+      outcome o = pursue(seg, command, spec, index);
+      last = o;
+      person_rejected = false;
+      if (o.status != run_status::satisfied) {
+        r_.messages.push_back(feedback_message(
+            "The planner could not use that: " + o.reason +
+            "\nWait for the person; they may rephrase or add to the command."));
+        show("status: " + std::string(to_string(o.status)) + ": " + o.reason + "\n");
+        continue;
+      }
+      o.seg->time_offset = offset;
+      show("path:\n" + o.seg->analysis + o.seg->tasks.text());
+      if (!p.accept(*o.seg)) {
+        person_rejected = true;
+        r_.messages.push_back(feedback_message(
+            "The person did not accept this path. Wait for them to say what to change."));
+        continue;
+      }
+      o.seg->accepted = true;
+      offset += seg.steps() * seg.dt;
+      // The next segment starts where this one ends, velocity included.
+      const auto& st = o.seg->states;
+      if (st.cols() > 0) {
+        const Eigen::Index k = st.cols() - 1;
+        seg.start = {st(0, k), st(1, k), st(2, k)};
+        for (std::size_t i = 0; i < 3; ++i)
+          seg.start_velocity[i] =
+              std::clamp(st(static_cast<Eigen::Index>(3 + i), k), -seg.max_speed, seg.max_speed);
+      } else if (!o.seg->path.empty()) {
+        seg.start = o.seg->path.back().p;
+        seg.start_velocity = {0, 0, 0};
+      }
+      r_.segments.push_back(*o.seg);
+      r_.messages.push_back(feedback_message(
+          "The person accepted this path as segment " + std::to_string(index + 1) +
+          ". The drone is now at " + prompt_triple(seg.start) + " moving at " +
+          prompt_triple(seg.start_velocity) +
+          " m/s. The next segment starts there and lasts " +
+          detail::prompt_number(seg.steps() * seg.dt) +
+          " s again. Wait for the person's next command."));
+      show("segment " + std::to_string(index + 1) + " accepted; the next one starts at " +
+           prompt_triple(seg.start) + "\n");
+      command.clear();
+      last.reset();
+    }
+    if (!r_.segments.empty()) {
+      finish_segments();
+      return;
+    }
+    if (!last) {
+      finish({run_status::no_spec, "the conversation ended without a specification", {}}, false);
+      return;
+    }
+    if (last->status == run_status::satisfied && person_rejected)
+      finish({run_status::rejected, "the person did not accept the last path", last->seg}, false);
+    else
+      finish(*last, false);
+  }
+
+  /// Ends the record: counts, timings.
+  void close() {
+    r_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+  void fail(run_status st, std::string reason, bool backend_failed) {
+    r_.status = st;
+    r_.reason = std::move(reason);
+    r_.backend_failed = backend_failed;
+    show("status: " + std::string(to_string(st)) + ": " + r_.reason + "\n");
+  }
+
+ private:
+  struct outcome {
+    run_status status = run_status::error;
+    std::string reason;
+    std::optional<segment_record> seg;
+  };
+
+  static std::string prompt_triple(const std::array<double, 3>& p) { return detail::triple(p); }
+
+  void show(const std::string& text) const {
+    if (c_.log) *c_.log << text << std::flush;
+  }
+
+  chat_reply chat(purpose p, const conversation& messages) {
+    const chat_reply reply = b_.chat(p, messages, c_.chat);
+    ++r_.llm_calls;
+    r_.llm_seconds += reply.seconds;
+    if (reply.prompt_tokens || reply.completion_tokens) r_.tokens_reported = true;
+    r_.prompt_tokens += reply.prompt_tokens.value_or(0);
+    r_.completion_tokens += reply.completion_tokens.value_or(0);
+    r_.calls.push_back({p, static_cast<int>(r_.segments.size()), reply.text, reply.seconds,
+                        reply.tries, reply.prompt_tokens, reply.completion_tokens, reply.note});
+    return reply;
+  }
+
+  std::string extract(const std::string& reply) const {
+    return c_.approach == approach::conventional ? extract_waypoints(reply)
+                                                 : extract_spec(reply).spec;
+  }
+  static std::string reasoning_of(const std::string& reply) {
+    try {
+      const auto e = extract_spec(reply);
+      return e.reasoning.empty() ? "<" + e.spec + ">" : e.reasoning + "\n<" + e.spec + ">";
+    } catch (const extract_error&) {
+      return reply;
+    }
+  }
+
+  /// Replies until one holds a spec, nudging; nothing when none does.
+  std::optional<std::string> ask_for_spec() {
+    for (;;) {
+      const chat_reply reply = chat(purpose::planner, r_.messages);
+      r_.messages.push_back(assistant_message(reply.text));
+      try {
+        std::string spec = extract(reply.text);
+        show("assistant: " + reasoning_of(reply.text) + "\n");
+        return spec;
+      } catch (const extract_error& e) {
+        show("assistant: " + reply.text + "\n");
+        if (reply.refused) {
+          no_spec_reason_ = "the " + b_.name() + " backend declined: " + detail::trim(reply.text);
+          return std::nullopt;
+        }
+        if (r_.nudges >= c_.max_nudges) {
+          no_spec_reason_ = "no reply held a specification (" + std::to_string(r_.nudges) +
+                            " nudges): " + e.what();
+          return std::nullopt;
+        }
+        ++r_.nudges;
+        r_.messages.push_back(feedback_message(
+            std::string(e.what()) + ". Reply with the complete " +
+            (c_.approach == approach::conventional ? "waypoint lists" : "formula") +
+            " between < and >."));
+      }
+    }
+  }
+
+  stl::parse_options parse_options(const plan::scenario& seg) const {
+    stl::parse_options po;
+    po.seconds = c_.times == time_unit::seconds;
+    po.dt = seg.dt;
+    po.horizon = seg.steps();
+    return po;
+  }
+
+  /// A planned segment that satisfies its spec, or why there is none.
+  struct realized {
+    run_status status = run_status::error;
+    std::string reason;
+    segment_record seg;
+  };
+
+  /// Loop 2 for one spec: parse, repair, plan; the syntax checker's rounds.
+  realized realize(const plan::scenario& seg, const std::string& command, std::string text,
+                   int index) {
+    const bool model_rounds = c_.syntax_checker && b_.has_model();
+    const stl::scene scene = seg.scene();
+    const stl::parse_options po = parse_options(seg);
+    std::string source = "planner";
+    int rounds = 0, repairs = 0;
+    for (;;) {
+      attempt_record a;
+      a.segment = index;
+      a.source = source;
+      a.spec = text;
+      std::string facts;
+      run_status failure = run_status::invalid_spec;
+      if (c_.approach == approach::conventional) {
+        try {
+          auto points = parse_waypoints(text);
+          realized out;
+          out.status = run_status::satisfied;
+          out.seg.index = index;
+          out.seg.command = command;
+          out.seg.spec = text;
+          out.seg.start = seg.start;
+          out.seg.start_velocity = seg.start_velocity;
+          out.seg.path = waypoint_path(std::move(points), seg);
+          a.formula = text;
+          a.planner_status = "waypoints";
+          r_.attempts.push_back(a);
+          return out;
+        } catch (const waypoint_error& e) {
+          a.error = e.what();
+          r_.attempts.push_back(a);
+          if (!c_.syntax_checker || rounds >= c_.syntax_rounds)
+            return {run_status::invalid_spec, std::string("the waypoints cannot be read: ") + e.what(), {}};
+          // The baseline has no separate syntax checker: the planner hears the error.
+          ++rounds;
+          ++r_.syntax_rounds;
+          r_.messages.push_back(feedback_message(
+              std::string("Your waypoints cannot be read: ") + e.what() +
+              ". Reply with three lists [[x...], [y...], [z...]] of equal length between < and >."));
+          const chat_reply reply = chat(purpose::planner, r_.messages);
+          r_.messages.push_back(assistant_message(reply.text));
+          try {
+            text = extract_waypoints(reply.text);
+          } catch (const extract_error&) {
+          }
+          source = "planner";
+          continue;
+        }
+      }
+      stl::formula f;
+      try {
+        f = stl::parse(text, scene, po);
+      } catch (const stl::parse_error& e) {
+        a.error = e.what();
+        if (c_.syntax_checker && repairs < 32)
+          if (auto rep = repair_spec(text, e, seg, po)) {
+            a.repair = rep->description;
+            r_.attempts.push_back(a);
+            show("repaired: " + rep->description + "\n");
+            ++repairs;
+            ++r_.repairs;
+            text = rep->text;
+            source = "repair";
+            continue;
+          }
+        r_.attempts.push_back(a);
+        show("spec error: " + std::string(e.what()) + "\n");
+        facts = "It cannot be read: " + std::string(e.what()) + "\n" +
+                caret_line(text, e.line(), e.column()) + "Expected there: " + e.expected() + ".";
+        if (!model_rounds || rounds >= c_.syntax_rounds)
+          return {run_status::invalid_spec, e.what(), {}};
+      }
+      if (facts.empty()) {
+        a.formula = stl::to_string(f, scene);
+        show("spec: " + a.formula + "\n");
+        plan::options po2 = c_.planner;
+        const plan::result pr = plan::solve(seg, f, po2);
+        a.planner_status = std::string(plan::to_string(pr.status));
+        a.message = pr.message;
+        a.robustness = pr.robustness;
+        a.planner_seconds = pr.stats.seconds;
+        r_.planner_seconds += pr.stats.seconds;
+        r_.attempts.push_back(a);
+        show("planner: " + a.planner_status +
+             (pr.status == plan::status::satisfied ? ", robustness " + fmt(pr.robustness)
+                                                   : ": " + pr.message) +
+             "\n");
+        switch (pr.status) {
+          case plan::status::satisfied: {
+            realized out;
+            out.status = run_status::satisfied;
+            segment_record& s = out.seg;
+            s.index = index;
+            s.command = command;
+            s.spec = text;
+            s.formula = a.formula;
+            s.start = seg.start;
+            s.start_velocity = seg.start_velocity;
+            s.states = pr.states;
+            s.path = pr.path();
+            s.robustness = pr.robustness;
+            return out;
+          }
+          case plan::status::infeasible:
+            failure = run_status::infeasible;
+            facts = "The planner found that no flight satisfies it.\n" + pr.message;
+            break;
+          case plan::status::invalid_spec:
+            failure = run_status::invalid_spec;
+            facts = "The planner cannot use it: " + pr.message;
+            break;
+          case plan::status::limit:
+            return {run_status::limit, pr.message, {}};
+          case plan::status::unverified:
+          case plan::status::error:
+            return {run_status::error, "planner: " + pr.message, {}};
+        }
+        if (!model_rounds || rounds >= c_.syntax_rounds) return {failure, pr.message, {}};
+      }
+      // The model's round: the spec and the facts to the syntax checker.
+      ++rounds;
+      ++r_.syntax_rounds;
+      conversation m{system_message(fill(c_.prompts.syntax_checker, prompt_values(seg))),
+                     feedback_message("The person's command:\n" + command +
+                                      "\n\nThe formula:\n<" + text + ">\n\n" + facts)};
+      const chat_reply reply = chat(purpose::syntax_checker, m);
+      show("syntax checker: " + reply.text + "\n");
+      try {
+        text = extract_spec(reply.text).spec;
+      } catch (const extract_error&) {
+        // The round is spent; the same text fails again and uses the next one.
+      }
+      source = "syntax_checker";
+    }
+  }
+
+  /// Fills in the analysis and the task checks of a planned segment.
+  void describe(segment_record& s, const plan::scenario& seg) const {
+    s.analysis = plan::analyze_path(s.path, seg).text();
+    s.tasks = plan::check_tasks(s.path, seg);
+  }
+
+  /// Loops 2 and 3 from a reply's spec: realize it, judge it, and on a rejection ask the
+  /// planning assistant again.
+  outcome pursue(const plan::scenario& seg, const std::string& command, std::string spec,
+                 int index) {
+    int rounds = 0;
+    std::optional<segment_record> last_planned;
+    for (;;) {
+      realized z = realize(seg, command, spec, index);
+      if (z.status != run_status::satisfied) return {z.status, z.reason, last_planned};
+      describe(z.seg, seg);
+      last_planned = z.seg;
+      if (!c_.semantic_checker) return {run_status::satisfied, "", z.seg};
+      if (!b_.has_model()) {
+        z.seg.verdict = "skipped";
+        r_.attempts.back().verdict = "skipped";
+        return {run_status::satisfied, "", z.seg};
+      }
+      ++rounds;
+      ++r_.semantic_rounds;
+      const std::string shown_spec =
+          c_.approach == approach::conventional ? z.seg.spec : z.seg.formula;
+      conversation m{
+          system_message(fill(c_.prompts.semantic_checker, prompt_values(seg))),
+          feedback_message("The person's command:\n" + command + "\n\nThe " +
+                           (c_.approach == approach::conventional ? "waypoints"
+                                                                  : "STL formula") +
+                           " it was planned from:\n" + shown_spec +
+                           "\n\nThe planned flight:\n" + z.seg.analysis)};
+      const chat_reply reply = chat(purpose::semantic_checker, m);
+      const verdict v = parse_verdict(reply.text);
+      z.seg.verdict = std::string(to_string(v.value));
+      r_.attempts.back().verdict = z.seg.verdict;
+      r_.attempts.back().verdict_text = v.reasoning;
+      show("semantic checker: " + z.seg.verdict + (reply.note.empty() ? "" : " (" + reply.note + ")") +
+           (v.reasoning.empty() ? "" : ": " + v.reasoning) + "\n");
+      last_planned = z.seg;
+      if (v.accepted()) return {run_status::satisfied, "", z.seg};
+      const std::string why =
+          v.value == verdict::kind::no_verdict
+              ? "the checker gave no clear verdict (counted as a rejection): " + v.reasoning
+              : v.reasoning;
+      if (rounds >= c_.semantic_rounds)
+        return {run_status::rejected,
+                "the semantic checker rejected " + std::to_string(rounds) +
+                    (rounds == 1 ? " path" : " paths") + "; last: " + why,
+                last_planned};
+      r_.messages.push_back(feedback_message(
+          "The flight planned from your " +
+          std::string(c_.approach == approach::conventional ? "waypoints" : "formula") + " <" +
+          shown_spec + "> was checked against the command and rejected:\n" + why +
+          "\nReply with a new " +
+          (c_.approach == approach::conventional ? "waypoint list" : "formula") +
+          " that fixes this, between < and >."));
+      auto next = ask_for_spec();
+      if (!next) return {run_status::no_spec, no_spec_reason_, last_planned};
+      spec = *next;
+    }
+  }
+
+  /// The record's final fields from one outcome (one-shot, or a conversation without an
+  /// accepted segment).
+  void finish(const outcome& o, bool) {
+    r_.status = o.status;
+    r_.reason = o.reason;
+    if (o.seg) {
+      segment_record s = *o.seg;
+      if (o.status == run_status::satisfied) {
+        s.accepted = true;
+        r_.segments.push_back(s);
+      }
+      adopt({s});
+    }
+    show("status: " + std::string(to_string(r_.status)) +
+         (r_.reason.empty() ? "" : ": " + r_.reason) + "\n");
+  }
+
+  void finish_segments() {
+    r_.status = run_status::satisfied;
+    r_.reason.clear();
+    adopt(r_.segments);
+    show("status: satisfied, " + std::to_string(r_.segments.size()) + " segment" +
+         (r_.segments.size() == 1 ? "" : "s") + "\n");
+  }
+
+  /// The final path, states, spec and checks from segments end to end.
+  void adopt(const std::vector<segment_record>& segs) {
+    plan::path all;
+    Eigen::MatrixXd states;
+    double rho = std::numeric_limits<double>::infinity();
+    std::string spec, formula;
+    double offset = 0;
+    for (const auto& s : segs) {
+      for (std::size_t i = all.empty() ? 0 : 1; i < s.path.size(); ++i)
+        all.push_back({s.path[i].t + offset, s.path[i].p});
+      offset = all.empty() ? 0 : all.back().t;
+      if (s.states.cols() > 0) {
+        const Eigen::Index skip = states.cols() > 0 ? 1 : 0;
+        Eigen::MatrixXd grown(6, states.cols() + s.states.cols() - skip);
+        if (states.cols() > 0) grown.leftCols(states.cols()) = states;
+        grown.rightCols(s.states.cols() - skip) = s.states.rightCols(s.states.cols() - skip);
+        states = std::move(grown);
+      }
+      if (!std::isnan(s.robustness)) rho = std::min(rho, s.robustness);
+      spec += (spec.empty() ? "" : "\n") + s.spec;
+      formula += (formula.empty() ? "" : "\n") + s.formula;
+    }
+    r_.path = std::move(all);
+    r_.states = std::move(states);
+    r_.robustness = std::isinf(rho) ? std::numeric_limits<double>::quiet_NaN() : rho;
+    r_.spec = spec;
+    r_.formula = formula;
+    if (!r_.path.empty()) {
+      const plan::task_report t = plan::check_tasks(r_.path, s_);
+      r_.goal_reaching = t.goal_reaching;
+      r_.collision_free = t.collision_free;
+      r_.task_problems = t.problems;
+      r_.path_analysis = plan::analyze_path(r_.path, s_).text();
+    }
+  }
+
+  const run_config& c_;
+  backend& b_;
+  const plan::scenario& s_;
+  run_record r_;
+  std::chrono::steady_clock::time_point t0_;
+  std::string no_spec_reason_;
+};
+
+template <class Body>
+run_record guarded(session& s, Body&& body) {
+  try {
+    body();
+  } catch (const transcript_exhausted& e) {
+    s.fail(run_status::transcript_exhausted, e.what(), false);
+  } catch (const backend_error& e) {
+    s.fail(run_status::error, std::string("backend: ") + e.what(), true);
+  } catch (const prompt_error& e) {
+    s.fail(run_status::error, e.what(), false);
+  } catch (const std::exception& e) {
+    s.fail(run_status::error, e.what(), false);
+  }
+  s.close();
+  return std::move(s.record());
+}
+
+}  // namespace detail
+
+/// One-shot: plans `command` in scenario `s` through the loops (see the file comment).
+/// Never throws for what a backend, a model or the planner does: the record's status and
+/// reason say what happened.
+inline run_record run(const run_config& c, backend& b, const plan::scenario& s,
+                      std::string_view command) {
+  detail::session ses(c, b, s, "one_shot");
+  return detail::guarded(ses, [&] { ses.one_shot(command); });
+}
+
+/// Conversation mode with `p` (see the file comment).
+inline run_record converse(const run_config& c, backend& b, const plan::scenario& s, person& p) {
+  detail::session ses(c, b, s, "conversation");
+  return detail::guarded(ses, [&] { ses.talk(p); });
+}
+
+}  // namespace vernacopter::agent

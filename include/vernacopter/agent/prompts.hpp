@@ -1,0 +1,182 @@
+#pragma once
+/// \file
+/// The prompts: one text file per role under share/vernacopter/prompts/ (installed to
+/// <prefix>/share/vernacopter/prompts), read at run time so that they can be edited or
+/// replaced (`vernacopter plan --prompts DIR`), with `{{placeholders}}` filled from the
+/// scenario.
+///
+///     agent::prompt_set p = agent::load_prompts(dir);
+///     std::string system = agent::fill(p.planner_one_shot, agent::prompt_values(scenario));
+///
+/// Files: planner_one_shot.txt, planner_conversation.txt, syntax_checker.txt,
+/// semantic_checker.txt, conventional.txt. Placeholders (an unknown one is an error, so a
+/// typo in a prompt never reaches a model):
+///
+///     {{scenario}}          the scenario's title
+///     {{objects}}           one line per object: "- goal (goal): x 4 to 5, y 4 to 5, z 4 to 5"
+///     {{horizon_seconds}}   T, {{steps}} N = floor(T / dt), {{dt}} seconds per step
+///     {{start}}             the start position "(x, y, z)", {{start_velocity}} likewise
+///     {{max_speed}}, {{max_acceleration}}   per axis
+///     {{workspace}}         "x -5 to 5, y -5 to 5, z 0 to 5"
+///     {{example_command}}, {{example_spec}}, {{example_waypoints}}   a worked example built
+///                           from this scene's own objects
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "../plan/scenario.hpp"
+
+namespace vernacopter::agent {
+
+class prompt_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct prompt_set {
+  std::filesystem::path dir;
+  std::string planner_one_shot, planner_conversation, syntax_checker, semantic_checker,
+      conventional;
+};
+
+inline constexpr const char* prompt_files[] = {"planner_one_shot.txt", "planner_conversation.txt",
+                                               "syntax_checker.txt", "semantic_checker.txt",
+                                               "conventional.txt"};
+
+inline prompt_set load_prompts(const std::filesystem::path& dir) {
+  prompt_set p;
+  p.dir = dir;
+  std::string* slots[] = {&p.planner_one_shot, &p.planner_conversation, &p.syntax_checker,
+                          &p.semantic_checker, &p.conventional};
+  for (std::size_t i = 0; i < std::size(prompt_files); ++i) {
+    const auto file = dir / prompt_files[i];
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw prompt_error(file.string() + ": cannot read the prompt file");
+    std::ostringstream s;
+    s << in.rdbuf();
+    *slots[i] = s.str();
+    if (slots[i]->find_first_not_of(" \t\r\n") == std::string::npos)
+      throw prompt_error(file.string() + ": the prompt is empty");
+  }
+  return p;
+}
+
+namespace detail {
+
+/// Numbers as a person writes them: 0.7, 24.5, -3, 1e+06 only when needed.
+inline std::string prompt_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  std::string s = buf;
+  return s == "-0" ? "0" : s;
+}
+
+inline std::string ranges(const stl::box& b) {
+  return "x " + prompt_number(b.xmin) + " to " + prompt_number(b.xmax) + ", y " +
+         prompt_number(b.ymin) + " to " + prompt_number(b.ymax) + ", z " + prompt_number(b.zmin) +
+         " to " + prompt_number(b.zmax);
+}
+
+inline std::string triple(const std::array<double, 3>& p) {
+  return "(" + prompt_number(p[0]) + ", " + prompt_number(p[1]) + ", " + prompt_number(p[2]) + ")";
+}
+
+}  // namespace detail
+
+using prompt_values_map = std::map<std::string, std::string, std::less<>>;
+
+/// The placeholder values for scenario `s` (see the file comment).
+inline prompt_values_map prompt_values(const plan::scenario& s) {
+  prompt_values_map v;
+  v["scenario"] = s.title.empty() ? s.name : s.title;
+  std::string objects;
+  for (const auto& o : s.objects)
+    objects += "- " + o.name + " (" + std::string(plan::to_string(o.role)) +
+               "): " + detail::ranges(o.box) + "\n";
+  if (!objects.empty()) objects.pop_back();
+  v["objects"] = objects.empty() ? "(no objects)" : objects;
+  const double T = s.steps() * s.dt;  // the last sample's time
+  v["horizon_seconds"] = detail::prompt_number(T);
+  v["steps"] = std::to_string(s.steps());
+  v["dt"] = detail::prompt_number(s.dt);
+  v["start"] = detail::triple(s.start);
+  v["start_velocity"] = detail::triple(s.start_velocity);
+  v["max_speed"] = detail::prompt_number(s.max_speed);
+  v["max_acceleration"] = detail::prompt_number(s.max_acceleration);
+  v["workspace"] = detail::ranges(s.workspace);
+
+  // A worked example from the scene's own names: reach something, avoid something else.
+  const plan::object* target = nullptr;
+  for (plan::role r : {plan::role::goal, plan::role::key, plan::role::door})
+    if (!target)
+      if (auto w = s.with_role(r); !w.empty()) target = w.front();
+  if (!target && !s.objects.empty()) target = &s.objects.front();
+  const plan::object* avoid = nullptr;
+  if (auto w = s.with_role(plan::role::obstacle); !w.empty()) avoid = w.front();
+  const std::string t = detail::prompt_number(T), half = detail::prompt_number(s.steps() / 2 * s.dt);
+  if (target) {
+    std::string cmd = "Get to the " + target->name + " within " + half + " seconds";
+    std::string spec = "F[0s, " + half + "s] inside(" + target->name + ")";
+    if (avoid) {
+      cmd += " and never touch " + avoid->name;
+      spec += " & G[0s, " + t + "s] outside(" + avoid->name + ")";
+    }
+    v["example_command"] = cmd + ".";
+    v["example_spec"] = spec;
+    const auto& b = target->box;
+    const std::array<double, 3> c{(b.xmin + b.xmax) / 2, (b.ymin + b.ymax) / 2,
+                                  (b.zmin + b.zmax) / 2};
+    auto list = [](double a, double m, double z) {
+      return "[" + detail::prompt_number(a) + ", " + detail::prompt_number(m) + ", " +
+             detail::prompt_number(z) + "]";
+    };
+    v["example_waypoints"] = "[" + list(s.start[0], (s.start[0] + c[0]) / 2, c[0]) + ", " +
+                             list(s.start[1], (s.start[1] + c[1]) / 2, c[1]) + ", " +
+                             list(s.start[2], (s.start[2] + c[2]) / 2, c[2]) + "]";
+  } else {
+    v["example_command"] = "Stay above half a metre the whole time.";
+    v["example_spec"] = "G[0s, " + t + "s] z >= 0.5";
+    v["example_waypoints"] = "[[" + detail::prompt_number(s.start[0]) + "], [" +
+                             detail::prompt_number(s.start[1]) + "], [" +
+                             detail::prompt_number(s.start[2]) + "]]";
+  }
+  return v;
+}
+
+/// `text` with every `{{name}}` replaced by its value; prompt_error for an unknown name or an
+/// unclosed `{{`.
+inline std::string fill(std::string_view text, const prompt_values_map& values) {
+  std::string out;
+  out.reserve(text.size() + 512);
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t open = text.find("{{", i);
+    if (open == std::string_view::npos) {
+      out.append(text.substr(i));
+      break;
+    }
+    out.append(text.substr(i, open - i));
+    const std::size_t close = text.find("}}", open + 2);
+    if (close == std::string_view::npos)
+      throw prompt_error("prompt: '{{' at byte " + std::to_string(open) + " is never closed");
+    std::string_view key = text.substr(open + 2, close - open - 2);
+    while (!key.empty() && key.front() == ' ') key.remove_prefix(1);
+    while (!key.empty() && key.back() == ' ') key.remove_suffix(1);
+    const auto it = values.find(key);
+    if (it == values.end()) {
+      std::string known;
+      for (const auto& [k, _] : values) known += (known.empty() ? "" : ", ") + k;
+      throw prompt_error("prompt: unknown placeholder {{" + std::string(key) + "}} (known: " +
+                         known + ")");
+    }
+    out += it->second;
+    i = close + 2;
+  }
+  return out;
+}
+
+}  // namespace vernacopter::agent

@@ -1,0 +1,325 @@
+// `vernacopter plan`: a command in words to a verified flight, through the VernaCopter loops
+// (agent/loop.hpp) over a chat backend: one-shot with --one-shot, else the conversation REPL.
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vernacopter/agent/loop.hpp>
+#include <vernacopter/agent/record.hpp>
+#include <vernacopter/agent/replay.hpp>
+#include <vernacopter/agent/replay_person.hpp>
+#include <vernacopter/plan/planner.hpp>
+#include <vernacopter/viz/svg.hpp>
+#ifdef VERNACOPTER_AGENT_HTTP
+#include <vernacopter/agent/openai.hpp>
+#endif
+#if __has_include(<vernacopter/agent/offline.hpp>)
+#include <vernacopter/agent/offline_backend.hpp>
+#define VERNACOPTER_HAVE_OFFLINE 1
+#endif
+
+#include "args.hpp"
+#include "command.hpp"
+#include "prompt_dirs.hpp"
+#include "spec_input.hpp"
+
+namespace {
+
+namespace cli = vernacopter::cli;
+namespace plan = vernacopter::plan;
+namespace agent = vernacopter::agent;
+namespace viz = vernacopter::viz;
+
+constexpr const char* help_text =
+    R"(usage: vernacopter plan --scenario NAME_OR_FILE [--one-shot TEXT] [options]
+
+Plans a drone flight from a command in words. A planning assistant (a chat model, a recorded
+transcript or the offline translator) turns the command into a Signal Temporal Logic
+specification; the syntax checker repairs what does not parse or cannot be planned (simple
+repairs first, then the model, with the precise error); the planner finds a verified path;
+the semantic checker compares the path, described in words, with the command, and sends a
+rejection back to the assistant. Without --one-shot it is a conversation on the terminal:
+type to the assistant, accept or reject each planned path (y/n), `quit` to end; an accepted
+segment is kept and the next one starts where it ends.
+
+options:
+  --scenario S         a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file
+                       (with --backend replay: defaults to the recording's)
+  --one-shot TEXT      plan this command once, without a conversation
+  --backend B          offline, openai or replay; default openai when OPENAI_BASE_URL or
+                       OPENAI_API_KEY is set, otherwise offline (the choice is printed)
+  --base-url U         OpenAI-compatible server (default $OPENAI_BASE_URL, else
+                       https://api.openai.com/v1); the key is $OPENAI_API_KEY (optional)
+  --model M            model name (default gpt-4o)
+  --temperature T      sampling temperature (default 0.3)
+  --seed N             sampling seed, for servers that honour it
+  --max-tokens N       reply length limit
+  --timeout S          seconds per HTTP request (default 120); failed requests are retried
+                       (429, 5xx, network errors) up to 5 tries
+  --replay FILE        transcript file (JSON lines, as ../shared/corpus) for --backend replay
+  --replay-index K     which transcript of the file (default 0)
+  --checkers C         none, syntax, semantic or both (default both; with --backend replay the
+                       recording's own)
+  --approach A         vernacopter (STL, default) or conventional (the model lists waypoints)
+  --syntax-rounds N    model rounds of the syntax checker (default 5)
+  --semantic-rounds N  rounds of the semantic checker before `rejected` (default 5)
+  --max-nudges N       nudges for a reply without a specification (default 10)
+  --times U            how bare numbers in specifications read: seconds (default; our prompts
+                       ask for seconds) or steps (default for replay and offline)
+  --prompts DIR        prompt files (default: the installed share/vernacopter/prompts)
+  --time-limit S       planner seconds per specification (default 10)
+  --first-plan         stop each planning at its first verified plan (then polish it)
+  --transcript-out F   append the run's record to F (JSON lines; replayable)
+  --svg F              plot the final path (top and side views)
+  --json               print one JSON object (progress goes to standard error)
+  --quiet              no progress, only the summary
+  --help               this text
+
+JSON fields: status (satisfied, infeasible, invalid_spec, limit, rejected, no_spec,
+transcript_exhausted, error), reason, success, spec, formula, robustness, goal_reaching,
+collision_free, task_problems, llm_calls, syntax_rounds, semantic_rounds, nudges, repairs,
+seconds, llm_seconds, planner_seconds, backend, model, mode, approach, scenario, times,
+semantic_note, commands, path_analysis, dt, waypoints ([t, x, y, z]), velocities, segments,
+attempts, tokens.
+
+exit status: 0 a satisfied plan that is goal-reaching and collision-free; 1 a run that ends
+without one; 2 bad usage, an unreadable scenario, prompt or transcript, or a backend that
+cannot be used (bad URL, refused key, unreachable after retries), with the reason on stderr.
+)";
+
+int run(std::span<const std::string> argv) {
+  cli::args a(argv, {"--json", "--help", "--first-plan", "--quiet"},
+              {"--scenario", "--one-shot", "--backend", "--base-url", "--model", "--temperature",
+               "--seed", "--max-tokens", "--timeout", "--replay", "--replay-index", "--checkers",
+               "--approach", "--syntax-rounds", "--semantic-rounds", "--max-nudges", "--times",
+               "--prompts", "--time-limit", "--transcript-out", "--svg"});
+  if (a.flag("--help")) {
+    std::cout << help_text;
+    return cli::exit_ok;
+  }
+  auto usage = [](const std::string& why) {
+    std::cerr << "vernacopter plan: " << why << " (see vernacopter plan --help)\n";
+    return cli::exit_usage;
+  };
+  if (!a.positional().empty())
+    return usage("unexpected argument '" + a.positional().front() +
+                 "' (give the command with --one-shot TEXT)");
+  const bool json = a.flag("--json"), quiet = a.flag("--quiet");
+  std::ostream& shown = json ? std::cerr : std::cout;
+
+  // The backend.
+  const bool have_env = std::getenv("OPENAI_BASE_URL") || std::getenv("OPENAI_API_KEY");
+  std::string backend_name;
+  if (auto b = a.value("--backend")) {
+    backend_name = *b;
+  } else {
+    backend_name = a.value("--replay") ? "replay" : have_env ? "openai" : "offline";
+    std::cerr << "vernacopter plan: backend " << backend_name
+              << (backend_name == "replay"   ? " (--replay given)"
+                  : backend_name == "openai" ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
+                                             : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
+              << '\n';
+  }
+  if (backend_name != "offline" && backend_name != "openai" && backend_name != "replay")
+    return usage("--backend must be offline, openai or replay, not '" + backend_name + "'");
+
+  std::optional<agent::transcript> recording;
+  if (backend_name == "replay") {
+    const auto file = a.value("--replay");
+    if (!file) return usage("--backend replay needs --replay FILE");
+    const double k = a.number("--replay-index", 0);
+    if (!(k >= 0) || k != static_cast<double>(static_cast<std::size_t>(k)))
+      return usage("--replay-index must be a whole number >= 0");
+    try {
+      recording = agent::read_transcript(*file, static_cast<std::size_t>(k));
+    } catch (const agent::transcript_error& e) {
+      std::cerr << "vernacopter plan: " << e.what() << '\n';
+      return cli::exit_usage;
+    }
+  } else if (a.value("--replay") || a.value("--replay-index")) {
+    return usage("--replay and --replay-index go with --backend replay");
+  }
+
+  // The scenario.
+  std::string scenario_arg;
+  if (auto s = a.value("--scenario"))
+    scenario_arg = *s;
+  else if (recording && !recording->scenario.empty())
+    scenario_arg = recording->scenario;
+  else
+    return usage("--scenario is required");
+  const auto loaded = cli::load_scenario_arg("plan", scenario_arg);
+  if (!loaded) return cli::exit_usage;
+  const plan::scenario& sc = *loaded;
+
+  // The loop's configuration.
+  agent::run_config cfg;
+  std::string checkers = "both";
+  if (auto c = a.value("--checkers"))
+    checkers = *c;
+  else if (recording)
+    checkers = recording->syntax_checker && recording->semantic_checker ? "both"
+               : recording->syntax_checker                              ? "syntax"
+               : recording->semantic_checker                            ? "semantic"
+                                                                        : "none";
+  if (checkers != "none" && checkers != "syntax" && checkers != "semantic" && checkers != "both")
+    return usage("--checkers must be none, syntax, semantic or both");
+  cfg.syntax_checker = checkers == "syntax" || checkers == "both";
+  cfg.semantic_checker = checkers == "semantic" || checkers == "both";
+  const std::string approach = a.value("--approach").value_or("vernacopter");
+  if (approach != "vernacopter" && approach != "conventional")
+    return usage("--approach must be vernacopter or conventional");
+  cfg.approach =
+      approach == "conventional" ? agent::approach::conventional : agent::approach::vernacopter;
+  auto count = [&](const char* flag, int fallback, int& out) {
+    const double v = a.number(flag, fallback);
+    if (!(v >= 0) || v != static_cast<double>(static_cast<int>(v))) return false;
+    out = static_cast<int>(v);
+    return true;
+  };
+  if (!count("--syntax-rounds", cfg.syntax_rounds, cfg.syntax_rounds) ||
+      !count("--semantic-rounds", cfg.semantic_rounds, cfg.semantic_rounds) ||
+      !count("--max-nudges", cfg.max_nudges, cfg.max_nudges))
+    return usage("--syntax-rounds, --semantic-rounds and --max-nudges take whole numbers >= 0");
+  std::string times = backend_name == "openai" ? "seconds" : "steps";
+  if (recording) times = recording->times;
+  if (auto t = a.value("--times")) times = *t;
+  if (times != "seconds" && times != "steps") return usage("--times must be seconds or steps");
+  cfg.times = times == "seconds" ? agent::time_unit::seconds : agent::time_unit::steps;
+  cfg.chat.model = a.value("--model").value_or(cfg.chat.model);
+  cfg.chat.temperature = a.number("--temperature", cfg.chat.temperature);
+  if (!(cfg.chat.temperature >= 0 && cfg.chat.temperature <= 2))
+    return usage("--temperature must be between 0 and 2");
+  cfg.chat.timeout = a.number("--timeout", cfg.chat.timeout);
+  if (!(cfg.chat.timeout > 0)) return usage("--timeout must be positive");
+  if (a.value("--seed")) cfg.chat.seed = static_cast<long>(a.number("--seed", 0));
+  if (a.value("--max-tokens")) {
+    const double m = a.number("--max-tokens", 0);
+    if (!(m >= 1)) return usage("--max-tokens must be at least 1");
+    cfg.chat.max_tokens = static_cast<int>(m);
+  }
+  cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
+  if (!(cfg.planner.time_limit > 0)) return usage("--time-limit must be positive");
+  cfg.planner.diagnosis_time_limit = std::min(cfg.planner.diagnosis_time_limit, cfg.planner.time_limit);
+  cfg.planner.first_plan_only = a.flag("--first-plan");
+  if (!quiet) cfg.log = &shown;
+
+  // Prompts: every one filled once now, so that a broken prompt file is a usage error.
+  try {
+    cfg.prompts = agent::load_prompts(cli::prompt_dir(a.value("--prompts")));
+    const auto values = agent::prompt_values(sc);
+    for (const std::string* p : {&cfg.prompts.planner_one_shot, &cfg.prompts.planner_conversation,
+                                 &cfg.prompts.syntax_checker, &cfg.prompts.semantic_checker,
+                                 &cfg.prompts.conventional})
+      (void)agent::fill(*p, values);
+  } catch (const agent::prompt_error& e) {
+    std::cerr << "vernacopter plan: " << e.what() << '\n';
+    return cli::exit_usage;
+  }
+
+  std::unique_ptr<agent::backend> backend;
+  agent::replay_backend* replay = nullptr;
+  try {
+    if (backend_name == "replay") {
+      auto r = std::make_unique<agent::replay_backend>(*recording);
+      replay = r.get();
+      backend = std::move(r);
+    } else if (backend_name == "openai") {
+#ifdef VERNACOPTER_AGENT_HTTP
+      agent::openai_config oc = agent::openai_config::from_environment();
+      if (auto u = a.value("--base-url")) oc.base_url = *u;
+      backend = std::make_unique<agent::openai_backend>(oc);
+#else
+      std::cerr << "vernacopter plan: this build has no HTTP backend (configure with "
+                   "-DVERNACOPTER_WITH_HTTP=ON)\n";
+      return cli::exit_usage;
+#endif
+    } else {
+#ifdef VERNACOPTER_HAVE_OFFLINE
+      if (cfg.approach == agent::approach::conventional) {
+        std::cerr << "vernacopter plan: the offline translator writes specifications, not "
+                     "waypoints; use --backend openai or replay for --approach conventional\n";
+        return cli::exit_usage;
+      }
+      backend = std::make_unique<agent::offline_backend>(sc);
+#else
+      std::cerr << "vernacopter plan: this build has no offline translator yet; use --backend "
+                   "openai (a local server such as Ollama will do) or --backend replay\n";
+      return cli::exit_usage;
+#endif
+    }
+  } catch (const agent::backend_error& e) {
+    std::cerr << "vernacopter plan: " << e.what() << '\n';
+    return cli::exit_usage;
+  }
+  if (a.value("--base-url") && backend_name != "openai")
+    return usage("--base-url goes with --backend openai");
+
+  // The run.
+  agent::run_record rec;
+  std::optional<std::string> command = a.value("--one-shot");
+  if (!command && recording && recording->mode != "conversation")
+    command = recording->first_command();
+  if (command) {
+    if (command->find_first_not_of(" \t\r\n") == std::string::npos)
+      return usage("--one-shot needs a command");
+    rec = agent::run(cfg, *backend, sc, *command);
+  } else if (replay) {
+    agent::replay_person person(*replay);
+    rec = agent::converse(cfg, *backend, sc, person);
+  } else {
+    shown << "Conversation with the planning assistant (" << backend->name()
+          << ") in scenario " << sc.name << ". Type a command; `quit` ends.\n";
+    agent::stream_person person(std::cin, shown);
+    cfg.log = &shown;  // the conversation is the point of this mode, even with --quiet
+    rec = agent::converse(cfg, *backend, sc, person);
+  }
+
+  if (rec.backend_failed) std::cerr << "vernacopter plan: " << rec.reason << '\n';
+  int code = rec.backend_failed ? cli::exit_usage : rec.success() ? cli::exit_ok : cli::exit_negative;
+
+  if (auto file = a.value("--transcript-out")) {
+    try {
+      agent::append_transcript(*file, agent::transcript_json(rec));
+    } catch (const std::exception& e) {
+      std::cerr << "vernacopter plan: " << e.what() << '\n';
+      code = cli::exit_usage;
+    }
+  }
+  if (auto svg = a.value("--svg"); svg && !rec.path.empty()) {
+    try {
+      viz::svg_options so;
+      so.title = sc.title + " — " + std::string(agent::to_string(rec.status));
+      viz::write_svg(*svg, sc, {{&rec.path, "plan", "#1f5fbf"}}, so);
+    } catch (const std::exception& e) {
+      std::cerr << "vernacopter plan: " << e.what() << '\n';
+      code = cli::exit_usage;
+    }
+  }
+  if (json) {
+    std::cout << agent::dump(agent::to_json(rec)) << '\n';
+  } else {
+    std::cout << "\nstatus: " << agent::to_string(rec.status)
+              << (rec.reason.empty() ? "" : " (" + rec.reason + ")") << '\n';
+    if (!rec.formula.empty()) std::cout << "spec: " << rec.formula << '\n';
+    if (!std::isnan(rec.robustness)) std::cout << "robustness: " << rec.robustness << '\n';
+    if (!rec.path.empty()) {
+      std::cout << rec.path_analysis << "goal-reaching: " << (rec.goal_reaching ? "yes" : "no")
+                << "\ncollision-free: " << (rec.collision_free ? "yes" : "no") << '\n';
+      for (const auto& p : rec.task_problems) std::cout << "  - " << p << '\n';
+    }
+    if (!rec.semantic_note.empty()) std::cout << "semantic checker " << rec.semantic_note << '\n';
+    std::cout << "backend " << rec.backend << ": " << rec.llm_calls << " calls, "
+              << rec.syntax_rounds << " syntax rounds, " << rec.semantic_rounds
+              << " semantic rounds, " << rec.repairs << " repairs; " << rec.seconds << " s\n";
+  }
+  return code;
+}
+
+const bool registered = cli::register_command(
+    "plan", {"plan a flight from a command in words (planning assistant and checkers)", run});
+
+}  // namespace
