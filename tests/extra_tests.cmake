@@ -143,3 +143,49 @@ if(VERNACOPTER_BUILD_TOOLS)
                        tool_solve_invalid_json tool_solve_unknown_scenario
                        PROPERTIES LABELS "tool;plan")
 endif()
+
+# ---- agent layer (issue 11): backends, loops, `vernacopter plan`, the corpus replay -----------
+# The Boost suites tests/agent/*.cpp are made by the glob above; the HTTP one needs libcurl.
+foreach(t agent_openai agent_loop agent_parts)
+  if(TARGET test_${t} AND TARGET vernacopter_agent)
+    target_link_libraries(test_${t} PRIVATE vernacopter::agent)
+  elseif(TARGET test_${t} AND t STREQUAL "agent_openai")
+    set_target_properties(test_${t} PROPERTIES EXCLUDE_FROM_ALL ON)
+    set_tests_properties(${t} PROPERTIES DISABLED ON)
+  endif()
+endforeach()
+if(TARGET test_agent_openai)
+  set_tests_properties(agent_openai PROPERTIES TIMEOUT 120)
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
+  # `vernacopter plan` against a fake OpenAI-compatible server the script starts itself.
+  if(TARGET vernacopter_agent)
+    foreach(group plan_http plan_faults plan_conversation)
+      add_test(NAME tool_${group}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/plan_cli.py
+                       --tool $<TARGET_FILE:vernacopter_cli> --group ${group}
+                       --work ${CMAKE_CURRENT_BINARY_DIR}/agent_cli)
+      set_tests_properties(tool_${group} PROPERTIES LABELS "tool;agent" TIMEOUT 300)
+    endforeach()
+  endif()
+  # All 67 recorded transcripts through `vernacopter plan --backend replay` (first plans,
+  # short limits): no crash, every run ends with a documented status.
+  set(corpus ${PROJECT_SOURCE_DIR}/../shared/corpus/vernacopter-transcripts.jsonl)
+  add_test(NAME tool_plan_replay_corpus
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/replay_corpus.py
+                   --tool $<TARGET_FILE:vernacopter_cli> --corpus ${corpus}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/agent_replay)
+  set_tests_properties(tool_plan_replay_corpus PROPERTIES LABELS "tool;agent" TIMEOUT 600)
+  if(NOT EXISTS ${corpus})
+    set_tests_properties(tool_plan_replay_corpus PROPERTIES DISABLED ON)
+  endif()
+endif()
+if(TARGET example_agent_loop)
+  # The example agent loop program, with the backend its environment selects: a replay of
+  # a recorded transcript here (no server, no key in CI).
+  add_test(NAME example_agent_loop COMMAND example_agent_loop reach_avoid)
+  set_tests_properties(example_agent_loop PROPERTIES LABELS "example;agent" TIMEOUT 120
+    ENVIRONMENT "VERNACOPTER_REPLAY=${PROJECT_SOURCE_DIR}/../shared/corpus/vernacopter-transcripts.jsonl;VERNACOPTER_REPLAY_INDEX=7;VERNACOPTER_SCENARIO_DIR=${PROJECT_SOURCE_DIR}/share/scenarios;VERNACOPTER_PROMPTS_DIR=${PROJECT_SOURCE_DIR}/share/vernacopter/prompts;OPENAI_BASE_URL=;OPENAI_API_KEY=")
+endif()
+# ---- end agent layer --------------------------------------------------------------------------

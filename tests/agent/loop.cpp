@@ -151,7 +151,7 @@ BOOST_AUTO_TEST_CASE(misspelt_names_are_repaired_without_a_model_call) {
 }
 
 BOOST_AUTO_TEST_CASE(an_ambiguous_name_is_left_to_the_model) {
-  // 'pa' is within 2 edits of 'pad' only... but 'xx' of none: the model must fix it.
+  // 'gxxxl' is 3 edits from every name: the model must fix it.
   scripted b;
   b.replies[purpose::planner] = {"<F[0s, 8s] inside(gxxxl)>"};
   b.replies[purpose::syntax_checker] = {"Renamed the object. <F[0s, 8s] inside(goal)>"};
@@ -161,8 +161,8 @@ BOOST_AUTO_TEST_CASE(an_ambiguous_name_is_left_to_the_model) {
   BOOST_TEST(r.syntax_rounds == 1);
   const std::string& facts = b.seen[1].second[1].content;
   BOOST_TEST(contains(facts, "unknown object 'gxxxl'"));
-  BOOST_TEST(contains(facts, "line 1, column 17"));
-  BOOST_TEST(contains(facts, "\n                  ^\n"));  // the caret under the name
+  BOOST_TEST(contains(facts, "line 1, column 18"));
+  BOOST_TEST(contains(facts, "\n" + std::string(19, ' ') + "^\n"));  // the caret under the name
 }
 
 BOOST_AUTO_TEST_CASE(a_window_end_past_the_horizon_is_clamped) {

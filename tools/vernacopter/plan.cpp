@@ -57,8 +57,10 @@ options:
   --temperature T      sampling temperature (default 0.3)
   --seed N             sampling seed, for servers that honour it
   --max-tokens N       reply length limit
-  --timeout S          seconds per HTTP request (default 120); failed requests are retried
-                       (429, 5xx, network errors) up to 5 tries
+  --timeout S          seconds per HTTP request (default 120)
+  --retries N          HTTP tries per call (default 5): 429, 5xx and network errors are
+                       retried after an exponential backoff with jitter, or the server's
+                       Retry-After; each retry is logged on stderr
   --replay FILE        transcript file (JSON lines, as ../shared/corpus) for --backend replay
   --replay-index K     which transcript of the file (default 0)
   --checkers C         none, syntax, semantic or both (default both; with --backend replay the
@@ -95,7 +97,7 @@ int run(std::span<const std::string> argv) {
               {"--scenario", "--one-shot", "--backend", "--base-url", "--model", "--temperature",
                "--seed", "--max-tokens", "--timeout", "--replay", "--replay-index", "--checkers",
                "--approach", "--syntax-rounds", "--semantic-rounds", "--max-nudges", "--times",
-               "--prompts", "--time-limit", "--transcript-out", "--svg"});
+               "--prompts", "--time-limit", "--transcript-out", "--svg", "--retries"});
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -231,6 +233,10 @@ int run(std::span<const std::string> argv) {
 #ifdef VERNACOPTER_AGENT_HTTP
       agent::openai_config oc = agent::openai_config::from_environment();
       if (auto u = a.value("--base-url")) oc.base_url = *u;
+      const double tries = a.number("--retries", oc.max_tries);
+      if (!(tries >= 1 && tries <= 100) || tries != static_cast<double>(static_cast<int>(tries)))
+        return usage("--retries must be a whole number from 1 to 100");
+      oc.max_tries = static_cast<int>(tries);
       backend = std::make_unique<agent::openai_backend>(oc);
 #else
       std::cerr << "vernacopter plan: this build has no HTTP backend (configure with "

@@ -82,8 +82,17 @@ inline std::string ranges(const stl::box& b) {
          " to " + prompt_number(b.zmax);
 }
 
+/// "(a, b, c)" with an opening text; appended piecewise: g++ 12 warns falsely (-Wrestrict) on
+/// `"(" + std::string`.
+inline std::string listed(const char* open, double a, double b, double c, const char* close) {
+  std::string out(open);
+  out.append(prompt_number(a)).append(", ").append(prompt_number(b)).append(", ");
+  out.append(prompt_number(c)).append(close);
+  return out;
+}
+
 inline std::string triple(const std::array<double, 3>& p) {
-  return "(" + prompt_number(p[0]) + ", " + prompt_number(p[1]) + ", " + prompt_number(p[2]) + ")";
+  return listed("(", p[0], p[1], p[2], ")");
 }
 
 }  // namespace detail
@@ -131,10 +140,7 @@ inline prompt_values_map prompt_values(const plan::scenario& s) {
     const auto& b = target->box;
     const std::array<double, 3> c{(b.xmin + b.xmax) / 2, (b.ymin + b.ymax) / 2,
                                   (b.zmin + b.zmax) / 2};
-    auto list = [](double a, double m, double z) {
-      return "[" + detail::prompt_number(a) + ", " + detail::prompt_number(m) + ", " +
-             detail::prompt_number(z) + "]";
-    };
+    auto list = [](double a, double m, double z) { return detail::listed("[", a, m, z, "]"); };
     v["example_waypoints"] = "[" + list(s.start[0], (s.start[0] + c[0]) / 2, c[0]) + ", " +
                              list(s.start[1], (s.start[1] + c[1]) / 2, c[1]) + ", " +
                              list(s.start[2], (s.start[2] + c[2]) / 2, c[2]) + "]";

@@ -37,8 +37,10 @@ inline std::optional<spec_repair> repair_spec(std::string_view text, const stl::
   if (found.empty() || at + found.size() > text.size() || text.substr(at, found.size()) != found)
     return std::nullopt;
   auto replaced = [&](const std::string& with) {
-    std::string out(text);
-    out.replace(at, found.size(), with);
+    // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on std::string::replace here.
+    std::string out;
+    out.reserve(text.size() + with.size());
+    out.append(text.substr(0, at)).append(with).append(text.substr(at + found.size()));
     return out;
   };
   const std::string& msg = e.message();
