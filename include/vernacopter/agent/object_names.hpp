@@ -65,7 +65,7 @@ inline std::vector<std::string> name_parts(std::string_view name) {
 inline std::optional<std::string> singular_of(std::string_view w) {
   if (w.size() < 3 || w.back() != 's' || w.ends_with("ss")) return std::nullopt;
   if (w.ends_with("ves")) return std::string(w.substr(0, w.size() - 3)) + "f";  // shelves
-  if (w.ends_with("ies")) return std::string(w.substr(0, w.size() - 3)) + "y";  // bays? no: y
+  if (w.ends_with("ies")) return std::string(w.substr(0, w.size() - 3)) + "y";  // batteries
   if (w.ends_with("xes") || w.ends_with("ches") || w.ends_with("shes"))
     return std::string(w.substr(0, w.size() - 2));  // boxes, benches
   return std::string(w.substr(0, w.size() - 1));
@@ -122,13 +122,23 @@ inline std::string join_names(const plan::scenario& s, const std::vector<std::si
   return out;
 }
 
+/// Words a name may end in that people leave out ("the pickup" for pickup_zone).
+inline bool is_generic_noun(std::string_view w) {
+  return w == "zone" || w == "area" || w == "region" || w == "box" || w == "spot" || w == "bay";
+}
+
 /// Objects whose name parts contain `p` in order and end with p's last word.
 inline object_match resolve_parts_tail(const std::vector<std::string>& p, const plan::scenario& s) {
   object_match m;
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const auto parts = name_parts(s.objects[i].name);
-    if (!parts.empty() && parts.back() == p.back() && is_subsequence(p, parts))
+    if (!parts.empty() && parts.back() == p.back() && is_subsequence(p, parts)) {
       m.objects.push_back(i);
+    } else if (parts.size() >= 2 && is_generic_noun(parts.back()) &&
+               parts[parts.size() - 2] == p.back() &&
+               is_subsequence(p, std::vector<std::string>(parts.begin(), parts.end() - 1))) {
+      m.objects.push_back(i);  // "the pickup" for pickup_zone
+    }
   }
   return m;
 }
