@@ -60,6 +60,15 @@ inline std::vector<std::string> name_parts(std::string_view name) {
   return out;
 }
 
+/// name_parts of every object of a scenario, in scene order (computed once per command).
+using object_parts_t = std::vector<std::vector<std::string>>;
+inline object_parts_t object_parts(const plan::scenario& s) {
+  object_parts_t out;
+  out.reserve(s.objects.size());
+  for (const auto& o : s.objects) out.push_back(name_parts(o.name));
+  return out;
+}
+
 /// English plural to singular for the nouns names are made of ("walls", "shelves", "boxes",
 /// "obstacles"); nullopt when `w` does not look plural.
 inline std::optional<std::string> singular_of(std::string_view w) {
@@ -128,10 +137,11 @@ inline bool is_generic_noun(std::string_view w) {
 }
 
 /// Objects whose name parts contain `p` in order and end with p's last word.
-inline object_match resolve_parts_tail(const std::vector<std::string>& p, const plan::scenario& s) {
+inline object_match resolve_parts_tail(const std::vector<std::string>& p, const plan::scenario& s,
+                                       const object_parts_t& all) {
   object_match m;
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
-    const auto parts = name_parts(s.objects[i].name);
+    const auto& parts = all[i];
     if (!parts.empty() && parts.back() == p.back() && is_subsequence(p, parts)) {
       m.objects.push_back(i);
     } else if (parts.size() >= 2 && is_generic_noun(parts.back()) &&
@@ -145,13 +155,13 @@ inline object_match resolve_parts_tail(const std::vector<std::string>& p, const 
 
 /// Objects for the parts `p` (one reference), singular or plural.
 inline object_match resolve_parts(const std::vector<std::string>& p, const plan::scenario& s,
-                                  bool quantified) {
+                                  const object_parts_t& all, bool quantified) {
   object_match m;
   if (p.empty()) return m;
   const auto& objs = s.objects;
   // 1. The whole name.
   for (std::size_t i = 0; i < objs.size(); ++i)
-    if (name_parts(objs[i].name) == p) m.objects.push_back(i);
+    if (all[i] == p) m.objects.push_back(i);
   if (!m.objects.empty()) {
     if (m.objects.size() > 1 && !quantified)
       m.error = "'" + join_names(s, m.objects) + "' are written alike; use the exact name";
@@ -163,7 +173,7 @@ inline object_match resolve_parts(const std::vector<std::string>& p, const plan:
     std::vector<std::string> mods(p.begin(), p.end() - 1);
     const auto role = role_word(*one);
     for (std::size_t i = 0; i < objs.size(); ++i) {
-      const auto parts = name_parts(objs[i].name);
+      const auto& parts = all[i];
       const bool by_role = mods.empty() && role && objs[i].role == *role;
       // The last word of the name, ignoring a trailing number ("obstacle" of obstacle4).
       std::string head;
@@ -192,7 +202,7 @@ inline object_match resolve_parts(const std::vector<std::string>& p, const plan:
       }
       if (m.objects.size() > 1) {
         // A name part may still single one out below ("the key" when one name ends in key).
-        object_match named = resolve_parts_tail(p, s);
+        object_match named = resolve_parts_tail(p, s, all);
         if (named.objects.size() == 1) return named;
         m.error = "'" + p[0] + "' could be " + join_names(s, m.objects) +
                   "; name one, or say all of them";
@@ -201,7 +211,7 @@ inline object_match resolve_parts(const std::vector<std::string>& p, const plan:
       m.objects.clear();
     }
   // 4. Part of a name ending in its last word.
-  object_match tail = resolve_parts_tail(p, s);
+  object_match tail = resolve_parts_tail(p, s, all);
   if (tail.objects.size() > 1) {
     if (quantified) {
       tail.plural = true;
@@ -222,7 +232,7 @@ inline object_match resolve_parts(const std::vector<std::string>& p, const plan:
 /// ("obstacles 1, 2 and 7", "shelf 2 and 3") each number names one object. Does not move
 /// `r`; the answer says how many tokens the reference spans.
 inline object_match match_objects(const english::reader& r, const plan::scenario& s,
-                                  bool quantified = false) {
+                                  const object_parts_t& all, bool quantified = false) {
   using english::token_kind;
   std::size_t n = 0;
   while (n < 6 && r.at(n) &&
@@ -272,7 +282,7 @@ inline object_match match_objects(const english::reader& r, const plan::scenario
           want.push_back(num);
           std::optional<std::size_t> hit;
           for (std::size_t i = 0; i < s.objects.size(); ++i)
-            if (name_parts(s.objects[i].name) == want) hit = i;
+            if (all[i] == want) hit = i;
           if (!hit) {
             std::string words;
             for (const auto& w : want) words += (words.empty() ? "" : " ") + w;
@@ -286,13 +296,19 @@ inline object_match match_objects(const english::reader& r, const plan::scenario
         return m;
       }
     }
-    object_match m = detail::resolve_parts(p, s, quantified);
+    object_match m = detail::resolve_parts(p, s, all, quantified);
     if (!m.objects.empty() || !m.error.empty()) {
       m.tokens = len;
       return m;
     }
   }
   return {};
+}
+
+/// The same, computing the objects' name parts on the way.
+inline object_match match_objects(const english::reader& r, const plan::scenario& s,
+                                  bool quantified = false) {
+  return match_objects(r, s, object_parts(s), quantified);
 }
 
 }  // namespace vernacopter::agent

@@ -196,7 +196,11 @@ struct until_rule {
 class translator {
  public:
   translator(std::string_view command, const plan::scenario& s)
-      : cmd_(command), s_(s), tokens_(english::tokenize(command)), r_(tokens_) {
+      : cmd_(command),
+        s_(s),
+        tokens_(english::tokenize(command)),
+        r_(tokens_),
+        parts_(object_parts(s)) {
     n_ = s.steps();
     dt_ = s.dt;
   }
@@ -391,7 +395,7 @@ class translator {
   std::optional<std::vector<std::size_t>> object_ref(bool required, bool report = true) {
     const std::size_t start = r_.pos;
     const bool quant = determiner();
-    object_match m = match_objects(r_, s_, quant);
+    object_match m = match_objects(r_, s_, parts_, quant);
     if (!report && !m.error.empty()) {
       r_.pos = start;
       return std::nullopt;
@@ -450,6 +454,17 @@ class translator {
     return m.objects;
   }
 
+  /// A word after an object that makes it the subject of a sentence ("the door opens ..."),
+  /// so it is no item of a list before it.
+  bool starts_predicate() const {
+    static constexpr std::string_view verbs[] = {
+        "opens", "open",    "will", "is",  "are",  "must",    "should", "can",  "unlocks",
+        "stays", "remains", "may",  "has", "gets", "becomes", "needs",  "only", "would"};
+    const token* t = r_.at();
+    return t && t->kind == token_kind::word &&
+           std::find(std::begin(verbs), std::end(verbs), t->text) != std::end(verbs);
+  }
+
   static bool is_stop_word(std::string_view w) {
     static constexpr std::string_view stops[] = {
         "and",  "then",    "while", "within", "in",     "by",    "after", "before", "between",
@@ -476,7 +491,7 @@ class translator {
         ++r_.pos, sep = true, was_or = true;
       if (!sep) break;
       auto next = object_ref(false);
-      if (!next) {
+      if (!next || starts_predicate()) {
         r_.pos = save;
         break;
       }
@@ -962,16 +977,26 @@ class translator {
     const std::size_t start = r_.pos;
     if (!negation()) return false;
     r_.any({"should", "must", "will", "the drone", "you"});
-    if (r_.any({"enter",     "go into",   "go in",       "fly into",     "fly in",
-                "get into",  "touch",     "hit",         "collide with", "crash into",
-                "bump into", "run into",  "fly through", "go through",   "pass through",
-                "visit",     "go inside", "fly inside",  "get inside",   "intersect",
-                "cross",     "crash",     "be inside",   "be in",        "go to",
-                "fly to",    "come into", "move into",   "enter into",   "make contact with"}) >= 0)
+    if (r_.any({"enter",           "go into",       "go in",
+                "fly into",        "fly in",        "get into",
+                "touch",           "hit",           "collide with",
+                "crash into",      "bump into",     "run into",
+                "fly through",     "go through",    "pass through",
+                "visit",           "go inside",     "fly inside",
+                "get inside",      "intersect",     "cross",
+                "crash",           "be inside",     "be in",
+                "go to",           "fly to",        "come into",
+                "move into",       "enter into",    "make contact with",
+                "entering",        "touching",      "hitting",
+                "going into",      "flying into",   "colliding with",
+                "crashing into",   "going through", "flying through",
+                "passing through", "bumping into"}) >= 0)
       return avoid_tail(lead, start);
-    if (r_.any({"leave", "exit", "go outside", "fly outside", "go out of", "fly out of",
-                "get out of", "be outside", "go beyond", "fly beyond", "move outside",
-                "go outside of", "fly outside of", "be outside of"}) >= 0)
+    if (r_.any({"leave",        "exit",          "go outside",     "fly outside",    "go out of",
+                "fly out of",   "get out of",    "be outside",     "go beyond",      "fly beyond",
+                "move outside", "go outside of", "fly outside of", "be outside of",  "leaving",
+                "exiting",      "going outside", "flying outside", "getting out of", "going out of",
+                "flying out of"}) >= 0)
       return stay_tail(lead, start, true);
     r_.pos = start;
     negation();
@@ -1310,11 +1335,14 @@ class translator {
     // "in any order" / "in this order"
     bool chain = false;
     {
+      const std::size_t s0 = r_.pos;
+      if (r_.is_punct(",")) ++r_.pos;
       const int k =
           r_.any({"in any order", "in either order", "in whatever order", "in this order",
                   "in that order", "in order", "one after the other", "one after another",
                   "in sequence", "in the given order", "in the order given", "in any sequence"});
       chain = k >= 3 && k != 11;
+      if (k < 0) r_.pos = s0;
     }
     auto q = time_phrases(false);
     // "... before (going to) Y" / "... after (visiting) Y"
@@ -1853,6 +1881,7 @@ class translator {
   const plan::scenario& s_;
   std::vector<token> tokens_;
   english::reader r_;
+  std::vector<std::vector<std::string>> parts_;  ///< name_parts of every object
   long n_ = 0;
   double dt_ = 1;
   bool pending_then_ = false;
