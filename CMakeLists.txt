@@ -9,6 +9,8 @@ option(VERNACOPTER_BUILD_TESTS "Build the Boost.Test suites" ${PROJECT_IS_TOP_LE
 option(VERNACOPTER_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VERNACOPTER_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(VERNACOPTER_BUILD_TOOLS "Build the vernacopter command-line program" ${PROJECT_IS_TOP_LEVEL})
+option(VERNACOPTER_WITH_HTTP "Build the agent layer (vernacopter::agent: libcurl chat backend, loops)"
+       ${PROJECT_IS_TOP_LEVEL})
 # Install rules only when this is the top-level project (as {fmt} does): a parent that pulls
 # vernacopter in with add_subdirectory or FetchContent decides what it installs.
 option(VERNACOPTER_INSTALL "Generate the install rules" ${PROJECT_IS_TOP_LEVEL})
@@ -22,6 +24,7 @@ find_package(Boost 1.74 REQUIRED)
 # /usr/include:
 #   vernacopter::vernacopter  everything but the two below
 #   vernacopter::json         plan/scenario_json.hpp (reading scenario files): + nlohmann/json
+#   vernacopter::agent        agent/ (chat backends, loops; VERNACOPTER_WITH_HTTP): + libcurl
 add_library(vernacopter INTERFACE)
 add_library(vernacopter::vernacopter ALIAS vernacopter)
 target_compile_features(vernacopter INTERFACE cxx_std_20)
@@ -44,6 +47,18 @@ target_compile_options(vernacopter_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 set(VERNACOPTER_SHARE_DIR "${PROJECT_SOURCE_DIR}/share")
 
+# The agent layer: chat backends, prompts, the VernaCopter loops (include/vernacopter/agent/).
+if(VERNACOPTER_WITH_HTTP)
+  find_package(CURL REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(vernacopter_agent INTERFACE)
+  add_library(vernacopter::agent ALIAS vernacopter_agent)
+  set_target_properties(vernacopter_agent PROPERTIES EXPORT_NAME agent)
+  target_link_libraries(vernacopter_agent INTERFACE vernacopter::json CURL::libcurl)
+  # Code that can do without the HTTP backend (the `plan` command, tests) asks for it by this.
+  target_compile_definitions(vernacopter_agent INTERFACE VERNACOPTER_AGENT_HTTP=1)
+endif()
+
 if(VERNACOPTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -56,6 +71,10 @@ if(VERNACOPTER_BUILD_BENCHMARKS)
 endif()
 if(VERNACOPTER_BUILD_TOOLS)
   add_subdirectory(tools)
+  # `vernacopter plan` (tools/vernacopter/plan.cpp) uses the HTTP backend when it is built.
+  if(TARGET vernacopter_agent)
+    target_link_libraries(vernacopter_cli PRIVATE vernacopter::agent)
+  endif()
 endif()
 
 if(VERNACOPTER_INSTALL)
@@ -66,9 +85,14 @@ if(VERNACOPTER_INSTALL)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(DIRECTORY share/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
   install(EXPORT vernacopterTargets NAMESPACE vernacopter:: DESTINATION ${config_dir})
+  install(DIRECTORY share/vernacopter/prompts DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
   if(TARGET vernacopter_json)
     install(TARGETS vernacopter_json EXPORT vernacopterJsonTargets)
     install(EXPORT vernacopterJsonTargets NAMESPACE vernacopter:: DESTINATION ${config_dir})
+  endif()
+  if(TARGET vernacopter_agent)
+    install(TARGETS vernacopter_agent EXPORT vernacopterAgentTargets)
+    install(EXPORT vernacopterAgentTargets NAMESPACE vernacopter:: DESTINATION ${config_dir})
   endif()
   configure_package_config_file(cmake/vernacopterConfig.cmake.in
     ${PROJECT_BINARY_DIR}/vernacopterConfig.cmake INSTALL_DESTINATION ${config_dir})
