@@ -181,11 +181,5 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
     set_tests_properties(tool_plan_replay_corpus PROPERTIES DISABLED ON)
   endif()
 endif()
-if(TARGET example_agent_loop)
-  # The example agent loop program, with the backend its environment selects: a replay of
-  # a recorded transcript here (no server, no key in CI).
-  add_test(NAME example_agent_loop COMMAND example_agent_loop reach_avoid)
-  set_tests_properties(example_agent_loop PROPERTIES LABELS "example;agent" TIMEOUT 120
-    ENVIRONMENT "VERNACOPTER_REPLAY=${PROJECT_SOURCE_DIR}/../shared/corpus/vernacopter-transcripts.jsonl;VERNACOPTER_REPLAY_INDEX=7;VERNACOPTER_SCENARIO_DIR=${PROJECT_SOURCE_DIR}/share/scenarios;VERNACOPTER_PROMPTS_DIR=${PROJECT_SOURCE_DIR}/share/vernacopter/prompts;OPENAI_BASE_URL=;OPENAI_API_KEY=")
-endif()
+# The example agent loop program is run from examples/CMakeLists.txt (the examples come later).
 # ---- end agent layer --------------------------------------------------------------------------

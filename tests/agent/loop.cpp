@@ -3,6 +3,7 @@
 // rejection then an acceptance, a checker without a verdict, conversation mode through a
 // stream, multi-segment continuity, the conventional baseline, and faults of the backend.
 #include <vernacopter/agent/loop.hpp>
+#include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/record.hpp>
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
@@ -29,7 +30,7 @@ const plan::scenario room = plan::parse_scenario(R"({
     {"name": "pillar", "role": "obstacle", "box": [1.5, 2, -1, 1, 0, 3]},
     {"name": "pad",    "role": "door",     "box": [-2, -1, -2, -1, 0, 1]}
   ]})",
-                                                     "room");
+                                                 "room");
 
 /// Replies from a script, one queue per purpose; records what each call was sent.
 class scripted : public agent::backend {
@@ -282,7 +283,8 @@ BOOST_AUTO_TEST_CASE(a_backend_without_a_model_skips_the_semantic_check_and_says
 
 BOOST_AUTO_TEST_CASE(backend_faults_end_the_run_with_a_status) {
   struct broken : scripted {
-    agent::chat_reply chat(purpose, const agent::conversation&, const agent::chat_options&) override {
+    agent::chat_reply chat(purpose, const agent::conversation&,
+                           const agent::chat_options&) override {
       throw agent::backend_error("HTTP 401: no");
     }
   } b;
@@ -324,7 +326,8 @@ BOOST_AUTO_TEST_CASE(waypoints_are_read_densified_and_task_checked) {
 
 BOOST_AUTO_TEST_CASE(unreadable_waypoints_go_back_to_the_model) {
   scripted b;
-  b.replies[purpose::planner] = {"<[[0, 3.5], [0, 0]]>", "<[[0, 1.75, 3.5], [0, 1.6, 0], [1, 1, 1]]>"};
+  b.replies[purpose::planner] = {"<[[0, 3.5], [0, 0]]>",
+                                 "<[[0, 1.75, 3.5], [0, 1.6, 0], [1, 1, 1]]>"};
   agent::run_config c = config();
   c.approach = agent::approach::conventional;
   const agent::run_record r = agent::run(c, b, room, "goal");
@@ -353,7 +356,8 @@ BOOST_AUTO_TEST_CASE(piped_input_question_answer_accept_quit) {
   BOOST_TEST(r.mode == "conversation");
   const std::string shown = out.str();
   BOOST_TEST(contains(shown, "assistant: Should the drone avoid the pillar?"));
-  BOOST_TEST(contains(shown, "accept this path? [y/n] accept this path? [y/n]"));  // "maybe" asked again
+  BOOST_TEST(
+      contains(shown, "accept this path? [y/n] accept this path? [y/n]"));  // "maybe" asked again
   BOOST_TEST(contains(shown, "segment 1 accepted"));
 }
 
@@ -381,7 +385,8 @@ BOOST_AUTO_TEST_CASE(segments_continue_from_the_previous_end_velocity_included) 
   BOOST_TEST(r.path.back().t == 20.0);
   // The assistant heard where the next segment starts.
   bool told = false;
-  for (const auto& m : b.seen[1].second) told |= contains(m.content, "accepted this path as segment 1");
+  for (const auto& m : b.seen[1].second)
+    told |= contains(m.content, "accepted this path as segment 1");
   BOOST_TEST(told);
 }
 
@@ -460,6 +465,54 @@ BOOST_AUTO_TEST_CASE(a_recorded_conversation_drives_the_person) {
   agent::replay_backend rb3(short_one);
   const agent::run_record r3 = agent::run(c, rb3, room, t.first_command());
   BOOST_TEST(agent::to_string(r3.status) == "transcript_exhausted");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(offline)
+
+BOOST_AUTO_TEST_CASE(the_translator_plans_without_a_model_and_the_record_says_so) {
+  const plan::scenario ra =
+      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  agent::offline_backend b(ra);
+  const agent::run_record r =
+      agent::run(config(true, true), b, ra, "Reach the goal while avoiding all obstacles.");
+  BOOST_TEST(agent::to_string(r.status) == "satisfied");
+  BOOST_TEST(r.success());
+  BOOST_TEST(r.backend == "offline");
+  BOOST_TEST(r.llm_calls == 1);
+  BOOST_TEST(r.semantic_rounds == 0);
+  BOOST_TEST(contains(r.semantic_note, "skipped: the offline backend has no model"));
+  BOOST_TEST(contains(r.formula, "inside(goal)"));
+  BOOST_TEST(contains(r.formula, "outside(obstacle7)"));
+}
+
+BOOST_AUTO_TEST_CASE(a_refusal_ends_at_once) {
+  const plan::scenario ra =
+      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  agent::offline_backend b(ra);
+  const agent::run_record r = agent::run(config(), b, ra, "Dance a jig over the moon.");
+  BOOST_TEST(agent::to_string(r.status) == "no_spec");
+  BOOST_TEST(r.llm_calls == 1);
+  BOOST_TEST(r.nudges == 0);
+  BOOST_TEST(contains(r.reason, "the offline backend declined"));
+  BOOST_TEST(!contains(r.messages.back().content, "<"));
+}
+
+BOOST_AUTO_TEST_CASE(a_conversation_after_a_refusal) {
+  const plan::scenario ra =
+      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  agent::offline_backend b(ra);
+  std::istringstream in("sing to me\nfly to the goal\ny\nquit\n");
+  std::ostringstream out;
+  agent::stream_person p(in, out);
+  agent::run_config c = config();
+  c.log = &out;
+  const agent::run_record r = agent::converse(c, b, ra, p);
+  BOOST_TEST(contains(out.str(), "assistant: "));  // the refusal is shown, the person goes on
+  BOOST_TEST(r.segments.size() == 1u);
+  BOOST_TEST(r.commands.size() == 2u);
+  BOOST_TEST(agent::to_string(r.status) == "satisfied");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -35,8 +35,9 @@ class fake_server {
  public:
   explicit fake_server(const json& script) {
     static int n = 0;
-    file_ = std::filesystem::temp_directory_path() /
-            ("vernacopter_fake_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".json");
+    file_ =
+        std::filesystem::temp_directory_path() /
+        ("vernacopter_fake_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".json");
     std::ofstream(file_) << script.dump();
     int fds[2];
     BOOST_REQUIRE(::pipe(fds) == 0);
@@ -243,8 +244,8 @@ BOOST_AUTO_TEST_CASE(malformed_json_quotes_the_first_200_bytes) {
   const std::string e = error_of([&] { b.chat(agent::purpose::planner, hello(), {}); });
   BOOST_TEST_MESSAGE(e);
   BOOST_TEST(contains(e, "is not a chat completion (not JSON)"));
-  BOOST_TEST(contains(e, "\"" + page.substr(0, 200) + "\" (" + std::to_string(page.size()) +
-                             " bytes)"));
+  BOOST_TEST(
+      contains(e, "\"" + page.substr(0, 200) + "\" (" + std::to_string(page.size()) + " bytes)"));
   BOOST_TEST(!contains(e, page.substr(0, 201)));
   const std::string e2 = error_of([&] { b.chat(agent::purpose::planner, hello(), {}); });
   BOOST_TEST(contains(e2, "(no choices)"));
@@ -252,8 +253,8 @@ BOOST_AUTO_TEST_CASE(malformed_json_quotes_the_first_200_bytes) {
 }
 
 BOOST_AUTO_TEST_CASE(a_reply_slower_than_the_timeout_times_out) {
-  fake_server s(json::array({{{"delay", 3.0}, {"content", "too late"}},
-                             {{"delay", 3.0}, {"content", "too late"}}}));
+  fake_server s(json::array(
+      {{{"delay", 3.0}, {"content", "too late"}}, {{"delay", 3.0}, {"content", "too late"}}}));
   std::ostringstream log;
   agent::openai_config c = config(s, log);
   c.max_tries = 2;

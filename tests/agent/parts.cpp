@@ -22,7 +22,8 @@ plan::scenario scenario(const char* name) {
   return plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/" + name + ".json");
 }
 
-const std::string corpus = std::string(VERNACOPTER_SHARED_DIR) + "/corpus/vernacopter-transcripts.jsonl";
+const std::string corpus =
+    std::string(VERNACOPTER_SHARED_DIR) + "/corpus/vernacopter-transcripts.jsonl";
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
@@ -52,7 +53,8 @@ BOOST_AUTO_TEST_CASE(strict_reading) {
   using k = agent::verdict::kind;
   BOOST_TEST((agent::parse_verdict("All good.\n<accepted>").value == k::accepted));
   BOOST_TEST((agent::parse_verdict("3. <REJECTED>").value == k::rejected));
-  BOOST_TEST(agent::parse_verdict("Inside obstacle7.\n<rejected>").reasoning == "Inside obstacle7.");
+  BOOST_TEST(agent::parse_verdict("Inside obstacle7.\n<rejected>").reasoning ==
+             "Inside obstacle7.");
   BOOST_TEST((agent::parse_verdict("accepted").value == k::no_verdict));
   BOOST_TEST((agent::parse_verdict("<accepted> or <rejected>?").value == k::no_verdict));
   BOOST_TEST((agent::parse_verdict("<accepted>\n<accepted>").value == k::accepted));
@@ -123,7 +125,8 @@ BOOST_AUTO_TEST_CASE(the_installed_prompts_fill_from_each_scenario) {
       BOOST_TEST(!contains(filled, "STL_formulas"));  // our syntax, not the original prompt's
     }
   }
-  const std::string one = agent::fill(p.planner_one_shot, agent::prompt_values(scenario("treasure_hunt")));
+  const std::string one =
+      agent::fill(p.planner_one_shot, agent::prompt_values(scenario("treasure_hunt")));
   BOOST_TEST(contains(one, "- door_key (key): x 3.75 to 4.75, y 3.75 to 4.75, z 1 to 2"));
   BOOST_TEST(contains(one, "70 seconds: 100 steps of 0.7 s"));
   BOOST_TEST(contains(one, "with an s suffix"));
@@ -167,7 +170,7 @@ BOOST_AUTO_TEST_CASE(names_within_two_edits_of_exactly_one_object) {
   BOOST_TEST(!repair("F[0,10] inside(region_bounds)", s));  // far from room_bounds
   BOOST_TEST(!repair("F[0,10] inside(walls)", s));          // close to none
   const plan::scenario ra = scenario("reach_avoid");
-  BOOST_TEST(!repair("G[0,10] outside(obstacle)", ra));  // one edit from seven names
+  BOOST_TEST(!repair("G[0,10] outside(obstacle)", ra));   // one edit from seven names
   BOOST_TEST(!repair("G[0,10] outside(Obstacle7)", ra));  // within 2 of all seven
   BOOST_TEST(repair("F[0,10] inside(gaol)", ra)->text == "F[0,10] inside(goal)");  // a swap
 }
@@ -179,8 +182,8 @@ BOOST_AUTO_TEST_CASE(window_ends_only) {
   BOOST_TEST(repair("inside(goal).eventually(0, 36)", s)->text == "inside(goal).eventually(0, 35)");
   BOOST_TEST(repair("F[0s, 30s] inside(goal)", s)->text == "F[0s, 24.5s] inside(goal)");
   BOOST_TEST(repair("F[0, 30] inside(goal)", s, true)->text == "F[0, 24.5] inside(goal)");
-  BOOST_TEST(!repair("F[36, 40] inside(goal)", s));             // the start overflows
-  BOOST_TEST(!repair("G[0,30] F[0,10] inside(goal)", s));       // nested: 40 steps ahead
+  BOOST_TEST(!repair("F[36, 40] inside(goal)", s));        // the start overflows
+  BOOST_TEST(!repair("G[0,30] F[0,10] inside(goal)", s));  // nested: 40 steps ahead
   // A repaired spec parses.
   stl::parse_options po;
   po.seconds = true;
@@ -230,14 +233,16 @@ BOOST_AUTO_TEST_CASE(no_verdicts_from_a_run_without_the_checker) {
   agent::replay_backend b(agent::read_transcript(corpus, 7));  // checkers off
   const agent::conversation none;
   BOOST_TEST(b.chat(agent::purpose::planner, none, {}).text.starts_with("<"));
-  BOOST_CHECK_THROW(b.chat(agent::purpose::semantic_checker, none, {}), agent::transcript_exhausted);
+  BOOST_CHECK_THROW(b.chat(agent::purpose::semantic_checker, none, {}),
+                    agent::transcript_exhausted);
   agent::replay_backend empty(agent::read_transcript(corpus, 48));  // nothing recorded
   BOOST_CHECK_THROW(empty.chat(agent::purpose::planner, none, {}), agent::transcript_exhausted);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_files_name_the_line) {
   const auto file = std::filesystem::temp_directory_path() / "vernacopter_bad_transcript.jsonl";
-  std::ofstream(file) << "{\"messages\": []}\n\n{\"messages\": [{\"role\": \"robot\", \"content\": \"x\"}]}\n";
+  std::ofstream(file)
+      << "{\"messages\": []}\n\n{\"messages\": [{\"role\": \"robot\", \"content\": \"x\"}]}\n";
   try {
     agent::read_transcripts(file.string());
     BOOST_FAIL("expected a transcript_error");

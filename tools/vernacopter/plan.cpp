@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <vernacopter/agent/loop.hpp>
+#include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/record.hpp>
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
@@ -15,10 +16,6 @@
 #include <vernacopter/viz/svg.hpp>
 #ifdef VERNACOPTER_AGENT_HTTP
 #include <vernacopter/agent/openai.hpp>
-#endif
-#if __has_include(<vernacopter/agent/offline.hpp>)
-#include <vernacopter/agent/offline_backend.hpp>
-#define VERNACOPTER_HAVE_OFFLINE 1
 #endif
 
 #include "args.hpp"
@@ -93,11 +90,13 @@ cannot be used (bad URL, refused key, unreachable after retries), with the reaso
 )";
 
 int run(std::span<const std::string> argv) {
-  cli::args a(argv, {"--json", "--help", "--first-plan", "--quiet"},
-              {"--scenario", "--one-shot", "--backend", "--base-url", "--model", "--temperature",
-               "--seed", "--max-tokens", "--timeout", "--replay", "--replay-index", "--checkers",
-               "--approach", "--syntax-rounds", "--semantic-rounds", "--max-nudges", "--times",
-               "--prompts", "--time-limit", "--transcript-out", "--svg", "--retries"});
+  cli::args a(
+      argv, {"--json", "--help", "--first-plan", "--quiet"},
+      {"--scenario",     "--one-shot", "--backend",    "--base-url",      "--model",
+       "--temperature",  "--seed",     "--max-tokens", "--timeout",       "--replay",
+       "--replay-index", "--checkers", "--approach",   "--syntax-rounds", "--semantic-rounds",
+       "--max-nudges",   "--times",    "--prompts",    "--time-limit",    "--transcript-out",
+       "--svg",          "--retries"});
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -113,16 +112,21 @@ int run(std::span<const std::string> argv) {
   std::ostream& shown = json ? std::cerr : std::cout;
 
   // The backend.
-  const bool have_env = std::getenv("OPENAI_BASE_URL") || std::getenv("OPENAI_API_KEY");
+  auto set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;  // an empty variable counts as unset
+  };
+  const bool have_env = set("OPENAI_BASE_URL") || set("OPENAI_API_KEY");
   std::string backend_name;
   if (auto b = a.value("--backend")) {
     backend_name = *b;
   } else {
     backend_name = a.value("--replay") ? "replay" : have_env ? "openai" : "offline";
     std::cerr << "vernacopter plan: backend " << backend_name
-              << (backend_name == "replay"   ? " (--replay given)"
-                  : backend_name == "openai" ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
-                                             : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
+              << (backend_name == "replay" ? " (--replay given)"
+                  : backend_name == "openai"
+                      ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
+                      : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
               << '\n';
   }
   if (backend_name != "offline" && backend_name != "openai" && backend_name != "replay")
@@ -205,7 +209,8 @@ int run(std::span<const std::string> argv) {
   }
   cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
   if (!(cfg.planner.time_limit > 0)) return usage("--time-limit must be positive");
-  cfg.planner.diagnosis_time_limit = std::min(cfg.planner.diagnosis_time_limit, cfg.planner.time_limit);
+  cfg.planner.diagnosis_time_limit =
+      std::min(cfg.planner.diagnosis_time_limit, cfg.planner.time_limit);
   cfg.planner.first_plan_only = a.flag("--first-plan");
   if (!quiet) cfg.log = &shown;
 
@@ -213,9 +218,9 @@ int run(std::span<const std::string> argv) {
   try {
     cfg.prompts = agent::load_prompts(cli::prompt_dir(a.value("--prompts")));
     const auto values = agent::prompt_values(sc);
-    for (const std::string* p : {&cfg.prompts.planner_one_shot, &cfg.prompts.planner_conversation,
-                                 &cfg.prompts.syntax_checker, &cfg.prompts.semantic_checker,
-                                 &cfg.prompts.conventional})
+    for (const std::string* p :
+         {&cfg.prompts.planner_one_shot, &cfg.prompts.planner_conversation,
+          &cfg.prompts.syntax_checker, &cfg.prompts.semantic_checker, &cfg.prompts.conventional})
       (void)agent::fill(*p, values);
   } catch (const agent::prompt_error& e) {
     std::cerr << "vernacopter plan: " << e.what() << '\n';
@@ -244,18 +249,12 @@ int run(std::span<const std::string> argv) {
       return cli::exit_usage;
 #endif
     } else {
-#ifdef VERNACOPTER_HAVE_OFFLINE
       if (cfg.approach == agent::approach::conventional) {
         std::cerr << "vernacopter plan: the offline translator writes specifications, not "
                      "waypoints; use --backend openai or replay for --approach conventional\n";
         return cli::exit_usage;
       }
       backend = std::make_unique<agent::offline_backend>(sc);
-#else
-      std::cerr << "vernacopter plan: this build has no offline translator yet; use --backend "
-                   "openai (a local server such as Ollama will do) or --backend replay\n";
-      return cli::exit_usage;
-#endif
     }
   } catch (const agent::backend_error& e) {
     std::cerr << "vernacopter plan: " << e.what() << '\n';
@@ -270,22 +269,25 @@ int run(std::span<const std::string> argv) {
   if (!command && recording && recording->mode != "conversation")
     command = recording->first_command();
   if (command) {
-    if (command->find_first_not_of(" \t\r\n") == std::string::npos)
+    // An empty recording has no command; the replay then ends transcript_exhausted.
+    if (!recording && command->find_first_not_of(" \t\r\n") == std::string::npos)
       return usage("--one-shot needs a command");
     rec = agent::run(cfg, *backend, sc, *command);
   } else if (replay) {
     agent::replay_person person(*replay);
     rec = agent::converse(cfg, *backend, sc, person);
   } else {
-    shown << "Conversation with the planning assistant (" << backend->name()
-          << ") in scenario " << sc.name << ". Type a command; `quit` ends.\n";
+    shown << "Conversation with the planning assistant (" << backend->name() << ") in scenario "
+          << sc.name << ". Type a command; `quit` ends.\n";
     agent::stream_person person(std::cin, shown);
     cfg.log = &shown;  // the conversation is the point of this mode, even with --quiet
     rec = agent::converse(cfg, *backend, sc, person);
   }
 
   if (rec.backend_failed) std::cerr << "vernacopter plan: " << rec.reason << '\n';
-  int code = rec.backend_failed ? cli::exit_usage : rec.success() ? cli::exit_ok : cli::exit_negative;
+  int code = rec.backend_failed ? cli::exit_usage
+             : rec.success()    ? cli::exit_ok
+                                : cli::exit_negative;
 
   if (auto file = a.value("--transcript-out")) {
     try {

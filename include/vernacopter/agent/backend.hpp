@@ -94,17 +94,17 @@ constexpr std::optional<purpose> parse_purpose(std::string_view s) {
 
 struct chat_options {
   std::string model = "gpt-4o";
-  double temperature = 0.3;      ///< the original VernaCopter's value
-  std::optional<long> seed;      ///< sent when set (servers that honour it are reproducible)
-  std::optional<int> max_tokens; ///< sent when set
-  double timeout = 120.0;        ///< seconds for one HTTP request, connection included
+  double temperature = 0.3;       ///< the original VernaCopter's value
+  std::optional<long> seed;       ///< sent when set (servers that honour it are reproducible)
+  std::optional<int> max_tokens;  ///< sent when set
+  double timeout = 120.0;         ///< seconds for one HTTP request, connection included
 };
 
 struct chat_reply {
   std::string text;
   double seconds = 0.0;  ///< wall time of the call, retries included
   std::optional<long> prompt_tokens, completion_tokens;  ///< when the server reports them
-  int tries = 1;         ///< HTTP attempts
+  int tries = 1;                                         ///< HTTP attempts
   /// The backend declined the request on purpose (the offline translator does not
   /// understand the command); `text` says why. Asking again will not help.
   bool refused = false;

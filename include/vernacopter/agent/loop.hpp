@@ -129,11 +129,11 @@ struct call_record {
 /// One spec (or waypoint list) that the loop tried: parsed, repaired, planned, judged.
 struct attempt_record {
   int segment = 0;
-  std::string source;   ///< planner, repair, syntax_checker
-  std::string spec;     ///< the text given to the parser
-  std::string formula;  ///< normalised (stl::to_string), when it parsed
-  std::string error;    ///< why it did not parse
-  std::string repair;   ///< the deterministic repair made after this attempt
+  std::string source;          ///< planner, repair, syntax_checker
+  std::string spec;            ///< the text given to the parser
+  std::string formula;         ///< normalised (stl::to_string), when it parsed
+  std::string error;           ///< why it did not parse
+  std::string repair;          ///< the deterministic repair made after this attempt
   std::string planner_status;  ///< plan::status, empty if not planned
   std::string message;         ///< the planner's message (diagnosis included)
   double robustness = std::numeric_limits<double>::quiet_NaN();
@@ -292,9 +292,8 @@ class session {
 
   void one_shot(std::string_view command) {
     r_.commands.emplace_back(command);
-    const std::string& prompt = c_.approach == approach::conventional
-                                    ? c_.prompts.conventional
-                                    : c_.prompts.planner_one_shot;
+    const std::string& prompt = c_.approach == approach::conventional ? c_.prompts.conventional
+                                                                      : c_.prompts.planner_one_shot;
     r_.messages.push_back(system_message(fill(prompt, prompt_values(s_))));
     r_.messages.push_back(person_message(std::string(command)));
     show("command: " + std::string(command) + "\n");
@@ -309,10 +308,10 @@ class session {
   // ---- conversation -------------------------------------------------------------------------
 
   void talk(person& p) {
-    r_.messages.push_back(system_message(fill(c_.approach == approach::conventional
-                                                  ? c_.prompts.conventional
-                                                  : c_.prompts.planner_conversation,
-                                              prompt_values(s_))));
+    r_.messages.push_back(
+        system_message(fill(c_.approach == approach::conventional ? c_.prompts.conventional
+                                                                  : c_.prompts.planner_conversation,
+                            prompt_values(s_))));
     plan::scenario seg = s_;
     std::string command;  // the person's words since the last accepted segment
     std::optional<outcome> last;
@@ -339,9 +338,9 @@ class session {
       last = o;
       person_rejected = false;
       if (o.status != run_status::satisfied) {
-        r_.messages.push_back(feedback_message(
-            "The planner could not use that: " + o.reason +
-            "\nWait for the person; they may rephrase or add to the command."));
+        r_.messages.push_back(
+            feedback_message("The planner could not use that: " + o.reason +
+                             "\nWait for the person; they may rephrase or add to the command."));
         show("status: " + std::string(to_string(o.status)) + ": " + o.reason + "\n");
         continue;
       }
@@ -371,8 +370,7 @@ class session {
       r_.messages.push_back(feedback_message(
           "The person accepted this path as segment " + std::to_string(index + 1) +
           ". The drone is now at " + prompt_triple(seg.start) + " moving at " +
-          prompt_triple(seg.start_velocity) +
-          " m/s. The next segment starts there and lasts " +
+          prompt_triple(seg.start_velocity) + " m/s. The next segment starts there and lasts " +
           detail::prompt_number(seg.steps() * seg.dt) +
           " s again. Wait for the person's next command."));
       show("segment " + std::to_string(index + 1) + " accepted; the next one starts at " +
@@ -396,8 +394,7 @@ class session {
 
   /// Ends the record: counts, timings.
   void close() {
-    r_.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    r_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
 
   void fail(run_status st, std::string reason, bool backend_failed) {
@@ -523,13 +520,16 @@ class session {
           a.error = e.what();
           r_.attempts.push_back(a);
           if (!c_.syntax_checker || rounds >= c_.syntax_rounds)
-            return {run_status::invalid_spec, std::string("the waypoints cannot be read: ") + e.what(), {}};
+            return {run_status::invalid_spec,
+                    std::string("the waypoints cannot be read: ") + e.what(),
+                    {}};
           // The baseline has no separate syntax checker: the planner hears the error.
           ++rounds;
           ++r_.syntax_rounds;
-          r_.messages.push_back(feedback_message(
-              std::string("Your waypoints cannot be read: ") + e.what() +
-              ". Reply with three lists [[x...], [y...], [z...]] of equal length between < and >."));
+          r_.messages.push_back(feedback_message(std::string("Your waypoints cannot be read: ") +
+                                                 e.what() +
+                                                 ". Reply with three lists [[x...], [y...], "
+                                                 "[z...]] of equal length between < and >."));
           const chat_reply reply = chat(purpose::planner, r_.messages);
           r_.messages.push_back(assistant_message(reply.text));
           try {
@@ -614,8 +614,8 @@ class session {
       ++rounds;
       ++r_.syntax_rounds;
       conversation m{system_message(fill(c_.prompts.syntax_checker, prompt_values(seg))),
-                     feedback_message("The person's command:\n" + command +
-                                      "\n\nThe formula:\n<" + text + ">\n\n" + facts)};
+                     feedback_message("The person's command:\n" + command + "\n\nThe formula:\n<" +
+                                      text + ">\n\n" + facts)};
       const chat_reply reply = chat(purpose::syntax_checker, m);
       show("syntax checker: " + reply.text + "\n");
       try {
@@ -657,16 +657,16 @@ class session {
       conversation m{
           system_message(fill(c_.prompts.semantic_checker, prompt_values(seg))),
           feedback_message("The person's command:\n" + command + "\n\nThe " +
-                           (c_.approach == approach::conventional ? "waypoints"
-                                                                  : "STL formula") +
-                           " it was planned from:\n" + shown_spec +
-                           "\n\nThe planned flight:\n" + z.seg.analysis)};
+                           (c_.approach == approach::conventional ? "waypoints" : "STL formula") +
+                           " it was planned from:\n" + shown_spec + "\n\nThe planned flight:\n" +
+                           z.seg.analysis)};
       const chat_reply reply = chat(purpose::semantic_checker, m);
       const verdict v = parse_verdict(reply.text);
       z.seg.verdict = std::string(to_string(v.value));
       r_.attempts.back().verdict = z.seg.verdict;
       r_.attempts.back().verdict_text = v.reasoning;
-      show("semantic checker: " + z.seg.verdict + (reply.note.empty() ? "" : " (" + reply.note + ")") +
+      show("semantic checker: " + z.seg.verdict +
+           (reply.note.empty() ? "" : " (" + reply.note + ")") +
            (v.reasoning.empty() ? "" : ": " + v.reasoning) + "\n");
       last_planned = z.seg;
       if (v.accepted()) return {run_status::satisfied, "", z.seg};

@@ -4,16 +4,15 @@
 /// chat interface, so that the loops run with no model at all.
 ///
 ///     agent::offline_backend b(scenario);
-///     agent::run_config c;  c.times = agent::time_unit::steps;   // see below
-///     auto record = agent::run(c, b, scenario, "reach the goal, avoid all obstacles");
+///     auto record = agent::run(config, b, scenario, "reach the goal, avoid all obstacles");
 ///
 /// It plays the planning assistant only: it translates the person's latest words (the last
 /// message of origin `person`; the loop's own nudges and advice are not commands) and
-/// answers with the translator's sentences and its formula between < and >. The formula is
-/// printed by stl::to_string, whose windows are steps: run the loop with
-/// `time_unit::steps`. A command it cannot translate is a refusal (`chat_reply::refused`):
-/// it would refuse again, so the loop does not nudge. It has no model (`has_model()` is
-/// false): no syntax-checker rounds beyond the deterministic repairs, no semantic check.
+/// answers with the translator's reply: its sentences and its formula between < and >, every
+/// time in seconds with the `s` suffix (so the loop's time unit does not matter). A command it
+/// cannot translate is a refusal (`chat_reply::refused`): it would refuse again, so the loop does
+/// not nudge. It has no model (`has_model()` is false): no syntax-checker rounds beyond the
+/// deterministic repairs, no semantic check.
 
 #include <string>
 
@@ -53,13 +52,15 @@ class offline_backend : public backend {
         if (c == '<' || c == '>') c = '"';
       return r;
     }
-    // The translator's sentences, then its formula re-printed (times in steps).
-    std::string prose = t.text;
+    // The translator's own reply: its sentences, then the spec in <...> with every time in
+    // seconds (the `s` suffix reads the same whatever the loop's time unit). Should that
+    // ever not hold a spec, the formula is printed instead (times in steps).
+    r.text = t.text;
     try {
-      prose = extract_spec(t.text).reasoning;
+      (void)extract_spec(t.text);
     } catch (const extract_error&) {
+      r.text += (r.text.empty() ? "<" : "\n<") + stl::to_string(*t.spec, scene_) + ">";
     }
-    r.text = (prose.empty() ? "" : prose + "\n") + "<" + stl::to_string(*t.spec, scene_) + ">";
     return r;
   }
 

@@ -5,9 +5,9 @@
 /// (`http://localhost:11434/v1`), llama.cpp's server (`http://localhost:8080/v1`) and vLLM
 /// (`http://localhost:8000/v1`); local servers need no key.
 ///
-///     agent::openai_config cfg = agent::openai_config::from_environment();  // OPENAI_BASE_URL, OPENAI_API_KEY
-///     agent::openai_backend b(cfg);
-///     agent::chat_reply r = b.chat(agent::purpose::planner, messages, {.model = "gpt-4o"});
+///     agent::openai_config cfg = agent::openai_config::from_environment();  // OPENAI_BASE_URL,
+///     OPENAI_API_KEY agent::openai_backend b(cfg); agent::chat_reply r =
+///     b.chat(agent::purpose::planner, messages, {.model = "gpt-4o"});
 ///
 /// Faults, each with its own result:
 /// - every request has a connect timeout and a total timeout (`chat_options::timeout`);
@@ -103,7 +103,8 @@ struct http_answer {
 
 inline std::optional<double> parse_retry_after(std::string_view v) {
   while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
-  while (!v.empty() && (v.back() == ' ' || v.back() == '\r' || v.back() == '\n')) v.remove_suffix(1);
+  while (!v.empty() && (v.back() == ' ' || v.back() == '\r' || v.back() == '\n'))
+    v.remove_suffix(1);
   if (v.empty()) return std::nullopt;
   if (std::all_of(v.begin(), v.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.'; })) {
     try {
@@ -250,8 +251,8 @@ class openai_backend : public backend {
       double wait =
           std::min(cfg_.max_backoff, cfg_.backoff * std::pow(2.0, attempt - 1)) * jitter(rng);
       if (a.retry_after) wait = std::min(cfg_.max_retry_after, *a.retry_after);
-      log() << "vernacopter: openai: try " << attempt << " of " << cfg_.max_tries
-            << " failed (" << last_problem << "); retrying in " << seconds_text(wait) << " s"
+      log() << "vernacopter: openai: try " << attempt << " of " << cfg_.max_tries << " failed ("
+            << last_problem << "); retrying in " << seconds_text(wait) << " s"
             << (a.retry_after ? " (Retry-After)" : "") << '\n';
       std::this_thread::sleep_for(std::chrono::duration<double>(wait));
     }
@@ -294,14 +295,13 @@ class openai_backend : public backend {
         hint = "check that the key may use the model '" + o.model + "'";
         break;
       case 404:
-        hint = "check the model name (--model " + o.model + ") and the base URL (" +
-               display_url() + "; OpenAI-compatible servers serve it under /v1)";
+        hint = "check the model name (--model " + o.model + ") and the base URL (" + display_url() +
+               "; OpenAI-compatible servers serve it under /v1)";
         break;
       default:
         hint = "check the model name (--model " + o.model + ") and the options";
     }
-    return "the chat server at " + display_url() + " refused the request: " + problem + "; " +
-           hint;
+    return "the chat server at " + display_url() + " refused the request: " + problem + "; " + hint;
   }
 
   chat_reply read_completion(const std::string& body, const std::string& where) const {
@@ -351,7 +351,8 @@ class openai_backend : public backend {
       headers = curl_slist_append(headers, auth.c_str());
     }
     const long total_ms = std::max(1L, std::lround(timeout * 1000));
-    const long connect_ms = std::min(total_ms, std::max(1L, std::lround(cfg_.connect_timeout * 1000)));
+    const long connect_ms =
+        std::min(total_ms, std::max(1L, std::lround(cfg_.connect_timeout * 1000)));
     curl_easy_setopt(h, CURLOPT_URL, url.c_str());
     curl_easy_setopt(h, CURLOPT_HTTPHEADER, headers);
     curl_easy_setopt(h, CURLOPT_POST, 1L);

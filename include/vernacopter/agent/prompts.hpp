@@ -127,7 +127,8 @@ inline prompt_values_map prompt_values(const plan::scenario& s) {
   if (!target && !s.objects.empty()) target = &s.objects.front();
   const plan::object* avoid = nullptr;
   if (auto w = s.with_role(plan::role::obstacle); !w.empty()) avoid = w.front();
-  const std::string t = detail::prompt_number(T), half = detail::prompt_number(s.steps() / 2 * s.dt);
+  const std::string t = detail::prompt_number(T),
+                    half = detail::prompt_number(s.steps() / 2 * s.dt);
   if (target) {
     std::string cmd = "Get to the " + target->name + " within " + half + " seconds";
     std::string spec = "F[0s, " + half + "s] inside(" + target->name + ")";
@@ -176,8 +177,8 @@ inline std::string fill(std::string_view text, const prompt_values_map& values) 
     if (it == values.end()) {
       std::string known;
       for (const auto& [k, _] : values) known += (known.empty() ? "" : ", ") + k;
-      throw prompt_error("prompt: unknown placeholder {{" + std::string(key) + "}} (known: " +
-                         known + ")");
+      throw prompt_error("prompt: unknown placeholder {{" + std::string(key) +
+                         "}} (known: " + known + ")");
     }
     out += it->second;
     i = close + 2;

@@ -24,9 +24,13 @@ namespace vernacopter::agent {
 
 namespace detail {
 
-inline nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+inline nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
-inline nlohmann::json triple_json(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
+inline nlohmann::json triple_json(const std::array<double, 3>& p) {
+  return {p[0], p[1], p[2]};
+}
 
 inline nlohmann::json path_json(const plan::path& p) {
   nlohmann::json out = nlohmann::json::array();
@@ -37,12 +41,17 @@ inline nlohmann::json path_json(const plan::path& p) {
 }  // namespace detail
 
 inline nlohmann::json to_json(const attempt_record& a) {
-  nlohmann::json j = {{"segment", a.segment},       {"source", a.source},
-                      {"spec", a.spec},             {"formula", a.formula},
-                      {"error", a.error},           {"repair", a.repair},
-                      {"planner_status", a.planner_status}, {"message", a.message},
+  nlohmann::json j = {{"segment", a.segment},
+                      {"source", a.source},
+                      {"spec", a.spec},
+                      {"formula", a.formula},
+                      {"error", a.error},
+                      {"repair", a.repair},
+                      {"planner_status", a.planner_status},
+                      {"message", a.message},
                       {"robustness", detail::num(a.robustness)},
-                      {"planner_seconds", a.planner_seconds}, {"verdict", a.verdict},
+                      {"planner_seconds", a.planner_seconds},
+                      {"verdict", a.verdict},
                       {"verdict_text", a.verdict_text}};
   return j;
 }

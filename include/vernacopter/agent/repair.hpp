@@ -84,8 +84,7 @@ inline std::optional<spec_repair> repair_spec(std::string_view text, const stl::
     } else {
       with = std::to_string(s.steps());
     }
-    return spec_repair{replaced(with),
-                       "window end " + found + " clamped to the horizon " + with};
+    return spec_repair{replaced(with), "window end " + found + " clamped to the horizon " + with};
   }
   return std::nullopt;
 }

@@ -66,10 +66,10 @@ inline std::vector<std::array<double, 3>> parse_waypoints(std::string_view text)
   auto expect = [&](char c, const char* what) {
     skip();
     if (i >= text.size() || text[i] != c)
-      throw waypoint_error(std::string("expected ") + what + ", found " +
-                               (i >= text.size() ? std::string("the end")
-                                                 : "'" + std::string(1, text[i]) + "'"),
-                           i);
+      throw waypoint_error(
+          std::string("expected ") + what + ", found " +
+              (i >= text.size() ? std::string("the end") : "'" + std::string(1, text[i]) + "'"),
+          i);
     ++i;
   };
   std::array<std::vector<double>, 3> axes;
@@ -89,8 +89,7 @@ inline std::vector<std::array<double, 3>> parse_waypoints(std::string_view text)
       if (i < text.size() && text[i] == '+') ++i, ++b;
       double v = 0;
       const auto r = std::from_chars(text.data() + i, text.data() + text.size(), v);
-      if (r.ec != std::errc() || !std::isfinite(v))
-        throw waypoint_error("expected a number", b);
+      if (r.ec != std::errc() || !std::isfinite(v)) throw waypoint_error("expected a number", b);
       i = static_cast<std::size_t>(r.ptr - text.data());
       axes[a].push_back(v);
       if (axes[a].size() > 100000) throw waypoint_error("too many waypoints", i);
@@ -102,11 +101,10 @@ inline std::vector<std::array<double, 3>> parse_waypoints(std::string_view text)
   if (i != text.size()) throw waypoint_error("unexpected text after the waypoints", i);
   if (axes[0].empty()) throw waypoint_error("the coordinate lists are empty", 0);
   if (axes[0].size() != axes[1].size() || axes[0].size() != axes[2].size())
-    throw waypoint_error("the x, y and z lists have different lengths (" +
-                             std::to_string(axes[0].size()) + ", " +
-                             std::to_string(axes[1].size()) + ", " +
-                             std::to_string(axes[2].size()) + ")",
-                         0);
+    throw waypoint_error(
+        "the x, y and z lists have different lengths (" + std::to_string(axes[0].size()) + ", " +
+            std::to_string(axes[1].size()) + ", " + std::to_string(axes[2].size()) + ")",
+        0);
   std::vector<std::array<double, 3>> out(axes[0].size());
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = {axes[0][k], axes[1][k], axes[2][k]};
   return out;
@@ -131,7 +129,8 @@ inline plan::path waypoint_path(std::vector<std::array<double, 3>> points,
       if (k * s.dt <= t0 + 1e-9) continue;
       const double f = (k * s.dt - t0) / leg;
       std::array<double, 3> q{};
-      for (std::size_t a = 0; a < 3; ++a) q[a] = points[i][a] + f * (points[i + 1][a] - points[i][a]);
+      for (std::size_t a = 0; a < 3; ++a)
+        q[a] = points[i][a] + f * (points[i + 1][a] - points[i][a]);
       p.push_back({k * s.dt, q});
     }
   }
