@@ -250,9 +250,12 @@ class replay_backend : public backend {
           "were recorded)";
       return r;
     }
-    throw transcript_exhausted("the recording holds no " +
-                               std::string(prefix.substr(0, prefix.size() - 1)) +
-                               " verdict here (the original ran without that checker)");
+    throw transcript_exhausted(
+        prefix.starts_with("Syntax")
+            ? std::string("the recording holds no syntax checker reply here (the original left "
+                          "none in the conversation)")
+            : std::string("the recording holds no semantic checker verdict here (the original "
+                          "ran without that checker)"));
   }
 
   chat_reply from_calls(purpose p) {
