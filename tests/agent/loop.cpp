@@ -3,6 +3,7 @@
 // rejection then an acceptance, a checker without a verdict, conversation mode through a
 // stream, multi-segment continuity, the conventional baseline, and faults of the backend.
 #include <vernacopter/agent/loop.hpp>
+#include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/record.hpp>
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
@@ -467,6 +468,54 @@ BOOST_AUTO_TEST_CASE(a_recorded_conversation_drives_the_person) {
   agent::replay_backend rb3(short_one);
   const agent::run_record r3 = agent::run(c, rb3, room, t.first_command());
   BOOST_TEST(agent::to_string(r3.status) == "transcript_exhausted");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(offline)
+
+BOOST_AUTO_TEST_CASE(the_translator_plans_without_a_model_and_the_record_says_so) {
+  const plan::scenario ra =
+      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  agent::offline_backend b(ra);
+  const agent::run_record r =
+      agent::run(config(true, true), b, ra, "Reach the goal while avoiding all obstacles.");
+  BOOST_TEST(agent::to_string(r.status) == "satisfied");
+  BOOST_TEST(r.success());
+  BOOST_TEST(r.backend == "offline");
+  BOOST_TEST(r.llm_calls == 1);
+  BOOST_TEST(r.semantic_rounds == 0);
+  BOOST_TEST(contains(r.semantic_note, "skipped: the offline backend has no model"));
+  BOOST_TEST(contains(r.formula, "inside(goal)"));
+  BOOST_TEST(contains(r.formula, "outside(obstacle7)"));
+}
+
+BOOST_AUTO_TEST_CASE(a_refusal_ends_at_once) {
+  const plan::scenario ra =
+      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  agent::offline_backend b(ra);
+  const agent::run_record r = agent::run(config(), b, ra, "Dance a jig over the moon.");
+  BOOST_TEST(agent::to_string(r.status) == "no_spec");
+  BOOST_TEST(r.llm_calls == 1);
+  BOOST_TEST(r.nudges == 0);
+  BOOST_TEST(contains(r.reason, "the offline backend declined"));
+  BOOST_TEST(!contains(r.messages.back().content, "<"));
+}
+
+BOOST_AUTO_TEST_CASE(a_conversation_after_a_refusal) {
+  const plan::scenario ra =
+      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  agent::offline_backend b(ra);
+  std::istringstream in("sing to me\nfly to the goal\ny\nquit\n");
+  std::ostringstream out;
+  agent::stream_person p(in, out);
+  agent::run_config c = config();
+  c.log = &out;
+  const agent::run_record r = agent::converse(c, b, ra, p);
+  BOOST_TEST(contains(out.str(), "assistant: "));  // the refusal is shown, the person goes on
+  BOOST_TEST(r.segments.size() == 1u);
+  BOOST_TEST(r.commands.size() == 2u);
+  BOOST_TEST(agent::to_string(r.status) == "satisfied");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

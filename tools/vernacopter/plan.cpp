@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <vernacopter/agent/loop.hpp>
+#include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/record.hpp>
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
@@ -15,10 +16,6 @@
 #include <vernacopter/viz/svg.hpp>
 #ifdef VERNACOPTER_AGENT_HTTP
 #include <vernacopter/agent/openai.hpp>
-#endif
-#if __has_include(<vernacopter/agent/offline.hpp>)
-#include <vernacopter/agent/offline_backend.hpp>
-#define VERNACOPTER_HAVE_OFFLINE 1
 #endif
 
 #include "args.hpp"
@@ -115,7 +112,11 @@ int run(std::span<const std::string> argv) {
   std::ostream& shown = json ? std::cerr : std::cout;
 
   // The backend.
-  const bool have_env = std::getenv("OPENAI_BASE_URL") || std::getenv("OPENAI_API_KEY");
+  auto set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;  // an empty variable counts as unset
+  };
+  const bool have_env = set("OPENAI_BASE_URL") || set("OPENAI_API_KEY");
   std::string backend_name;
   if (auto b = a.value("--backend")) {
     backend_name = *b;
@@ -248,18 +249,12 @@ int run(std::span<const std::string> argv) {
       return cli::exit_usage;
 #endif
     } else {
-#ifdef VERNACOPTER_HAVE_OFFLINE
       if (cfg.approach == agent::approach::conventional) {
         std::cerr << "vernacopter plan: the offline translator writes specifications, not "
                      "waypoints; use --backend openai or replay for --approach conventional\n";
         return cli::exit_usage;
       }
       backend = std::make_unique<agent::offline_backend>(sc);
-#else
-      std::cerr << "vernacopter plan: this build has no offline translator yet; use --backend "
-                   "openai (a local server such as Ollama will do) or --backend replay\n";
-      return cli::exit_usage;
-#endif
     }
   } catch (const agent::backend_error& e) {
     std::cerr << "vernacopter plan: " << e.what() << '\n';
@@ -274,7 +269,8 @@ int run(std::span<const std::string> argv) {
   if (!command && recording && recording->mode != "conversation")
     command = recording->first_command();
   if (command) {
-    if (command->find_first_not_of(" \t\r\n") == std::string::npos)
+    // An empty recording has no command; the replay then ends transcript_exhausted.
+    if (!recording && command->find_first_not_of(" \t\r\n") == std::string::npos)
       return usage("--one-shot needs a command");
     rec = agent::run(cfg, *backend, sc, *command);
   } else if (replay) {
