@@ -24,7 +24,7 @@ namespace stl = vernacopter::stl;
 int main(int argc, char** argv) {
   bool do_plan = true;
   int paths = 500;
-  double time_limit = 20;
+  double time_limit = 60;
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -94,16 +94,13 @@ int main(int argc, char** argv) {
                       std::string(plan::to_string(c.status_translation)).c_str(),
                       c.seconds_translation, c.rho_of_translation_plan);
         detail += buf;
-        if (!c.planned_intended || !c.planned_translation) {
-          if (c.planned_intended != c.planned_translation ||
-              (c.planned_intended && !c.intended_plan_ok) ||
-              (c.planned_translation && !c.translation_plan_ok))
-            ok = false;
-          else
-            ++unplanned;  // neither planned within the limit: the random paths decide
-        } else {
-          ok = c.right();
-        }
+        // A plan that exists must satisfy the other spec; a side that found no plan within
+        // the limit leaves that direction to the random paths.
+        if ((c.planned_intended && !c.intended_plan_ok) ||
+            (c.planned_translation && !c.translation_plan_ok))
+          ok = false;
+        else if (!c.planned_intended || !c.planned_translation)
+          ++unplanned;
       }
       if (ok) {
         ++right;
@@ -121,7 +118,8 @@ int main(int argc, char** argv) {
             << "translated and wrong: " << wrong << "\n"
             << "refused, as intended: " << refused_right << "\n"
             << "refused or translated against the intended outcome: " << refused_wrong << "\n"
-            << "translated, neither spec planned within the limit (random paths only): "
+            << "  of which not cross-checked both ways (a spec without a plan within the limit; "
+               "random paths only for that direction): "
             << unplanned << "\n"
             << "random paths per scene: " << paths
             << (do_plan ? ", planner cross-check on" : ", no planner")

@@ -143,3 +143,80 @@ if(VERNACOPTER_BUILD_TOOLS)
                        tool_solve_invalid_json tool_solve_unknown_scenario
                        PROPERTIES LABELS "tool;plan")
 endif()
+
+# ---- offline translator: `vernacopter translate`, libFuzzer run (issue 12) -------------------
+# The fuzz target (clang only, always ASan+UBSan like fuzz_parse) starts from the commands of
+# the test set, one seed file each, the first byte picking the scene ('0' reach_avoid, '1'
+# treasure_hunt, '2' warehouse); 50k executions with the grammar's words as a dictionary.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_executable(fuzz_translate ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate_fuzz.cpp)
+  target_link_libraries(fuzz_translate PRIVATE vernacopter::vernacopter vernacopter_warnings)
+  target_compile_options(fuzz_translate PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(fuzz_translate PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(fuzz_translate_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_translate_corpus)
+  set(fuzz_translate_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_translate_seeds)
+  file(MAKE_DIRECTORY ${fuzz_translate_work} ${fuzz_translate_seeds})
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/data/translate/commands.tsv translate_lines)
+  set(translate_seed 0)
+  foreach(line IN LISTS translate_lines)
+    if(line MATCHES "^(reach_avoid|treasure_hunt|warehouse)\t([^\t]*)\t")
+      set(scene_byte 0)
+      if(CMAKE_MATCH_1 STREQUAL "treasure_hunt")
+        set(scene_byte 1)
+      elseif(CMAKE_MATCH_1 STREQUAL "warehouse")
+        set(scene_byte 2)
+      endif()
+      math(EXPR translate_seed "${translate_seed} + 1")
+      file(WRITE ${fuzz_translate_seeds}/seed_${translate_seed} "${scene_byte}${CMAKE_MATCH_2}")
+    endif()
+  endforeach()
+  add_test(NAME fuzz_translate
+           COMMAND fuzz_translate -runs=50000 -seed=1 -max_len=1024 -timeout=10 -rss_limit_mb=2048
+                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate.dict
+                   ${fuzz_translate_work} ${fuzz_translate_seeds})
+  set_tests_properties(fuzz_translate PROPERTIES LABELS "fuzz;agent" TIMEOUT 300
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+endif()
+
+if(VERNACOPTER_BUILD_TOOLS)
+  set(check_cli ${CMAKE_CURRENT_SOURCE_DIR}/stl/check_cli.cmake)
+  set(tool -DTOOL=$<TARGET_FILE:vernacopter_cli>)
+  add_test(NAME tool_translate_reach_avoid
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DARGS=translate|--scenario|reach_avoid|Reach the goal while avoiding all obstacles."
+                   "-DEXPECT_STDOUT=Never enter obstacle1, .*\n<F\\[0s,25s\\] inside\\(goal\\) & G\\[0s,25s\\] outside\\(obstacle1\\) & .* & G\\[0s,25s\\] outside\\(obstacle7\\)>\n$"
+                   -P ${check_cli})
+  add_test(NAME tool_translate_treasure_hunt_json
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DARGS=translate|--scenario|treasure_hunt|--json|Go to the key in the first 30 seconds, then go to the chest.|Avoid all walls and stay in the room at all times.|The door will open when you reach the key."
+                   "-DEXPECT_STDOUT=\"refused\":false,\"spec\":\"\\(\\(!inside\\(chest\\) & outside\\(door\\)\\) U\\[0s,30s\\] inside\\(door_key\\)\\) & F\\[0s,70s\\] inside\\(chest\\)"
+                   -P ${check_cli})
+  add_test(NAME tool_translate_refused_json
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1
+                   "-DARGS=translate|--scenario|reach_avoid|--json|Reach the goal, then do a backflip."
+                   "-DEXPECT_STDOUT=\"refused\":true.*\"spec\":null.*\"unread\":\\[{\"begin\":21,\"end\":34,\"words\":\"do a backflip\"}\\]"
+                   -P ${check_cli})
+  add_test(NAME tool_translate_refused_text
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1
+                   "-DARGS=translate|--scenario|reach_avoid|Reach the goal within 30 seconds."
+                   "-DEXPECT_STDOUT=^I cannot translate this command: 'within 30 seconds': 30 s is beyond the horizon of scenario 'reach_avoid', 25 s"
+                   -P ${check_cli})
+  add_test(NAME tool_translate_unknown_scenario
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DARGS=translate|--scenario|nowhere|Reach the goal."
+                   "-DEXPECT_STDERR=unknown scenario 'nowhere'" -P ${check_cli})
+  add_test(NAME tool_translate_empty
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DARGS=translate|--scenario|reach_avoid| "
+                   "-DEXPECT_STDERR=the command is empty" -P ${check_cli})
+  add_test(NAME tool_translate_help
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DEXPECT_STDOUT=^usage: vernacopter translate --scenario NAME_OR_FILE"
+                   "-DARGS=translate|--help" -P ${check_cli})
+  set_tests_properties(tool_translate_reach_avoid tool_translate_treasure_hunt_json
+                       tool_translate_refused_json tool_translate_refused_text
+                       tool_translate_unknown_scenario tool_translate_empty tool_translate_help
+                       PROPERTIES LABELS "tool;agent")
+endif()
+# ---- end of offline translator ----------------------------------------------------------------
