@@ -45,7 +45,8 @@ std::string unread_words(const std::string& command, const agent::translation& t
   for (const auto& u : t.unread) {
     BOOST_TEST_REQUIRE(u.begin < u.end);
     BOOST_TEST_REQUIRE(u.end <= command.size());
-    out += (out.empty() ? "" : "|") + command.substr(u.begin, u.end - u.begin);
+    if (!out.empty()) out += '|';  // piecewise: g++ 12 warns falsely (-Wrestrict) on a + chain
+    out.append(command, u.begin, u.end - u.begin);
   }
   return out;
 }
@@ -76,6 +77,7 @@ BOOST_AUTO_TEST_CASE(every_command_is_refused_or_translated_as_intended) {
       const auto& s = scene(r.scenario);
       const agent::translation t = agent::translate(r.command, s);
       BOOST_TEST(t.refused == r.refuse());
+      if (t.refused != r.refuse()) continue;
       if (t.refused) {
         BOOST_TEST(!t.spec.has_value());
         BOOST_TEST(t.spec_text.empty());

@@ -1168,8 +1168,16 @@ class translator {
         r_.any({"at least", "no less than", "a minimum of", "not less than"});
         if (auto d = duration_or_refuse()) {
           r_.any({"or more", "or longer"});
-          auto q = time_phrases(false);
-          return add_goal_clause({objs->front()}, merge(lead, q), std::nullopt, start, *d);
+          if (starts_inside(objs->front())) {
+            // "stay in the room for 10 s" from inside the room: from take-off, or any 10 s?
+            refuse(quote(tok_begin(start), tok_end_before(r_.pos)) + ": the drone starts inside " +
+                   name(objs->front()) +
+                   ", so this could mean from take-off or any time later; say 'for the first " +
+                   decimal(*d) + " seconds' or 'go to " + name(objs->front()) +
+                   " and stay there for " + decimal(*d) + " seconds'");
+            return true;
+          }
+          return add_goal_clause({objs->front()}, lead, std::nullopt, start, *d);
         }
         return true;
       }
@@ -1400,7 +1408,16 @@ class translator {
       unread(start, r_.pos);
       return true;
     }
-    if (!q) q = time_phrases(false);
+    // A time after a stay ("stay there for 3 s within 20 s") could bound its start or its
+    // end: left unread, so refused.
+    if (!q && !dwell) q = time_phrases(false);
+    if (dwell && objs->size() == 1 && starts_inside(objs->front())) {
+      refuse(quote(tok_begin(start), tok_end_before(r_.pos)) + ": the drone starts inside " +
+             name(objs->front()) +
+             ", so a stay there could mean from take-off or later; say 'for the first T "
+             "seconds' or 'go to X and stay there for T' after leaving it");
+      return true;
+    }
     if (dwell && objs->size() > 1) {
       refuse(quote(tok_begin(start), tok_end_before(r_.pos)) +
              ": a stay is given for several places at once; give each its own");
@@ -1569,6 +1586,11 @@ class translator {
     explain(e + ".", start);
     last_was_reach_ = true;
     return true;
+  }
+
+  /// The start position lies in the box of object `o` (without tolerance).
+  bool starts_inside(std::size_t o) const {
+    return s_.objects[o].box.contains(s_.start[0], s_.start[1], s_.start[2]);
   }
 
   // ---- checks ------------------------------------------------------------------------------
