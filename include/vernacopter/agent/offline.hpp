@@ -1222,7 +1222,7 @@ class translator {
                 "always keep", "always remain", "hold"}) >= 0;
     if (verb) {
       axis_words();
-      r_.any({"at", "the drone", "it", "yourself"});
+      r_.any({"the drone", "it", "yourself"});
     } else if (axis_words()) {
       r_.any({"must", "should", "has to", "needs to", "may", "will", "is to", "can"});
       if (negation()) neg = !neg;
