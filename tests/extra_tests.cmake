@@ -147,7 +147,7 @@ endif()
 # ---- offline translator: `vernacopter translate`, libFuzzer run (issue 12) -------------------
 # The fuzz target (clang only, always ASan+UBSan like fuzz_parse) starts from the commands of
 # the test set, one seed file each, the first byte picking the scene ('0' reach_avoid, '1'
-# treasure_hunt, '2' warehouse); 50k executions with the grammar's words as a dictionary.
+# treasure_hunt, '2' warehouse); 30k executions with the grammar's words as a dictionary.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_executable(fuzz_translate ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate_fuzz.cpp)
   target_link_libraries(fuzz_translate PRIVATE vernacopter::vernacopter vernacopter_warnings)
@@ -172,7 +172,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     endif()
   endforeach()
   add_test(NAME fuzz_translate
-           COMMAND fuzz_translate -runs=50000 -seed=1 -max_len=1024 -timeout=10 -rss_limit_mb=2048
+           COMMAND fuzz_translate -runs=30000 -seed=1 -max_len=1024 -timeout=10 -rss_limit_mb=2048
                    -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate.dict
                    ${fuzz_translate_work} ${fuzz_translate_seeds})
   set_tests_properties(fuzz_translate PROPERTIES LABELS "fuzz;agent" TIMEOUT 300

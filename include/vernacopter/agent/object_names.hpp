@@ -253,7 +253,7 @@ inline object_match match_objects(const english::reader& r, const plan::scenario
       for (;;) {
         const std::size_t s0 = q.pos;
         auto v = q.number();
-        if (!v || *v < 0 || *v != static_cast<double>(static_cast<long>(*v)) || *v > 1e6) {
+        if (!v || !(*v >= 0 && *v <= 1e6) || *v != static_cast<double>(static_cast<long>(*v))) {
           q.pos = s0;
           break;
         }
