@@ -1,0 +1,437 @@
+#pragma once
+/// \file
+/// A plan flown by the quadrotor under the cascaded PID, and the flight judged like a plan.
+///
+///     plan::result r = plan::solve(scenario, spec);
+///     sim::flight f = sim::simulate(scenario, r, spec);         // default options
+///     if (!f.kept_promises()) for (auto& b : f.broken) std::cout << b.what << '\n';
+///
+/// The drone starts hovering at the plan's first position and follows the reference of
+/// reference.hpp (the plan at its own timing, then `hover_seconds` at the last position):
+/// physics by RK4 at `physics_hz`, the controller at `control_hz` with its command held in
+/// between, disturbances from disturbance.hpp. Every physics step is recorded.
+///
+/// Judgement, the same as for a plan:
+/// - tracking error: ‖p(t) − p_ref(t)‖ against the exact plan motion (not the smoothed
+///   reference), at every physics step: max, RMS, and per axis;
+/// - flown robustness: ρ(spec, 0) on the flown states (position, velocity) sampled at the
+///   plan's times (linear interpolation between physics steps);
+/// - task checks (plan/task_check.hpp) on the flown path densified at the physics rate.
+/// A promise of the plan — its robustness ≥ 0, goal-reaching, collision-free — that the flight
+/// does not keep is listed in `broken`, each with when and where: the first violating sample
+/// of a top-level conjunct of the spec, the moment an obstacle is entered (and how deep), the
+/// closest approach to a goal or key never reached, the first moment outside the bounds.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "../plan/path.hpp"
+#include "../plan/path_analysis.hpp"
+#include "../plan/task_check.hpp"
+#include "../stl/formula.hpp"
+#include "../stl/print_scene.hpp"
+#include "../stl/robustness.hpp"
+#include "airframe.hpp"
+#include "disturbance.hpp"
+#include "pid_controller.hpp"
+#include "quadrotor.hpp"
+#include "reference.hpp"
+
+namespace vernacopter::sim {
+
+struct options {
+  airframe frame = crazyflie_2x();
+  pid_gains gains = dsl_pid_gains();
+  double physics_hz = 240;     ///< RK4 steps per second
+  double control_hz = 48;      ///< controller updates per second; physics_hz must be a multiple
+  bool feed_forward = true;    ///< the plan's velocity and acceleration into the position loop
+  double smoothing = 0.25;     ///< s, the reference's moving-average width (reference.hpp)
+  double time_scale = 1.0;     ///< plan seconds per flight second (the original: 5.6)
+  double hover_seconds = 2.0;  ///< after the last sample
+  disturbances disturb;
+};
+
+/// The flight at one physics step.
+struct sample {
+  double t = 0;
+  vec3 p, v;
+  Eigen::Quaterniond q;
+  vec3 w;
+  rotor_speeds rpm;
+  vec3 ref;          ///< the exact plan position at t
+  double error = 0;  ///< ‖p − ref‖
+};
+
+struct tracking_error {
+  double max = 0, rms = 0;  ///< m, of the error's norm
+  vec3 max_axis = vec3::Zero(), rms_axis = vec3::Zero();
+  double t_max = 0;            ///< when the largest error occurs
+  vec3 at_max = vec3::Zero();  ///< where the drone is then
+};
+
+/// Something the plan promised that the flight does not do.
+struct broken_promise {
+  std::string what;  ///< one sentence
+  double t = 0;      ///< s, flight time
+  std::array<double, 3> where{};
+};
+
+struct flight {
+  std::vector<sample> samples;  ///< every physics step, from t = 0
+  double sim_seconds = 0;       ///< simulated time
+  double physics_hz = 0, control_hz = 0;
+  bool feed_forward = false;
+  double time_scale = 1;
+  std::vector<gust> gusts;  ///< every gust that blew (given and random)
+  tracking_error error;
+  plan::path planned;              ///< the plan's samples, at flight times
+  plan::path flown;                ///< the flown path, every physics step
+  std::vector<double> plan_times;  ///< the flight times of the plan's samples
+  Eigen::MatrixXd flown_states;    ///< 6 × samples: x y z vx vy vz at plan_times
+  double planned_robustness = std::numeric_limits<double>::quiet_NaN();  ///< NaN without spec
+  double flown_robustness = std::numeric_limits<double>::quiet_NaN();
+  plan::task_report planned_tasks, flown_tasks;
+  std::vector<broken_promise> broken;
+
+  bool kept_promises() const { return broken.empty(); }
+  /// A few lines: tracking error, flown robustness, task checks, broken promises.
+  std::string text() const;
+};
+
+namespace detail {
+
+using plan::detail::format_point;
+using plan::detail::format_seconds;
+
+inline std::array<double, 3> arr(const vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+/// The flown position at time t, linear between physics steps.
+inline vec3 position_at(const std::vector<sample>& s, double t, double h) {
+  const double x = std::clamp(t / h, 0.0, static_cast<double>(s.size() - 1));
+  const auto i = static_cast<std::size_t>(std::floor(x));
+  if (i + 1 >= s.size()) return s.back().p;
+  const double f = x - static_cast<double>(i);
+  return s[i].p + f * (s[i + 1].p - s[i].p);
+}
+
+inline vec3 velocity_at(const std::vector<sample>& s, double t, double h) {
+  const double x = std::clamp(t / h, 0.0, static_cast<double>(s.size() - 1));
+  const auto i = static_cast<std::size_t>(std::floor(x));
+  if (i + 1 >= s.size()) return s.back().v;
+  const double f = x - static_cast<double>(i);
+  return s[i].v + f * (s[i + 1].v - s[i].v);
+}
+
+/// How far inside a closed box a point is (≤ 0 outside).
+inline double depth(const stl::box& b, const std::array<double, 3>& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const double x = p[static_cast<std::size_t>(i)];
+    d = std::min({d, x - b.min(i), b.max(i) - x});
+  }
+  return d;
+}
+
+/// Distance from a point to a closed box (0 inside).
+inline double distance(const stl::box& b, const std::array<double, 3>& p) {
+  double s = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double x = p[static_cast<std::size_t>(i)];
+    const double e = std::max({b.min(i) - x, 0.0, x - b.max(i)});
+    s += e * e;
+  }
+  return std::sqrt(s);
+}
+
+inline std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+/// The top-level conjuncts of a formula (itself if it is not a conjunction).
+inline std::vector<stl::formula> conjuncts(const stl::formula& f) {
+  if (const auto* c =
+          std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&f.node().value))
+    return c->children;
+  return {f};
+}
+
+/// Broken promises of the spec: conjuncts that hold on the plan and fail on the flight.
+inline void spec_breaks(flight& out, const stl::formula& spec, const Eigen::MatrixXd& planned,
+                        const plan::scenario& sc) {
+  const stl::scene scene = sc.scene();
+  const int n = static_cast<int>(out.flown_states.cols());
+  for (const stl::formula& c : conjuncts(spec)) {
+    if (stl::robustness(c, planned) < 0) continue;  // never promised
+    const double rho = stl::robustness(c, out.flown_states);
+    if (rho >= 0) continue;
+    broken_promise b;
+    const std::string text = stl::to_string(c, scene);
+    b.what = "the flight breaks " + text + " (robustness " + metres(rho) + " m, the plan's " +
+             metres(stl::robustness(c, planned)) + " m)";
+    int at = 0;
+    if (const auto* a = std::get_if<stl::nodes::always<stl::formula>>(&c.node().value)) {
+      const Eigen::VectorXd sig = stl::robustness_signal(a->child, out.flown_states);
+      for (int k = a->window.a; k <= std::min(a->window.b, n - 1); ++k)
+        if (sig[k] < 0) {
+          at = k;
+          break;
+        }
+      b.what += ": first at step " + std::to_string(at);
+    } else if (const auto* e = std::get_if<stl::nodes::eventually<stl::formula>>(&c.node().value)) {
+      const Eigen::VectorXd sig = stl::robustness_signal(e->child, out.flown_states);
+      double best = -std::numeric_limits<double>::infinity();
+      for (int k = e->window.a; k <= std::min(e->window.b, n - 1); ++k)
+        if (sig[k] > best) best = sig[k], at = k;
+      b.what += ": never within its window; closest at step " + std::to_string(at);
+    }
+    b.t = out.plan_times[static_cast<std::size_t>(at)];
+    b.where = {out.flown_states(0, at), out.flown_states(1, at), out.flown_states(2, at)};
+    b.what += " (" + format_seconds(b.t) + " s, at " + format_point(b.where) + ")";
+    out.broken.push_back(std::move(b));
+  }
+}
+
+/// Broken promises of the task checks: conditions that hold on the plan and not on the flight.
+inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
+  const auto& P = out.planned;
+  const auto& F = out.flown;
+  auto at = [&](double t) { return arr(position_at(out.samples, t, h)); };
+  for (const plan::object& o : sc.objects) {
+    const auto planned = plan::inside_spans(P, o.box);
+    const auto flown = plan::inside_spans(F, o.box);
+    switch (o.role) {
+      case plan::role::obstacle:
+        if (planned.empty() && !flown.empty()) {
+          double deepest = 0;
+          for (const auto& w : F) deepest = std::max(deepest, depth(o.box, w.p));
+          broken_promise b{"obstacle '" + o.name + "' is entered " +
+                               plan::detail::describe_span(flown.front()) + ", up to " +
+                               metres(deepest) + " m deep",
+                           flown.front().begin, at(flown.front().begin)};
+          if (flown.size() > 1) b.what += " (" + std::to_string(flown.size()) + " entries)";
+          out.broken.push_back(std::move(b));
+        }
+        break;
+      case plan::role::goal:
+      case plan::role::key:
+        if (!planned.empty() && flown.empty()) {
+          std::size_t best = 0;
+          double d = std::numeric_limits<double>::infinity();
+          for (std::size_t i = 0; i < F.size(); ++i)
+            if (double di = distance(o.box, F[i].p); di < d) d = di, best = i;
+          out.broken.push_back({std::string(plan::to_string(o.role)) + " '" + o.name +
+                                    "' is never reached; closest " + metres(d) + " m away at " +
+                                    format_seconds(F[best].t) + " s",
+                                F[best].t, F[best].p});
+        }
+        break;
+      case plan::role::bounds: {
+        const auto outside = [&](const plan::path& p) {
+          return std::find_if(p.begin(), p.end(), [&](const plan::waypoint& w) {
+            return !o.box.contains(w.p[0], w.p[1], w.p[2]);
+          });
+        };
+        const auto it = outside(F);
+        if (outside(P) == P.end() && it != F.end())
+          out.broken.push_back({"the flight leaves bounds '" + o.name + "' at " +
+                                    format_seconds(it->t) + " s, at " + format_point(it->p),
+                                it->t, it->p});
+        break;
+      }
+      case plan::role::door:
+        break;  // the order of key and door: below, from the task report
+    }
+  }
+  // Key-before-door and goal-after-key: what the report adds beyond the above.
+  if (out.planned_tasks.goal_reaching && !out.flown_tasks.goal_reaching)
+    for (const auto& why : out.flown_tasks.problems)
+      if (why.find("before the key") != std::string::npos) {
+        double t = 0;
+        for (const plan::object& o : sc.objects)
+          if (o.role == plan::role::door && why.find("'" + o.name + "'") != std::string::npos)
+            if (auto s = plan::inside_spans(F, o.box); !s.empty()) t = s.front().begin;
+        out.broken.push_back({why, t, at(t)});
+      }
+}
+
+}  // namespace detail
+
+/// Flies the reference from `times` and `positions` (3 × times.size(), plan seconds) and judges
+/// the flight (see the file comment); `spec` may be null (no robustness, task checks only).
+/// Throws std::invalid_argument for inconsistent options, std::out_of_range if the spec's
+/// horizon exceeds the plan.
+/// `planned` holds the plan's states (6 × times.size(): positions and velocities); its first
+/// velocity is the drone's initial velocity.
+inline flight fly(const plan::scenario& sc, const std::vector<double>& times,
+                  const Eigen::MatrixXd& planned, const stl::formula* spec, const options& o) {
+  if (planned.rows() != 6 || planned.cols() != static_cast<Eigen::Index>(times.size()))
+    throw std::invalid_argument("simulate: need 6 state rows and one time per sample");
+  const Eigen::Matrix3Xd positions = planned.topRows(3);
+  const vec3 start_velocity = planned.col(0).tail<3>();
+  check(o.frame);
+  if (!(o.physics_hz > 0) || !(o.control_hz > 0) || !std::isfinite(o.physics_hz))
+    throw std::invalid_argument("simulate: physics_hz and control_hz must be positive");
+  const double ratio = o.physics_hz / o.control_hz;
+  const long every = std::lround(ratio);
+  if (every < 1 || std::abs(ratio - static_cast<double>(every)) > 1e-9)
+    throw std::invalid_argument("simulate: physics_hz must be a whole multiple of control_hz");
+  if (!(o.hover_seconds >= 0)) throw std::invalid_argument("simulate: hover_seconds must be >= 0");
+  const reference ref(times, positions, o.smoothing, o.time_scale);
+  const double h = 1.0 / o.physics_hz;
+  const double duration = ref.end() + o.hover_seconds;
+  const auto steps = static_cast<std::size_t>(std::ceil(duration * o.physics_hz - 1e-9));
+
+  flight out;
+  out.physics_hz = o.physics_hz;
+  out.control_hz = o.control_hz;
+  out.feed_forward = o.feed_forward;
+  out.time_scale = o.time_scale;
+  disturbance_source dist(o.disturb, duration);
+  out.gusts = dist.gusts();
+  pid_controller ctrl(o.frame, o.gains, o.feed_forward);
+  quad_state s = hovering_at(o.frame, positions.col(0));
+  s.v = start_velocity;
+  rotor_speeds cmd = s.rpm;
+  out.samples.reserve(steps + 1);
+  double sum2 = 0;
+  vec3 sum2_axis = vec3::Zero();
+  for (std::size_t i = 0;; ++i) {
+    const double t = static_cast<double>(i) * h;
+    sample smp{t, s.p, s.v, s.q, s.w, s.rpm, ref.exact(t).p, 0};
+    const vec3 e = smp.p - smp.ref;
+    smp.error = e.norm();
+    sum2 += e.squaredNorm();
+    sum2_axis += e.cwiseAbs2();
+    if (smp.error > out.error.max) {
+      out.error.max = smp.error;
+      out.error.t_max = t;
+      out.error.at_max = smp.p;
+    }
+    out.error.max_axis = out.error.max_axis.cwiseMax(e.cwiseAbs());
+    out.samples.push_back(smp);
+    if (i == steps) break;
+    if (i % static_cast<std::size_t>(every) == 0) {
+      measurement m = measure(s);
+      m.p += dist.position_noise();
+      m.v += dist.velocity_noise();
+      const reference_point r = ref(t);
+      cmd = ctrl.update(m, {r.p, r.v, r.a, 0.0}, h * static_cast<double>(every));
+    }
+    step(o.frame, s, cmd, h, dist.wind(t + h / 2));
+  }
+  const double count = static_cast<double>(out.samples.size());
+  out.error.rms = std::sqrt(sum2 / count);
+  out.error.rms_axis = (sum2_axis / count).cwiseSqrt();
+  out.sim_seconds = out.samples.back().t;
+
+  // The plan and the flight as paths, and the flight at the plan's sample times.
+  const auto n = static_cast<Eigen::Index>(times.size());
+  out.flown_states.resize(6, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double t = times[static_cast<std::size_t>(k)] / o.time_scale;
+    out.plan_times.push_back(t);
+    out.planned.push_back({t, detail::arr(positions.col(k))});
+    out.flown_states.col(k) << detail::position_at(out.samples, t, h),
+        detail::velocity_at(out.samples, t, h);
+  }
+  out.flown.reserve(out.samples.size());
+  for (const sample& x : out.samples) out.flown.push_back({x.t, detail::arr(x.p)});
+
+  out.planned_tasks = plan::check_tasks(out.planned, sc);
+  out.flown_tasks = plan::check_tasks(out.flown, sc);
+  if (spec) {
+    out.planned_robustness = stl::robustness(*spec, planned);
+    out.flown_robustness = stl::robustness(*spec, out.flown_states);
+    if (out.planned_robustness >= 0 && out.flown_robustness < 0)
+      detail::spec_breaks(out, *spec, planned, sc);
+  }
+  detail::task_breaks(out, sc, h);
+  return out;
+}
+
+/// Flies a plan: anything with a 6 × (N+1) (or 3 × (N+1)) `states` matrix and its `dt`, such
+/// as plan::result. Its robustness is re-evaluated on the same samples.
+template <class Plan>
+requires requires(const Plan& r) {
+  r.states;
+  r.dt;
+}
+flight simulate(const plan::scenario& sc, const Plan& r, const stl::formula& spec,
+                const options& o = {}) {
+  if (r.states.cols() == 0) throw std::invalid_argument("simulate: the plan has no samples");
+  const Eigen::Index n = r.states.cols();
+  std::vector<double> times;
+  for (Eigen::Index k = 0; k < n; ++k) times.push_back(static_cast<double>(k) * r.dt);
+  Eigen::MatrixXd st = Eigen::MatrixXd::Zero(6, n);
+  st.topRows(std::min<Eigen::Index>(6, r.states.rows())) =
+      r.states.topRows(std::min<Eigen::Index>(6, r.states.rows()));
+  return fly(sc, times, st, &spec, o);
+}
+
+/// Flies a timed path (waypoints joined by straight segments, as a conventional planner gives);
+/// without a spec only the task checks judge it. The spec's samples are the waypoints.
+inline flight simulate(const plan::scenario& sc, const plan::path& p, const stl::formula* spec,
+                       const options& o = {}) {
+  plan::check_path(p);
+  if (p.empty()) throw std::invalid_argument("simulate: the path has no waypoints");
+  std::vector<double> times;
+  const auto n = static_cast<Eigen::Index>(p.size());
+  Eigen::MatrixXd st = Eigen::MatrixXd::Zero(6, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto& w = p[static_cast<std::size_t>(k)];
+    times.push_back(w.t);
+    st.col(k).head<3>() = vec3(w.p[0], w.p[1], w.p[2]);
+    // The velocity that flies the segment after the waypoint (zero at the last, and at the first
+    // so that the flight starts at rest).
+    if (k > 0 && k + 1 < n) {
+      const auto& q = p[static_cast<std::size_t>(k) + 1];
+      st.col(k).tail<3>() =
+          (vec3(q.p[0], q.p[1], q.p[2]) - vec3(w.p[0], w.p[1], w.p[2])) / (q.t - w.t);
+    }
+  }
+  return fly(sc, times, st, spec, o);
+}
+
+inline std::string flight::text() const {
+  using detail::metres;
+  std::string out = "flight: " + detail::format_seconds(sim_seconds) + " s simulated, physics " +
+                    detail::format_seconds(physics_hz) + " Hz, control " +
+                    detail::format_seconds(control_hz) + " Hz, feed-forward " +
+                    (feed_forward ? "on" : "off");
+  if (time_scale != 1) out += ", played " + detail::format_seconds(time_scale) + "x faster";
+  out += "\ntracking error: max " + metres(error.max) + " m at " +
+         detail::format_seconds(error.t_max) + " s, RMS " + metres(error.rms) + " m (max x " +
+         metres(error.max_axis.x()) + ", y " + metres(error.max_axis.y()) + ", z " +
+         metres(error.max_axis.z()) + "; RMS x " + metres(error.rms_axis.x()) + ", y " +
+         metres(error.rms_axis.y()) + ", z " + metres(error.rms_axis.z()) + ")\n";
+  if (!std::isnan(flown_robustness))
+    out += "flown robustness: " + metres(flown_robustness) + " (plan " +
+           metres(planned_robustness) + ")\n";
+  out += "flown goal-reaching: ";
+  out += flown_tasks.goal_reaching ? "yes" : "no";
+  out += "\nflown collision-free: ";
+  out += flown_tasks.collision_free ? "yes" : "no";
+  out += '\n';
+  if (broken.empty()) {
+    out += "the flight keeps the plan's promises\n";
+  } else {
+    out += "broken promises:\n";
+    for (const auto& b : broken) out += "  - " + b.what + '\n';
+  }
+  return out;
+}
+
+}  // namespace vernacopter::sim
