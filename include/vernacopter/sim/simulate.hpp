@@ -17,10 +17,11 @@
 /// - flown robustness: ρ(spec, 0) on the flown states (position, velocity) sampled at the
 ///   plan's times (linear interpolation between physics steps);
 /// - task checks (plan/task_check.hpp) on the flown path densified at the physics rate.
-/// A promise of the plan — its robustness ≥ 0, goal-reaching, collision-free — that the flight
-/// does not keep is listed in `broken`, each with when and where: the first violating sample
-/// of a top-level conjunct of the spec, the moment an obstacle is entered (and how deep), the
-/// closest approach to a goal or key never reached, the first moment outside the bounds.
+/// A promise of the plan — goal-reaching, collision-free, each conjunct of the spec with
+/// robustness ≥ 0 (less `robustness_slack`, the box tolerance the spec was written with) — that
+/// the flight does not keep is listed in `broken`, each with when and where: the first
+/// violating sample of a top-level conjunct of the spec, the moment an obstacle is entered (and how
+/// deep), the closest approach to a goal or key never reached, the first moment outside the bounds.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -57,6 +58,11 @@ struct options {
   double smoothing = 0.25;     ///< s, the reference's moving-average width (reference.hpp)
   double time_scale = 1.0;     ///< plan seconds per flight second (the original: 5.6)
   double hover_seconds = 2.0;  ///< after the last sample
+  /// How far (m) below zero the flown robustness of a spec conjunct may go before it counts as
+  /// a broken promise. The spec's boxes carry the parser's tolerance (0.1 m, DESIGN.md): that
+  /// margin is there for the flight to use, so by default a conjunct is broken only where the
+  /// flight eats more than it. 0 judges the flight as strictly as the plan.
+  double robustness_slack = 0.1;
   disturbances disturb;
 };
 
@@ -91,6 +97,7 @@ struct flight {
   double physics_hz = 0, control_hz = 0;
   bool feed_forward = false;
   double time_scale = 1;
+  double arm = 0;           ///< m, the airframe's (for drawing)
   std::vector<gust> gusts;  ///< every gust that blew (given and random)
   tracking_error error;
   plan::path planned;              ///< the plan's samples, at flight times
@@ -170,13 +177,13 @@ inline std::vector<stl::formula> conjuncts(const stl::formula& f) {
 
 /// Broken promises of the spec: conjuncts that hold on the plan and fail on the flight.
 inline void spec_breaks(flight& out, const stl::formula& spec, const Eigen::MatrixXd& planned,
-                        const plan::scenario& sc) {
+                        const plan::scenario& sc, double slack) {
   const stl::scene scene = sc.scene();
   const int n = static_cast<int>(out.flown_states.cols());
   for (const stl::formula& c : conjuncts(spec)) {
     if (stl::robustness(c, planned) < 0) continue;  // never promised
     const double rho = stl::robustness(c, out.flown_states);
-    if (rho >= 0) continue;
+    if (rho >= -slack) continue;
     broken_promise b;
     const std::string text = stl::to_string(c, scene);
     b.what = "the flight breaks " + text + " (robustness " + metres(rho) + " m, the plan's " +
@@ -185,7 +192,7 @@ inline void spec_breaks(flight& out, const stl::formula& spec, const Eigen::Matr
     if (const auto* a = std::get_if<stl::nodes::always<stl::formula>>(&c.node().value)) {
       const Eigen::VectorXd sig = stl::robustness_signal(a->child, out.flown_states);
       for (int k = a->window.a; k <= std::min(a->window.b, n - 1); ++k)
-        if (sig[k] < 0) {
+        if (sig[k] < -slack) {
           at = k;
           break;
         }
@@ -217,10 +224,13 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
         if (planned.empty() && !flown.empty()) {
           double deepest = 0;
           for (const auto& w : F) deepest = std::max(deepest, depth(o.box, w.p));
-          broken_promise b{"obstacle '" + o.name + "' is entered " +
-                               plan::detail::describe_span(flown.front()) + ", up to " +
-                               metres(deepest) + " m deep",
-                           flown.front().begin, at(flown.front().begin)};
+          const auto& first = flown.front();
+          broken_promise b{"obstacle '" + o.name + "' is entered at " +
+                               format_seconds(first.begin) + " s (until " +
+                               format_seconds(first.end) + " s), up to " +
+                               format_seconds(deepest * 1000) + " mm deep",
+                           first.begin, at(first.begin)};
+          b.what += ", at " + format_point(b.where);
           if (flown.size() > 1) b.what += " (" + std::to_string(flown.size()) + " entries)";
           out.broken.push_back(std::move(b));
         }
@@ -299,6 +309,7 @@ inline flight fly(const plan::scenario& sc, const std::vector<double>& times,
   out.control_hz = o.control_hz;
   out.feed_forward = o.feed_forward;
   out.time_scale = o.time_scale;
+  out.arm = o.frame.arm;
   disturbance_source dist(o.disturb, duration);
   out.gusts = dist.gusts();
   pid_controller ctrl(o.frame, o.gains, o.feed_forward);
@@ -355,8 +366,10 @@ inline flight fly(const plan::scenario& sc, const std::vector<double>& times,
   if (spec) {
     out.planned_robustness = stl::robustness(*spec, planned);
     out.flown_robustness = stl::robustness(*spec, out.flown_states);
-    if (out.planned_robustness >= 0 && out.flown_robustness < 0)
-      detail::spec_breaks(out, *spec, planned, sc);
+    if (!(o.robustness_slack >= 0))
+      throw std::invalid_argument("simulate: robustness_slack must be >= 0");
+    if (out.planned_robustness >= 0 && out.flown_robustness < -o.robustness_slack)
+      detail::spec_breaks(out, *spec, planned, sc, o.robustness_slack);
   }
   detail::task_breaks(out, sc, h);
   return out;

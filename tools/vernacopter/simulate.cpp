@@ -1,0 +1,336 @@
+// `vernacopter simulate`: plans a specification as `solve` does, then flies the plan with the
+// quadrotor model under the cascaded PID and judges the flight like a plan (sim/simulate.hpp).
+#include <charconv>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <vernacopter/agent/extract.hpp>
+#include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/sim/simulate.hpp>
+#include <vernacopter/stl/parse.hpp>
+#include <vernacopter/stl/print_scene.hpp>
+#include <vernacopter/viz/flight_html.hpp>
+#include <vernacopter/viz/flight_svg.hpp>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "spec_input.hpp"
+
+namespace {
+
+namespace cli = vernacopter::cli;
+namespace stl = vernacopter::stl;
+namespace plan = vernacopter::plan;
+namespace sim = vernacopter::sim;
+namespace agent = vernacopter::agent;
+namespace viz = vernacopter::viz;
+
+constexpr const char* help_text =
+    R"(usage: vernacopter simulate --scenario NAME_OR_FILE [options] (SPEC | --reply FILE | -)
+
+Plans the specification as `vernacopter solve` does, then flies the plan: a Crazyflie 2.x
+rigid-body model (RK4 at 240 Hz) under a cascaded PID of the DSLPIDControl family (48 Hz) with
+the plan's velocity and acceleration as feed-forward, the plan at its own timing, then a hover
+at the end. The flown path is judged like a plan: tracking error (max, RMS, per axis), the
+robustness of the specification on the flown path at the plan's sample times, goal-reaching and
+collision-free on the flown path, and every promise of the plan the flight breaks, with where
+and when.
+
+options:
+  --scenario S         a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file
+  --seconds            bare numbers in time windows are seconds
+  --reply FILE         take the specification from this chat reply (`-`: standard input)
+  --time-limit S       seconds for the MILP search (default 10)
+  --first-plan         stop the search at the first plan (then polish it)
+  --wind X,Y,Z         constant wind, m/s (world frame)
+  --gust T,D,X,Y,Z     a "1 - cosine" gust starting at T s, lasting D s, peak X,Y,Z m/s
+  --gusts RATE,SPEED   random horizontal gusts: RATE per second, SPEED m/s peak (seeded)
+  --noise S            sensor noise: S m on positions and S m/s on velocities (std. dev.)
+  --seed N             seed of the random gusts and the noise (default 1)
+  --no-feed-forward    position targets only, as the original VernaCopter flies
+  --time-scale K       play the plan K times faster (the original: 5.6)
+  --smoothing W        reference corner smoothing window, s (default 0.25; 0: none)
+  --physics-hz F       physics rate (default 240)
+  --control-hz F       controller rate (default 48; the physics rate must be a multiple)
+  --hover S            hover after the last sample, s (default 2)
+  --slack M            how far below zero the flown robustness of a conjunct may go before it
+                       is a broken promise (default 0.1 m, the spec's box tolerance)
+  --json               print one JSON object instead of text
+  --csv FILE           write the flight, one row per physics step
+  --svg FILE           write the planned and flown paths (top and side views) and the
+                       tracking error over time
+  --html FILE          write a self-contained 3-D viewer of the flight (no network needed)
+  --quiet              no solver progress lines
+  --help               this text
+
+JSON fields: status (of the plan: satisfied, infeasible, ...), message, formula, robustness
+(of the plan), flown_robustness, flown_goal_reaching, flown_collision_free, flown_task_problems,
+max_tracking_error, rms_tracking_error, max_tracking_error_axis, rms_tracking_error_axis,
+max_tracking_error_time, sim_seconds (simulated time), compute_seconds, physics_hz, control_hz,
+feed_forward, time_scale, kept_promises, broken_promises ([{what, t, where}]).
+
+exit status: 0 a verified plan flown keeping its promises; 1 no plan, or a flight that breaks
+a promise of the plan; 2 bad usage, an unknown or malformed scenario, or a file that cannot be
+read or written.
+)";
+
+std::string number(double v) {
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  return std::string(buf, res.ptr);
+}
+
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+std::string dump(const nlohmann::json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+/// "1,2.5,-3" → numbers; throws std::invalid_argument naming the option.
+std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t n) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw std::invalid_argument(option + " needs " + std::to_string(n) +
+                                  " comma-separated numbers, got '" + text + "'");
+    out.push_back(v);
+  }
+  if (out.size() != n)
+    throw std::invalid_argument(option + " needs " + std::to_string(n) +
+                                " comma-separated numbers, got '" + text + "'");
+  return out;
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+void write_csv(const std::string& file, const sim::flight& f) {
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write " + file);
+  out << "t,x,y,z,vx,vy,vz,qw,qx,qy,qz,p,q,r,rpm0,rpm1,rpm2,rpm3,ref_x,ref_y,ref_z,error\n";
+  char buf[512];
+  for (const auto& s : f.samples) {
+    std::snprintf(buf, sizeof buf,
+                  "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,"
+                  "%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.6g\n",
+                  s.t, s.p.x(), s.p.y(), s.p.z(), s.v.x(), s.v.y(), s.v.z(), s.q.w(), s.q.x(),
+                  s.q.y(), s.q.z(), s.w.x(), s.w.y(), s.w.z(), s.rpm[0], s.rpm[1], s.rpm[2],
+                  s.rpm[3], s.ref.x(), s.ref.y(), s.ref.z(), s.error);
+    out << buf;
+  }
+  if (!out) throw std::runtime_error("error while writing " + file);
+}
+
+int run(std::span<const std::string> argv) {
+  cli::args a(argv,
+              {"--seconds", "--json", "--help", "--first-plan", "--quiet", "--no-feed-forward"},
+              {"--scenario", "--reply", "--time-limit", "--wind", "--gust", "--gusts", "--noise",
+               "--seed", "--time-scale", "--smoothing", "--physics-hz", "--control-hz", "--hover",
+               "--slack", "--csv", "--svg", "--html"});
+  if (a.flag("--help")) {
+    std::cout << help_text;
+    return cli::exit_ok;
+  }
+  auto usage = [](const std::string& why) {
+    std::cerr << "vernacopter simulate: " << why << " (see vernacopter simulate --help)\n";
+    return cli::exit_usage;
+  };
+  const auto scenario_arg = a.value("--scenario");
+  if (!scenario_arg) return usage("--scenario is required");
+  const auto reply_file = a.value("--reply");
+  const auto& pos = a.positional();
+  if (reply_file && !pos.empty()) return usage("give either SPEC, '-' or --reply FILE, not both");
+  if (!reply_file && pos.empty()) return usage("no specification: give SPEC, '-' or --reply FILE");
+
+  plan::options popt;
+  sim::options so;
+  try {
+    popt.time_limit = a.number("--time-limit", popt.time_limit);
+    if (!(popt.time_limit > 0)) return usage("--time-limit must be positive");
+    popt.first_plan_only = a.flag("--first-plan");
+    if (auto w = a.value("--wind")) {
+      const auto v = numbers("--wind", *w, 3);
+      so.disturb.wind = {v[0], v[1], v[2]};
+    }
+    if (auto g = a.value("--gust")) {
+      const auto v = numbers("--gust", *g, 5);
+      if (!(v[1] > 0)) return usage("--gust needs a positive duration");
+      so.disturb.gusts.push_back({v[0], v[1], {v[2], v[3], v[4]}});
+    }
+    if (auto g = a.value("--gusts")) {
+      const auto v = numbers("--gusts", *g, 2);
+      if (!(v[0] >= 0)) return usage("--gusts needs a rate >= 0");
+      so.disturb.random_gust_rate = v[0];
+      so.disturb.random_gust_speed = v[1];
+    }
+    const double noise = a.number("--noise", 0.0);
+    if (!(noise >= 0)) return usage("--noise must be >= 0");
+    so.disturb.position_noise = so.disturb.velocity_noise = noise;
+    const double seed = a.number("--seed", 1.0);
+    if (!(seed >= 0) || seed != std::floor(seed) || seed > 9e15)
+      return usage("--seed must be a whole number >= 0");
+    so.disturb.seed = static_cast<std::uint64_t>(seed);
+    so.feed_forward = !a.flag("--no-feed-forward");
+    so.time_scale = a.number("--time-scale", 1.0);
+    if (!(so.time_scale > 0)) return usage("--time-scale must be positive");
+    so.smoothing = a.number("--smoothing", so.smoothing);
+    if (!(so.smoothing >= 0)) return usage("--smoothing must be >= 0");
+    so.physics_hz = a.number("--physics-hz", so.physics_hz);
+    so.control_hz = a.number("--control-hz", so.control_hz);
+    if (!(so.physics_hz > 0) || !(so.control_hz > 0) || so.physics_hz > 1e5)
+      return usage("--physics-hz and --control-hz must be positive (physics at most 100 kHz)");
+    const double ratio = so.physics_hz / so.control_hz;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
+      return usage("--physics-hz must be a whole multiple of --control-hz");
+    so.hover_seconds = a.number("--hover", so.hover_seconds);
+    if (!(so.hover_seconds >= 0) || so.hover_seconds > 3600)
+      return usage("--hover must be between 0 and 3600 s");
+    so.robustness_slack = a.number("--slack", so.robustness_slack);
+    if (!(so.robustness_slack >= 0)) return usage("--slack must be >= 0");
+  } catch (const std::invalid_argument& e) {
+    return usage(e.what());
+  }
+  const bool json = a.flag("--json");
+
+  const auto loaded = cli::load_scenario_arg("simulate", *scenario_arg);
+  if (!loaded) return cli::exit_usage;
+  const plan::scenario& sc = *loaded;
+  const auto read = cli::read_spec_input("simulate", reply_file, pos);
+  if (!read) return cli::exit_usage;
+
+  nlohmann::json out = {{"scenario", sc.name},
+                        {"status", "error"},
+                        {"message", ""},
+                        {"robustness", nullptr},
+                        {"flown_robustness", nullptr},
+                        {"flown_goal_reaching", false},
+                        {"flown_collision_free", false},
+                        {"max_tracking_error", nullptr},
+                        {"rms_tracking_error", nullptr},
+                        {"sim_seconds", 0.0},
+                        {"kept_promises", false},
+                        {"broken_promises", nlohmann::json::array()}};
+  auto negative = [&](const std::string& status, const std::string& message) {
+    out["status"] = status;
+    out["message"] = message;
+    if (json)
+      std::cout << dump(out) << '\n';
+    else
+      std::cout << "status: " << status << '\n' << message << '\n';
+    return cli::exit_negative;
+  };
+
+  std::string spec = *read;
+  if (reply_file) {
+    try {
+      spec = agent::extract_spec(spec).spec;
+      out["spec"] = spec;
+    } catch (const agent::extract_error& e) {
+      return negative("invalid_spec", e.what());
+    }
+  }
+  const stl::scene scene = sc.scene();
+  stl::parse_options po;
+  po.seconds = a.flag("--seconds");
+  po.dt = sc.dt;
+  po.horizon = sc.steps();
+  stl::formula f;
+  try {
+    f = stl::parse(spec, scene, po);
+  } catch (const stl::parse_error& e) {
+    out["error"] = {{"line", e.line()}, {"column", e.column()}, {"message", e.message()}};
+    std::string where = cli::caret_display(cli::line_of(spec, e.line()), e.column());
+    where.pop_back();
+    return negative("invalid_spec", json ? std::string(e.what()) : e.what() + ("\n" + where));
+  }
+  const std::string text = stl::to_string(f, scene);
+  out["formula"] = text;
+  if (!json)
+    std::cout << "scenario: " << sc.name << " (N = " << sc.steps() << " steps of " << number(sc.dt)
+              << " s)\nformula: " << text << '\n';
+  if (!json && !a.flag("--quiet")) {
+    popt.verbosity = 1;
+    popt.log = &std::cout;
+  }
+  const plan::result r = plan::solve(sc, f, popt);
+  out["status"] = std::string(plan::to_string(r.status));
+  out["message"] = r.message;
+  out["robustness"] = num(r.robustness);
+  out["solve_seconds"] = r.stats.seconds;
+  if (r.status != plan::status::satisfied)
+    return negative(std::string(plan::to_string(r.status)),
+                    r.message.empty() ? "no verified plan to fly" : r.message);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::flight fl = sim::simulate(sc, r, f, so);
+  const double compute =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out["flown_robustness"] = num(fl.flown_robustness);
+  out["flown_goal_reaching"] = fl.flown_tasks.goal_reaching;
+  out["flown_collision_free"] = fl.flown_tasks.collision_free;
+  out["flown_task_problems"] = fl.flown_tasks.problems;
+  out["max_tracking_error"] = fl.error.max;
+  out["rms_tracking_error"] = fl.error.rms;
+  out["max_tracking_error_axis"] = vec(fl.error.max_axis);
+  out["rms_tracking_error_axis"] = vec(fl.error.rms_axis);
+  out["max_tracking_error_time"] = fl.error.t_max;
+  out["sim_seconds"] = fl.sim_seconds;
+  out["compute_seconds"] = compute;
+  out["physics_hz"] = fl.physics_hz;
+  out["control_hz"] = fl.control_hz;
+  out["feed_forward"] = fl.feed_forward;
+  out["time_scale"] = fl.time_scale;
+  out["kept_promises"] = fl.kept_promises();
+  for (const auto& b : fl.broken)
+    out["broken_promises"].push_back(
+        {{"what", b.what}, {"t", b.t}, {"where", {b.where[0], b.where[1], b.where[2]}}});
+
+  try {
+    if (auto file = a.value("--csv")) write_csv(*file, fl);
+    viz::flight_labels labels;
+    char err[32];
+    std::snprintf(err, sizeof err, "%.1f cm", fl.error.max * 100);
+    labels.title = sc.title + " — flown, max tracking error " + err;
+    if (auto file = a.value("--svg")) viz::write_flight_svg(*file, sc, fl, labels);
+    if (auto file = a.value("--html")) viz::write_flight_html(*file, sc, fl, labels);
+  } catch (const std::exception& e) {
+    std::cerr << "vernacopter simulate: " << e.what() << '\n';
+    return cli::exit_usage;
+  }
+  if (json) {
+    std::cout << dump(out) << '\n';
+  } else {
+    std::cout << "status: " << plan::to_string(r.status) << "\nrobustness: " << number(r.robustness)
+              << " (of the plan)\n"
+              << fl.text();
+    for (const char* opt : {"--csv", "--svg", "--html"})
+      if (auto file = a.value(opt)) std::cout << (opt + 2) << " written to " << *file << '\n';
+  }
+  return fl.kept_promises() ? cli::exit_ok : cli::exit_negative;
+}
+
+const bool registered = cli::register_command(
+    "simulate",
+    {"plan a specification, fly the plan with a quadrotor model, verify the flight", run});
+
+}  // namespace
