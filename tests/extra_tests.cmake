@@ -143,3 +143,47 @@ if(VERNACOPTER_BUILD_TOOLS)
                        tool_solve_invalid_json tool_solve_unknown_scenario
                        PROPERTIES LABELS "tool;plan")
 endif()
+
+# ---- `vernacopter simulate` and the flight viewer in a real browser (issue 15) ---------------
+# The browser test opens the HTML that `simulate --html` writes (the treasure hunt, the README's
+# main job) in headless Chromium: no console message, a drawn canvas, a clock that runs; with
+# --self-test it also proves that it catches a script error and a viewer that never runs.
+# Skipped (exit 77) only where no chromium is installed; tools/install-deps.sh installs it.
+if(VERNACOPTER_BUILD_TOOLS)
+  set(specs ${CMAKE_CURRENT_SOURCE_DIR}/data/specs)
+  set(check_cli ${CMAKE_CURRENT_SOURCE_DIR}/stl/check_cli.cmake)
+  set(viewer_html ${CMAKE_CURRENT_BINARY_DIR}/treasure_hunt_flight.html)
+  add_test(NAME tool_simulate_treasure_hunt
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=0
+                   -DJSON_STATUS=satisfied -DSTDIN=${specs}/treasure_hunt_gpt4o.txt
+                   "-DARGS=simulate|--scenario|treasure_hunt|--first-plan|--json|--html|${viewer_html}|--svg|${CMAKE_CURRENT_BINARY_DIR}/treasure_hunt_flight.svg|-"
+                   "-DEXPECT_STDOUT=\"flown_collision_free\":true,\"flown_goal_reaching\":true.*\"kept_promises\":true.*\"max_tracking_error\":0\\.0[0-9]*,.*\"sim_seconds\":72"
+                   -P ${check_cli})
+  set_tests_properties(tool_simulate_treasure_hunt PROPERTIES FIXTURES_SETUP flight_viewer)
+  add_test(NAME tool_simulate_wind_breaks_promise
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=1
+                   -DJSON_STATUS=satisfied -DSTDIN=${specs}/reach_avoid_gpt4o.txt
+                   "-DARGS=simulate|--scenario|reach_avoid|--first-plan|--json|--wind|-40,0,0|-"
+                   "-DEXPECT_STDOUT=\"flown_goal_reaching\":false.*\"kept_promises\":false"
+                   -P ${check_cli})
+  add_test(NAME tool_simulate_bad_wind
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=--wind needs 3 comma-separated numbers"
+                   "-DARGS=simulate|--scenario|reach_avoid|--wind|1,2|F[0,35] inside(goal)"
+                   -P ${check_cli})
+  add_test(NAME tool_simulate_help
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=0
+                   "-DEXPECT_STDOUT=^usage: vernacopter simulate --scenario NAME_OR_FILE"
+                   "-DARGS=simulate|--help" -P ${check_cli})
+  set_tests_properties(tool_simulate_treasure_hunt tool_simulate_wind_breaks_promise
+                       tool_simulate_bad_wind tool_simulate_help PROPERTIES LABELS "tool;sim")
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME browser_flight_viewer
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viz/browser_check.py
+                     --self-test ${viewer_html})
+    set_tests_properties(browser_flight_viewer PROPERTIES FIXTURES_REQUIRED flight_viewer
+                         SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "browser;viz;sim")
+  endif()
+endif()
+# ---- end of `vernacopter simulate` -----------------------------------------------------------

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-test-dev libbenchmark-dev
   nlohmann-json3-dev libcurl4-openssl-dev
   coinor-cbc glpk-utils
+  chromium  # the flight viewer's browser test (tests/viz/browser_check.py)
 )
 missing=()
 for p in "${packages[@]}"; do
