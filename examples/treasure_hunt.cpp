@@ -1,17 +1,23 @@
 // The treasure hunt of the VernaCopter paper (Case II), planned end to end: load the scenario,
-// parse a specification, plan, verify, describe the path in words, check the task, and draw it.
+// parse a specification, plan, verify, describe the path in words, check the task, draw it,
+// then fly it (a Crazyflie model under cascaded PID) and judge and draw the flight too.
 //
 //   example_treasure_hunt [--scenario FILE] [--svg FILE] [--time-limit S]
 //
 // Defaults: share/scenarios/treasure_hunt.json (looked up from the working directory and next
-// to the executable), treasure_hunt.svg, 10 s. Exit status 0 when the plan is verified and meets
-// the task, 1 otherwise, 2 for bad arguments or files.
+// to the executable), treasure_hunt.svg, 10 s. The flight goes next to the SVG:
+// treasure_hunt_flight.svg (planned and flown paths, tracking error) and treasure_hunt.html
+// (a 3-D viewer, open it in a browser). Exit status 0 when the plan is verified and meets the
+// task and the flight keeps its promises, 1 otherwise, 2 for bad arguments or files.
 #include <vernacopter/plan/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
 #include <vernacopter/plan/scenario.hpp>
 #include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
+#include <vernacopter/viz/flight_html.hpp>
+#include <vernacopter/viz/flight_svg.hpp>
 #include <vernacopter/viz/svg.hpp>
 
 #include <cstdlib>
@@ -111,5 +117,21 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << '\n';
     return 2;
   }
-  return r.status == plan::status::satisfied && tasks.success() ? 0 : 1;
+
+  // The flight: the plan at its own timing, judged like the plan.
+  const vernacopter::sim::flight flight = vernacopter::sim::simulate(scenario, r, spec);
+  std::cout << '\n' << flight.text();
+  try {
+    fs::path flight_svg = svg, html = svg;
+    flight_svg.replace_filename(svg.stem().string() + "_flight.svg");
+    html.replace_extension(".html");
+    viz::write_flight_svg(flight_svg, scenario, flight);
+    viz::write_flight_html(html, scenario, flight);
+    std::cout << "flight plot: " << flight_svg.string() << "\nflight viewer: " << html.string()
+              << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  }
+  return r.status == plan::status::satisfied && tasks.success() && flight.kept_promises() ? 0 : 1;
 }
