@@ -11,6 +11,7 @@
 /// current time), and the drone — its four arms turned by the flown attitude — moving along the
 /// flight. Controls: play/pause (space), speed, a time slider; drag to orbit, wheel to zoom,
 /// double-click to reset the view. It shows the time and names the object the drone is in.
+/// `flight.html#t=20` opens it at 20 s, `#t=20&paused` paused there.
 ///
 /// The flight is embedded at 30 frames per second. For tests the page keeps its state on
 /// <body>: data-time (flight seconds shown), data-frames (frames drawn), data-errors (script
@@ -91,6 +92,10 @@ inline const char* viewer_script() {
   const frames = D.t.length;
   const duration = D.t[frames - 1];
   let t = 0, playing = true, last = null, drawn = 0;
+  // file.html#t=20 starts at 20 s (and #t=20&paused paused there).
+  const start = /[#&]t=([0-9.]+)/.exec(location.hash);
+  if (start) t = Math.min(Number(start[1]), duration);
+  if (/paused/.test(location.hash)) playing = false;
   slider.max = duration;
   slider.step = D.dt;
 
@@ -205,6 +210,7 @@ inline const char* viewer_script() {
   // Browsers pause animation frames in hidden tabs and headless runs ration them: a timer
   // keeps the clock going when no frame came for a while.
   setInterval(() => { const now = performance.now(); if (last === null || now - last > 90) advance(now); }, 100);
+  play.textContent = playing ? "pause" : "play";
   play.addEventListener("click", () => { playing = !playing; play.textContent = playing ? "pause" : "play"; });
   window.addEventListener("keydown", e => { if (e.code === "Space") { e.preventDefault(); play.click(); } });
   slider.addEventListener("input", () => { t = Number(slider.value); });
