@@ -147,22 +147,24 @@ def main():
         for p in problems:
             print("browser_check: FAIL: " + p)
         if a.self_test:
+            # The checker must catch what it is for: a script error, and a viewer that never runs.
             page = open(a.html, encoding="utf-8").read()
             broken = os.path.join(work, "broken.html")
             with open(broken, "w", encoding="utf-8") as f:
                 f.write(page.replace("<script>", "<script>undefined_function();</script><script>", 1))
-            if not any("console" in p for p in check(chromium, broken, work)):
-                problems.append("self-test: a page with a script error passed")
             dead = os.path.join(work, "dead.html")
             with open(dead, "w", encoding="utf-8") as f:
                 f.write(re.sub(r"<script>\s*\"use strict\";.*?</script>", "", page, flags=re.S))
+            missed = []
+            if not any(p.startswith("console") for p in check(chromium, broken, work)):
+                missed.append("a page with a script error passed")
             found = check(chromium, dead, work)
             if not any("blank canvas" in p for p in found) or \
                not any("does not advance" in p for p in found):
-                problems.append("self-test: a page whose viewer never runs passed: %s" % found)
-            for p in problems[len(problems) - 2:]:
-                if p.startswith("self-test"):
-                    print("browser_check: FAIL: " + p)
+                missed.append("a page whose viewer never runs passed: %s" % found)
+            for m in missed:
+                print("browser_check: FAIL: self-test: " + m)
+            problems += missed
     return 1 if problems else 0
 
 
