@@ -97,4 +97,34 @@ BOOST_AUTO_TEST_CASE(the_flown_path_is_judged_on_its_own) {
   BOOST_TEST(viz::render_flight_html(s, g).find("1 broken promise(s)") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(door_before_key_is_a_broken_promise) {
+  // Key east of the start, a door beside the way there, the goal behind the door: the plan
+  // passes the door 0.35 m away, fetches the key, then goes through the door to the goal. A gust
+  // on the way out pushes the drone into the door before it has the key.
+  vp::scenario s = room();
+  s.objects = {{"key", vp::role::key, {1.8, 2.2, -0.2, 0.2, 0.8, 1.2}},
+               {"door", vp::role::door, {0.8, 1.2, 0.35, 0.6, 0, 2}},
+               {"goal", vp::role::goal, {0.8, 1.2, 1.5, 1.9, 0.8, 1.2}}};
+  const vp::path p{{0, {0, 0, 1}}, {5, {2, 0, 1}}, {8, {1, 0, 1}}, {12, {1, 1.7, 1}}};
+  const sim::flight calm = sim::simulate(s, p, nullptr);
+  BOOST_TEST(calm.planned_tasks.goal_reaching);
+  BOOST_TEST(calm.flown_tasks.goal_reaching);
+  BOOST_TEST(calm.kept_promises());
+  sim::options o;
+  o.disturb.gusts.push_back({1, 3, {0, 40, 0}});
+  const sim::flight g = sim::simulate(s, p, nullptr, o);
+  BOOST_TEST(!g.flown_tasks.goal_reaching);
+  bool order = false;
+  for (const auto& b : g.broken) {
+    BOOST_TEST_MESSAGE(b.what << " | t " << b.t);
+    if (b.what.find("door 'door' is entered before the key") != std::string::npos) {
+      order = true;
+      BOOST_TEST(b.t > 1.0);
+      BOOST_TEST(b.t < 4.0);
+      BOOST_TEST(s.objects[1].box.contains(b.where[0], b.where[1], b.where[2]));
+    }
+  }
+  BOOST_TEST(order);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -219,6 +219,11 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
   const auto& P = out.planned;
   const auto& F = out.flown;
   auto at = [&](double t) { return arr(position_at(out.samples, t, h)); };
+  // Where a span of the flown path starts: its first sample inside (so the point is in the
+  // box, not a rounding error outside its face), else the point between samples.
+  auto entry = [&](const plan::span& sp) {
+    return sp.has_samples() ? F[static_cast<std::size_t>(sp.first_sample)].p : at(sp.begin);
+  };
   for (const plan::object& o : sc.objects) {
     const auto planned = plan::inside_spans(P, o.box);
     const auto flown = plan::inside_spans(F, o.box);
@@ -232,7 +237,7 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
                                format_seconds(first.begin) + " s (until " +
                                format_seconds(first.end) + " s), up to " +
                                format_seconds(deepest * 1000) + " mm deep",
-                           first.begin, at(first.begin)};
+                           first.begin, entry(first)};
           b.what += ", at " + format_point(b.where);
           if (flown.size() > 1) b.what += " (" + std::to_string(flown.size()) + " entries)";
           out.broken.push_back(std::move(b));
@@ -272,22 +277,23 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
   if (out.planned_tasks.goal_reaching && !out.flown_tasks.goal_reaching)
     for (const auto& why : out.flown_tasks.problems)
       if (why.find("before the key") != std::string::npos) {
-        double t = 0;
+        // When: the first entry into the door or goal the sentence names.
+        broken_promise b{"the flight breaks the order of the task: " + why, 0, at(0)};
         for (const plan::object& o : sc.objects)
-          if (o.role == plan::role::door && why.find("'" + o.name + "'") != std::string::npos)
-            if (auto s = plan::inside_spans(F, o.box); !s.empty()) t = s.front().begin;
-        out.broken.push_back({why, t, at(t)});
+          if (why.find("'" + o.name + "'") != std::string::npos)
+            if (auto s = plan::inside_spans(F, o.box); !s.empty())
+              b.t = s.front().begin, b.where = entry(s.front());
+        out.broken.push_back(std::move(b));
       }
 }
 
 }  // namespace detail
 
-/// Flies the reference from `times` and `positions` (3 × times.size(), plan seconds) and judges
-/// the flight (see the file comment); `spec` may be null (no robustness, task checks only).
-/// Throws std::invalid_argument for inconsistent options, std::out_of_range if the spec's
-/// horizon exceeds the plan.
-/// `planned` holds the plan's states (6 × times.size(): positions and velocities); its first
-/// velocity is the drone's initial velocity.
+/// Flies the plan given by its sample `times` (plan seconds) and `planned` states (6 × samples:
+/// positions and velocities; the first velocity is the drone's initial one) and judges the
+/// flight (see the file comment); `spec` may be null (no robustness, task checks only). Throws
+/// std::invalid_argument for inconsistent options, std::out_of_range if the spec's horizon
+/// exceeds the plan.
 inline flight fly(const plan::scenario& sc, const std::vector<double>& times,
                   const Eigen::MatrixXd& planned, const stl::formula* spec, const options& o) {
   if (planned.rows() != 6 || planned.cols() != static_cast<Eigen::Index>(times.size()))
