@@ -53,17 +53,22 @@ inline Eigen::Array4d rotor_thrusts(const airframe& a, const rotor_speeds& rpm) 
   return a.kf * rpm.square();
 }
 
+namespace detail {
+
+/// Body-frame torque (N·m) of rotor thrusts `f` (N) at speeds `rpm`: rotors on the diagonals at
+/// ±d = arm/√2 (airframe.hpp), so roll = d·(−f0 − f1 + f2 + f3), pitch = d·(−f0 + f1 + f2 − f3).
+inline vec3 torque_of(const airframe& a, const Eigen::Array4d& f, const rotor_speeds& rpm) {
+  const double d = a.arm * (1 / std::numbers::sqrt2);
+  const Eigen::Array4d w2 = rpm.square();
+  return {d * (-f[0] - f[1] + f[2] + f[3]), d * (-f[0] + f[1] + f[2] - f[3]),
+          a.km * (-w2[0] + w2[1] - w2[2] + w2[3])};
+}
+
+}  // namespace detail
+
 /// Body-frame torque (N·m) of the rotors at the given speeds.
 inline vec3 rotor_torque(const airframe& a, const rotor_speeds& rpm) {
-  const Eigen::Array4d f = rotor_thrusts(a, rpm);
-  vec3 t = vec3::Zero();
-  for (int i = 0; i < 4; ++i) {
-    const auto r = a.rotor_position(i);
-    t.x() += r[1] * f[i];
-    t.y() -= r[0] * f[i];
-    t.z() += airframe::spin(i) * a.km * rpm[i] * rpm[i];
-  }
-  return t;
+  return detail::torque_of(a, rotor_thrusts(a, rpm), rpm);
 }
 
 /// The time derivative of a state, in the same layout (q̇ as quaternion coefficients).
@@ -84,7 +89,8 @@ inline quad_rate rate(const airframe& a, const quad_state& s, const rotor_speeds
   d.drpm = a.motor_time_constant > 0 ? rotor_speeds((cmd - s.rpm) / a.motor_time_constant)
                                      : rotor_speeds(rotor_speeds::Zero());
   const Eigen::Matrix3d R = s.q.normalized().toRotationMatrix();
-  const double thrust = rotor_thrusts(a, rpm).sum();
+  const Eigen::Array4d f = rotor_thrusts(a, rpm);
+  const double thrust = f.sum();
   const double spin_rad = (rpm * (2.0 * std::numbers::pi / 60.0)).abs().sum();
   const vec3 air_body = R.transpose() * (s.v - wind);
   const vec3 drag_body(-spin_rad * a.drag_xy * air_body.x(), -spin_rad * a.drag_xy * air_body.y(),
@@ -93,7 +99,7 @@ inline quad_rate rate(const airframe& a, const quad_state& s, const rotor_speeds
   d.dv = (R * (vec3(0, 0, thrust) + drag_body)) / a.mass - vec3(0, 0, a.gravity);
   const vec3 J(a.ixx, a.iyy, a.izz);
   const vec3 Jw = J.cwiseProduct(s.w);
-  d.dw = (rotor_torque(a, rpm) - s.w.cross(Jw)).cwiseQuotient(J);
+  d.dw = (detail::torque_of(a, f, rpm) - s.w.cross(Jw)).cwiseQuotient(J);
   const Eigen::Quaterniond qd = s.q * Eigen::Quaterniond(0, s.w.x(), s.w.y(), s.w.z());
   d.dq = 0.5 * qd.coeffs();
   return d;
