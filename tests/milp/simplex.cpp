@@ -153,6 +153,25 @@ BOOST_AUTO_TEST_CASE(infeasible_and_unbounded) {
   BOOST_CHECK(solve_relaxation(both).status == lp_status::infeasible);
 }
 
+// Issue 14 item 1: an infinite cost made the bound-flipping ratio test spin (a NaN ratio never
+// passes the breakpoint test) and no deadline was polled in that loop.
+BOOST_AUTO_TEST_CASE(infinite_cost_ends_with_an_error_before_the_deadline) {
+  model m;
+  m.add_continuous("x0", 0, inf, 2);
+  m.add_continuous("x1", 0, 2, 3);
+  m.add_continuous("x2", -inf, 2, inf);
+  m.add_row("a", -2, 2, std::vector<int>{0, 1, 2}, std::vector<double>{-3, -3, -2});
+  m.add_row("b", -inf, 2, std::vector<int>{0, 1, 2}, std::vector<double>{-1, 2, -3});
+  m.add_row("c", -2, 2, std::vector<int>{0, 1, 2}, std::vector<double>{1, 1, -3});
+  simplex s(lp_problem::relaxation(m));
+  lp_limits lim;
+  const auto t0 = std::chrono::steady_clock::now();
+  lim.deadline = t0 + std::chrono::seconds(2);
+  const lp_status st = s.solve(lim);
+  BOOST_CHECK(st == lp_status::error || st == lp_status::time_limit);
+  BOOST_CHECK_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+}
+
 BOOST_AUTO_TEST_CASE(warm_start_after_bound_change) {
   model m;
   int x = m.add_continuous("x", 0, 10, -1), y = m.add_continuous("y", 0, 10, -1);

@@ -508,8 +508,10 @@ class simplex {
     }
   }
 
+  // Polled at the top of every pass of the dual and primal loops, pivot or not (a pass that
+  // refactorizes or flips bounds only must not escape the deadline); the clock every 64th.
   bool out_of_time() {
-    if ((iterations_ & 63) != 0) return false;
+    if ((++time_polls_ & 63) != 0) return false;
     return std::chrono::steady_clock::now() >= limits_.deadline;
   }
   bool out_of_iterations() const { return iterations_ - start_iterations_ >= limits_.iterations; }
@@ -518,6 +520,12 @@ class simplex {
     confirmed_ = false;
     if (st == lp_status::error && message_.empty()) message_ = "simplex: numerical trouble";
     return st;
+  }
+
+  /// Values beyond double range (costs near 1e308, say) turned the duals into inf or NaN.
+  lp_status overflow() {
+    message_ = "simplex: reduced costs overflowed (objective or matrix values too large)";
+    return lp_status::error;
   }
 
   double working_objective() const {
@@ -625,7 +633,9 @@ class simplex {
         if (std::abs(at) <= pivot_tol) continue;
         if (status_[u] == var_status::lower && at < 0) continue;
         if (status_[u] == var_status::upper && at > 0) continue;
-        cands_.push_back({j, d_[u] / at, std::abs(at)});
+        const double t = d_[u] / at;
+        if (std::isnan(t)) return overflow();  // a NaN breaks the sort and the pass below
+        cands_.push_back({j, t, std::abs(at)});
       }
       if (cands_.empty()) return lp_status::infeasible;
       std::sort(cands_.begin(), cands_.end(),
@@ -646,6 +656,7 @@ class simplex {
           reduction += cands_[e].a * (up_[u] - lo_[u]);  // inf for unboxed
           ++e;
         }
+        if (e == at) return overflow();  // no breakpoint within th: only with inf/NaN values
         // Pass the breakpoints only if the slope stays clearly positive after them.
         if (std::isfinite(reduction) && slope - reduction > 1e-9) {
           slope -= reduction;
@@ -883,6 +894,7 @@ class simplex {
   bool shifted_ = false;  ///< wcost_ differs from cost_ (Harris cost shifts)
   lp_limits limits_;
   long iterations_ = 0, start_iterations_ = 0, factorizations_ = 0;
+  unsigned long time_polls_ = 0;
   std::string message_;
   // scratch
   std::vector<double> work_, rho_, row_, col_, tau_, tmp_, tmp2_;
