@@ -44,6 +44,7 @@
 
 #include "file_text.hpp"
 #include "model.hpp"
+#include "ranges.hpp"
 
 namespace vernacopter::milp {
 
@@ -503,6 +504,12 @@ class lp_reader {
       }
       if (p->kind != tok::name) fail(p->line, "expected a variable name, found '" + p->text + "'");
       if (c.is_op(":", 1)) fail(p->line, "unexpected label '" + p->text + ":'");
+      // `inf x` is infinity as a coefficient: refused like `1e400 x` (ranges.hpp).
+      if (is_infinity(*p) && c.peek(1) && c.peek(1)->kind == tok::name)
+        fail(p->line,
+             coefficient_range_message("coefficient of '" + c.peek(1)->text + "'", coef * inf));
+      if (!coefficient_in_range(coef))
+        fail(p->line, coefficient_range_message("coefficient of '" + p->text + "'", coef));
       lin.emplace_back(variable(p->text), coef);
       ++c.k;
     }
@@ -522,6 +529,8 @@ class lp_reader {
       auto p = c.peek();
       if (p && p->kind == tok::number) s *= p->value, ++c.k, p = c.peek();
       if (!p || p->kind != tok::name) fail(c.line(), "expected a variable in a quadratic term");
+      if (!coefficient_in_range(s))
+        fail(p->line, coefficient_range_message("quadratic coefficient", s));
       int i = variable(p->text);
       ++c.k;
       if (c.is_op("^")) {

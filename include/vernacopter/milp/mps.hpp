@@ -45,6 +45,7 @@
 
 #include "file_text.hpp"
 #include "model.hpp"
+#include "ranges.hpp"
 
 namespace vernacopter::milp {
 
@@ -465,6 +466,11 @@ class mps_reader {
     for (std::size_t k = 1; k + 1 < f.size(); k += 2) {
       const int i = row_of(f[k], "COLUMNS");
       const double v = number(f[k + 1]);
+      if (!coefficient_in_range(v))  // ranges.hpp: inf or 1e308 here broke the solve
+        fail(coefficient_range_message("column '" + f[0] + "', " +
+                                           (i < 0 ? "objective" : "row '" + f[k] + "'") +
+                                           ": coefficient",
+                                       v));
       if (i < 0) {
         cols_.back().obj += v;
       } else {
@@ -557,6 +563,7 @@ class mps_reader {
     int i = col_of(f[0], full ? "QMATRIX" : "QUADOBJ"),
         j = col_of(f[1], full ? "QMATRIX" : "QUADOBJ");
     double v = number(f[2]);
+    if (!coefficient_in_range(v)) fail(coefficient_range_message("quadratic coefficient", v));
     // QMATRIX lists both triangles: average the pair into the upper-triangle entry.
     if (full && i != j) v *= 0.5;
     quad_.push_back({std::min(i, j), std::max(i, j), v});

@@ -31,6 +31,9 @@ namespace vernacopter::milp {
 struct presolve_result {
   bool infeasible = false;
   std::string message;
+  /// With infeasible: the original row and column the conflict was found at, or -1 (for
+  /// messages in the model's names: solve.hpp).
+  int conflict_row = -1, conflict_col = -1;
   mip_problem reduced;
   std::vector<int> original_col;  ///< reduced column -> original column
   std::vector<double> fixed;      ///< per original column: its value if removed, else NaN
@@ -186,8 +189,10 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
       lo[j] = std::ceil(lo[j] - integrality_tol);
       up[j] = std::floor(up[j] + integrality_tol);
     }
-    if (lo[j] > up[j] + feasibility_tol)
+    if (lo[j] > up[j] + feasibility_tol) {
+      res.conflict_col = j;
       return fail("presolve: column " + std::to_string(j) + " has lower bound above upper bound");
+    }
     if (lo[j] > up[j]) lo[j] = up[j];
   }
   const std::vector<double> lo0 = lo, up0 = up;
@@ -204,8 +209,10 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
       if (p.integer[j]) l = std::ceil(l - integrality_tol), u = std::floor(u + integrality_tol);
       if (l > lo[j]) lo[j] = l;
       if (u < up[j]) up[j] = u;
-      if (lo[j] > up[j] + feasibility_tol * (1 + std::abs(up[j])))
+      if (lo[j] > up[j] + feasibility_tol * (1 + std::abs(up[j]))) {
+        res.conflict_row = static_cast<int>(i), res.conflict_col = j;
         return fail("presolve: singleton row " + std::to_string(i) + " empties its column");
+      }
       if (lo[j] > up[j]) lo[j] = up[j];
       alive_row[i] = 0;
       changed = true;
@@ -260,7 +267,8 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
       if (w == 0) {
         if (r.lo > feasibility_tol * (1 + std::abs(r.lo)) ||
             r.up < -feasibility_tol * (1 + std::abs(r.up)))
-          return fail("presolve: row " + std::to_string(i) + " cannot be satisfied");
+          return res.conflict_row = static_cast<int>(i),
+                 fail("presolve: row " + std::to_string(i) + " cannot be satisfied");
         alive_row[i] = 0;
       }
     }

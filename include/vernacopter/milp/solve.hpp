@@ -22,8 +22,10 @@
 ///   - the model's initial solution, if feasible, is the first incumbent.
 
 #include <vernacopter/milp/branch_and_bound.hpp>
+#include <vernacopter/milp/deadline.hpp>
 #include <vernacopter/milp/model.hpp>
 #include <vernacopter/milp/presolve.hpp>
+#include <vernacopter/milp/ranges.hpp>
 #include <vernacopter/milp/result.hpp>
 #if __has_include(<vernacopter/milp/qp.hpp>)
 #include <vernacopter/milp/qp.hpp>
@@ -46,6 +48,34 @@ inline bool acceptable(const model& m, std::span<const double> x, const options&
          v.integrality <= opt.integrality_tolerance;
 }
 
+/// Presolve's infeasibility in the model's own names and bounds (it counts rows from 0).
+inline std::string conflict_text(const model& m, const presolve_result& pre) {
+  auto bounds = [](double lo, double up) {
+    return "[" + detail::format_number(lo) + ", " + detail::format_number(up) + "]";
+  };
+  const int i = pre.conflict_row, j = pre.conflict_col;
+  if (i >= 0 && i < m.num_rows() && j >= 0 && j < m.num_variables()) {
+    const auto& r = m.constraint(i);
+    const auto& v = m.var(j);
+    return "infeasible: row '" + r.name + "' (bounds " + bounds(r.lower, r.upper) +
+           ") has only column '" + v.name + "' left, and no value of '" + v.name +
+           "' in its bounds " + bounds(v.lower, v.upper) +
+           (v.type == var_type::continuous ? "" : ", integral,") +
+           " meets it together with the other rows on '" + v.name + "' alone (presolve)";
+  }
+  if (i >= 0 && i < m.num_rows()) {
+    const auto& r = m.constraint(i);
+    return "infeasible: row '" + r.name + "' (bounds " + bounds(r.lower, r.upper) +
+           ") cannot be met once the columns that presolve fixed are substituted";
+  }
+  if (j >= 0 && j < m.num_variables()) {
+    const auto& v = m.var(j);
+    return "infeasible: column '" + v.name + "' has no integer value in its bounds " +
+           bounds(v.lower, v.upper);
+  }
+  return pre.message;
+}
+
 inline result verdict(status s, std::string message) {
   result r;
   r.status = s;
@@ -61,6 +91,12 @@ inline result solve(const model& m, const options& opt = {}) {
   auto seconds = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   const double sense = m.sense() == objective_sense::maximize ? -1.0 : 1.0;
 
+  // Coefficients beyond the arithmetic's range (ranges.hpp) are refused, not solved wrongly.
+  if (auto why = coefficient_problem(m)) {
+    auto r = detail::verdict(status::error, *why);
+    r.seconds = seconds();
+    return r;
+  }
   if (m.has_quadratic()) {
     if (m.num_integer() > 0)
       return detail::verdict(status::error,
@@ -88,8 +124,10 @@ inline result solve(const model& m, const options& opt = {}) {
   // The initial solution, if feasible, is an incumbent from outside the search.
   std::vector<double> outside;
   double outside_obj = inf;
+  bool has_outside = false;  // (not !outside.empty(): a model without columns has x = {})
   if (auto& x0 = m.initial_solution(); x0 && detail::acceptable(m, *x0, opt)) {
     outside = *x0;
+    has_outside = true;
     outside_obj = sense * m.objective_value(outside);
   }
 
@@ -110,8 +148,8 @@ inline result solve(const model& m, const options& opt = {}) {
     if (!r.has_solution()) r.x.clear();
     return r;
   };
-  if (pre.infeasible && outside.empty()) {
-    res = detail::verdict(status::infeasible, pre.message);
+  if (pre.infeasible && !has_outside) {
+    res = detail::verdict(status::infeasible, detail::conflict_text(m, pre));
     return finish(res);
   }
 
@@ -120,16 +158,14 @@ inline result solve(const model& m, const options& opt = {}) {
     search_settings s;
     s.opt = opt;
     s.start = t0;
-    if (std::isfinite(opt.time_limit))
-      s.deadline = t0 + std::chrono::duration_cast<clock::duration>(
-                            std::chrono::duration<double>(std::max(0.0, opt.time_limit)));
+    s.deadline = deadline_after(t0, opt.time_limit);  // huge limits: none (deadline.hpp)
     s.sense = sense;
     branch_and_bound bnb(pre.reduced, s, [&](const std::vector<double>& x) {
       return detail::acceptable(m, pre.expand(x), opt);
     });
     // The search uses the initial point (guided dives, RINS) when it maps into the reduced
     // space; otherwise it only looks for something better.
-    if (!outside.empty() && !bnb.try_incumbent(pre.restrict(outside), false, 'I'))
+    if (has_outside && !bnb.try_incumbent(pre.restrict(outside), false, 'I'))
       bnb.set_cutoff(outside_obj);
     out = bnb.run();
   } else {
@@ -168,22 +204,25 @@ inline result solve(const model& m, const options& opt = {}) {
   res.message = out.message;
   std::vector<double> x;
   double obj = inf;
+  bool has_x = false;  // x may be empty and still a solution: a model without columns
   if (std::isfinite(out.objective)) {  // (the reduced problem may have no columns left)
     x = pre.expand(out.x);
     if (detail::acceptable(m, x, opt)) {
+      has_x = true;
       obj = sense * m.objective_value(x);
       res.first_incumbent_seconds = out.first_incumbent_seconds;
     } else {
       x.clear();  // never report an unverified point
     }
   }
-  if (!outside.empty() && (x.empty() || outside_obj <= obj)) {
+  if (has_outside && (!has_x || outside_obj <= obj)) {
     x = outside;
+    has_x = true;
     obj = outside_obj;
     res.first_incumbent_seconds = 0.0;
   }
   status st = out.status;
-  if (!x.empty()) {
+  if (has_x) {
     if (st == status::infeasible) st = status::optimal;  // nothing beats the initial point
     if (st == status::limit || st == status::error) st = status::feasible;
   } else if (st == status::optimal || st == status::feasible) {
@@ -191,7 +230,7 @@ inline result solve(const model& m, const options& opt = {}) {
     res.message = "the solver's solution failed verification against the model";
   }
   res.status = st;
-  if (!x.empty()) {
+  if (has_x) {
     res.x = x;
     res.objective = sense * obj;
     double bound = std::min(out.bound, obj);
