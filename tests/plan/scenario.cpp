@@ -145,6 +145,55 @@ BOOST_AUTO_TEST_CASE(rejects_malformed_files_with_key_path) {
               "workspace: expected an array of 6 numbers, found object");
 }
 
+// Issue 14 item 8 (and its messages): N is capped at load; dt 1e-300 and horizon_s 1e308 said
+// "dt exceeds the horizon" (steps() overflowed int) and horizon_s 1e6 was accepted.
+BOOST_AUTO_TEST_CASE(caps_the_number_of_steps) {
+  check_error(
+      edit("\"horizon_s\": 25.0", "\"horizon_s\": 1e6"),
+      "t.json: dt: horizon_s / dt = 1428571.4285714286 steps, more than the limit of 10000");
+  check_error(edit("\"dt\": 0.7", "\"dt\": 1e-300"), "more than the limit of 10000");
+  check_error(edit("\"horizon_s\": 25.0", "\"horizon_s\": 1e308"), "more than the limit of 10000");
+  BOOST_TEST(vp::parse_scenario(edit("\"horizon_s\": 25.0", "\"horizon_s\": 7000"), "t").steps() ==
+             vp::max_steps);
+}
+
+// Issue 14 item 9 and messages: a directory, a symlink loop or an endless file as a scenario
+// said "no such scenario file" (or read forever); reads stop at max_scenario_bytes + 1.
+BOOST_AUTO_TEST_CASE(scenario_files_that_are_not_files) {
+  const fs::path dir = fs::temp_directory_path() / "vernacopter-h14-dir.json";
+  fs::create_directories(dir);
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const vp::scenario_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::vector<fs::path> none;
+  BOOST_TEST(message([&] { vp::find_scenario(dir.string(), none); }).find("is a directory") !=
+             std::string::npos);
+  BOOST_TEST(message([&] { vp::load_scenario(dir); }).find("is a directory") != std::string::npos);
+  const fs::path loop = fs::temp_directory_path() / "vernacopter-h14-loop.json";
+  fs::remove(loop);
+  fs::create_symlink(loop, loop);
+  BOOST_TEST(message([&] {
+               vp::find_scenario(loop.string(), none);
+             }).find("Too many levels of symbolic links") != std::string::npos);
+  fs::remove(loop);
+  fs::remove(dir);
+  BOOST_TEST(message([&] {
+               vp::load_scenario("/dev/zero");
+             }).find("/dev/zero: the scenario file is larger than the limit of 1 MiB") !=
+             std::string::npos);
+}
+
+// Issue 14 messages: a NUL in an object name cut the message off there.
+BOOST_AUTO_TEST_CASE(control_characters_in_names_are_shown) {
+  check_error(edit("\"name\": \"wall\"", "\"name\": \"wa\\u0000ll\""),
+              "objects[1].name: 'wa\\x00ll' is not an identifier (letters");
+}
+
 BOOST_AUTO_TEST_CASE(paper_scenarios_load) {
   const fs::path dir = fs::path(VERNACOPTER_SHARE_DIR) / "scenarios";
   auto ra = vp::load_scenario(dir / "reach_avoid.json");

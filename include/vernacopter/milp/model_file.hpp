@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "../io/bounded_read.hpp"
 #include "file_text.hpp"
 #include "lp_format.hpp"
 #include "model.hpp"
@@ -18,6 +20,10 @@
 namespace vernacopter::milp {
 
 enum class file_format { mps, lp };
+
+/// read_model_file reads no more than this (128 MiB; io/bounded_read.hpp): a bigger file, or
+/// /dev/zero, is refused instead of filling memory.
+inline constexpr std::size_t max_model_file_bytes = std::size_t(128) << 20;
 
 /// The format a path's extension names, or nullopt for any other extension.
 inline std::optional<file_format> format_of(const std::filesystem::path& p) {
@@ -29,14 +35,14 @@ inline std::optional<file_format> format_of(const std::filesystem::path& p) {
   return std::nullopt;
 }
 
-/// Reads an MPS (free or fixed) or LP file. Throws std::invalid_argument for an unknown
-/// extension, std::runtime_error when the file cannot be opened, format_error (with the line)
-/// when it cannot be read.
+/// Reads an MPS (free or fixed) or LP file of at most max_model_file_bytes. Throws
+/// std::invalid_argument for an unknown extension, std::runtime_error (io::read_error) when the
+/// file cannot be opened or read (a directory, say) or is too large, format_error (with the
+/// line) when it is not a model.
 inline model read_model_file(const std::filesystem::path& p) {
   auto f = format_of(p);
   if (!f) throw std::invalid_argument("'" + p.string() + "': expected a .mps or .lp file");
-  std::ifstream in(p);
-  if (!in) throw std::runtime_error("cannot open '" + p.string() + "'");
+  std::istringstream in(io::read_bounded_file(p, max_model_file_bytes, "model file"));
   model m = *f == file_format::mps ? read_mps(in) : read_lp(in);
   if (m.name().empty()) m.set_name(p.stem().string());
   return m;

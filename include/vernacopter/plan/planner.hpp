@@ -31,6 +31,7 @@
 ///     would do.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -130,9 +131,15 @@ struct candidate {
 };
 
 inline candidate evaluate(const problem& p, const stl::formula& spec, std::span<const double> x) {
+  // Solvers meet column bounds only to their tolerance (x = -3.5 - 9e-16 under x >= -3.5);
+  // clamped, a bound-like conjunct (problem.hpp) that holds with zero margin verifies exactly.
+  std::vector<double> y(x.begin(), x.end());
+  for (int j = 0; j < p.model.num_variables() && static_cast<std::size_t>(j) < y.size(); ++j)
+    y[static_cast<std::size_t>(j)] =
+        std::clamp(y[static_cast<std::size_t>(j)], p.model.var(j).lower, p.model.var(j).upper);
   candidate c;
-  c.states = model::states(p.vars, x);
-  c.accel = model::accelerations(p.vars, x);
+  c.states = model::states(p.vars, y);
+  c.accel = model::accelerations(p.vars, y);
   c.rho = stl::robustness(spec, c.states);
   if (std::isnan(c.rho)) c.rho = -std::numeric_limits<double>::infinity();
   return c;
@@ -374,9 +381,65 @@ inline milp::model polish_model(const problem& p, std::span<const double> x) {
 
 }  // namespace detail
 
+inline result solve(const scenario& s, const stl::formula& spec, const options& o = {});
+
+namespace detail {
+
+/// Whether retry_without_margin has a margin left to drop.
+inline bool bound_margin_left(const options& o) {
+  return (o.bound_margin >= 0 ? o.bound_margin : o.margin) > 0 && o.robustness_weight == 0;
+}
+inline bool has_margin(const options& o) {
+  return o.margin > 0 || bound_margin_left(o);
+}
+
+/// No plan keeps options::margin: the spec may still hold with robustness exactly 0 (the start
+/// z = 0.5 under `G z >= 0.5`), and the margin must never turn that into "infeasible". Solves
+/// again in the time left, first with margin 0 on the bound-like conjuncts only (met exactly:
+/// the rest keeps its margin against solver tolerances), then (through the same function, one
+/// level down) with margin 0 everywhere; says what is true.
+inline result retry_without_margin(const scenario& s, const stl::formula& spec, const options& o,
+                                   const result& first, double spent) {
+  options o0 = o;
+  if (bound_margin_left(o))
+    o0.bound_margin = 0.0;
+  else
+    o0.margin = 0.0;
+  o0.time_limit = std::max(0.5, o.time_limit - spent);
+  result r = plan::solve(s, spec, o0);
+  r.stats.seconds += spent;
+  r.stats.lazy_rounds += first.stats.lazy_rounds;
+  r.stats.nodes += first.stats.nodes;
+  const std::string margin = std::to_string(o.margin);
+  switch (r.status) {
+    case status::satisfied:
+      r.message = "satisfiable only with zero margin: no plan keeps robustness >= " + margin +
+                  ", and this one meets the specification with robustness " +
+                  std::to_string(r.robustness) + " (a predicate holds with equality)";
+      break;
+    case status::unverified:
+      r.message = "satisfiable only with zero margin: no plan keeps robustness >= " + margin +
+                  "; the plan found for margin 0 misses by " + std::to_string(-r.robustness) +
+                  ", within the solver's tolerances";
+      break;
+    case status::limit:
+      r.message = "no plan keeps robustness >= " + margin +
+                  "; whether one with robustness exactly 0 exists was not decided within the "
+                  "time limit";
+      break;
+    default:
+      break;  // infeasible even at margin 0 (diagnosed there), or an error: as it says
+  }
+  return r;
+}
+
+}  // namespace detail
+
 /// Plans `spec` in scenario `s` (see the file comment). Never throws for a specification that
 /// does not fit (that is status invalid_spec); throws std::invalid_argument for bad options.
-inline result solve(const scenario& s, const stl::formula& spec, const options& o = {}) {
+/// A spec that holds only with robustness 0 (none keeps options::margin) is retried with
+/// margin 0 rather than reported infeasible; result::message then says so.
+inline result solve(const scenario& s, const stl::formula& spec, const options& o) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto since = [](clock::time_point t) {
@@ -489,6 +552,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
 
   switch (mr.status) {
     case milp::status::infeasible:
+      if (detail::has_margin(o)) return detail::retry_without_margin(s, spec, o, r, since(t0));
       r.status = status::infeasible;
       r.message = "no plan satisfies the specification";
       if (o.diagnose) {

@@ -28,8 +28,10 @@
 #include <string>
 #include <vector>
 
+#include "../encode/budget.hpp"
 #include "../encode/encode.hpp"
 #include "../milp/model.hpp"
+#include "../milp/ranges.hpp"
 #include "../milp/result.hpp"
 #include "../model/double_integrator.hpp"
 #include "../stl/builders.hpp"
@@ -51,8 +53,13 @@ struct options {
   bool first_plan_only = false;
   /// The MILP asks ρ(φ, 0) ≥ margin; see the file comment. Metres, like the robustness.
   double margin = 1e-4;
+  /// The margin of the conjuncts that become column bounds (see the file comment); negative:
+  /// `margin`. The planner meets bounds exactly (it clamps the solver's values into them), so
+  /// 0 is safe there: plan::solve retries with 0 when the margin makes a spec infeasible.
+  double bound_margin = -1;
   /// > 0: add a robustness column r ≤ ρ(φ, 0) and subtract weight · r from the L1 cost, for
-  /// plans that keep further from the boxes' faces (and the polish keeps r).
+  /// plans that keep further from the boxes' faces (and the polish keeps r). At most 1e15
+  /// (milp::max_coefficient); build_problem throws beyond.
   double robustness_weight = 0.0;
   /// Encoder choices (encode/options.hpp).
   bool segment_safety = true;
@@ -175,18 +182,26 @@ inline encode::options encoder_options(const options& o) {
 }
 
 /// Builds the planning MILP. Throws std::invalid_argument when the specification does not fit
-/// the scenario (its horizon exceeds N, say) and scenario_error for an inconsistent scenario.
+/// the scenario (its horizon exceeds N, say, or its encoding passes
+/// encode::default_encoding_budget rows and columns: encode/budget.hpp) and scenario_error for
+/// an inconsistent scenario.
 inline problem build_problem(const scenario& s, const stl::formula& spec, const options& o = {}) {
   if (!(o.margin >= 0) || !std::isfinite(o.margin))
     throw std::invalid_argument("plan::options: margin must be finite and >= 0");
-  if (!(o.robustness_weight >= 0) || !std::isfinite(o.robustness_weight))
-    throw std::invalid_argument("plan::options: robustness_weight must be finite and >= 0");
+  // The weight is an objective coefficient: milp/ranges.hpp bounds it.
+  if (!(o.robustness_weight >= 0) || !(o.robustness_weight <= milp::max_coefficient))
+    throw std::invalid_argument("plan::options: robustness_weight must be between 0 and 1e15");
   problem p;
   p.model.set_name(s.name.empty() ? "vernacopter" : s.name);
   p.dynamics = dynamics_of(s);
   p.vars = model::add_dynamics(p.model, p.dynamics);
   const stl::formula encoded =
-      o.robustness_weight > 0 ? spec : detail::bound_conjuncts(p.model, p.vars, spec, o.margin);
+      o.robustness_weight > 0
+          ? spec
+          : detail::bound_conjuncts(p.model, p.vars, spec,
+                                    o.bound_margin >= 0 ? o.bound_margin : o.margin);
+  // Nested windows multiply the encoding: refuse one past the budget before building it.
+  encode::check_encoding_budget(encoded, p.vars.steps, encoder_options(o));
   p.encoding = encode::encode(p.model, encoded, p.vars, encoder_options(o));
   p.effort_columns = model::add_l1_acceleration_cost(p.model, p.vars);
   p.robustness_column = p.encoding.robustness_column;

@@ -18,7 +18,8 @@
 ///       "start": [x, y, z],                   required, inside the workspace
 ///       "start_velocity": [vx, vy, vz],       optional, zero by default, |v_i| <= max_speed
 ///       "horizon_s": 70.0,                    required, seconds, > 0
-///       "dt": 0.7,                            required, seconds, > 0, at most horizon_s
+///       "dt": 0.7,                            required, seconds, > 0, at most horizon_s;
+///                                             N = floor(horizon_s / dt) <= max_steps (10,000)
 ///       "max_speed": 0.5,                     required, per axis, m/s, > 0
 ///       "max_acceleration": 10.0,             required, per axis, m/s², > 0
 ///       "workspace": [xmin, xmax, ymin, ymax, zmin, zmax],   required
@@ -32,6 +33,10 @@
 ///
 /// Every malformed input is a `scenario_error` whose message names the origin and the key
 /// path of the offending value, e.g. `bad.json: objects[3].box: y min 2 exceeds y max 1`.
+///
+/// Bounds: N is at most max_steps (10,000 steps: the planning MILP grows linearly in N, and
+/// 1.4 million steps took 5 GB); a scenario file is at most max_scenario_bytes (1 MiB) and is
+/// read no further (io/bounded_read.hpp).
 ///
 /// This header depends on nlohmann/json; stl.hpp does not include it.
 
@@ -52,6 +57,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../io/bounded_read.hpp"
 #include "../stl/box.hpp"
 #include "../stl/scene.hpp"
 
@@ -62,6 +68,11 @@ class scenario_error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The largest N = floor(horizon_s / dt) a scenario file may ask for (see the file comment).
+inline constexpr int max_steps = 10'000;
+/// The largest scenario file read.
+inline constexpr std::size_t max_scenario_bytes = std::size_t(1) << 20;
 
 /// What a box means for the task checks (task_check.hpp) and the prompts.
 enum class role { goal, obstacle, key, door, bounds };
@@ -102,7 +113,10 @@ struct scenario {
 
   /// N = floor(T / dt), the number of steps; samples are k = 0..N. The 1e-9 slack makes
   /// 70 / 0.7 (which is 100.00000000000001 or 99.99999999999999 in binary) give 100.
-  int steps() const { return static_cast<int>(std::floor(horizon_seconds / dt + 1e-9)); }
+  int steps() const {
+    const double n = std::floor(horizon_seconds / dt + 1e-9);
+    return n < 1e9 ? static_cast<int>(n) : 1'000'000'000;  // no overflow for code-built ones
+  }
 
   /// The object called `n`, or null.
   const object* find(std::string_view n) const {
@@ -153,6 +167,20 @@ inline std::string format_number(double v) {
   return std::string(buf, res.ptr);
 }
 
+/// `s` for a message: control characters as \xNN (a NUL cut the message off at the name).
+inline std::string printable(std::string_view s) {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F)
+      out.append("\\x").append(1, hex[u >> 4]).append(1, hex[u & 15]);
+    else
+      out += c;
+  }
+  return out;
+}
+
 inline bool is_identifier(std::string_view s) {
   if (s.empty()) return false;
   auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
@@ -185,7 +213,7 @@ class scenario_reader {
       if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
         std::string list;
         for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(path, "unknown key '" + it.key() + "' (expected one of: " + list + ")");
+        fail(path, "unknown key '" + printable(it.key()) + "' (expected one of: " + list + ")");
       }
   }
 
@@ -236,7 +264,7 @@ class scenario_reader {
                "max_speed", "max_acceleration", "workspace", "objects"});
     scenario s;
     s.name = text(member(root, "", "name"), "name");
-    if (!is_identifier(s.name)) fail("name", "'" + s.name + "' is not an identifier");
+    if (!is_identifier(s.name)) fail("name", "'" + printable(s.name) + "' is not an identifier");
     s.title = root.contains("title") ? text(root["title"], "title") : s.name;
     s.command = root.contains("command") ? text(root["command"], "command") : "";
     s.start = numbers<3>(member(root, "", "start"), "start");
@@ -244,6 +272,10 @@ class scenario_reader {
       s.start_velocity = numbers<3>(root["start_velocity"], "start_velocity");
     s.horizon_seconds = positive(member(root, "", "horizon_s"), "horizon_s");
     s.dt = positive(member(root, "", "dt"), "dt");
+    // Before the "no step fits" test: 1e-300 or 1e308 overflowed steps() into a false message.
+    if (const double n = s.horizon_seconds / s.dt; !(n < max_steps + 1.0 - 1e-9))
+      fail("dt", "horizon_s / dt = " + format_number(n) + " steps, more than the limit of " +
+                     std::to_string(max_steps) + " (use a larger dt or a shorter horizon)");
     if (s.steps() < 1)
       fail("dt", "dt " + format_number(s.dt) + " exceeds the horizon " +
                      format_number(s.horizon_seconds) + " s: no step fits");
@@ -268,7 +300,7 @@ class scenario_reader {
       object obj;
       obj.name = text(member(o, path, "name"), path + ".name");
       if (!is_identifier(obj.name))
-        fail(path + ".name", "'" + obj.name +
+        fail(path + ".name", "'" + printable(obj.name) +
                                  "' is not an identifier (letters, digits, underscores; "
                                  "specs refer to objects by name)");
       if (s.find(obj.name)) fail(path + ".name", "duplicate object name '" + obj.name + "'");
@@ -277,7 +309,7 @@ class scenario_reader {
       if (!parsed) {
         std::string list;
         for (auto n : role_names) list += (list.empty() ? "" : ", ") + std::string(n);
-        fail(path + ".role", "unknown role '" + r + "' (expected one of: " + list + ")");
+        fail(path + ".role", "unknown role '" + printable(r) + "' (expected one of: " + list + ")");
       }
       obj.role = *parsed;
       obj.box = box(member(o, path, "box"), path + ".box");
@@ -327,11 +359,13 @@ inline scenario parse_scenario(std::string_view json, std::string_view origin = 
 
 /// Reads and parses a scenario file.
 inline scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw scenario_error(file.string() + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string());
+  std::string text;
+  try {
+    text = io::read_bounded_file(file, max_scenario_bytes, "scenario file");
+  } catch (const io::read_error& e) {
+    throw scenario_error(e.what());
+  }
+  return parse_scenario(text, file.string());
 }
 
 /// The scenario names (file stems of *.json) in `dirs`, sorted, without repeats.
@@ -360,6 +394,14 @@ inline std::filesystem::path find_scenario(std::string_view name_or_file,
       name_or_file.find('/') != std::string_view::npos || arg.extension() == ".json";
   if (looks_like_file) {
     if (std::filesystem::is_regular_file(arg, ec)) return arg;
+    // Say what it is instead: a directory, a device, a symlink loop are not "no such file".
+    const auto st = std::filesystem::status(arg, ec);
+    if (ec && st.type() != std::filesystem::file_type::not_found)
+      throw scenario_error(std::string(name_or_file) +
+                           ": cannot open the scenario file: " + ec.message());
+    if (st.type() == std::filesystem::file_type::directory)
+      throw scenario_error(std::string(name_or_file) + ": is a directory, not a scenario file");
+    if (std::filesystem::exists(st)) return arg;  // a pipe or device: the bounded read decides
     throw scenario_error(std::string(name_or_file) + ": no such scenario file");
   }
   if (name_or_file.empty()) throw scenario_error("empty scenario name");
