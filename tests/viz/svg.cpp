@@ -114,6 +114,19 @@ BOOST_AUTO_TEST_CASE(scene_only_and_several_paths) {
                     std::invalid_argument);
 }
 
+// Issue 14: a control character in a scenario title made the SVG invalid XML (XML 1.0 allows
+// none but tab, LF and CR, not even as a character reference).
+BOOST_AUTO_TEST_CASE(control_characters_are_dropped) {
+  auto s = small_scene();
+  s.title = std::string("a\x01b\x1Fc\x7F") + '\0' + "d & e";
+  const std::string svg = vz::render_svg(s, std::vector<vz::labelled_path>{});
+  for (char c : svg) {
+    const auto u = static_cast<unsigned char>(c);
+    BOOST_TEST_REQUIRE(((u >= 0x20 && u != 0x7F) || c == '\t' || c == '\n' || c == '\r'));
+  }
+  BOOST_TEST(svg.find("abcd &amp; e") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(paper_scenes_render_and_write) {
   const auto dir = std::filesystem::path(VERNACOPTER_SHARE_DIR) / "scenarios";
   for (const char* name : {"reach_avoid", "treasure_hunt"}) {

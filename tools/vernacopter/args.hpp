@@ -61,7 +61,9 @@ class args {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != v->size()) throw std::invalid_argument(key + " needs a number, got '" + *v + "'");
+    // (an empty value parses as nothing: "needs a number", not a confusing range error later)
+    if (used != v->size() || v->empty())
+      throw std::invalid_argument(key + " needs a number, got '" + *v + "'");
     return d;
   }
   const std::vector<std::string>& positional() const { return positional_; }

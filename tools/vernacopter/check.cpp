@@ -19,6 +19,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "report_error.hpp"
 #include "spec_input.hpp"
 
 namespace {
@@ -39,7 +40,8 @@ under it.
 The specification is SPEC (several arguments are joined with spaces), or read from standard
 input with `-`, or extracted from a chat reply with --reply FILE (`-` for standard input): the
 text between the last '<' and its '>', else the last fenced code block. Error positions are then
-relative to that extracted text, which is printed with the error.
+relative to that extracted text, which is printed with the error. Input is read up to 64 KiB;
+scenario files up to 1 MiB, with at most 10,000 steps.
 
 Both syntaxes are accepted:
   STL_formulas.inside_cuboid(objects["goal"]).eventually(0, 35) & inside(wall).always(0, 35)
@@ -84,8 +86,7 @@ int run(std::span<const std::string> argv) {
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) {
-    std::cerr << "vernacopter check: " << why << " (see vernacopter check --help)\n";
-    return cli::exit_usage;
+    return cli::report_error("check", why + " (see vernacopter check --help)");
   };
   const auto scenario_arg = a.value("--scenario");
   if (!scenario_arg) return usage("--scenario is required");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "report_error.hpp"
 
 namespace {
 
@@ -36,10 +37,10 @@ int main(int argc, char** argv) {
     return exit_usage;
   }
   std::vector<std::string> args(argv + 2, argv + argc);
+  json_errors() = has_json_flag(args);  // usage errors as JSON too (report_error.hpp)
   try {
     return it->second.run(args);
   } catch (const std::exception& e) {
-    std::cerr << "vernacopter " << name << ": " << e.what() << '\n';
-    return exit_usage;
+    return report_error(name, e.what());
   }
 }

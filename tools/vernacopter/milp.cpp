@@ -14,6 +14,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "report_error.hpp"
 
 namespace {
 
@@ -25,10 +26,11 @@ constexpr const char* help_text =
 
 Solves a mixed-integer (or linear, or convex quadratic) model file with the bundled solver and
 reports status, objective, best bound, gap, nodes and time. The format follows the extension:
-free or fixed MPS (.mps) or CPLEX LP (.lp).
+free or fixed MPS (.mps) or CPLEX LP (.lp), at most 128 MiB; objective and matrix coefficients
+must be finite and at most 1e15 in magnitude.
 
 options:
-  --time-limit S   stop after S seconds (wall clock); default: none
+  --time-limit S   stop after S seconds (wall clock); default: none (so is 1e9 or more)
   --gap G          stop when the relative gap is at most G; default: 1e-4
   --feasibility    stop at the first feasible solution
   --solution OUT   write the solution, one `name value` line per column, to OUT
@@ -58,18 +60,16 @@ int run(std::span<const std::string> argv) {
     return cli::exit_ok;
   }
   if (a.positional().size() != 1) {
-    std::cerr << "vernacopter milp: expected one model file (see --help)\n";
-    return cli::exit_usage;
+    return cli::report_error("milp", "expected one model file (see --help)");
   }
   const std::string file = a.positional()[0];
 
   milp::options opt;
   opt.time_limit = a.number("--time-limit", opt.time_limit);
   opt.relative_gap = a.number("--gap", opt.relative_gap);
-  if (!(opt.time_limit > 0) || !(opt.relative_gap >= 0)) {
-    std::cerr << "vernacopter milp: --time-limit must be positive and --gap non-negative\n";
-    return cli::exit_usage;
-  }
+  // Each option blames itself only (--gap -1 named --time-limit too).
+  if (!(opt.time_limit > 0)) return cli::report_error("milp", "--time-limit must be positive");
+  if (!(opt.relative_gap >= 0)) return cli::report_error("milp", "--gap must be non-negative");
   opt.feasibility_only = a.flag("--feasibility");
   opt.verbosity = a.flag("--verbose") ? 1 : 0;
   opt.log = &std::cerr;
@@ -78,11 +78,9 @@ int run(std::span<const std::string> argv) {
   try {
     m = milp::read_model_file(file);
   } catch (const milp::format_error& e) {
-    std::cerr << "vernacopter milp: " << file << ":" << e.line() << ": " << e.message() << '\n';
-    return cli::exit_usage;
+    return cli::report_error("milp", file + ":" + std::to_string(e.line()) + ": " + e.message());
   } catch (const std::exception& e) {
-    std::cerr << "vernacopter milp: " << e.what() << '\n';
-    return cli::exit_usage;
+    return cli::report_error("milp", e.what());
   }
   if (opt.verbosity > 0)
     std::cerr << "model " << m.name() << ": " << m.num_rows() << " rows, " << m.num_variables()
@@ -98,9 +96,9 @@ int run(std::span<const std::string> argv) {
         << r.objective << '\n';
       for (int j = 0; j < m.num_variables(); ++j)
         s << m.var(j).name << ' ' << r.x[static_cast<std::size_t>(j)] << '\n';
+      s.close();  // the buffered text reaches the file (or fails: /dev/full) only here
       if (!s) {
-        std::cerr << "vernacopter milp: cannot write '" << *out << "'\n";
-        return cli::exit_usage;
+        return cli::report_error("milp", "cannot write '" + *out + "'");
       }
     } else {
       std::cerr << "vernacopter milp: no solution to write to '" << *out << "'\n";

@@ -12,6 +12,7 @@
 
 #include <vernacopter/agent/extract.hpp>
 #include <vernacopter/milp/model_file.hpp>
+#include <vernacopter/milp/ranges.hpp>
 #include <vernacopter/plan/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
 #include <vernacopter/plan/scenario.hpp>
@@ -23,6 +24,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "report_error.hpp"
 #include "spec_input.hpp"
 
 namespace {
@@ -53,10 +55,10 @@ options:
   --scenario S         a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file
   --seconds            bare numbers in time windows are seconds
   --reply FILE         take the specification from this chat reply (`-`: standard input)
-  --time-limit S       seconds for the MILP search (default 10); the first plan usually comes
-                       much sooner, the rest of the time improves it
+  --time-limit S       seconds for the MILP search (default 10; 1e9 or more: no limit); the
+                       first plan usually comes much sooner, the rest of the time improves it
   --first-plan         stop at the first plan (then polish it)
-  --robustness-weight W  also maximise robustness, weighted W against the L1 effort
+  --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
   --no-polish          keep the MILP's path (L1 effort) instead of the smoothed one
   --json               print one JSON object instead of text
   --out FILE           also write that JSON object to FILE
@@ -102,8 +104,7 @@ int run(std::span<const std::string> argv) {
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) {
-    std::cerr << "vernacopter solve: " << why << " (see vernacopter solve --help)\n";
-    return cli::exit_usage;
+    return cli::report_error("solve", why + " (see vernacopter solve --help)");
   };
   const auto scenario_arg = a.value("--scenario");
   if (!scenario_arg) return usage("--scenario is required");
@@ -115,7 +116,13 @@ int run(std::span<const std::string> argv) {
   opt.time_limit = a.number("--time-limit", opt.time_limit);
   if (!(opt.time_limit > 0)) return usage("--time-limit must be positive");
   opt.robustness_weight = a.number("--robustness-weight", 0.0);
-  if (!(opt.robustness_weight >= 0)) return usage("--robustness-weight must be >= 0");
+  // The weight becomes an objective coefficient: beyond milp::max_coefficient the solver's
+  // arithmetic breaks (1e308 once hung the simplex).
+  if (!(opt.robustness_weight >= 0 && opt.robustness_weight <= milp::max_coefficient))
+    return usage(
+        "--robustness-weight must be between 0 and 1e15 (larger weights break the "
+        "solver's arithmetic), got " +
+        *a.value("--robustness-weight"));
   opt.first_plan_only = a.flag("--first-plan");
   opt.polish = !a.flag("--no-polish");
   const bool json = a.flag("--json");
@@ -206,8 +213,7 @@ int run(std::span<const std::string> argv) {
     } catch (const std::invalid_argument& e) {
       return negative("invalid_spec", e.what());
     } catch (const std::exception& e) {
-      std::cerr << "vernacopter solve: " << e.what() << '\n';
-      return cli::exit_usage;
+      return cli::report_error("solve", e.what());
     }
   }
 
@@ -251,8 +257,7 @@ int run(std::span<const std::string> argv) {
                    number(r.robustness);
         viz::write_svg(*svg, sc, {{&p, "plan", "#1f5fbf"}}, so);
       } catch (const std::exception& e) {
-        std::cerr << "vernacopter solve: " << e.what() << '\n';
-        return cli::exit_usage;
+        return cli::report_error("solve", e.what());
       }
     }
     if (!json) {
@@ -266,7 +271,7 @@ int run(std::span<const std::string> argv) {
                 << "cost: sum |a| = " << number(r.effort)
                 << ", sum |a|^2 = " << number(r.quadratic_cost) << '\n'
                 << analysis.text() << tasks.text();
-      if (r.status != plan::status::satisfied) std::cout << r.message << '\n';
+      if (!r.message.empty()) std::cout << r.message << '\n';  // "only with zero margin", say
       if (auto svg = a.value("--svg")) std::cout << "plot written to " << *svg << '\n';
     }
   } else {

@@ -14,8 +14,10 @@
 #include <string_view>
 #include <vector>
 
+#include <vernacopter/io/bounded_read.hpp>
 #include <vernacopter/plan/scenario.hpp>
 
+#include "report_error.hpp"
 #include "scenario_dirs.hpp"
 
 namespace vernacopter::cli {
@@ -25,29 +27,36 @@ inline std::optional<plan::scenario> load_scenario_arg(std::string_view command,
   try {
     return plan::load_scenario(plan::find_scenario(name_or_file, scenario_dirs()));
   } catch (const plan::scenario_error& e) {
-    std::cerr << "vernacopter " << command << ": " << e.what() << '\n';
+    cli::report_error(command, e.what());
     return std::nullopt;
   }
 }
 
+/// Standard input and --reply files are read no further than this (the parser's default
+/// parse_options::max_length, 64 KiB): /dev/zero or a 200 MB reply is refused, not buffered.
+inline constexpr std::size_t max_input_bytes = 64 * 1024;
+
 inline std::optional<std::string> read_spec_input(std::string_view command,
                                                   const std::optional<std::string>& reply_file,
                                                   const std::vector<std::string>& words) {
-  auto read_all = [](std::istream& in, std::string& out) {
-    out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    return !in.bad();
-  };
   std::string input;
   const bool from_stdin = reply_file ? *reply_file == "-" : (words.size() == 1 && words[0] == "-");
   if (from_stdin) {
-    if (read_all(std::cin, input)) return input;
-    std::cerr << "vernacopter " << command << ": cannot read standard input\n";
+    try {
+      if (auto text = io::read_bounded(std::cin, max_input_bytes)) return text;
+      report_error(command,
+                   "standard input is larger than the limit of " + io::size_text(max_input_bytes));
+    } catch (const io::read_error& e) {
+      report_error(command, std::string("cannot read standard input: ") + e.what());
+    }
     return std::nullopt;
   }
   if (reply_file) {
-    std::ifstream in(*reply_file, std::ios::binary);
-    if (in && read_all(in, input)) return input;
-    std::cerr << "vernacopter " << command << ": cannot read " << *reply_file << '\n';
+    try {
+      return io::read_bounded_file(*reply_file, max_input_bytes, "reply file");
+    } catch (const io::read_error& e) {
+      report_error(command, e.what());
+    }
     return std::nullopt;
   }
   for (std::size_t i = 0; i < words.size(); ++i) {

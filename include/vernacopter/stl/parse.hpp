@@ -640,8 +640,24 @@ class parser {
     }
     if (const box* b = scene_.find(name)) return *b;
     auto near = scene_.closest(name);
-    fail(name_token, "unknown object '" + name + "'; " + object_list() + did_you_mean(near),
+    fail(name_token,
+         "unknown object '" + name + "'" + cut_name_note(name_token) + "; " + object_list() +
+             did_you_mean(near),
          "an object name", near);
+  }
+
+  /// A bare name that a non-ASCII character cut short (`göal` read as `g`): name that character,
+  /// or the message talks about an object nobody wrote.
+  std::string cut_name_note(const token& t) const {
+    if (t.kind != token_kind::name) return "";
+    const std::size_t end = t.offset + t.text.size();
+    if (end >= text_.size() || static_cast<unsigned char>(text_[end]) < 0x80) return "";
+    std::size_t len = 1;
+    while (end + len < text_.size() && len < 4 &&
+           (static_cast<unsigned char>(text_[end + len]) & 0xC0) == 0x80)
+      ++len;
+    return " (the name stops at '" + std::string(text_.substr(end, len)) +
+           "': names are ASCII letters, digits and underscores)";
   }
 
   std::string first_name() const { return scene_.empty() ? "goal" : scene_.objects().front().name; }

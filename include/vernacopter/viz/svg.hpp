@@ -71,6 +71,11 @@ inline std::string xml_escape(std::string_view s) {
         out += "&apos;";
         break;
       default:
+        // XML 1.0 has no control characters but tab, LF and CR, not even as &#N;: drop them
+        // (a title with one made the whole SVG invalid).
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') ||
+            c == '\x7F')
+          break;
         out += c;
     }
   }

@@ -1,0 +1,39 @@
+#pragma once
+// Usage and input errors (exit status 2) of every subcommand go through report_error: the text
+// "vernacopter <command>: <message>" on standard error and, when the command line has --json,
+// also one JSON object {"status": "error", "message": "<message>"} on standard output, so that
+// scripts can read every outcome (main.cpp sets json_errors() before running a command).
+
+#include <iostream>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace vernacopter::cli {
+
+/// True when the command line asked for --json.
+inline bool& json_errors() {
+  static bool on = false;
+  return on;
+}
+
+inline bool has_json_flag(std::span<const std::string> args) {
+  for (const auto& a : args)
+    if (a == "--json") return true;
+  return false;
+}
+
+/// Reports an error; returns exit status 2 (exit_usage) for `return report_error(...)`.
+inline int report_error(std::string_view command, const std::string& message) {
+  std::cerr << "vernacopter " << command << ": " << message << '\n';
+  if (json_errors()) {
+    const nlohmann::json j = {{"status", "error"}, {"message", message}};
+    // Invalid UTF-8 echoed from the input is replaced, never fatal.
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  }
+  return 2;
+}
+
+}  // namespace vernacopter::cli
