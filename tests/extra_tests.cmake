@@ -56,6 +56,28 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                    ${fuzz_parse_work} ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
   set_tests_properties(fuzz_parse PROPERTIES LABELS "fuzz;stl" TIMEOUT 300
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  # Issue 14: the scenario JSON reader (seeds share/scenarios) and the MPS/LP readers with the
+  # solver on small models (seeds tests/data/milp), the same way; properties in the sources.
+  foreach(target scenario model)
+    add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target}_fuzz.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE vernacopter::vernacopter vernacopter_warnings)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined
+                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${target}_corpus)
+  endforeach()
+  add_test(NAME fuzz_scenario
+           COMMAND fuzz_scenario -runs=100000 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048
+                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario.dict
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scenario_corpus ${PROJECT_SOURCE_DIR}/share/scenarios)
+  add_test(NAME fuzz_model
+           COMMAND fuzz_model -runs=100000 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048
+                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/model.dict
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_model_corpus ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
+  set_tests_properties(fuzz_scenario PROPERTIES LABELS "fuzz;plan" TIMEOUT 300
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  set_tests_properties(fuzz_model PROPERTIES LABELS "fuzz;milp" TIMEOUT 300
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)
@@ -143,3 +165,152 @@ if(VERNACOPTER_BUILD_TOOLS)
                        tool_solve_invalid_json tool_solve_unknown_scenario
                        PROPERTIES LABELS "tool;plan")
 endif()
+
+# ---- issue 14 (hardening): hostile but plausible input -----------------------------------------
+# Each test failed before its fix (the commit messages say how). Hangs are capped by TIMEOUT.
+if(VERNACOPTER_BUILD_TOOLS)
+  set(milp_data ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
+  # 1. A robustness weight whose scale breaks the arithmetic is refused up front (it hung).
+  add_test(NAME tool_solve_robustness_weight_out_of_range
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=--robustness-weight must be between 0 and 1e15"
+                   "-DARGS=solve|--scenario|reach_avoid|--time-limit|2|--robustness-weight|1e308|F[0,35] inside(goal)"
+                   -P ${check_cli})
+  # 2. Time limits that overflow std::chrono mean no limit (they meant "stop at once").
+  add_test(NAME tool_solve_huge_time_limit
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0 -DJSON_STATUS=satisfied
+                   "-DARGS=solve|--scenario|reach_avoid|--time-limit|1e10|--first-plan|--json|F[0,35] inside(goal)"
+                   -P ${check_cli})
+  add_test(NAME tool_milp_huge_time_limit
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0 -DJSON_STATUS=optimal
+                   "-DARGS=milp|${milp_data}/knapsack.lp|--json|--time-limit|1e10" -P ${check_cli})
+  # 4. Models without columns are optimal with objective 0 (they were "error").
+  add_test(NAME tool_milp_empty_lp
+           COMMAND ${CMAKE_COMMAND} ${tool} -DFILE=${milp_data}/empty.lp -DEXPECT_EXIT=0
+                   -DEXPECT_STATUS=optimal -DOBJECTIVE_MIN=0 -DOBJECTIVE_MAX=0 -P ${milp_cli_check})
+  add_test(NAME tool_milp_empty_columns_mps
+           COMMAND ${CMAKE_COMMAND} ${tool} -DFILE=${milp_data}/empty_columns.mps -DEXPECT_EXIT=0
+                   -DEXPECT_STATUS=optimal -DOBJECTIVE_MIN=0 -DOBJECTIVE_MAX=0 -P ${milp_cli_check})
+  # 5. Non-finite and out-of-range coefficients are refused by the readers, with the line.
+  add_test(NAME tool_milp_objective_out_of_range
+           COMMAND ${CMAKE_COMMAND} ${tool} -DFILE=${milp_data}/objective_out_of_range.lp
+                   -DEXPECT_EXIT=2 "-DEXPECT_STDERR=objective_out_of_range\\.lp:3: coefficient of 'x' -1e\\+308 is out of range"
+                   -P ${milp_cli_check})
+  add_test(NAME tool_milp_infinite_coefficient
+           COMMAND ${CMAKE_COMMAND} ${tool} -DFILE=${milp_data}/infinite_coefficient.mps
+                   -DEXPECT_EXIT=2 "-DEXPECT_STDERR=infinite_coefficient\\.mps:7: column 'x', row 'c1': coefficient inf is out of range"
+                   -P ${milp_cli_check})
+  # 6. A solution file that cannot be written is an error (exit 0 before, nothing written).
+  add_test(NAME tool_milp_solution_write_fails
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=cannot write '/dev/full'"
+                   "-DARGS=milp|${milp_data}/knapsack.lp|--solution|/dev/full" -P ${check_cli})
+  # 9. Input is read no further than its bound plus one byte (a 200 MB reply took 4 GB, and
+  #    /dev/zero grew forever); directories and symlink loops say what they are.
+  set(hardening_dir ${CMAKE_CURRENT_BINARY_DIR}/hardening)
+  file(MAKE_DIRECTORY ${hardening_dir}/a_directory.json ${hardening_dir}/a_directory.mps)
+  string(REPEAT "x" 70000 padding)
+  file(WRITE ${hardening_dir}/big_reply.txt "${padding}\n<F[0,35] inside(goal)>\n")
+  string(REPEAT " " 1100000 padding)
+  file(WRITE ${hardening_dir}/big_scenario.json "${padding}{}")
+  file(CREATE_LINK loop.json ${hardening_dir}/loop.json SYMBOLIC)
+  add_test(NAME tool_check_reply_too_large
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=big_reply\\.txt: the reply file is larger than the limit of 64 KiB"
+                   "-DARGS=check|--scenario|reach_avoid|--reply|${hardening_dir}/big_reply.txt"
+                   -P ${check_cli})
+  add_test(NAME tool_check_stdin_too_large
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2 -DSTDIN=${hardening_dir}/big_reply.txt
+                   "-DEXPECT_STDERR=standard input is larger than the limit of 64 KiB"
+                   "-DARGS=check|--scenario|reach_avoid|-" -P ${check_cli})
+  add_test(NAME tool_check_scenario_too_large
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=the scenario file is larger than the limit of 1 MiB"
+                   "-DARGS=check|--scenario|${hardening_dir}/big_scenario.json|F[0,3] x >= 1"
+                   -P ${check_cli})
+  add_test(NAME tool_check_scenario_directory
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=a_directory\\.json: is a directory, not a scenario file"
+                   "-DARGS=check|--scenario|${hardening_dir}/a_directory.json|F[0,3] x >= 1"
+                   -P ${check_cli})
+  add_test(NAME tool_check_scenario_symlink_loop
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=loop\\.json: cannot open the scenario file: Too many levels of symbolic links"
+                   "-DARGS=check|--scenario|${hardening_dir}/loop.json|F[0,3] x >= 1"
+                   -P ${check_cli})
+  add_test(NAME tool_check_reply_directory
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=a_directory\\.json: is a directory, not a reply file"
+                   "-DARGS=check|--scenario|reach_avoid|--reply|${hardening_dir}/a_directory.json"
+                   -P ${check_cli})
+  add_test(NAME tool_milp_directory
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=a_directory\\.mps: is a directory, not a model file"
+                   "-DARGS=milp|${hardening_dir}/a_directory.mps" -P ${check_cli})
+  # 3. A spec that holds only with robustness 0 (the start is at z = 0.5, x = -3.5) is not
+  #    "infeasible": the planner's margin is retried at 0.
+  add_test(NAME tool_solve_zero_margin_z
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0 -DJSON_STATUS=satisfied
+                   "-DARGS=solve|--scenario|reach_avoid|--first-plan|--json|F[0,35] inside(goal) & G[0,35] outside(obstacle1) & G[0,35] z >= 0.5"
+                   -P ${check_cli})
+  add_test(NAME tool_solve_zero_margin_x
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DEXPECT_STDOUT=status: satisfied\n.*satisfiable only with zero margin"
+                   "-DARGS=solve|--scenario|reach_avoid|--first-plan|--quiet|F[0,35] inside(goal) & G[0,35] x >= -3.5"
+                   -P ${check_cli})
+  # 7. Nested temporal operators are refused past the encoding budget (55 s and 7.6 GB before).
+  string(REPEAT "F[0,1] G[0,1] " 10 nested)
+  add_test(NAME tool_solve_encoding_budget
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1 -DJSON_STATUS=invalid_spec
+                   "-DARGS=solve|--scenario|reach_avoid|--time-limit|5|--json|${nested}inside(goal)"
+                   -P ${check_cli})
+  set(until_chain "z >= 0")
+  foreach(i RANGE 19)  # 20 levels: 2^20 binaries (16 levels, 65535 binaries, fit the budget)
+    set(until_chain "z >= 0 U[0,1] (${until_chain})")
+  endforeach()
+  add_test(NAME tool_solve_encoding_budget_until
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1
+                   "-DEXPECT_STDOUT=status: invalid_spec\n.*encoding needs more than 1000000 rows and columns"
+                   "-DARGS=solve|--scenario|reach_avoid|--time-limit|5|${until_chain}" -P ${check_cli})
+  set_tests_properties(tool_solve_zero_margin_z tool_solve_zero_margin_x tool_solve_encoding_budget
+                       tool_solve_encoding_budget_until PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
+  # Messages that said something else than what happened.
+  add_test(NAME tool_milp_gap_message
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=^vernacopter milp: --gap must be non-negative\n$"
+                   "-DARGS=milp|${milp_data}/knapsack.lp|--gap|-1" -P ${check_cli})
+  add_test(NAME tool_solve_empty_time_limit
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
+                   "-DEXPECT_STDERR=--time-limit needs a number, got ''"
+                   "-DARGS=solve|--scenario|reach_avoid|--time-limit=|F[0,3] x >= 1" -P ${check_cli})
+  add_test(NAME tool_check_json_usage_error
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2 -DJSON_STATUS=error
+                   "-DARGS=check|--json|F[0,3] x >= 1" -P ${check_cli})
+  add_test(NAME tool_solve_json_unknown_option
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2 -DJSON_STATUS=error
+                   "-DARGS=solve|--json|--bogus|--scenario|reach_avoid|F[0,3] x >= 1" -P ${check_cli})
+  add_test(NAME tool_milp_json_unreadable
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2 -DJSON_STATUS=error
+                   "-DARGS=milp|${hardening_dir}/a_directory.mps|--json" -P ${check_cli})
+  add_test(NAME tool_check_non_ascii_name
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1
+                   "-DEXPECT_STDOUT=unknown object 'g' \\(the name stops at 'ö'"
+                   "-DARGS=check|--scenario|reach_avoid|F[0,35] inside(göal)" -P ${check_cli})
+  add_test(NAME tool_milp_infeasible_names_the_row
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1 -DJSON_STATUS=infeasible
+                   "-DEXPECT_STDOUT=row 'odd' \\(bounds \\[1, 1\\]\\) has only column 'x' left, and no value of 'x' in its bounds \\[0, 10\\], integral,"
+                   "-DARGS=milp|${milp_data}/infeasible.lp|--json" -P ${check_cli})
+  set_tests_properties(tool_milp_infeasible_names_the_row tool_milp_gap_message tool_solve_empty_time_limit
+                       tool_check_json_usage_error tool_solve_json_unknown_option
+                       tool_milp_json_unreadable tool_check_non_ascii_name
+                       PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
+  set_tests_properties(tool_check_reply_too_large tool_check_stdin_too_large
+                       tool_check_scenario_too_large tool_check_scenario_directory
+                       tool_check_scenario_symlink_loop tool_check_reply_directory
+                       tool_milp_directory PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
+  set_tests_properties(tool_milp_solution_write_fails tool_solve_robustness_weight_out_of_range tool_solve_huge_time_limit
+                       tool_milp_huge_time_limit tool_milp_empty_lp tool_milp_empty_columns_mps
+                       tool_milp_objective_out_of_range tool_milp_infinite_coefficient
+                       PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
+endif()
+# ---- end of issue 14 ---------------------------------------------------------------------------
