@@ -266,6 +266,14 @@ BOOST_AUTO_TEST_CASE(reads_what_other_writers_write) {
 }
 
 BOOST_AUTO_TEST_CASE(errors_name_the_line) {
+  {  // Issue 14: -1e308 in the objective read as a coefficient ("infeasible"), and `inf x`.
+    std::string m;
+    BOOST_TEST(error_line("Minimize\n obj: -1e308 x + y\nSubject To\n c: x + y >= 1\nEnd\n", &m) ==
+               2);
+    BOOST_TEST(m.rfind("coefficient of 'x' -1e+308 is out of range", 0) == 0);
+    BOOST_TEST(error_line("Minimize\n obj: x\nSubject To\n c: inf x + y >= 1\nEnd\n", &m) == 4);
+    BOOST_TEST(m.rfind("coefficient of 'x' inf is out of range", 0) == 0);
+  }
   std::string msg;
   BOOST_TEST(error_line("Minimize\n obj: x\nSubject To\n c1: x + y\n + z >= 1\n c2: x <= \nEnd\n",
                         &msg) == 6);

@@ -299,6 +299,13 @@ BOOST_AUTO_TEST_CASE(errors_name_the_line) {
   BOOST_TEST(error_line("NAME t\nROWS\n X r\nCOLUMNS\nENDATA\n", &msg) == 3);
   BOOST_TEST(error_line("NAME t\nROWS\n N obj\n L r\n G r\nCOLUMNS\nENDATA\n", &msg) == 5);
   BOOST_TEST(msg == "row 'r' defined twice");
+  // Issue 14: a repeated (column, row) entry was summed silently; inf and 1e308 were read.
+  BOOST_TEST(error_line(head + " x obj 1 r 2\n x r 3\nENDATA\n", &msg) == 7);
+  BOOST_TEST(msg == "column 'x' has a second entry for row 'r'");
+  BOOST_TEST(error_line(head + " x obj 1 r inf\nENDATA\n", &msg) == 6);
+  BOOST_TEST(msg.rfind("column 'x', row 'r': coefficient inf is out of range", 0) == 0);
+  BOOST_TEST(error_line(head + " x obj -1e308\nENDATA\n", &msg) == 6);
+  BOOST_TEST(msg.rfind("column 'x', objective: coefficient -1e+308 is out of range", 0) == 0);
   BOOST_TEST(error_line(head + " x obj 1\n y obj 1\n x r 1\nENDATA\n", &msg) == 8);
   BOOST_TEST(error_line(head + " x obj 1\nSOS\nENDATA\n", &msg) == 7);
   BOOST_TEST(error_line(head + " x obj 1\nRHS\n rhs r\nENDATA\n") == 8);

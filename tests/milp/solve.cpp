@@ -120,6 +120,24 @@ BOOST_AUTO_TEST_CASE(general_integers_and_equalities) {
   BOOST_CHECK_CLOSE(r.objective, 5.0, 1e-9);
 }
 
+// Issue 14 items 1 and 5: coefficients beyond 1e15 (ranges.hpp) are refused with the model's
+// names before any arithmetic: -1e308 said "infeasible", 1e308 hung the simplex.
+BOOST_AUTO_TEST_CASE(out_of_range_coefficients_are_refused) {
+  for (double c : {1e20, -1e308, inf}) {
+    model m;
+    int x = m.add_continuous("x", 0, 2, c), y = m.add_continuous("y", 0, 2, 1);
+    m.add_row("c", 1, inf, {{x, 1}, {y, 1}});
+    const result r = solve(m);
+    BOOST_TEST((r.status == status::error));
+    BOOST_TEST(r.message.find("column 'x': objective coefficient") != std::string::npos);
+  }
+  model m;
+  int x = m.add_continuous("x", 0, 2, 1);
+  m.add_row("c", 1, inf, {{x, 1e16}});
+  BOOST_TEST(solve(m).message.find("row 'c', column 'x': coefficient 1e+16 is out of range") !=
+             std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(pure_lp_through_solve) {
   model m;
   int x = m.add_continuous("x", -inf, inf, 1), y = m.add_continuous("y", -inf, 4, -1);

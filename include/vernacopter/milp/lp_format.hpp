@@ -507,9 +507,9 @@ class lp_reader {
       // `inf x` is infinity as a coefficient: refused like `1e400 x` (ranges.hpp).
       if (is_infinity(*p) && c.peek(1) && c.peek(1)->kind == tok::name)
         fail(p->line,
-             coefficient_range_message("coefficient of '" + c.peek(1)->text + "'", coef * inf));
-      if (!coefficient_in_range(coef))
-        fail(p->line, coefficient_range_message("coefficient of '" + p->text + "'", coef));
+             file_coefficient_message("coefficient of '" + c.peek(1)->text + "'", coef * inf));
+      if (!file_coefficient_in_range(coef))
+        fail(p->line, file_coefficient_message("coefficient of '" + p->text + "'", coef));
       lin.emplace_back(variable(p->text), coef);
       ++c.k;
     }
@@ -529,8 +529,8 @@ class lp_reader {
       auto p = c.peek();
       if (p && p->kind == tok::number) s *= p->value, ++c.k, p = c.peek();
       if (!p || p->kind != tok::name) fail(c.line(), "expected a variable in a quadratic term");
-      if (!coefficient_in_range(s))
-        fail(p->line, coefficient_range_message("quadratic coefficient", s));
+      if (!file_coefficient_in_range(s))
+        fail(p->line, file_coefficient_message("quadratic coefficient", s));
       int i = variable(p->text);
       ++c.k;
       if (c.is_op("^")) {

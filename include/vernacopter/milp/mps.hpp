@@ -40,6 +40,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -461,16 +462,20 @@ class mps_reader {
       col_index_.emplace(f[0], static_cast<int>(cols_.size()));
       cols_.push_back({f[0]});
       cols_.back().integer = integer_block_;
+      col_rows_.clear();
     }
     const int j = static_cast<int>(cols_.size()) - 1;
     for (std::size_t k = 1; k + 1 < f.size(); k += 2) {
       const int i = row_of(f[k], "COLUMNS");
+      // A second entry for the same row was summed silently; readers disagree on it.
+      need(col_rows_.insert(i).second,
+           "column '" + f[0] + "' has a second entry for row '" + f[k] + "'");
       const double v = number(f[k + 1]);
-      if (!coefficient_in_range(v))  // ranges.hpp: inf or 1e308 here broke the solve
-        fail(coefficient_range_message("column '" + f[0] + "', " +
-                                           (i < 0 ? "objective" : "row '" + f[k] + "'") +
-                                           ": coefficient",
-                                       v));
+      if (!file_coefficient_in_range(v))  // ranges.hpp: inf or 1e308 here broke the solve
+        fail(file_coefficient_message("column '" + f[0] + "', " +
+                                          (i < 0 ? "objective" : "row '" + f[k] + "'") +
+                                          ": coefficient",
+                                      v));
       if (i < 0) {
         cols_.back().obj += v;
       } else {
@@ -563,7 +568,7 @@ class mps_reader {
     int i = col_of(f[0], full ? "QMATRIX" : "QUADOBJ"),
         j = col_of(f[1], full ? "QMATRIX" : "QUADOBJ");
     double v = number(f[2]);
-    if (!coefficient_in_range(v)) fail(coefficient_range_message("quadratic coefficient", v));
+    if (!file_coefficient_in_range(v)) fail(file_coefficient_message("quadratic coefficient", v));
     // QMATRIX lists both triangles: average the pair into the upper-triangle entry.
     if (full && i != j) v *= 0.5;
     quad_.push_back({std::min(i, j), std::max(i, j), v});
@@ -619,6 +624,7 @@ class mps_reader {
   std::unordered_map<std::string, int> row_index_, col_index_;
   std::vector<quadratic_term> quad_;
   bool integer_block_ = false;
+  std::unordered_set<int> col_rows_;  ///< rows (-1: objective) of the current column's entries
   std::string rhs_set_, range_set_, bound_set_;
   std::map<std::string, bool> set_seen_;
 };

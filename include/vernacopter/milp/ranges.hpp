@@ -8,6 +8,10 @@
 /// products with bounds overflow double (a cost of 1e308 made the ratio test spin on NaN).
 /// Bounds and right-hand sides may be infinite; the readers map |v| >= 1e30 to infinity.
 ///
+/// The MPS and LP readers refuse coefficients that are not finite or at least 1e30 (what files
+/// mean by infinity, which no coefficient can be) with the line (file_coefficient_in_range);
+/// between 1e15 and 1e30 a file still reads, and solve() refuses it with the model's names.
+///
 ///     if (auto why = milp::coefficient_problem(m)) reject(*why);
 
 #include <cmath>
@@ -24,6 +28,18 @@ inline constexpr double max_coefficient = 1e15;
 /// True for a coefficient the solver accepts.
 inline bool coefficient_in_range(double v) {
   return std::isfinite(v) && std::abs(v) <= max_coefficient;
+}
+
+/// True for a coefficient a model file may hold.
+inline bool file_coefficient_in_range(double v) {
+  return std::isfinite(v) && std::abs(v) < 1e30;
+}
+
+/// The readers' message for a coefficient file_coefficient_in_range refuses.
+inline std::string file_coefficient_message(const std::string& what, double v) {
+  return what + " " + detail::format_number(v) +
+         " is out of range: coefficients must be finite and below 1e30 in magnitude (1e30 and "
+         "more mean infinity in model files)";
 }
 
 /// Why `what` (e.g. "objective coefficient") `v` is refused, for messages.
