@@ -140,6 +140,8 @@ BOOST_AUTO_TEST_CASE(rejects_malformed_files_with_key_path) {
   check_error(edit("{\"name\": \"goal\", \"role\": \"goal\", ", "{\"role\": \"goal\", "),
               "objects[0]: missing key 'name'");
   check_error("[1, 2]", "expected a JSON object at the top level, found array");
+  // Issue 14: the parser kept the last of repeated keys silently.
+  check_error(edit("\"dt\": 0.7", "\"dt\": 0.7, \"dt\": 7"), "t.json: duplicate key 'dt'");
   check_error("{\"name\": ", "t.json: invalid JSON at line 1");
   check_error(edit("\"workspace\": [-5, 5, -5, 5, 0, 5]", "\"workspace\": {}"),
               "workspace: expected an array of 6 numbers, found object");

@@ -339,8 +339,25 @@ inline std::string line_column(std::string_view text, std::size_t byte) {
 /// Parses the scenario in `json`; `origin` (a file name, say) prefixes every error message.
 inline scenario parse_scenario(std::string_view json, std::string_view origin = "scenario") {
   nlohmann::json root;
+  // The keys of the objects being read, innermost last: a repeated key is an error (the
+  // parser kept the last value silently, so `"dt": 0.7, ..., "dt": 7` went unnoticed).
+  std::vector<std::vector<std::string>> open_keys;
+  auto no_repeats = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using ev = nlohmann::json::parse_event_t;
+    if (event == ev::object_start) open_keys.emplace_back();
+    if (event == ev::object_end && !open_keys.empty()) open_keys.pop_back();
+    if (event == ev::key && !open_keys.empty()) {
+      auto& keys = open_keys.back();
+      const std::string k = parsed.get<std::string>();
+      if (std::find(keys.begin(), keys.end(), k) != keys.end())
+        throw scenario_error(std::string(origin) + ": duplicate key '" + detail::printable(k) +
+                             "' in one object");
+      keys.push_back(k);
+    }
+    return true;
+  };
   try {
-    root = nlohmann::json::parse(json.begin(), json.end());
+    root = nlohmann::json::parse(json.begin(), json.end(), no_repeats);
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is one past the offending character.
     std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
