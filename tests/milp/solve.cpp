@@ -120,6 +120,24 @@ BOOST_AUTO_TEST_CASE(general_integers_and_equalities) {
   BOOST_CHECK_CLOSE(r.objective, 5.0, 1e-9);
 }
 
+// Issue 14 item 2: 1e10 s overflowed steady_clock's nanoseconds into a deadline in the past.
+BOOST_AUTO_TEST_CASE(huge_time_limits_mean_no_limit) {
+  using clock = std::chrono::steady_clock;
+  const auto now = clock::now();
+  BOOST_TEST((deadline_after(now, 1e10) == clock::time_point::max()));
+  BOOST_TEST((deadline_after(now, inf) == clock::time_point::max()));
+  BOOST_TEST((deadline_after(now, std::nan("")) == now));
+  BOOST_TEST((deadline_after(now, 2.0) - now == std::chrono::seconds(2)));
+  model m;
+  int x = m.add_integer("x", 0, 10, -1);
+  m.add_row("c", -inf, 7.5, {{x, 1}});
+  options o;
+  o.time_limit = 1e10;
+  const result r = solve(m, o);
+  BOOST_TEST((r.status == status::optimal));
+  BOOST_TEST(r.objective == -7.0);
+}
+
 // Issue 14 items 1 and 5: coefficients beyond 1e15 (ranges.hpp) are refused with the model's
 // names before any arithmetic: -1e308 said "infeasible", 1e308 hung the simplex.
 BOOST_AUTO_TEST_CASE(out_of_range_coefficients_are_refused) {
