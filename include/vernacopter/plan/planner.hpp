@@ -406,7 +406,17 @@ inline result retry_without_margin(const scenario& s, const stl::formula& spec, 
   else
     o0.margin = 0.0;
   o0.time_limit = std::max(0.5, o.time_limit - spent);
+  o0.diagnose = false;  // below, with the full per-relaxation limit
   result r = plan::solve(s, spec, o0);
+  if (r.status == status::infeasible && o.diagnose && !r.diagnosis) {
+    // Infeasible with every margin dropped (the levels below ran first): diagnose at zero
+    // margin, so no conjunct is blamed that only the margin ruled out.
+    options od = o;
+    od.margin = 0.0;
+    od.bound_margin = 0.0;
+    r.diagnosis = diagnose(s, spec, od);
+    r.message += "\n" + r.diagnosis->text;
+  }
   r.stats.seconds += spent;
   r.stats.lazy_rounds += first.stats.lazy_rounds;
   r.stats.nodes += first.stats.nodes;
