@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vernacopter/agent/extract.hpp>
 #include <vernacopter/agent/offline.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 namespace agent = vernacopter::agent;

@@ -122,6 +122,42 @@ BOOST_AUTO_TEST_CASE(general_integers_and_equalities) {
   BOOST_CHECK_CLOSE(r.objective, 5.0, 1e-9);
 }
 
+// Issue 14 item 2: 1e10 s overflowed steady_clock's nanoseconds into a deadline in the past.
+BOOST_AUTO_TEST_CASE(huge_time_limits_mean_no_limit) {
+  using clock = std::chrono::steady_clock;
+  const auto now = clock::now();
+  BOOST_TEST((deadline_after(now, 1e10) == clock::time_point::max()));
+  BOOST_TEST((deadline_after(now, inf) == clock::time_point::max()));
+  BOOST_TEST((deadline_after(now, std::nan("")) == now));
+  BOOST_TEST((deadline_after(now, 2.0) - now == std::chrono::seconds(2)));
+  model m;
+  int x = m.add_integer("x", 0, 10, -1);
+  m.add_row("c", -inf, 7.5, {{x, 1}});
+  options o;
+  o.time_limit = 1e10;
+  const result r = solve(m, o);
+  BOOST_TEST((r.status == status::optimal));
+  BOOST_TEST(r.objective == -7.0);
+}
+
+// Issue 14 items 1 and 5: coefficients beyond 1e15 (ranges.hpp) are refused with the model's
+// names before any arithmetic: -1e308 said "infeasible", 1e308 hung the simplex.
+BOOST_AUTO_TEST_CASE(out_of_range_coefficients_are_refused) {
+  for (double c : {1e20, -1e308, inf}) {
+    model m;
+    int x = m.add_continuous("x", 0, 2, c), y = m.add_continuous("y", 0, 2, 1);
+    m.add_row("c", 1, inf, {{x, 1}, {y, 1}});
+    const result r = solve(m);
+    BOOST_TEST((r.status == status::error));
+    BOOST_TEST(r.message.find("column 'x': objective coefficient") != std::string::npos);
+  }
+  model m;
+  int x = m.add_continuous("x", 0, 2, 1);
+  m.add_row("c", 1, inf, {{x, 1e16}});
+  BOOST_TEST(solve(m).message.find("row 'c', column 'x': coefficient 1e+16 is out of range") !=
+             std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(pure_lp_through_solve) {
   model m;
   int x = m.add_continuous("x", -inf, inf, 1), y = m.add_continuous("y", -inf, 4, -1);

@@ -19,6 +19,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "output.hpp"
+#include "report_error.hpp"
 #include "spec_input.hpp"
 
 namespace check_command {
@@ -38,7 +39,8 @@ under it.
 The specification is SPEC (several arguments are joined with spaces), or read from standard
 input with `-`, or extracted from a chat reply with --reply FILE (`-` for standard input): the
 text between the last '<' and its '>', else the last fenced code block. Error positions are then
-relative to that extracted text, which is printed with the error.
+relative to that extracted text, which is printed with the error. Input is read up to 64 KiB;
+scenario files up to 1 MiB, with at most 10,000 steps.
 
 Both syntaxes are accepted:
   STL_formulas.inside_cuboid(objects["goal"]).eventually(0, 35) & inside(wall).always(0, 35)

@@ -17,11 +17,13 @@
 #include <nlohmann/json.hpp>
 
 #include <vernacopter/agent/extract.hpp>
+#include <vernacopter/io/bounded_read.hpp>
 #include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 #include "args.hpp"
 #include "command.hpp"
+#include "report_error.hpp"
 #include "scenario_dirs.hpp"
 
 namespace vernacopter::cli {
@@ -31,29 +33,36 @@ inline std::optional<plan::scenario> load_scenario_arg(std::string_view command,
   try {
     return plan::load_scenario(plan::find_scenario(name_or_file, scenario_dirs()));
   } catch (const plan::scenario_error& e) {
-    std::cerr << "vernacopter " << command << ": " << e.what() << '\n';
+    cli::report_error(command, e.what());
     return std::nullopt;
   }
 }
 
+/// Standard input and --reply files are read no further than this (the parser's default
+/// parse_options::max_length, 64 KiB): /dev/zero or a 200 MB reply is refused, not buffered.
+inline constexpr std::size_t max_input_bytes = 64 * 1024;
+
 inline std::optional<std::string> read_spec_input(std::string_view command,
                                                   const std::optional<std::string>& reply_file,
                                                   const std::vector<std::string>& words) {
-  auto read_all = [](std::istream& in, std::string& out) {
-    out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    return !in.bad();
-  };
   std::string input;
   const bool from_stdin = reply_file ? *reply_file == "-" : (words.size() == 1 && words[0] == "-");
   if (from_stdin) {
-    if (read_all(std::cin, input)) return input;
-    std::cerr << "vernacopter " << command << ": cannot read standard input\n";
+    try {
+      if (auto text = io::read_bounded(std::cin, max_input_bytes)) return text;
+      report_error(command,
+                   "standard input is larger than the limit of " + io::size_text(max_input_bytes));
+    } catch (const io::read_error& e) {
+      report_error(command, std::string("cannot read standard input: ") + e.what());
+    }
     return std::nullopt;
   }
   if (reply_file) {
-    std::ifstream in(*reply_file, std::ios::binary);
-    if (in && read_all(in, input)) return input;
-    std::cerr << "vernacopter " << command << ": cannot read " << *reply_file << '\n';
+    try {
+      return io::read_bounded_file(*reply_file, max_input_bytes, "reply file");
+    } catch (const io::read_error& e) {
+      report_error(command, e.what());
+    }
     return std::nullopt;
   }
   for (std::size_t i = 0; i < words.size(); ++i) {
@@ -157,9 +166,7 @@ inline spec_reading read_spec(const std::string& input, bool is_reply, const pla
 
 /// Prints a usage error of `command` and gives the exit status for it.
 inline int usage_error(std::string_view command, const std::string& why) {
-  std::cerr << "vernacopter " << command << ": " << why << " (see vernacopter " << command
-            << " --help)\n";
-  return exit_usage;
+  return report_error(command, why + " (see vernacopter " + std::string(command) + " --help)");
 }
 
 /// What a spec-taking command was given: the scenario and the input text, a spec or (with

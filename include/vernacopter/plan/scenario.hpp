@@ -18,7 +18,8 @@
 ///       "start": [x, y, z],                   required, inside the workspace
 ///       "start_velocity": [vx, vy, vz],       optional, zero by default, |v_i| <= max_speed
 ///       "horizon_s": 70.0,                    required, seconds, > 0
-///       "dt": 0.7,                            required, seconds, > 0, at most horizon_s
+///       "dt": 0.7,                            required, seconds, > 0, at most horizon_s;
+///                                             N = floor(horizon_s / dt) <= max_steps (10,000)
 ///       "max_speed": 0.5,                     required, per axis, m/s, > 0
 ///       "max_acceleration": 10.0,             required, per axis, m/s², > 0
 ///       "workspace": [xmin, xmax, ymin, ymax, zmin, zmax],   required
@@ -32,6 +33,10 @@
 ///
 /// Every malformed input is a `scenario_error` whose message names the origin and the key
 /// path of the offending value, e.g. `bad.json: objects[3].box: y min 2 exceeds y max 1`.
+///
+/// Bounds: N is at most max_steps (10,000 steps: the planning MILP grows linearly in N, and
+/// 1.4 million steps took 5 GB); a scenario file is at most max_scenario_bytes (1 MiB) and is
+/// read no further (io/bounded_read.hpp).
 
 #include <algorithm>
 #include <array>
@@ -53,6 +58,11 @@ class scenario_error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The largest N = floor(horizon_s / dt) a scenario file may ask for (see the file comment).
+inline constexpr int max_steps = 10'000;
+/// The largest scenario file read.
+inline constexpr std::size_t max_scenario_bytes = std::size_t(1) << 20;
 
 /// What a box means for the task checks (task_check.hpp) and the prompts.
 enum class role { goal, obstacle, key, door, bounds };
@@ -93,7 +103,10 @@ struct scenario {
 
   /// N = floor(T / dt), the number of steps; samples are k = 0..N. The 1e-9 slack makes
   /// 70 / 0.7 (which is 100.00000000000001 or 99.99999999999999 in binary) give 100.
-  int steps() const { return static_cast<int>(std::floor(horizon_seconds / dt + 1e-9)); }
+  int steps() const {
+    const double n = std::floor(horizon_seconds / dt + 1e-9);
+    return n < 1e9 ? static_cast<int>(n) : 1'000'000'000;  // no overflow for code-built ones
+  }
 
   /// The object called `n`, or null.
   const object* find(std::string_view n) const {

@@ -2,7 +2,8 @@
 /// \file
 /// Scenario files: `parse_scenario` and `load_scenario` read the JSON format documented in
 /// scenario.hpp, checking every value; `find_scenario` resolves a name such as `treasure_hunt`
-/// against search directories. Needs nlohmann/json (CMake target vernacopter::json).
+/// against search directories. Files are read only up to max_scenario_bytes (scenario.hpp).
+/// Needs nlohmann/json (CMake target vernacopter::json).
 
 #include <algorithm>
 #include <array>
@@ -17,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../io/bounded_read.hpp"
 #include "../text/identifier.hpp"
 #include "../text/number.hpp"
 #include "scenario.hpp"
@@ -27,6 +29,20 @@ namespace detail {
 
 using text::format_number;
 using text::is_identifier;
+
+/// `s` for a message: control characters as \xNN (a NUL cut the message off at the name).
+inline std::string printable(std::string_view s) {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F)
+      out.append("\\x").append(1, hex[u >> 4]).append(1, hex[u & 15]);
+    else
+      out += c;
+  }
+  return out;
+}
 
 /// Reads the JSON value tree, remembering where it is so that every error says so.
 class scenario_reader {
@@ -52,7 +68,7 @@ class scenario_reader {
       if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
         std::string list;
         for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(path, "unknown key '" + it.key() + "' (expected one of: " + list + ")");
+        fail(path, "unknown key '" + printable(it.key()) + "' (expected one of: " + list + ")");
       }
   }
 
@@ -103,7 +119,7 @@ class scenario_reader {
                "max_speed", "max_acceleration", "workspace", "objects"});
     scenario s;
     s.name = text(member(root, "", "name"), "name");
-    if (!is_identifier(s.name)) fail("name", "'" + s.name + "' is not an identifier");
+    if (!is_identifier(s.name)) fail("name", "'" + printable(s.name) + "' is not an identifier");
     s.title = root.contains("title") ? text(root["title"], "title") : s.name;
     s.command = root.contains("command") ? text(root["command"], "command") : "";
     s.start = numbers<3>(member(root, "", "start"), "start");
@@ -111,6 +127,10 @@ class scenario_reader {
       s.start_velocity = numbers<3>(root["start_velocity"], "start_velocity");
     s.horizon_seconds = positive(member(root, "", "horizon_s"), "horizon_s");
     s.dt = positive(member(root, "", "dt"), "dt");
+    // Before the "no step fits" test: 1e-300 or 1e308 overflowed steps() into a false message.
+    if (const double n = s.horizon_seconds / s.dt; !(n < max_steps + 1.0 - 1e-9))
+      fail("dt", "horizon_s / dt = " + format_number(n) + " steps, more than the limit of " +
+                     std::to_string(max_steps) + " (use a larger dt or a shorter horizon)");
     if (s.steps() < 1)
       fail("dt", "dt " + format_number(s.dt) + " exceeds the horizon " +
                      format_number(s.horizon_seconds) + " s: no step fits");
@@ -135,7 +155,7 @@ class scenario_reader {
       object obj;
       obj.name = text(member(o, path, "name"), path + ".name");
       if (!is_identifier(obj.name))
-        fail(path + ".name", "'" + obj.name +
+        fail(path + ".name", "'" + printable(obj.name) +
                                  "' is not an identifier (letters, digits, underscores; "
                                  "specs refer to objects by name)");
       if (s.find(obj.name)) fail(path + ".name", "duplicate object name '" + obj.name + "'");
@@ -144,7 +164,7 @@ class scenario_reader {
       if (!parsed) {
         std::string list;
         for (auto n : role_names) list += (list.empty() ? "" : ", ") + std::string(n);
-        fail(path + ".role", "unknown role '" + r + "' (expected one of: " + list + ")");
+        fail(path + ".role", "unknown role '" + printable(r) + "' (expected one of: " + list + ")");
       }
       obj.role = *parsed;
       obj.box = box(member(o, path, "box"), path + ".box");
@@ -174,8 +194,25 @@ inline std::string line_column(std::string_view text, std::size_t byte) {
 /// Parses the scenario in `json`; `origin` (a file name, say) prefixes every error message.
 inline scenario parse_scenario(std::string_view json, std::string_view origin = "scenario") {
   nlohmann::json root;
+  // The keys of the objects being read, innermost last: a repeated key is an error (the
+  // parser kept the last value silently, so `"dt": 0.7, ..., "dt": 7` went unnoticed).
+  std::vector<std::vector<std::string>> open_keys;
+  auto no_repeats = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using ev = nlohmann::json::parse_event_t;
+    if (event == ev::object_start) open_keys.emplace_back();
+    if (event == ev::object_end && !open_keys.empty()) open_keys.pop_back();
+    if (event == ev::key && !open_keys.empty()) {
+      auto& keys = open_keys.back();
+      const std::string k = parsed.get<std::string>();
+      if (std::find(keys.begin(), keys.end(), k) != keys.end())
+        throw scenario_error(std::string(origin) + ": duplicate key '" + detail::printable(k) +
+                             "' in one object");
+      keys.push_back(k);
+    }
+    return true;
+  };
   try {
-    root = nlohmann::json::parse(json.begin(), json.end());
+    root = nlohmann::json::parse(json.begin(), json.end(), no_repeats);
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is one past the offending character.
     std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
@@ -194,11 +231,13 @@ inline scenario parse_scenario(std::string_view json, std::string_view origin = 
 
 /// Reads and parses a scenario file.
 inline scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw scenario_error(file.string() + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string());
+  std::string text;
+  try {
+    text = io::read_bounded_file(file, max_scenario_bytes, "scenario file");
+  } catch (const io::read_error& e) {
+    throw scenario_error(e.what());
+  }
+  return parse_scenario(text, file.string());
 }
 
 /// The scenario names (file stems of *.json) in `dirs`, sorted, without repeats.
@@ -227,6 +266,14 @@ inline std::filesystem::path find_scenario(std::string_view name_or_file,
       name_or_file.find('/') != std::string_view::npos || arg.extension() == ".json";
   if (looks_like_file) {
     if (std::filesystem::is_regular_file(arg, ec)) return arg;
+    // Say what it is instead: a directory, a device, a symlink loop are not "no such file".
+    const auto st = std::filesystem::status(arg, ec);
+    if (ec && st.type() != std::filesystem::file_type::not_found)
+      throw scenario_error(std::string(name_or_file) +
+                           ": cannot open the scenario file: " + ec.message());
+    if (st.type() == std::filesystem::file_type::directory)
+      throw scenario_error(std::string(name_or_file) + ": is a directory, not a scenario file");
+    if (std::filesystem::exists(st)) return arg;  // a pipe or device: the bounded read decides
     throw scenario_error(std::string(name_or_file) + ": no such scenario file");
   }
   if (name_or_file.empty()) throw scenario_error("empty scenario name");
