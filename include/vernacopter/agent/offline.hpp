@@ -43,7 +43,9 @@
 /// It refuses, with the reason: words it cannot place (listed in `unread`), unknown or
 /// ambiguous names, times beyond the scene's horizon or windows without a sample, a time
 /// without a unit, "then" before a safety rule (a rule starting at an event), a second visit to
-/// a place that is ordered after another goal, "or" between goals, and contradictions it can
+/// a place that is ordered after another goal, "or" between goals, a stay in a place the drone
+/// starts in ("stay in the room for 10 s": from take-off, or any 10 s?) or with a time after
+/// it ("stay there for 3 s within 20 s": its start or its end?), and contradictions it can
 /// see: reaching what must never be entered, a goal outside the box to stay in or beyond an
 /// altitude limit, limits that exclude each other or the start position, an order that loops,
 /// a deadline before what must come first.
