@@ -7,7 +7,6 @@
 //
 // Its own main (not a Google Benchmark): the glob of benchmarks/CMakeLists.txt also links
 // benchmark_main, whose main is then not pulled from the static library.
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -54,16 +53,11 @@ int main(int argc, char** argv) {
   po.diagnose = false;
 
   int right = 0, wrong = 0, refused_right = 0, refused_wrong = 0, unplanned = 0, total = 0;
-  double worst_translate_us = 0;
   for (const auto& r : rows) {
     if (!only.empty() && r.command.find(only) == std::string::npos) continue;
     ++total;
     const auto& s = scenes.at(r.scenario);
-    const auto t0 = std::chrono::steady_clock::now();
     const agent::translation t = agent::translate(r.command, s);
-    const double us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    worst_translate_us = std::max(worst_translate_us, us);
     std::string verdict, detail;
     if (r.refuse()) {
       if (t.refused) {
@@ -115,14 +109,13 @@ int main(int argc, char** argv) {
   }
   std::cout << "\ncommands: " << total << "\n"
             << "translated and right: " << right << "\n"
-            << "translated and wrong: " << wrong << "\n"
-            << "refused, as intended: " << refused_right << "\n"
-            << "refused or translated against the intended outcome: " << refused_wrong << "\n"
             << "  of which not cross-checked both ways (a spec without a plan within the limit; "
                "random paths only for that direction): "
             << unplanned << "\n"
+            << "translated and wrong: " << wrong << "\n"
+            << "refused, as intended: " << refused_right << "\n"
+            << "refused or translated against the intended outcome: " << refused_wrong << "\n"
             << "random paths per scene: " << paths
-            << (do_plan ? ", planner cross-check on" : ", no planner")
-            << "\nslowest translation (wall clock, one call): " << worst_translate_us << " us\n";
+            << (do_plan ? ", planner cross-check on" : ", no planner") << "\n";
   return wrong == 0 && refused_wrong == 0 ? 0 : 1;
 }
