@@ -12,6 +12,8 @@
 
 #include "translate_set.hpp"
 
+namespace agent_offline_test {
+
 namespace agent = vernacopter::agent;
 namespace plan = vernacopter::plan;
 namespace stl = vernacopter::stl;
@@ -262,3 +264,5 @@ BOOST_AUTO_TEST_CASE(the_reply_reads_like_a_model_reply) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace agent_offline_test

@@ -13,6 +13,10 @@
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
 #include <vernacopter/plan/planner.hpp>
+#include <vernacopter/sim/simulate.hpp>
+#include <vernacopter/stl/parse.hpp>
+#include <vernacopter/viz/flight_html.hpp>
+#include <vernacopter/viz/flight_svg.hpp>
 #include <vernacopter/viz/svg.hpp>
 #ifdef VERNACOPTER_AGENT_HTTP
 #include <vernacopter/agent/openai.hpp>
@@ -20,6 +24,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "output.hpp"
 #include "prompt_dirs.hpp"
 #include "spec_input.hpp"
 
@@ -29,6 +34,8 @@ namespace cli = vernacopter::cli;
 namespace plan = vernacopter::plan;
 namespace agent = vernacopter::agent;
 namespace viz = vernacopter::viz;
+namespace sim = vernacopter::sim;
+namespace stl = vernacopter::stl;
 
 constexpr const char* help_text =
     R"(usage: vernacopter plan --scenario NAME_OR_FILE [--one-shot TEXT] [options]
@@ -73,6 +80,11 @@ options:
   --first-plan         stop each planning at its first verified plan (then polish it)
   --transcript-out F   append the run's record to F (JSON lines; replayable)
   --svg F              plot the final path (top and side views)
+  --simulate           fly the final path (a Crazyflie model under cascaded PID, as
+                       `vernacopter simulate`) and judge the flight like the plan
+  --html F             write a self-contained 3-D viewer of that flight (implies --simulate)
+  --flight-svg F       plot the planned and flown paths and the tracking error (implies
+                       --simulate)
   --json               print one JSON object (progress goes to standard error)
   --quiet              no progress, only the summary
   --help               this text
@@ -89,14 +101,26 @@ without one; 2 bad usage, an unreadable scenario, prompt or transcript, or a bac
 cannot be used (bad URL, refused key, unreachable after retries), with the reason on stderr.
 )";
 
+/// The final path of a run, flown. One segment is judged against its spec too; the segments of
+/// a conversation, which have a spec each, by the task checks only.
+sim::flight fly(const plan::scenario& sc, const agent::run_record& rec) {
+  if (rec.segments.size() <= 1 && !rec.formula.empty()) {
+    stl::parse_options po;
+    po.dt = sc.dt;
+    po.horizon = sc.steps();
+    return sim::simulate(sc, rec, stl::parse(rec.formula, sc.scene(), po));
+  }
+  return sim::simulate(sc, rec.path, nullptr);
+}
+
 int run(std::span<const std::string> argv) {
   cli::args a(
-      argv, {"--json", "--help", "--first-plan", "--quiet"},
+      argv, {"--json", "--help", "--first-plan", "--quiet", "--simulate"},
       {"--scenario",     "--one-shot", "--backend",    "--base-url",      "--model",
        "--temperature",  "--seed",     "--max-tokens", "--timeout",       "--replay",
        "--replay-index", "--checkers", "--approach",   "--syntax-rounds", "--semantic-rounds",
        "--max-nudges",   "--times",    "--prompts",    "--time-limit",    "--transcript-out",
-       "--svg",          "--retries"});
+       "--svg",          "--retries",  "--html",       "--flight-svg"});
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -307,8 +331,37 @@ int run(std::span<const std::string> argv) {
       code = cli::exit_usage;
     }
   }
+  std::optional<sim::flight> flight;
+  if (a.flag("--simulate") || a.value("--html") || a.value("--flight-svg")) {
+    if (rec.states.cols() == 0) {
+      std::cerr << "vernacopter plan: no planned path to fly\n";
+      if (code == cli::exit_ok) code = cli::exit_negative;
+    } else {
+      try {
+        flight = fly(sc, rec);
+        viz::flight_labels labels;
+        labels.title = sc.title + " — flown, max tracking error " +
+                       cli::number(flight->error.max * 100, 3) + " cm";
+        if (auto f = a.value("--html")) viz::write_flight_html(*f, sc, *flight, labels);
+        if (auto f = a.value("--flight-svg")) viz::write_flight_svg(*f, sc, *flight, labels);
+        if (!flight->kept_promises() && code == cli::exit_ok) code = cli::exit_negative;
+      } catch (const std::exception& e) {
+        std::cerr << "vernacopter plan: " << e.what() << '\n';
+        code = cli::exit_usage;
+      }
+    }
+  }
   if (json) {
-    std::cout << agent::dump(agent::to_json(rec)) << '\n';
+    nlohmann::json j = agent::to_json(rec);
+    if (flight) {
+      j["flown_robustness"] = cli::num(flight->flown_robustness);
+      j["flown_goal_reaching"] = flight->flown_tasks.goal_reaching;
+      j["flown_collision_free"] = flight->flown_tasks.collision_free;
+      j["max_tracking_error"] = flight->error.max;
+      j["rms_tracking_error"] = flight->error.rms;
+      j["kept_promises"] = flight->kept_promises();
+    }
+    std::cout << cli::dump(j) << '\n';
   } else {
     std::cout << "\nstatus: " << agent::to_string(rec.status)
               << (rec.reason.empty() ? "" : " (" + rec.reason + ")") << '\n';
@@ -323,6 +376,9 @@ int run(std::span<const std::string> argv) {
     std::cout << "backend " << rec.backend << ": " << rec.llm_calls << " calls, "
               << rec.syntax_rounds << " syntax rounds, " << rec.semantic_rounds
               << " semantic rounds, " << rec.repairs << " repairs; " << rec.seconds << " s\n";
+    if (flight) std::cout << '\n' << flight->text();
+    for (const char* opt : {"--svg", "--html", "--flight-svg"})
+      if (auto file = a.value(opt)) std::cout << (opt + 2) << " written to " << *file << '\n';
   }
   return code;
 }

@@ -22,6 +22,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "output.hpp"
 #include "spec_input.hpp"
 
 namespace simulate_command {
@@ -82,19 +83,9 @@ a promise of the plan; 2 bad usage, an unknown or malformed scenario, or a file 
 read or written.
 )";
 
-std::string number(double v) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, res.ptr);
-}
-
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
-std::string dump(const nlohmann::json& j, int indent = -1) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
+using cli::dump;
+using cli::num;
+using cli::number;
 
 /// "1,2.5,-3" → numbers; throws std::invalid_argument naming the option.
 std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t n) {

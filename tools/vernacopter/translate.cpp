@@ -11,6 +11,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "output.hpp"
 #include "spec_input.hpp"
 
 namespace translate_command {
@@ -101,7 +102,7 @@ int run(std::span<const std::string> argv) {
                        {"words", command.substr(u.begin, u.end - u.begin)}});
     out["unread"] = spans;
     out["text"] = t.text;
-    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    std::cout << cli::dump(out) << '\n';
   } else {
     std::cout << t.text << '\n';
     if (t.refused && !t.unread.empty()) {

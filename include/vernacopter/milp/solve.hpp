@@ -51,8 +51,13 @@ inline bool acceptable(const model& m, std::span<const double> x, const options&
 
 /// Presolve's infeasibility in the model's own names and bounds (it counts rows from 0).
 inline std::string conflict_text(const model& m, const presolve_result& pre) {
-  auto bounds = [](double lo, double up) {
-    return "[" + detail::format_number(lo) + ", " + detail::format_number(up) + "]";
+  auto bounds = [](double lo, double up) {  // appended: a + chain trips g++ 12's -Wrestrict
+    std::string b = "[";
+    b += detail::format_number(lo);
+    b += ", ";
+    b += detail::format_number(up);
+    b += ']';
+    return b;
   };
   const int i = pre.conflict_row, j = pre.conflict_col;
   if (i >= 0 && i < m.num_rows() && j >= 0 && j < m.num_variables()) {

@@ -40,8 +40,6 @@
 #include "../plan/path_analysis.hpp"
 #include "../plan/task_check.hpp"
 #include "../stl/formula.hpp"
-// print_scene.hpp uses lexer.hpp's max_name_length without including it.
-#include "../stl/lexer.hpp"
 #include "../stl/print_scene.hpp"
 #include "../stl/robustness.hpp"
 #include "airframe.hpp"
