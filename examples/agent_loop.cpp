@@ -18,6 +18,7 @@
 #include <vernacopter/agent/loop.hpp>
 #include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/openai.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 
 namespace agent = vernacopter::agent;
 namespace plan = vernacopter::plan;
