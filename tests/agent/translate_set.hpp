@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/agent/offline.hpp>
 #include <vernacopter/plan/planner.hpp>
 #include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>
 

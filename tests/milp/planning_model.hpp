@@ -57,8 +57,7 @@ inline model planning_model(const planning_spec& s, planning_vars* out = nullptr
     }
   for (int k = 0; k < N; ++k)
     for (int d = 0; d < D; ++d) {
-      pv.a[k][d] =
-          m.add_continuous(indexed_name("a", k, d), -s.amax, s.amax);
+      pv.a[k][d] = m.add_continuous(indexed_name("a", k, d), -s.amax, s.amax);
       int t = m.add_continuous(indexed_name("t", k, d), 0, inf, 1.0);
       m.add_row("", 0, inf, {{t, 1}, {pv.a[k][d], -1}});
       m.add_row("", 0, inf, {{t, 1}, {pv.a[k][d], 1}});

@@ -121,7 +121,11 @@ BOOST_AUTO_TEST_CASE(scene_only_and_several_paths) {
 // none but tab, LF and CR, not even as a character reference).
 BOOST_AUTO_TEST_CASE(control_characters_are_dropped) {
   auto s = small_scene();
-  s.title = std::string("a\x01" "b\x1F" "c\x7F") + '\0' + "d & e";  // (split: \x01b is one escape)
+  s.title = std::string(
+                "a\x01"
+                "b\x1F"
+                "c\x7F") +
+            '\0' + "d & e";  // (split: \x01b is one escape)
   const std::string svg = vz::render_svg(s, std::vector<vz::labelled_path>{});
   for (char c : svg) {
     const auto u = static_cast<unsigned char>(c);
