@@ -13,6 +13,8 @@
 
 #include <vernacopter/agent/prompts.hpp>
 
+#include "scenario_dirs.hpp"
+
 namespace vernacopter::cli {
 
 inline std::filesystem::path prompt_dir(const std::optional<std::string>& given) {
@@ -20,15 +22,9 @@ inline std::filesystem::path prompt_dir(const std::optional<std::string>& given)
   if (given) return *given;  // as given: load_prompts says what is missing
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("VERNACOPTER_PROMPTS_DIR"); env && *env) dirs.emplace_back(env);
+  for (auto& d : data_dirs("prompts", fs::path("vernacopter") / "prompts"))
+    dirs.push_back(std::move(d));
   std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "vernacopter" / "prompts");
-#ifdef VERNACOPTER_INSTALL_SHARE_DIR
-  dirs.push_back(fs::path(VERNACOPTER_INSTALL_SHARE_DIR) / "prompts");
-#endif
-#ifdef VERNACOPTER_SOURCE_SHARE_DIR
-  dirs.push_back(fs::path(VERNACOPTER_SOURCE_SHARE_DIR) / "vernacopter" / "prompts");
-#endif
   for (const auto& d : dirs)
     if (fs::is_regular_file(d / agent::prompt_files[0], ec)) return d;
   // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on `" " + std::string`.

@@ -12,9 +12,27 @@
 
 namespace vernacopter::cli {
 
-inline std::vector<std::filesystem::path> scenario_dirs() {
+/// The data directories after those the user names: the installed tree relative to this
+/// executable (<prefix>/share/vernacopter/<installed>), the configured install prefix, then the
+/// source tree (share/<source>).
+inline std::vector<std::filesystem::path> data_dirs(const std::filesystem::path& installed,
+                                                    const std::filesystem::path& source) {
   namespace fs = std::filesystem;
   std::vector<fs::path> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "vernacopter" / installed);
+#ifdef VERNACOPTER_INSTALL_SHARE_DIR
+  dirs.push_back(fs::path(VERNACOPTER_INSTALL_SHARE_DIR) / installed);
+#endif
+#ifdef VERNACOPTER_SOURCE_SHARE_DIR
+  dirs.push_back(fs::path(VERNACOPTER_SOURCE_SHARE_DIR) / source);
+#endif
+  return dirs;
+}
+
+inline std::vector<std::filesystem::path> scenario_dirs() {
+  std::vector<std::filesystem::path> dirs;
   if (const char* env = std::getenv("VERNACOPTER_SCENARIO_PATH")) {
     std::string list = env;
     std::size_t b = 0;
@@ -25,15 +43,7 @@ inline std::vector<std::filesystem::path> scenario_dirs() {
       b = e + 1;
     }
   }
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "vernacopter" / "scenarios");
-#ifdef VERNACOPTER_INSTALL_SHARE_DIR
-  dirs.push_back(fs::path(VERNACOPTER_INSTALL_SHARE_DIR) / "scenarios");
-#endif
-#ifdef VERNACOPTER_SOURCE_SHARE_DIR
-  dirs.push_back(fs::path(VERNACOPTER_SOURCE_SHARE_DIR) / "scenarios");
-#endif
+  for (auto& d : data_dirs("scenarios", "scenarios")) dirs.push_back(std::move(d));
   return dirs;
 }
 
