@@ -125,10 +125,7 @@ int run(std::span<const std::string> argv) {
     std::cout << help_text;
     return cli::exit_ok;
   }
-  auto usage = [](const std::string& why) {
-    std::cerr << "vernacopter plan: " << why << " (see vernacopter plan --help)\n";
-    return cli::exit_usage;
-  };
+  auto usage = [](const std::string& why) { return cli::usage_error("plan", why); };
   if (!a.positional().empty())
     return usage("unexpected argument '" + a.positional().front() +
                  "' (give the command with --one-shot TEXT)");

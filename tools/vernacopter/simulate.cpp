@@ -142,10 +142,7 @@ int run(std::span<const std::string> argv) {
     std::cout << help_text;
     return cli::exit_ok;
   }
-  auto usage = [](const std::string& why) {
-    std::cerr << "vernacopter simulate: " << why << " (see vernacopter simulate --help)\n";
-    return cli::exit_usage;
-  };
+  auto usage = [](const std::string& why) { return cli::usage_error("simulate", why); };
   const auto scenario_arg = a.value("--scenario");
   if (!scenario_arg) return usage("--scenario is required");
   const auto reply_file = a.value("--reply");
