@@ -194,11 +194,14 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
     endforeach()
   endif()
   # All 67 recorded transcripts through `vernacopter plan --backend replay` (first plans,
-  # short limits): no crash, every run ends with a documented status.
+  # short limits): no crash, every run ends with a documented status. The sanitizer build
+  # replays every 4th (its planner runs several times slower; the release build replays all).
+  set(VERNACOPTER_REPLAY_EVERY 1 CACHE STRING "Replay every Nth recorded transcript in ctest")
   set(corpus ${PROJECT_SOURCE_DIR}/../shared/corpus/vernacopter-transcripts.jsonl)
   add_test(NAME tool_plan_replay_corpus
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/replay_corpus.py
                    --tool $<TARGET_FILE:vernacopter_cli> --corpus ${corpus}
+                   --every ${VERNACOPTER_REPLAY_EVERY}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/agent_replay)
   set_tests_properties(tool_plan_replay_corpus PROPERTIES LABELS "tool;agent" TIMEOUT 600)
   if(NOT EXISTS ${corpus})
@@ -466,6 +469,29 @@ if(VERNACOPTER_BUILD_TOOLS)
   set_tests_properties(tool_milp_infeasible_names_the_row tool_milp_gap_message tool_solve_empty_time_limit
                        tool_check_json_usage_error tool_solve_json_unknown_option
                        tool_milp_json_unreadable tool_check_non_ascii_name
+                       PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
+  # Accepted, but said: a window end past the scenario, an inside() the tolerance empties, an
+  # integer block that COLUMNS ends without INTEND (all three passed silently).
+  add_test(NAME tool_check_warns_window_past_the_end
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DEXPECT_STDERR=^vernacopter check: warning: line 1, column 7: the end time 25\\.1s is past the scenario's end \\(25 s\\); the window ends at its last sample, step 35 \\(24\\.5 s\\)\n$"
+                   "-DARGS=check|--scenario|reach_avoid|F[0s, 25.1s] inside(goal)" -P ${check_cli})
+  add_test(NAME tool_check_no_warning_at_the_end
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0 "-DEXPECT_STDERR=^$"
+                   "-DARGS=check|--scenario|reach_avoid|F[0s, 25s] inside(goal)" -P ${check_cli})
+  add_test(NAME tool_solve_json_warns_empty_inside
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=1 -DJSON_STATUS=infeasible
+                   "-DEXPECT_STDOUT=\"warnings\":\\[\\{\"column\":10,\"line\":1,\"message\":\"'inside\\(goal, tolerance=0\\.6\\)' can never hold: the box is 1 m wide in x"
+                   "-DEXPECT_STDERR=warning: line 1, column 10: 'inside\\(goal, tolerance=0\\.6\\)' can never hold"
+                   "-DARGS=solve|--scenario|reach_avoid|--json|--time-limit|10|F[0, 35] inside(goal, tolerance=0.6)"
+                   -P ${check_cli})
+  add_test(NAME tool_milp_warns_unclosed_intorg
+           COMMAND ${CMAKE_COMMAND} ${tool} -DFILE=${milp_data}/unclosed_intorg.mps -DEXPECT_EXIT=0
+                   -DEXPECT_STATUS=optimal -DOBJECTIVE_MIN=3 -DOBJECTIVE_MAX=3
+                   "-DEXPECT_STDERR=vernacopter milp: [^\n]*unclosed_intorg\\.mps:10: warning: the 'MARKER' 'INTORG' here is never closed by 'INTEND' before line 13; 2 columns after it are read as integer"
+                   -P ${milp_cli_check})
+  set_tests_properties(tool_check_warns_window_past_the_end tool_check_no_warning_at_the_end
+                       tool_solve_json_warns_empty_inside tool_milp_warns_unclosed_intorg
                        PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
   set_tests_properties(tool_check_reply_too_large tool_check_stdin_too_large
                        tool_check_scenario_too_large tool_check_scenario_directory

@@ -27,6 +27,8 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--time-limit", default="10")
     ap.add_argument("--markdown")
+    ap.add_argument("--every", type=int, default=1,
+                    help="replay transcripts 0, N, 2N, ... only (the sanitizer build's share)")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     with open(a.corpus, encoding="utf-8") as f:
@@ -38,6 +40,8 @@ def main():
     rows = []
     t0 = time.time()
     for k, rec in enumerate(records):
+        if k % a.every:
+            continue
         cmd = [a.tool, "plan", "--backend", "replay", "--replay", a.corpus, "--replay-index",
                str(k), "--first-plan", "--time-limit", a.time_limit, "--json"]
         t = time.time()

@@ -284,6 +284,32 @@ BOOST_AUTO_TEST_CASE(objname_chooses_the_objective) {
   BOOST_TEST(m.num_rows() == 2);
 }
 
+BOOST_AUTO_TEST_CASE(an_unclosed_integer_block_is_read_as_integer_and_said) {
+  // Line 7 opens the block; COLUMNS ends at line 10 with y and z inside it.
+  const std::string text =
+      "NAME t\nROWS\n N obj\n L r\nCOLUMNS\n x obj 1 r 1\n M 'MARKER' 'INTORG'\n y obj 1 r 1\n"
+      " z obj 1 r 1\nRHS\n rhs r 4\nBOUNDS\n UP b y 3\n UP b z 3\nENDATA\n";
+  std::istringstream is(text);
+  std::vector<file_warning> warnings;
+  const model m = read_mps(is, mps_format::automatic, &warnings);
+  BOOST_TEST((m.var(0).type == var_type::continuous));
+  BOOST_TEST((m.var(1).type == var_type::integer));
+  BOOST_TEST((m.var(2).type == var_type::integer));
+  BOOST_TEST_REQUIRE(warnings.size() == 1u);
+  BOOST_TEST(warnings[0].line == 7);
+  BOOST_TEST(warnings[0].message ==
+             "the 'MARKER' 'INTORG' here is never closed by 'INTEND' before line 10; 2 columns "
+             "after it are read as integer");
+  // Closed blocks say nothing; neither does a file read without a warnings list.
+  warnings.clear();
+  std::istringstream closed(
+      "NAME t\nROWS\n N obj\nCOLUMNS\n M 'MARKER' 'INTORG'\n y obj 1\n N 'MARKER' 'INTEND'\n"
+      "RHS\nENDATA\n");
+  read_mps(closed, mps_format::automatic, &warnings);
+  BOOST_TEST(warnings.empty());
+  BOOST_TEST((from_mps(text).var(2).type == var_type::integer));
+}
+
 BOOST_AUTO_TEST_CASE(errors_name_the_line) {
   const std::string head = "NAME t\nROWS\n N obj\n L r\nCOLUMNS\n";
   std::string msg;

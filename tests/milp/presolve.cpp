@@ -2,6 +2,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -72,6 +73,25 @@ BOOST_AUTO_TEST_CASE(dual_fixing_settles_a_disjunction_with_an_unreachable_face)
   BOOST_CHECK_EQUAL(m.objective_value(x), 0.0);  // p at its best bound
 }
 
+// Past its deadline presolve starts no pass: the problem comes back as it was, still solvable.
+BOOST_AUTO_TEST_CASE(a_past_deadline_stops_before_the_first_pass) {
+  model m("unreachable_face");
+  const int p = m.add_continuous("p", 0, 2, 1.0);
+  const int below = m.add_binary("below");
+  const int above = m.add_binary("above");
+  m.add_row("below_face", -inf, 3 + 7, {{p, 1}, {below, 7}});
+  m.add_row("above_face", 4 - 7, inf, {{p, 1}, {above, -7}});
+  m.add_row("avoid", 1, inf, {{below, 1}, {above, 1}});
+  const auto full = mip_problem::from_model(m);
+  const auto pre = presolve(full, 1e-6, 1e-6, std::chrono::steady_clock::now());
+  BOOST_CHECK(pre.stopped_at_deadline);
+  BOOST_CHECK(!pre.infeasible);
+  BOOST_CHECK_EQUAL(pre.dual_fixed, 0);
+  BOOST_CHECK_EQUAL(pre.reduced.lp.rows, 3);
+  BOOST_CHECK_EQUAL(pre.reduced.lp.cols, 3);
+  BOOST_CHECK(!presolve(full).stopped_at_deadline);
+}
+
 // Locks in both directions (an equality) or a cost that pulls against the free direction keep
 // a column in the problem.
 BOOST_AUTO_TEST_CASE(dual_fixing_leaves_locked_columns) {
@@ -103,6 +123,7 @@ BOOST_AUTO_TEST_CASE(random_binary_problems_keep_their_optimum) {
     for (int j = 0; j < n; ++j) {
       m.add_binary("", pick(rng) < 40 ? 0.0 : coef(rng));
       point.push_back(pick(rng) < 50 ? 0.0 : 1.0);
+      if (pick(rng) < 10) m.var(j).lower = m.var(j).upper = point.back();  // fixed on entry
     }
     for (int i = 0; i < rows; ++i) {
       std::vector<int> idx;
@@ -121,6 +142,7 @@ BOOST_AUTO_TEST_CASE(random_binary_problems_keep_their_optimum) {
     const double truth = brute_force(full);
     const auto pre = presolve(full);
     fired += pre.dual_fixed > 0;
+    const auto cut_short = presolve(full, 1e-6, 1e-6, std::chrono::steady_clock::now());
     BOOST_TEST_CONTEXT("trial " << trial) {
       if (pre.infeasible) {
         ++infeasible;
@@ -130,6 +152,16 @@ BOOST_AUTO_TEST_CASE(random_binary_problems_keep_their_optimum) {
       const auto& red = pre.reduced;
       BOOST_REQUIRE_LE(red.lp.cols, n);
       BOOST_CHECK_EQUAL(brute_force(red), truth);
+      // No pass ran; the columns fixed on entry still left the rows (an index past the reduced
+      // columns corrupted memory).
+      BOOST_CHECK(cut_short.stopped_at_deadline);
+      if (!cut_short.infeasible) {
+        for (int k : cut_short.reduced.lp.index)
+          BOOST_REQUIRE(k >= 0 && k < cut_short.reduced.lp.rows);
+        BOOST_CHECK_EQUAL(brute_force(cut_short.reduced), truth);
+      } else {
+        BOOST_CHECK(std::isinf(truth));
+      }
       if (std::isinf(truth)) continue;
       // The reduced optimum, expanded, is an optimal point of the original.
       std::vector<double> arg;

@@ -247,6 +247,64 @@ BOOST_AUTO_TEST_CASE(step_errors) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+BOOST_AUTO_TEST_SUITE(parse_warnings)
+
+std::vector<stl::parse_warning> warnings_of(std::string_view text,
+                                            stl::parse_options o = steps35()) {
+  std::vector<stl::parse_warning> w;
+  stl::parse(text, test_scene(), o, &w);
+  return w;
+}
+
+BOOST_AUTO_TEST_CASE(window_end_past_the_scenario) {
+  // N = 35 at dt = 0.7 is 24.5 s; the scenario says 25 s. 25.1 s floors onto step 35 too, so
+  // the horizon check passes, but the window is not what was written.
+  stl::parse_options o = steps35();
+  o.horizon_seconds = 25.0;
+  const auto w = warnings_of("F[0s, 25.1s] inside(goal)", o);
+  BOOST_TEST_REQUIRE(w.size() == 1u);
+  BOOST_TEST(w[0].line == 1);
+  BOOST_TEST(w[0].column == 7);
+  BOOST_TEST(w[0].offset == 6u);
+  BOOST_TEST(w[0].what() ==
+             "line 1, column 7: the end time 25.1s is past the scenario's end (25 s); the window "
+             "ends at its last sample, step 35 (24.5 s)");
+  // Up to the scenario's own end, rounding onto N is what was meant.
+  BOOST_TEST(warnings_of("F[0s, 25s] inside(goal)", o).empty());
+  BOOST_TEST(warnings_of("F[0s, 24.5s] inside(goal) & G[0, 35] x <= 9", o).empty());
+  // Without horizon_seconds the end is N·dt.
+  BOOST_TEST(warnings_of("F[0s, 24.6s] inside(goal)").size() == 1u);
+  // Steps are never rounded, so they never warn.
+  BOOST_TEST(warnings_of("F[0, 35] inside(goal)", o).empty());
+}
+
+BOOST_AUTO_TEST_CASE(tolerance_that_empties_a_box) {
+  // wall is 0.5 m wide in x: a tolerance of 0.25 m on each side leaves a plane, 0.3 m nothing.
+  BOOST_TEST(warnings_of("F[0, 35] inside(wall, tolerance=0.25)").empty());
+  const auto w = warnings_of("G[0, 3] x >= 0 & F[0, 35] inside(wall, tolerance=0.3)");
+  BOOST_TEST_REQUIRE(w.size() == 1u);
+  BOOST_TEST(w[0].column == 27);
+  BOOST_TEST(w[0].message ==
+             "'inside(wall, tolerance=0.3)' can never hold: the box is 0.5 m wide in x, and the "
+             "tolerance of 0.3 m on each side leaves no point inside it");
+  // outside() grows the box: never empty.
+  BOOST_TEST(warnings_of("G[0, 35] outside(wall, tolerance=3)").empty());
+  stl::parse_options o = steps35();
+  o.tolerance = 0.6;  // every inside(goal) of a 1 m box is empty
+  BOOST_TEST(warnings_of("F[0, 35] inside(goal) | F[0, 9] inside(goal)", o).size() == 2u);
+}
+
+BOOST_AUTO_TEST_CASE(none_from_a_rejected_text) {
+  // The warning about the first conjunct is not left behind when the text is rejected later.
+  std::vector<stl::parse_warning> w;
+  BOOST_CHECK_THROW(stl::parse("F[0, 35] inside(wall, tolerance=1) & F[0, 36] inside(goal)",
+                               test_scene(), steps35(), &w),
+                    stl::parse_error);
+  BOOST_TEST(w.empty());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
 BOOST_AUTO_TEST_SUITE(parse_errors)
 
 BOOST_AUTO_TEST_CASE(unknown_object_lists_names_and_suggests) {

@@ -94,6 +94,7 @@ int run(std::span<const std::string> argv) {
     }
     return cli::exit_negative;
   }
+  spec.report_warnings("check", json ? &out : nullptr);
   const stl::scene scene = sc.scene();
   const std::string text = stl::to_string(*spec.formula, scene);
   const int h = stl::horizon(*spec.formula);

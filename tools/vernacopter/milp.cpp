@@ -73,13 +73,17 @@ int run(std::span<const std::string> argv) {
   opt.log = &std::cerr;
 
   milp::model m;
+  std::vector<milp::file_warning> warnings;
   try {
-    m = milp::read_model_file(file);
+    m = milp::read_model_file(file, &warnings);
   } catch (const milp::format_error& e) {
     return cli::report_error("milp", file + ":" + std::to_string(e.line()) + ": " + e.message());
   } catch (const std::exception& e) {
     return cli::report_error("milp", e.what());
   }
+  for (const auto& w : warnings)
+    std::cerr << "vernacopter milp: " << file << ":" << w.line << ": warning: " << w.message
+              << '\n';
   if (opt.verbosity > 0)
     std::cerr << "model " << m.name() << ": " << m.num_rows() << " rows, " << m.num_variables()
               << " columns (" << m.num_integer() << " integer), " << m.num_nonzeros()
@@ -113,6 +117,8 @@ int run(std::span<const std::string> argv) {
     j["seconds"] = r.seconds;
     j["first_incumbent_seconds"] = r.first_incumbent_seconds;
     j["message"] = r.message;
+    for (const auto& w : warnings)
+      j["warnings"].push_back({{"line", w.line}, {"message", w.message}});
     // NaN and infinities become null.
     std::cout << cli::dump(j) << '\n';
   } else {

@@ -129,6 +129,7 @@ int run(std::span<const std::string> argv) {
     if (!where.empty()) where.pop_back();  // negative() ends the line
     return negative("invalid_spec", json || where.empty() ? e.what : e.what + "\n" + where);
   }
+  spec.report_warnings("solve", &out);
   const stl::formula& f = *spec.formula;
   const stl::scene scene = sc.scene();
   const std::string text = stl::to_string(f, scene);

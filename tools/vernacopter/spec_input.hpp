@@ -128,11 +128,23 @@ struct spec_error {
 };
 
 /// The specification of one run: its text (extracted when the input is a reply) and either
-/// the formula or what is wrong with it.
+/// the formula (with what the parser doubts about it) or what is wrong with it.
 struct spec_reading {
   std::string spec;
   std::optional<stl::formula> formula;
   std::optional<spec_error> error;
+  std::vector<stl::parse_warning> warnings;
+
+  /// Says each warning on stderr ("vernacopter solve: warning: line 1, column 9: ...") and,
+  /// when `out` is given, lists them under "warnings" for --json readers.
+  void report_warnings(std::string_view command, nlohmann::json* out) const {
+    for (const auto& w : warnings)
+      std::cerr << "vernacopter " << command << ": warning: " << w.what() << '\n';
+    if (!out || warnings.empty()) return;
+    auto& list = (*out)["warnings"] = nlohmann::json::array();
+    for (const auto& w : warnings)
+      list.push_back({{"line", w.line}, {"column", w.column}, {"message", w.message}});
+  }
 };
 
 /// Extracts the spec from `input` when it is a chat reply, then parses it against `sc` (times
@@ -153,8 +165,9 @@ inline spec_reading read_spec(const std::string& input, bool is_reply, const pla
   po.seconds = seconds;
   po.dt = sc.dt;
   po.horizon = sc.steps();
+  po.horizon_seconds = sc.horizon_seconds;
   try {
-    r.formula = stl::parse(r.spec, sc.scene(), po);
+    r.formula = stl::parse(r.spec, sc.scene(), po, &r.warnings);
   } catch (const stl::parse_error& e) {
     r.error = spec_error{e.what(),        e.message(),
                          e.line(),        e.column(),

@@ -671,7 +671,8 @@ class branch_and_bound {
   /// Solves a restricted copy of the problem with a node limit; its solutions are offered here.
   /// Returns true when the copy was searched to the end (no better point left in it).
   bool sub_search(const mip_problem& sub, char tag) {
-    auto pre = presolve(sub, set_.opt.feasibility_tolerance, set_.opt.integrality_tolerance);
+    auto pre = presolve(sub, set_.opt.feasibility_tolerance, set_.opt.integrality_tolerance,
+                        set_.deadline);
     if (pre.infeasible) return true;
     search_settings ss = set_;
     ss.sub_mip = true;

@@ -41,6 +41,13 @@ class format_error : public std::runtime_error {
   std::string message_;
 };
 
+/// What a reader accepted but doubts, at a 1-based line of the file.
+struct file_warning {
+  int line = 0;
+  std::string message;
+  friend bool operator==(const file_warning&, const file_warning&) = default;
+};
+
 /// How write_mps and write_lp render what not every reader agrees on.
 struct write_options {
   /// false (default): the formats as specified, which read back into the same model and which

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "../io/bounded_read.hpp"
 #include "file_text.hpp"
@@ -38,12 +39,13 @@ inline std::optional<file_format> format_of(const std::filesystem::path& p) {
 /// Reads an MPS (free or fixed) or LP file of at most max_model_file_bytes. Throws
 /// std::invalid_argument for an unknown extension, std::runtime_error (io::read_error) when the
 /// file cannot be opened or read (a directory, say) or is too large, format_error (with the
-/// line) when it is not a model.
-inline model read_model_file(const std::filesystem::path& p) {
+/// line) when it is not a model. With `warnings`, appends what the reader doubts.
+inline model read_model_file(const std::filesystem::path& p,
+                             std::vector<file_warning>* warnings = nullptr) {
   auto f = format_of(p);
   if (!f) throw std::invalid_argument("'" + p.string() + "': expected a .mps or .lp file");
   std::istringstream in(io::read_bounded_file(p, max_model_file_bytes, "model file"));
-  model m = *f == file_format::mps ? read_mps(in) : read_lp(in);
+  model m = *f == file_format::mps ? read_mps(in, mps_format::automatic, warnings) : read_lp(in);
   if (m.name().empty()) m.set_name(p.stem().string());
   return m;
 }

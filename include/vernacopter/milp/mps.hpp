@@ -228,6 +228,8 @@ class mps_reader {
 
   /// Line where the last parse stopped (for choosing between free and fixed attempts).
   int line() const { return line_; }
+  /// What the parse accepted but doubts, in file order.
+  const std::vector<file_warning>& warnings() const { return warnings_; }
 
   model parse() {
     enum class sec {
@@ -253,6 +255,7 @@ class mps_reader {
       if (l.front() != ' ' && l.front() != '\t') {
         auto f = split(l);
         const std::string& key = f[0];
+        if (s == sec::columns) end_integer_block();
         if (key == "NAME") {
           need(s == sec::none, "NAME must come first");
           if (fixed_) {
@@ -445,11 +448,24 @@ class mps_reader {
     return it->second;
   }
 
+  /// Readers differ on a block that COLUMNS ends without 'INTEND' (all integer, or an error);
+  /// we read it as integer and say so.
+  void end_integer_block() {
+    if (!integer_block_) return;
+    warnings_.push_back(
+        {intorg_line_, "the 'MARKER' 'INTORG' here is never closed by 'INTEND' before line " +
+                           std::to_string(line_) + "; " +
+                           std::to_string(cols_.size() - intorg_cols_) +
+                           " columns after it are read as integer"});
+    integer_block_ = false;
+  }
+
   void add_column_line(const std::vector<std::string>& f) {
     if (f.size() == 3 && f[1] == "'MARKER'") {
-      if (f[2] == "'INTORG'")
+      if (f[2] == "'INTORG'") {
+        if (!integer_block_) intorg_line_ = line_, intorg_cols_ = cols_.size();
         integer_block_ = true;
-      else if (f[2] == "'INTEND'")
+      } else if (f[2] == "'INTEND'")
         integer_block_ = false;
       else
         fail("unknown marker '" + f[2] + "'");
@@ -624,6 +640,9 @@ class mps_reader {
   std::unordered_map<std::string, int> row_index_, col_index_;
   std::vector<quadratic_term> quad_;
   bool integer_block_ = false;
+  int intorg_line_ = 0;          ///< where the open integer block began
+  std::size_t intorg_cols_ = 0;  ///< columns before it
+  std::vector<file_warning> warnings_;
   std::unordered_set<int> col_rows_;  ///< rows (-1: objective) of the current column's entries
   std::string rhs_set_, range_set_, bound_set_;
   std::map<std::string, bool> set_seen_;
@@ -642,17 +661,23 @@ inline std::vector<std::string> read_lines(std::istream& is) {
 }  // namespace detail
 
 /// Reads a free or fixed MPS model. Throws format_error naming the line of the first problem.
-inline model read_mps(std::istream& is, mps_format format = mps_format::automatic) {
+/// With `warnings`, appends what it accepted but doubts.
+inline model read_mps(std::istream& is, mps_format format = mps_format::automatic,
+                      std::vector<file_warning>* warnings = nullptr) {
   const auto lines = detail::read_lines(is);
-  if (format != mps_format::automatic)
-    return detail::mps_reader(lines, format == mps_format::fixed).parse();
-  detail::mps_reader free_reader(lines, false);
+  auto read = [&](bool fixed) {
+    detail::mps_reader reader(lines, fixed);
+    model m = reader.parse();
+    if (warnings)
+      warnings->insert(warnings->end(), reader.warnings().begin(), reader.warnings().end());
+    return m;
+  };
+  if (format != mps_format::automatic) return read(format == mps_format::fixed);
   try {
-    return free_reader.parse();
+    return read(false);
   } catch (const format_error& free_error) {
-    detail::mps_reader fixed_reader(lines, true);
     try {
-      return fixed_reader.parse();
+      return read(true);
     } catch (const format_error& fixed_error) {
       if (fixed_error.line() > free_error.line()) throw;
       throw free_error;

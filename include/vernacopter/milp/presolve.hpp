@@ -23,6 +23,7 @@
 
 #include "propagate.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <span>
 #include <string>
@@ -41,6 +42,9 @@ struct presolve_result {
   std::vector<double> fixed;      ///< per original column: its value if removed, else NaN
   int removed_rows = 0, removed_cols = 0, tightened_bounds = 0, tightened_coefficients = 0;
   int dual_fixed = 0;  ///< columns fixed by dual fixing (counted among removed_cols too)
+  /// The deadline came before the passes ran out of reductions: `reduced` is valid, only less
+  /// reduced than it could be.
+  bool stopped_at_deadline = false;
 
   /// A reduced-space point as an original-space point.
   std::vector<double> expand(std::span<const double> x) const {
@@ -169,8 +173,12 @@ inline int dual_fix(const std::vector<presolve_row>& rows, const std::vector<cha
 
 }  // namespace detail
 
-inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1e-6,
-                                double integrality_tol = 1e-6) {
+/// Reduces `p` in passes until one changes nothing (at most 16). Past `deadline` no further
+/// pass starts: each pass leaves an equivalent problem, so stopping early is safe, and a
+/// large model's passes (seconds each) count against the caller's time limit.
+inline presolve_result presolve(
+    const mip_problem& p, double feasibility_tol = 1e-6, double integrality_tol = 1e-6,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max()) {
   presolve_result res;
   const int n = p.lp.cols;
   std::vector<double> lo = p.lp.col_lo, up = p.lp.col_up;
@@ -199,7 +207,46 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
   }
   const std::vector<double> lo0 = lo, up0 = up;
   std::vector<char> alive_row(rows.size(), 1);
+  // Fixed columns leave the rows, their part moved into the row bounds; a row left empty must
+  // hold. Runs in every pass and once after the last: a column fixed late (by dual fixing, or
+  // before a pass that the deadline skipped) may not stay in a kept row, since the reduced
+  // problem has no index for it. False, with conflict_row, when a row cannot hold.
+  auto substitute_fixed = [&](bool& changed) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      auto& r = rows[i];
+      if (!alive_row[i]) continue;
+      std::size_t w = 0;
+      for (std::size_t t = 0; t < r.index.size(); ++t) {
+        int j = r.index[t];
+        if (lo[j] == up[j]) {
+          r.lo -= r.value[t] * lo[j];
+          r.up -= r.value[t] * lo[j];
+          changed = true;
+        } else {
+          r.index[w] = j, r.value[w] = r.value[t], ++w;
+        }
+      }
+      r.index.resize(w);
+      r.value.resize(w);
+      if (w == 0) {
+        if (r.lo > feasibility_tol * (1 + std::abs(r.lo)) ||
+            r.up < -feasibility_tol * (1 + std::abs(r.up))) {
+          res.conflict_row = static_cast<int>(i);
+          return false;
+        }
+        alive_row[i] = 0;
+      }
+    }
+    return true;
+  };
+  auto unsatisfiable_row = [&] {
+    return fail("presolve: row " + std::to_string(res.conflict_row) + " cannot be satisfied");
+  };
   for (int pass = 0; pass < 16; ++pass) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      res.stopped_at_deadline = true;
+      break;
+    }
     bool changed = false;
     // Singleton rows -> bounds (exactly, without the propagation threshold).
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -249,35 +296,12 @@ inline presolve_result presolve(const mip_problem& p, double feasibility_tol = 1
       res.tightened_coefficients += c;
       changed |= c > 0;
     }
-    // Fixed columns: substitute into the rows.
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      auto& r = rows[i];
-      if (!alive_row[i]) continue;
-      std::size_t w = 0;
-      for (std::size_t t = 0; t < r.index.size(); ++t) {
-        int j = r.index[t];
-        if (lo[j] == up[j]) {
-          r.lo -= r.value[t] * lo[j];
-          r.up -= r.value[t] * lo[j];
-          changed = true;
-        } else {
-          r.index[w] = j, r.value[w] = r.value[t], ++w;
-        }
-      }
-      r.index.resize(w);
-      r.value.resize(w);
-      if (w == 0) {
-        if (r.lo > feasibility_tol * (1 + std::abs(r.lo)) ||
-            r.up < -feasibility_tol * (1 + std::abs(r.up)))
-          return res.conflict_row = static_cast<int>(i),
-                 fail("presolve: row " + std::to_string(i) + " cannot be satisfied");
-        alive_row[i] = 0;
-      }
-    }
+    if (!substitute_fixed(changed)) return unsatisfiable_row();
     const int dual = detail::dual_fix(rows, alive_row, p.lp.cost, lo, up);
     res.dual_fixed += dual;
     if (!changed && dual == 0) break;
   }
+  if (bool late = false; !substitute_fixed(late)) return unsatisfiable_row();
   for (int j = 0; j < n; ++j)
     if (lo[j] != lo0[j] || up[j] != up0[j]) ++res.tightened_bounds;
   // Columns still used by an alive row.

@@ -138,7 +138,9 @@ inline result solve(const model& m, const options& opt = {}) {
   }
 
   const mip_problem full = mip_problem::from_model(m);
-  const presolve_result pre = presolve(full, opt.feasibility_tolerance, opt.integrality_tolerance);
+  const auto deadline = deadline_after(t0, opt.time_limit);  // huge limits: none (deadline.hpp)
+  const presolve_result pre =
+      presolve(full, opt.feasibility_tolerance, opt.integrality_tolerance, deadline);
   if (opt.verbosity >= 1) {
     std::ostream& log = opt.log ? *opt.log : std::clog;
     log << "milp: " << m.num_variables() << " columns (" << m.num_integer() << " integer), "
@@ -146,7 +148,8 @@ inline result solve(const model& m, const options& opt = {}) {
         << " nonzeros; presolve: " << pre.removed_rows << " rows and " << pre.removed_cols
         << " columns removed, " << pre.tightened_bounds << " bounds and "
         << pre.tightened_coefficients << " coefficients tightened, " << pre.dual_fixed
-        << " columns dual-fixed" << (pre.infeasible ? " (infeasible)" : "") << '\n';
+        << " columns dual-fixed" << (pre.infeasible ? " (infeasible)" : "")
+        << (pre.stopped_at_deadline ? " (stopped at the time limit)" : "") << '\n';
   }
   result res;
   auto finish = [&](result& r) {
@@ -164,7 +167,7 @@ inline result solve(const model& m, const options& opt = {}) {
     search_settings s;
     s.opt = opt;
     s.start = t0;
-    s.deadline = deadline_after(t0, opt.time_limit);  // huge limits: none (deadline.hpp)
+    s.deadline = deadline;
     s.sense = sense;
     branch_and_bound bnb(pre.reduced, s, [&](const std::vector<double>& x) {
       return detail::acceptable(m, pre.expand(x), opt);

@@ -185,6 +185,13 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
   }
   bool searched_near = false;
   for (;;) {
+    if (c.remaining() <= 0) {  // a round's model takes seconds to build on large specs
+      if (!improving) {
+        out.terminal.emplace();
+        out.terminal->status = milp::status::limit;
+      }
+      break;
+    }
     if (improving && !searched_near && !first_only) {
       // Cheaper plans near the first one, then rounds that may find others and tighten the bound.
       searched_near = true;

@@ -182,8 +182,12 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
     }
     // Otherwise (tolerances at a face, say) the full model is solved from scratch below.
   }
+  if (!solved && w.remaining() <= 0) {
+    mr.status = milp::status::limit;  // the lazy rounds took it all: no second model to presolve
+    solved = true;
+  }
   if (!solved) {
-    mo.time_limit = std::max(0.5, w.remaining());
+    mo.time_limit = w.remaining();
     const double start = w.elapsed();
     mr = milp::solve(p.model, mo);
     if (!std::isfinite(stats.first_plan_seconds))

@@ -88,6 +88,10 @@ struct parse_options {
   /// The scenario's last step N: no time, and no formula's look-ahead, may exceed it.
   /// Negative: unchecked (only `max_time` applies).
   int horizon = -1;
+  /// The scenario's horizon in seconds when it is not a whole number of steps (25 s at dt =
+  /// 0.7 s ends at step 35, 24.5 s): end times up to it round down onto N without a warning.
+  /// 0: N·dt.
+  double horizon_seconds = 0.0;
   /// Every part of the specification must sit under a temporal operator (G, F, U, R): a bare
   /// predicate or box at the top level would constrain step 0 only, which is never what was
   /// meant (the original VernaCopter prompt demanded one too).
@@ -118,8 +122,9 @@ struct parsed {
 
 class parser {
  public:
-  parser(std::string_view text, const scene& s, const parse_options& o)
-      : text_(text), scene_(s), opt_(o), lex_(text) {}
+  parser(std::string_view text, const scene& s, const parse_options& o,
+         std::vector<parse_warning>* warnings)
+      : text_(text), scene_(s), opt_(o), lex_(text), warnings_(*warnings) {}
 
   formula run() {
     if (text_.size() > opt_.max_length)
@@ -194,6 +199,9 @@ class parser {
                          std::vector<std::string> suggestions = {}) {
     std::string found = t.kind == token_kind::end ? "end of input" : std::string(t.text);
     throw parse_error(message, t.line, t.column, t.offset, found, expected, std::move(suggestions));
+  }
+  void warn(const token& t, std::string message) {
+    warnings_.push_back({std::move(message), t.line, t.column, t.offset});
   }
   static std::string did_you_mean(const std::vector<std::string>& s) {
     if (s.empty()) return "";
@@ -600,10 +608,27 @@ class parser {
       if (!std::isfinite(std::abs(b.min(axis)) + tol) ||
           !std::isfinite(std::abs(b.max(axis)) + tol))
         fail(first, "the box and its tolerance overflow to an infinite bound", "finite numbers");
+    if (is_inside) warn_if_emptied(b, tol, first);
     formula f = is_inside ? formula(inside(b, tol)) : formula(outside(b, tol));
     parsed p = leaf(std::move(f), first, method);
     p.depth = 2;
     return p;
+  }
+
+  /// `inside` shrinks the box by the tolerance on each side; narrower than twice it, no point
+  /// is left, and every formula that needs it fails however the path flies.
+  void warn_if_emptied(const box& b, double tol, const token& first) {
+    static constexpr const char* axis_name[] = {"x", "y", "z"};
+    for (int axis = 0; axis < 3; ++axis) {
+      const double width = b.max(axis) - b.min(axis);
+      if (width < 2 * tol) {
+        warn(first, "'" + source(first, last_end_) + "' can never hold: the box is " +
+                        number(width) + " m wide in " + axis_name[axis] +
+                        ", and the tolerance of " + number(tol) +
+                        " m on each side leaves no point inside it");
+        return;
+      }
+    }
   }
 
   box parse_object(const token& fn) {
@@ -828,7 +853,20 @@ class parser {
                                   " s at dt = " + number(opt_.dt) + " s)"
                             : ""),
            "a time <= " + std::to_string(opt_.horizon));
+    if (seconds && !is_start) warn_if_cut_at_horizon(t);
     return static_cast<int>(steps);
+  }
+
+  /// An end time past the scenario's end rounds down onto N, so the window is cut short of
+  /// what was written; the horizon check does not catch it (floor lands on N, not past it).
+  void warn_if_cut_at_horizon(const token& t) {
+    if (opt_.horizon < 0) return;
+    const double last = opt_.horizon * opt_.dt;
+    const double end = std::max(last, opt_.horizon_seconds);
+    if (t.value <= end * (1 + 1e-12)) return;
+    warn(t, "the end time " + std::string(t.text) + " is past the scenario's end (" + number(end) +
+                " s); the window ends at its last sample, step " + std::to_string(opt_.horizon) +
+                " (" + number(last) + " s)");
   }
 
   // ---- comparisons -------------------------------------------------------------------------
@@ -973,15 +1011,21 @@ class parser {
   std::size_t last_end_ = 0;
   int nesting_ = 0;
   std::size_t nodes_ = 0;
+  std::vector<parse_warning>& warnings_;
 };
 
 }  // namespace detail
 
 /// Parses a specification (see the grammar above) against the objects of `s`. Throws
-/// `parse_error` for every input it rejects; never anything else for any input.
-inline formula parse(std::string_view text, const scene& s, parse_options options = {}) {
-  detail::parser p(text, s, options);
-  return p.run();
+/// `parse_error` for every input it rejects; never anything else for any input. With
+/// `warnings`, appends what it accepted but doubts (see parse_warning).
+inline formula parse(std::string_view text, const scene& s, parse_options options = {},
+                     std::vector<parse_warning>* warnings = nullptr) {
+  std::vector<parse_warning> found;  // kept only if the whole text parses
+  detail::parser p(text, s, options, &found);
+  formula f = p.run();
+  if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
+  return f;
 }
 
 }  // namespace vernacopter::stl

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// `parse_error`: what the parser throws. Its text is written for the reader of a repair loop
-/// (a person or a language model): where, what was found, what was expected, and for an
-/// unknown name the closest names that exist.
+/// `parse_error`: what the parser throws; `parse_warning`: what it accepted but says about. Its
+/// text is written for the reader of a repair loop (a person or a language model): where, what was
+/// found, what was expected, and for an unknown name the closest names that exist.
 ///
 ///     line 1, column 47: unknown object 'goal_region'; the objects are goal, obstacle1, ...;
 ///     did you mean 'goal'?
@@ -51,6 +51,20 @@ class parse_error : public std::runtime_error {
   std::string found_;
   std::string expected_;
   std::vector<std::string> suggestions_;
+};
+
+/// Something the parser accepted that the writer probably did not mean: a window end past the
+/// last sample, cut to it; an `inside(...)` whose tolerance leaves no point of the box.
+struct parse_warning {
+  std::string message;
+  int line = 0, column = 0;  ///< 1-based, as in parse_error
+  std::size_t offset = 0;    ///< byte offset of the token it is about
+
+  /// "line L, column C: message", as parse_error::what().
+  std::string what() const {
+    return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + message;
+  }
+  friend bool operator==(const parse_warning&, const parse_warning&) = default;
 };
 
 }  // namespace vernacopter::stl
