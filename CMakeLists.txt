@@ -67,7 +67,10 @@ if(VERNACOPTER_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(VERNACOPTER_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
+  # Built on request only (the scripts under benchmarks/ name their targets; `--target
+  # benchmarks` builds all): they are measurements, not tests, and the whole-suite build (CI)
+  # does not pay for them.
+  add_subdirectory(benchmarks EXCLUDE_FROM_ALL)
 endif()
 if(VERNACOPTER_BUILD_TOOLS)
   add_subdirectory(tools)

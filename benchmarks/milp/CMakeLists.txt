@@ -4,3 +4,4 @@ target_link_libraries(milp_gen_models PRIVATE vernacopter::vernacopter vernacopt
 # GCC 12 false positive (bug 105329) on `"r" + std::to_string(n)` inside model::add_row once
 # inlined here; nothing in this program writes out of bounds.
 target_compile_options(milp_gen_models PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+add_dependencies(benchmarks milp_gen_models)
