@@ -34,6 +34,8 @@ options:
   --time-limit S   stop after S seconds (wall clock); default: none (so is 1e9 or more)
   --gap G          stop when the relative gap is at most G; default: 1e-4
   --feasibility    stop at the first feasible solution
+  --cuts FAMILIES  root cut families, any of g (Gomory mixed-integer), m (mixed-integer
+                   rounding), c (knapsack cover), or none; default: gmc
   --solution OUT   write the solution, one `name value` line per column, to OUT
   --json           print one JSON object: status (optimal|feasible|infeasible|unbounded|limit|
                    error), objective, bound, gap, nodes, seconds, first_incumbent_seconds,
@@ -52,7 +54,7 @@ std::string number_text(double v) {
 
 int run(std::span<const std::string> argv) {
   cli::args a(argv, {"--feasibility", "--json", "--verbose", "--help"},
-              {"--time-limit", "--gap", "--solution"});
+              {"--time-limit", "--gap", "--solution", "--cuts"});
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -69,6 +71,11 @@ int run(std::span<const std::string> argv) {
   if (!(opt.time_limit > 0)) return cli::report_error("milp", "--time-limit must be positive");
   if (!(opt.relative_gap >= 0)) return cli::report_error("milp", "--gap must be non-negative");
   opt.feasibility_only = a.flag("--feasibility");
+  if (auto c = a.value("--cuts")) {
+    opt.cuts = *c == "none" ? "" : *c;
+    if (opt.cuts.find_first_not_of("gmc") != std::string::npos)
+      return cli::report_error("milp", "--cuts takes letters from g, m, c, or none");
+  }
   opt.verbosity = a.flag("--verbose") ? 1 : 0;
   opt.log = &std::cerr;
 

@@ -106,6 +106,11 @@ class branch_and_bound {
       if (p.integer[j]) int_cols_.push_back(j);
   }
 
+  /// A basis to start the root LP from (e.g. the root cut loop's final one).
+  void set_root_basis(const lp_basis& b) {
+    if (!b.empty()) root_basis_ = std::make_shared<const lp_basis>(b);
+  }
+
   /// Only solutions with objective below c are of interest (e.g. a known point's value).
   void set_cutoff(double c) { set_.cutoff = std::min(set_.cutoff, c); }
 
@@ -138,6 +143,7 @@ class branch_and_bound {
     const long it_start = lp_.iterations();
     auto root = std::make_shared<node>();
     root->bound = -inf;
+    root->basis = root_basis_;
     open_.push(root);
     std::shared_ptr<node> current;
     while (!stop_) {
@@ -713,6 +719,7 @@ class branch_and_bound {
   propagator prop_;
   pseudocosts pc_;
   std::optional<simplex> polish_lp_;
+  std::shared_ptr<const lp_basis> root_basis_;
   std::vector<double> glo_, gup_, lo_, up_, x_;
   std::vector<int> int_cols_, frac_;
   node_queue open_;

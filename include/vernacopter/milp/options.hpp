@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <ostream>
+#include <string>
 
 namespace vernacopter::milp {
 
@@ -31,6 +32,9 @@ struct options {
   std::function<void(const progress&)> on_progress;
   double feasibility_tolerance = 1e-6;  ///< rows and bounds, absolute, after unscaling
   double integrality_tolerance = 1e-6;
+  /// Cut families of the root cut loop (cut_loop.hpp): g Gomory mixed-integer, m mixed-integer
+  /// rounding, c knapsack cover; empty: no cuts.
+  std::string cuts = "gmc";
 };
 
 }  // namespace vernacopter::milp

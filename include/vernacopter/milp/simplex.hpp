@@ -40,6 +40,7 @@
 #include <numeric>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vernacopter::milp {
@@ -204,6 +205,34 @@ class simplex {
   /// Reduced cost of column j at the current basis (0 for basic columns).
   double reduced_cost(int j) const { return d_[static_cast<std::size_t>(j)] / cscale_[j]; }
   var_status status(int j) const { return status_[static_cast<std::size_t>(j)]; }
+  /// The variable basic at position r (0 ≤ r < rows()): a column j < cols(), or cols() + i
+  /// for the logical of row i (its value is row i's activity).
+  int basic_variable(int r) const { return basic_[static_cast<std::size_t>(r)]; }
+  /// Unscaled value and bounds of any variable, logicals included.
+  double var_value(int j) const { return x_[static_cast<std::size_t>(j)] * unscale(j); }
+  double var_lower(int j) const { return lo_[static_cast<std::size_t>(j)] * unscale(j); }
+  double var_upper(int j) const { return up_[static_cast<std::size_t>(j)] * unscale(j); }
+
+  /// Row r of the tableau in unscaled terms, for cut generation at an optimal basis: with
+  /// v_p the variable basic at r, v_p + Σ_j alpha_j v_j = 0 over the nonbasic variables j.
+  /// Entries come as (j, alpha_j) pairs; entries below 1e-11 (scaled) are left out.
+  std::vector<std::pair<int, double>> tableau_row(int r) {
+    if (need_factor_ && !refactor()) return {};
+    rho_.assign(static_cast<std::size_t>(m_), 0.0);
+    rho_[static_cast<std::size_t>(r)] = 1.0;
+    lu_.btran(rho_);
+    pivot_row(rho_);
+    const int p = basic_[static_cast<std::size_t>(r)];
+    const double sp = unscale(p);
+    std::vector<std::pair<int, double>> out;
+    for (int j : row_nz_) {
+      const auto u = static_cast<std::size_t>(j);
+      if (status_[u] == var_status::basic || std::abs(row_[u]) < 1e-11) continue;
+      out.emplace_back(j, row_[u] * sp / unscale(j));
+    }
+    return out;
+  }
+
   /// Largest bound violation of a basic variable in the scaled problem.
   double primal_infeasibility() const {
     double worst = 0.0;
@@ -292,6 +321,11 @@ class simplex {
   }
 
   static double pow2(double s) { return std::exp2(std::round(std::log2(s))); }
+  /// Unscaled value = scaled value × this (a column's scale, or one over a row's).
+  double unscale(int j) const {
+    return j < n_ ? cscale_[static_cast<std::size_t>(j)]
+                  : 1.0 / rscale_[static_cast<std::size_t>(j - n_)];
+  }
 
   void scale() {
     rscale_.assign(static_cast<std::size_t>(m_), 1.0);

@@ -22,6 +22,7 @@
 ///   - the model's initial solution, if feasible, is the first incumbent.
 
 #include "branch_and_bound.hpp"
+#include "cut_loop.hpp"
 #include "deadline.hpp"
 #include "model.hpp"
 #include "options.hpp"
@@ -166,11 +167,24 @@ inline result solve(const model& m, const options& opt = {}) {
     s.start = t0;
     s.deadline = deadline_after(t0, opt.time_limit);  // huge limits: none (deadline.hpp)
     s.sense = sense;
-    branch_and_bound bnb(pre.reduced, s, [&](const std::vector<double>& x) {
+    // Root cuts: the search runs on the presolved problem with the binding cuts appended.
+    cut_settings cs;
+    cs.families = opt.cuts;
+    cs.deadline = s.deadline;
+    cs.sense = sense;
+    const root_cut_outcome cuts = root_cuts(pre.reduced, cs);
+    if (opt.verbosity >= 1 && !std::isnan(cuts.summary.bound_before)) {
+      std::ostream& log = opt.log ? *opt.log : std::clog;
+      if (opt.verbosity >= 2)
+        for (auto& line : cuts.summary.round_lines) log << line << '\n';
+      log << cuts.summary.text(sense) << '\n';
+    }
+    branch_and_bound bnb(cuts.prob, s, [&](const std::vector<double>& x) {
       return detail::acceptable(m, pre.expand(x), opt);
     });
     // The search uses the initial point (guided dives, RINS) when it maps into the reduced
     // space; otherwise it only looks for something better.
+    bnb.set_root_basis(cuts.basis);
     if (has_outside && !bnb.try_incumbent(pre.restrict(outside), false, 'I'))
       bnb.set_cutoff(outside_obj);
     out = bnb.run();
