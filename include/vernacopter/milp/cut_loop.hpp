@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -40,6 +41,7 @@ struct cut_summary {
   std::array<int, 3> kept{};   ///< per family: cuts binding at the end (passed to the search)
   std::vector<std::string> round_lines;  ///< one per round: what was added, the bound after
   long lp_iterations = 0;
+  double seconds = 0.0;
 
   static int slot(char family) { return family == 'g' ? 0 : family == 'm' ? 1 : 2; }
   /// One line: families that fired, what they added and kept, the bound before and after
@@ -53,8 +55,8 @@ struct cut_summary {
              std::to_string(added[static_cast<std::size_t>(f)]) + " (" +
              std::to_string(kept[static_cast<std::size_t>(f)]) + " kept)";
     char buf[96];
-    std::snprintf(buf, sizeof buf, "; root bound %.10g -> %.10g", sense * bound_before,
-                  sense * bound_after);
+    std::snprintf(buf, sizeof buf, ", %ld LP iterations, %.3g s; root bound %.10g -> %.10g",
+                  lp_iterations, seconds, sense * bound_before, sense * bound_after);
     return s + buf;
   }
 };
@@ -129,6 +131,7 @@ inline double parallelism(const cut& a, const cut& b) {
 
 /// The root cut loop on p (see the file comment).
 inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
+  const auto t0 = std::chrono::steady_clock::now();
   root_cut_outcome out{p, {}, {}};
   const auto& base = p.lp;
   const int n = base.cols, m0 = base.rows;
@@ -150,7 +153,7 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
   if (lp->solve(lim) != lp_status::optimal) return out;
   const long first_iters = lp->iterations();
   long iters = first_iters;
-  const long budget = 10 * first_iters + 5000;
+  const long budget = (std::getenv("VC_BUDGET") ? std::atol(std::getenv("VC_BUDGET")) : 10) * first_iters + 5000;
   auto& sum = out.summary;
   sum.bound_before = sum.bound_after = lp->objective();
   std::vector<cut> active;
@@ -158,9 +161,12 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
   std::vector<char> active_family;
   lp_basis best_basis = lp->basis();
   std::vector<cut> best_cuts;
-  const int per_round = std::max(20, m0 / 4), most = std::max(50, m0);
+  const int per_round = std::max(20, m0 / (std::getenv("VC_PR") ? std::atoi(std::getenv("VC_PR")) : 4)), most = std::max(50, (std::getenv("VC_MOST") ? std::atoi(std::getenv("VC_MOST")) : 1) * m0);
+  const int max_rounds = std::getenv("VC_ROUNDS") ? std::atoi(std::getenv("VC_ROUNDS")) : s.max_rounds;
+  const int max_stalls = std::getenv("VC_STALLS") ? std::atoi(std::getenv("VC_STALLS")) : 2;
+  const bool keep_all = std::getenv("VC_KEEPALL") != nullptr;
   int stalls = 0;
-  for (int round = 0; round < s.max_rounds; ++round) {
+  for (int round = 0; round < max_rounds; ++round) {
     if (std::chrono::steady_clock::now() >= s.deadline || iters > budget) break;
     const auto x = lp->solution();
     bool fractional = false;
@@ -265,9 +271,10 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
     const double moved = z - z_old;
     const double scale = std::max({1.0, std::abs(z), std::abs(z - sum.bound_before)});
     stalls = moved < 1e-4 * scale ? stalls + 1 : 0;
-    if (stalls >= 2) break;
+    if (stalls >= max_stalls) break;
   }
   sum.lp_iterations = iters;
+  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (active.empty()) return out;
   // Pass on only the cuts binding at the end (their logical nonbasic).
   lp_basis fin = lp->basis();
@@ -275,7 +282,7 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
   std::vector<cut> keep;
   for (std::size_t c = 0; c < active.size(); ++c) {
     const auto v = fin.status[static_cast<std::size_t>(n + m0) + c];
-    if (v == var_status::basic) continue;
+    if (v == var_status::basic && !keep_all) continue;
     keep.push_back(active[c]);
     st.push_back(v);
     ++sum.kept[static_cast<std::size_t>(cut_summary::slot(active[c].family))];

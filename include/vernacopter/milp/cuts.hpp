@@ -313,9 +313,8 @@ inline std::vector<cut> cover_cuts(const cut_problem& cp, std::span<const double
           ++k;
         }
       }
-      double zsum = 0.0, heaviest = 0.0;
-      for (auto& it : cover) zsum += it.z, heaviest = std::max(heaviest, it.w);
-      if (zsum <= static_cast<double>(cover.size()) - 1.0 + 1e-6) continue;
+      double heaviest = 0.0;
+      for (auto& it : cover) heaviest = std::max(heaviest, it.w);
       std::vector<int> in_cover;
       for (auto& it : cover) in_cover.push_back(it.j);
       std::sort(in_cover.begin(), in_cover.end());
@@ -330,7 +329,7 @@ inline std::vector<cut> cover_cuts(const cut_problem& cp, std::span<const double
       };
       for (auto& it : items)
         if (std::binary_search(in_cover.begin(), in_cover.end(), it.j) ||
-            it.w >= heaviest * (1 + 1e-12))
+            it.w >= heaviest * (1 - 1e-12))
           add(it);
       cut c = acc.take(rhs, 'c');
       if (!clean_cut(c, cp.lo, cp.up) || c.efficacy(x) < 1e-6) continue;
@@ -398,12 +397,12 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
     const auto u = static_cast<std::size_t>(j);
     const double a = base.a[u];
     if (a == 0.0) continue;
+    if (cp.prob.integer[u]) continue;  // after the continuous part (VUBs add to binaries)
     const double l = cp.lo[u], h = cp.up[u];
     if (l == h) {
       rhs -= a * l;
       continue;
     }
-    if (cp.prob.integer[u]) continue;  // after the continuous part (VUBs add to binaries)
     // Continuous: the bound closest to the LP value; a variable upper bound when tighter.
     const double dl = std::isfinite(l) ? x[u] - l : inf;
     double du = std::isfinite(h) ? h - x[u] : inf;
@@ -547,10 +546,13 @@ inline std::vector<cut> mir_cuts(const cut_problem& cp, std::span<const double> 
   detail::dense_row base(n);
   std::vector<int> used;
   for (int i0 = 0; i0 < m && static_cast<int>(out.size()) < max_cuts; ++i0) {
-    // Start only from rows with integer columns that hold at the LP point with equality.
+    // Start only from rows with integer columns, or continuous ones with a variable bound
+    // (which brings in its binary), that hold at the LP point with equality.
     bool has_int = false;
-    for (int k = cp.rstart[i0]; k < cp.rstart[i0 + 1] && !has_int; ++k)
-      has_int = cp.prob.integer[static_cast<std::size_t>(cp.rindex[k])];
+    for (int k = cp.rstart[i0]; k < cp.rstart[i0 + 1] && !has_int; ++k) {
+      const auto j = static_cast<std::size_t>(cp.rindex[k]);
+      has_int = cp.prob.integer[j] || vb.z[j] >= 0;
+    }
     if (!has_int) continue;
     for (int side = 0; side < 2; ++side) {
       const double b0 = side == 0 ? lp.row_up[i0] : -lp.row_lo[i0];
