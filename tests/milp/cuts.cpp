@@ -179,7 +179,21 @@ BOOST_AUTO_TEST_CASE(cuts_are_valid_on_random_models) {
     vernacopter::test::random_model_options o;
     o.min_vars = 3, o.max_vars = 7, o.min_rows = 2, o.max_rows = 6;
     o.unbounded_share = 0.0;
-    const model m = vernacopter::test::random_model(seed, o);
+    model m = vernacopter::test::random_model(seed, o);
+    // Every other model gets big-M rows: a variable upper bound x ≤ 3z and, on a second
+    // continuous column, a variable lower bound x ≥ z/2 (z the first integer column).
+    if (seed % 2 == 0) {
+      std::vector<int> conts;
+      int z = -1;
+      for (int j = 0; j < m.num_variables(); ++j) {
+        if (m.var(j).type == var_type::continuous)
+          conts.push_back(j);
+        else if (z < 0)
+          z = j;
+      }
+      if (z >= 0 && !conts.empty()) m.add_row("vub", -inf, 0, {{conts[0], 1.0}, {z, -3.0}});
+      if (z >= 0 && conts.size() > 1) m.add_row("vlb", -inf, 0, {{conts[1], -2.0}, {z, 1.0}});
+    }
     const auto p = mip_problem::from_model(m);
     const int n = p.lp.cols;
     long points = 1;

@@ -341,13 +341,17 @@ inline std::vector<cut> cover_cuts(const cut_problem& cp, std::span<const double
 
 namespace detail {
 
-/// Variable upper bounds x_j ≤ u·z_k from rows a·x_j + c·z_k ≤ 0 (x_j continuous, z_k binary,
-/// a > 0, c < 0: u = −c/a), at most one per column (the first found).
+/// Variable bounds from two-term rows a·x_j + c·z_k ≤ 0 (x_j continuous, z_k integer): with
+/// a > 0, c < 0 the variable upper bound x_j ≤ u·z_k (u = −c/a, the big-M shape), with a < 0,
+/// c > 0 the variable lower bound x_j ≥ l·z_k (l = c/−a); at most one of each per column.
 struct variable_bounds {
-  std::vector<int> z;      ///< per column: its binary, or −1
-  std::vector<double> ub;  ///< per column: u
+  std::vector<int> zu, zl;      ///< per column: the integer of its VUB / VLB, or −1
+  std::vector<double> ub, lb;   ///< per column: u, l
   explicit variable_bounds(const cut_problem& cp)
-      : z(static_cast<std::size_t>(cp.cols()), -1), ub(static_cast<std::size_t>(cp.cols()), 0.0) {
+      : zu(static_cast<std::size_t>(cp.cols()), -1),
+        zl(zu),
+        ub(static_cast<std::size_t>(cp.cols()), 0.0),
+        lb(ub) {
     for (int i = 0; i < cp.rows(); ++i) {
       if (cp.rstart[i + 1] - cp.rstart[i] != 2) continue;
       for (int side = 0; side < 2; ++side) {
@@ -359,14 +363,21 @@ struct variable_bounds {
           const int j = cp.rindex[kx], k = cp.rindex[kz];
           const double a = s * cp.rvalue[kx], c = s * cp.rvalue[kz];
           const auto u = static_cast<std::size_t>(j);
-          if (cp.prob.integer[u] || !cp.binary[static_cast<std::size_t>(k)] || a <= 0 || c >= 0)
-            continue;
-          if (cp.lo[u] < 0 || z[u] >= 0) continue;  // needs x ≥ 0 so that z = 0 forces 0
-          z[u] = k;
-          ub[u] = -c / a;
+          if (cp.prob.integer[u] || !cp.prob.integer[static_cast<std::size_t>(k)]) continue;
+          if (a > 0 && c < 0 && zu[u] < 0) zu[u] = k, ub[u] = -c / a;
+          if (a < 0 && c > 0 && zl[u] < 0) zl[u] = k, lb[u] = c / -a;
         }
       }
     }
+  }
+  /// Distances of x_j from its variable bounds at the LP point (inf when it has none).
+  double vub_distance(int j, std::span<const double> x) const {
+    const auto u = static_cast<std::size_t>(j);
+    return zu[u] < 0 ? inf : ub[u] * x[static_cast<std::size_t>(zu[u])] - x[u];
+  }
+  double vlb_distance(int j, std::span<const double> x) const {
+    const auto u = static_cast<std::size_t>(j);
+    return zl[u] < 0 ? inf : x[u] - lb[u] * x[static_cast<std::size_t>(zl[u])];
   }
 };
 
@@ -384,12 +395,17 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
     bool upper;    ///< complemented (x = u − x')
   };
   std::vector<term> ints;
-  std::vector<double> zextra(static_cast<std::size_t>(n), 0.0);  // VUB additions on binaries
+  std::vector<double> zextra(static_cast<std::size_t>(n), 0.0);  // from variable bounds
+  std::vector<char> zmark(static_cast<std::size_t>(n), 0);
   std::vector<int> ztouched;
+  auto to_integer = [&](int z, double v) {
+    if (!zmark[static_cast<std::size_t>(z)]) zmark[static_cast<std::size_t>(z)] = 1, ztouched.push_back(z);
+    zextra[static_cast<std::size_t>(z)] += v;
+  };
   struct cont {
     int j;
     double c;  ///< coefficient on x' ≥ 0
-    int how;   ///< 0 x = l + x', 1 x = u − x', 2 x = u·z − x'
+    int how;   ///< 0 x = l + x', 1 x = u − x', 2 x = u·z − x', 3 x = l·z + x'
   };
   std::vector<cont> conts;
   double rhs = b;
@@ -397,38 +413,34 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
     const auto u = static_cast<std::size_t>(j);
     const double a = base.a[u];
     if (a == 0.0) continue;
-    if (cp.prob.integer[u]) continue;  // after the continuous part (VUBs add to binaries)
+    if (cp.prob.integer[u]) continue;  // after the continuous part (variable bounds add to them)
     const double l = cp.lo[u], h = cp.up[u];
     if (l == h) {
       rhs -= a * l;
       continue;
     }
-    // Continuous: the bound closest to the LP value; a variable upper bound when tighter.
-    const double dl = std::isfinite(l) ? x[u] - l : inf;
-    double du = std::isfinite(h) ? h - x[u] : inf;
-    int how = -1;
-    if (vb.z[u] >= 0) {
-      const double dv = vb.ub[u] * x[static_cast<std::size_t>(vb.z[u])] - x[u];
-      if (dv < std::min(dl, du) + 1e-12) du = dv, how = 2;
-    }
-    if (how < 0 && !std::isfinite(dl) && !std::isfinite(du)) return {};
-    if (how < 0) how = dl <= du ? 0 : 1;
-    // Prefer the side that makes the coefficient on x' negative (those terms stay in the cut).
+    // Continuous: the closest bound to the LP value, variable bounds preferred on ties.
+    const double d[4] = {std::isfinite(l) ? x[u] - l : inf, std::isfinite(h) ? h - x[u] : inf,
+                         vb.vub_distance(j, x), vb.vlb_distance(j, x)};
+    int how = 0;
+    for (int k = 1; k < 4; ++k)
+      if (d[k] < d[how] + (k >= 2 ? 1e-12 : 0.0)) how = k;
+    if (!std::isfinite(d[how])) return {};
     if (how == 0) {
       rhs -= a * l;
       conts.push_back({j, a, 0});
     } else if (how == 1) {
       rhs -= a * h;
       conts.push_back({j, -a, 1});
-    } else {
-      const int z = vb.z[u];
-      if (!cp.prob.integer[static_cast<std::size_t>(z)]) return {};
-      if (zextra[static_cast<std::size_t>(z)] == 0.0) ztouched.push_back(z);
-      zextra[static_cast<std::size_t>(z)] += a * vb.ub[u];
+    } else if (how == 2) {
+      to_integer(vb.zu[u], a * vb.ub[u]);
       conts.push_back({j, -a, 2});
+    } else {
+      to_integer(vb.zl[u], a * vb.lb[u]);
+      conts.push_back({j, a, 3});
     }
   }
-  // Integers, including binaries that only appear through variable bounds.
+  // Integers, including those that only appear through variable bounds.
   std::vector<int> int_cols;
   for (int j : base.nz)
     if (cp.prob.integer[static_cast<std::size_t>(j)]) int_cols.push_back(j);
@@ -460,9 +472,10 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
   for (auto& c : conts) {
     if (c.c >= 0) continue;
     const auto u = static_cast<std::size_t>(c.j);
-    double xp = c.how == 0   ? x[u] - cp.lo[u]
-                : c.how == 1 ? cp.up[u] - x[u]
-                             : vb.ub[u] * x[static_cast<std::size_t>(vb.z[u])] - x[u];
+    const double xp = c.how == 0   ? x[u] - cp.lo[u]
+                      : c.how == 1 ? cp.up[u] - x[u]
+                      : c.how == 2 ? vb.vub_distance(c.j, x)
+                                   : vb.vlb_distance(c.j, x);
     s_lp += -c.c * std::max(xp, 0.0);
   }
   // Candidate divisors: coefficients of integers strictly inside their bounds.
@@ -525,9 +538,12 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
     } else if (c.how == 1) {  // x' = u − x
       acc.add(c.j, -g);
       crhs -= g * cp.up[u];
-    } else {  // x' = u·z − x
+    } else if (c.how == 2) {  // x' = u·z − x
       acc.add(c.j, -g);
-      acc.add(vb.z[u], g * vb.ub[u]);
+      acc.add(vb.zu[u], g * vb.ub[u]);
+    } else {  // x' = x − l·z
+      acc.add(c.j, g);
+      acc.add(vb.zl[u], -g * vb.lb[u]);
     }
   }
   return acc.take(crhs, 'm');
@@ -551,7 +567,7 @@ inline std::vector<cut> mir_cuts(const cut_problem& cp, std::span<const double> 
     bool has_int = false;
     for (int k = cp.rstart[i0]; k < cp.rstart[i0 + 1] && !has_int; ++k) {
       const auto j = static_cast<std::size_t>(cp.rindex[k]);
-      has_int = cp.prob.integer[j] || vb.z[j] >= 0;
+      has_int = cp.prob.integer[j] || vb.zu[j] >= 0 || vb.zl[j] >= 0;
     }
     if (!has_int) continue;
     for (int side = 0; side < 2; ++side) {
@@ -578,8 +594,7 @@ inline std::vector<cut> mir_cuts(const cut_problem& cp, std::span<const double> 
           const auto u = static_cast<std::size_t>(j);
           if (cp.prob.integer[u] || base.a[u] == 0.0 || cp.lo[u] == cp.up[u]) continue;
           double dist = std::min(x[u] - cp.lo[u], cp.up[u] - x[u]);
-          if (vb.z[u] >= 0)
-            dist = std::min(dist, vb.ub[u] * x[static_cast<std::size_t>(vb.z[u])] - x[u]);
+          dist = std::min({dist, vb.vub_distance(j, x), vb.vlb_distance(j, x)});
           if (dist > far) far = dist, pick = j;
         }
         if (pick < 0) break;
