@@ -67,21 +67,26 @@ def run_highs(highs, path, limit, gap, scratch):
                               2 * limit + 30)
     r = {"cpu": cpu, "status": "killed" if rc is None else "error"}
     text = out + err
-    m = re.search(r"Model status\s*:\s*(.+)", text)
+    # LP answers: "Model status : X", "Objective value : X", "HiGHS run time : X"; MIP answers:
+    # a solving report with "Status X", "Primal bound X", "Dual bound X", "Timing X", "Nodes X".
+    m = re.search(r"^\s*(?:Model status\s*:|Status)\s+(.+)$", text, re.M)
     if m:
         s = m.group(1).strip().lower()
         r["status"] = ("optimal" if s == "optimal" else "infeasible" if s == "infeasible" else
                        "feasible" if "time limit" in s else s)
-    m = re.search(r"Objective value\s*:\s*(\S+)", text) or re.search(
-        r"Primal bound\s+(\S+)", text)
-    if m:
-        try:
-            r["objective"] = float(m.group(1))
-        except ValueError:
-            pass
-    m = re.search(r"HiGHS run time\s*:\s*(\S+)", text)
-    if m:
-        r["seconds"] = float(m.group(1))
+    for key, pat in (("objective", r"Objective value\s*:\s*(\S+)"),
+                     ("objective", r"^\s*Primal bound\s+(\S+)"),
+                     ("bound", r"^\s*Dual bound\s+(\S+)"),
+                     ("seconds", r"HiGHS run time\s*:\s*(\S+)"),
+                     ("seconds", r"^\s*Timing\s+(\S+)")):
+        m = re.search(pat, text, re.M)
+        if m:
+            try:
+                v = float(m.group(1))
+                if v == v and abs(v) != float("inf"):
+                    r[key] = v
+            except ValueError:
+                pass
     m = re.search(r"^\s*Nodes\s+(\d+)", text, re.M)
     if m:
         r["nodes"] = int(m.group(1))

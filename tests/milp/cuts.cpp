@@ -47,7 +47,8 @@ std::vector<double> activities(const mip_problem& p, const std::vector<double>& 
   std::vector<double> act(static_cast<std::size_t>(p.lp.rows), 0.0);
   for (int j = 0; j < p.lp.cols; ++j)
     for (int k = p.lp.start[j]; k < p.lp.start[j + 1]; ++k)
-      act[static_cast<std::size_t>(p.lp.index[k])] += p.lp.value[k] * x[static_cast<std::size_t>(j)];
+      act[static_cast<std::size_t>(p.lp.index[k])] +=
+          p.lp.value[k] * x[static_cast<std::size_t>(j)];
   return act;
 }
 
@@ -151,8 +152,8 @@ BOOST_AUTO_TEST_CASE(mir_cut_through_a_variable_upper_bound) {
 }
 
 // Dynamism and tiny coefficients: a coefficient 1e-12 of the largest is removed with the
-// right-hand side relaxed over its bounds (−2e-12·x2 with x2 ≤ 3: by 6e-12); a cut whose remaining coefficients span more than
-// 1e6 is rejected.
+// right-hand side relaxed over its bounds (−2e-12·x2 with x2 ≤ 3: by 6e-12); a cut whose remaining
+// coefficients span more than 1e6 is rejected.
 BOOST_AUTO_TEST_CASE(clean_cut_relaxes_and_rejects) {
   const std::vector<double> lo{0, 0, -2}, up{1, 1, 3};
   cut c{{0, 1, 2}, {1.0, 2.0, -2e-12}, 2.0, 'g'};
@@ -224,7 +225,8 @@ BOOST_AUTO_TEST_CASE(cuts_are_valid_on_random_models) {
       c.rhs = loop.prob.lp.row_up[i];
       for (int j = 0; j < n; ++j)
         for (int k = loop.prob.lp.start[j]; k < loop.prob.lp.start[j + 1]; ++k)
-          if (loop.prob.lp.index[k] == i) c.index.push_back(j), c.value.push_back(loop.prob.lp.value[k]);
+          if (loop.prob.lp.index[k] == i)
+            c.index.push_back(j), c.value.push_back(loop.prob.lp.value[k]);
       c.family = 'L';
       cuts.push_back(c);
     }
@@ -245,12 +247,13 @@ BOOST_AUTO_TEST_CASE(cuts_are_valid_on_random_models) {
         if (st == lp_status::infeasible) break;  // this integer part has no feasible point
         BOOST_REQUIRE(st == lp_status::optimal);
         const double most = -s2.objective();
-        BOOST_TEST(most <= c.rhs + 1e-7, "seed " << seed << " family " << c.family << ": "
-                                                   << most << " > " << c.rhs);
+        BOOST_TEST(most <= c.rhs + 1e-7,
+                   "seed " << seed << " family " << c.family << ": " << most << " > " << c.rhs);
         ++checked_cuts;
       }
       std::size_t t = 0;
-      while (t < ints.size() && fix[ints[t]] >= p.lp.col_up[ints[t]]) fix[ints[t]] = p.lp.col_lo[ints[t]], ++t;
+      while (t < ints.size() && fix[ints[t]] >= p.lp.col_up[ints[t]])
+        fix[ints[t]] = p.lp.col_lo[ints[t]], ++t;
       if (t == ints.size()) break;
       fix[ints[t]] += 1.0;
     }

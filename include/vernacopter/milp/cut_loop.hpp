@@ -12,9 +12,9 @@
 /// only if it is not nearly parallel (cosine above 0.98) to a cut taken before it or already in
 /// the LP. Cuts age while their row is slack and leave the LP after three slack rounds. Limits:
 /// at most max_rounds rounds, per round at most max(20, rows/4) cuts, in all at most
-/// max(50, rows) cut rows, and the loop's LP work at most ten times the first root LP's (plus
-/// 5000 iterations). The loop stops when two rounds in a row move the bound by less than
-/// 1e-4 of its size (or of the gap to the loop's starting bound).
+/// max(50, rows) cut rows, and the loop's LP work at most 50 times the first root LP's (plus
+/// 5000 iterations). The loop stops when no cut is found, or when five rounds in a row move
+/// the bound by less than 1e-4 of what the loop has gained so far.
 
 #include "cuts.hpp"
 #include "problem.hpp"
@@ -25,7 +25,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -63,7 +62,7 @@ struct cut_summary {
 
 struct cut_settings {
   std::string families = "gmc";  ///< g Gomory, m MIR, c cover
-  int max_rounds = 20;
+  int max_rounds = 100;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   double sense = 1.0;  ///< for the round lines only
 };
@@ -153,7 +152,7 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
   if (lp->solve(lim) != lp_status::optimal) return out;
   const long first_iters = lp->iterations();
   long iters = first_iters;
-  const long budget = (std::getenv("VC_BUDGET") ? std::atol(std::getenv("VC_BUDGET")) : 10) * first_iters + 5000;
+  const long budget = 50 * first_iters + 5000;
   auto& sum = out.summary;
   sum.bound_before = sum.bound_after = lp->objective();
   std::vector<cut> active;
@@ -161,12 +160,9 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
   std::vector<char> active_family;
   lp_basis best_basis = lp->basis();
   std::vector<cut> best_cuts;
-  const int per_round = std::max(20, m0 / (std::getenv("VC_PR") ? std::atoi(std::getenv("VC_PR")) : 4)), most = std::max(50, (std::getenv("VC_MOST") ? std::atoi(std::getenv("VC_MOST")) : 1) * m0);
-  const int max_rounds = std::getenv("VC_ROUNDS") ? std::atoi(std::getenv("VC_ROUNDS")) : s.max_rounds;
-  const int max_stalls = std::getenv("VC_STALLS") ? std::atoi(std::getenv("VC_STALLS")) : 2;
-  const bool keep_all = std::getenv("VC_KEEPALL") != nullptr;
+  const int per_round = std::max(20, m0 / 4), most = std::max(50, m0);
   int stalls = 0;
-  for (int round = 0; round < max_rounds; ++round) {
+  for (int round = 0; round < s.max_rounds; ++round) {
     if (std::chrono::steady_clock::now() >= s.deadline || iters > budget) break;
     const auto x = lp->solution();
     bool fractional = false;
@@ -268,10 +264,12 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
     std::snprintf(buf, sizeof buf, "cut round %d: +%d gomory +%d mir +%d cover, bound %.10g",
                   sum.rounds, round_added[0], round_added[1], round_added[2], s.sense * z);
     sum.round_lines.emplace_back(buf);
+    // A stall: the round moved the bound by less than 1e-4 of what the loop gained
+    // (measured against 1e-6 of the bound's size while the gain is still tiny).
     const double moved = z - z_old;
-    const double scale = std::max({1.0, std::abs(z), std::abs(z - sum.bound_before)});
-    stalls = moved < 1e-4 * scale ? stalls + 1 : 0;
-    if (stalls >= max_stalls) break;
+    const double gained = std::max(z - sum.bound_before, 1e-6 * std::max(1.0, std::abs(z)));
+    stalls = moved < 1e-4 * gained ? stalls + 1 : 0;
+    if (stalls >= 5) break;
   }
   sum.lp_iterations = iters;
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -282,7 +280,7 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
   std::vector<cut> keep;
   for (std::size_t c = 0; c < active.size(); ++c) {
     const auto v = fin.status[static_cast<std::size_t>(n + m0) + c];
-    if (v == var_status::basic && !keep_all) continue;
+    if (v == var_status::basic) continue;
     keep.push_back(active[c]);
     st.push_back(v);
     ++sum.kept[static_cast<std::size_t>(cut_summary::slot(active[c].family))];

@@ -10,10 +10,12 @@
 ///   - knapsack cover cuts on rows that, with the non-binary terms at their smallest value,
 ///     are knapsacks over binaries (extended covers: items at least as heavy as the heaviest
 ///     cover item join with coefficient 1);
-///   - complemented mixed-integer rounding (c-MIR) on single rows and on aggregations of up
-///     to three rows (a continuous column strictly inside its bounds is eliminated with a
-///     second row), with continuous columns replaced by their nearer simple bound or by the
-///     variable upper bound x ≤ u·z of a big-M row x − u·z ≤ 0 (z binary).
+///   - complemented mixed-integer rounding (c-MIR, Marchand and Wolsey) on every row and on
+///     aggregations of up to six rows (while no cut is found, the continuous column farthest
+///     inside its bounds is eliminated with another row that is tight at the LP point), with
+///     continuous columns replaced by their nearest simple or variable bound (x ≤ u·z or
+///     x ≥ l·z from a two-term row, z integer: the big-M shape), divisors from the integer
+///     coefficients (and halves of the best), then integers complemented where that helps.
 ///
 /// Numerics (clean_cut): coefficients below 1e-9 of the largest are removed with the
 /// right-hand side relaxed over the column's bounds, cuts with a dynamism (largest / smallest
@@ -345,8 +347,8 @@ namespace detail {
 /// a > 0, c < 0 the variable upper bound x_j ≤ u·z_k (u = −c/a, the big-M shape), with a < 0,
 /// c > 0 the variable lower bound x_j ≥ l·z_k (l = c/−a); at most one of each per column.
 struct variable_bounds {
-  std::vector<int> zu, zl;      ///< per column: the integer of its VUB / VLB, or −1
-  std::vector<double> ub, lb;   ///< per column: u, l
+  std::vector<int> zu, zl;     ///< per column: the integer of its VUB / VLB, or −1
+  std::vector<double> ub, lb;  ///< per column: u, l
   explicit variable_bounds(const cut_problem& cp)
       : zu(static_cast<std::size_t>(cp.cols()), -1),
         zl(zu),
@@ -383,9 +385,10 @@ struct variable_bounds {
 
 /// One c-MIR attempt on the base inequality Σ a_j x_j ≤ b (dense over the columns in `base`).
 /// Returns the most efficacious cut found over the tried divisors, or an empty cut.
+/// extra and acc are scratch rows over the columns (reused across calls: allocating them per
+/// call would cost O(columns) for every start row).
 inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_row& base, double b,
-                std::span<const double> x) {
-  const int n = cp.cols();
+                std::span<const double> x, dense_row& extra, dense_row& acc) {
   // Bound substitution: integers x_j = l + x' or u − x'; continuous by simple or variable bound.
   struct term {
     int j;
@@ -395,13 +398,8 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
     bool upper;    ///< complemented (x = u − x')
   };
   std::vector<term> ints;
-  std::vector<double> zextra(static_cast<std::size_t>(n), 0.0);  // from variable bounds
-  std::vector<char> zmark(static_cast<std::size_t>(n), 0);
-  std::vector<int> ztouched;
-  auto to_integer = [&](int z, double v) {
-    if (!zmark[static_cast<std::size_t>(z)]) zmark[static_cast<std::size_t>(z)] = 1, ztouched.push_back(z);
-    zextra[static_cast<std::size_t>(z)] += v;
-  };
+  extra.clear();  // coefficients moved onto integers by variable-bound substitutions
+  auto to_integer = [&](int z, double v) { extra.add(z, v); };
   struct cont {
     int j;
     double c;  ///< coefficient on x' ≥ 0
@@ -444,11 +442,11 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
   std::vector<int> int_cols;
   for (int j : base.nz)
     if (cp.prob.integer[static_cast<std::size_t>(j)]) int_cols.push_back(j);
-  for (int z : ztouched)
+  for (int z : extra.nz)
     if (!base.mark[static_cast<std::size_t>(z)]) int_cols.push_back(z);
   for (int j : int_cols) {
     const auto u = static_cast<std::size_t>(j);
-    const double a = (base.mark[u] ? base.a[u] : 0.0) + zextra[u];
+    const double a = (base.mark[u] ? base.a[u] : 0.0) + extra.a[u];
     const double l = cp.lo[u], h = cp.up[u];
     if (a == 0.0) continue;
     if (l == h) {
@@ -512,9 +510,30 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
     const double v = violation(d);
     if (v > best_v) best_v = v, best_d = d;
   }
+  // Complementing: an integer with a finite range is measured from its other bound when that
+  // makes the cut more violated (largest x' first).
+  std::vector<std::size_t> by_value;
+  for (std::size_t k = 0; k < ints.size(); ++k)
+    if (std::isfinite(ints[k].range) && ints[k].xs > 1e-6) by_value.push_back(k);
+  std::stable_sort(by_value.begin(), by_value.end(),
+                   [&](std::size_t p, std::size_t q) { return ints[p].xs > ints[q].xs; });
+  for (std::size_t k : by_value) {
+    term& t = ints[k];
+    auto flip = [&] {  // a·x' = a·range − a·x'' with x'' = range − x'
+      rhs -= t.a * t.range;
+      t.a = -t.a;
+      t.xs = t.range - t.xs;
+      t.upper = !t.upper;
+    };
+    flip();
+    const double v = violation(best_d);
+    if (v > best_v + 1e-9)
+      best_v = v;
+    else
+      flip();
+  }
   // The MIR inequality for best_d, substituted back into the columns.
   const double d = best_d, bd = rhs / d, f0 = bd - std::floor(bd);
-  dense_row acc(n);
   double crhs = std::floor(bd);
   for (auto& t : ints) {
     const double ad = t.a / d, fj = ad - std::floor(ad);
@@ -551,7 +570,7 @@ inline cut cmir(const cut_problem& cp, const variable_bounds& vb, const dense_ro
 
 }  // namespace detail
 
-/// c-MIR cuts on single rows and aggregations of up to three rows (see the file comment).
+/// c-MIR cuts on single rows and aggregations of up to six rows (see the file comment).
 inline std::vector<cut> mir_cuts(const cut_problem& cp, std::span<const double> x,
                                  std::span<const double> row_activity, int max_cuts) {
   std::vector<cut> out;
@@ -559,11 +578,11 @@ inline std::vector<cut> mir_cuts(const cut_problem& cp, std::span<const double> 
   const detail::variable_bounds vb(cp);
   // Column-wise access for aggregation.
   const auto& lp = cp.prob.lp;
-  detail::dense_row base(n);
+  detail::dense_row base(n), extra(n), acc(n);
   std::vector<int> used;
   for (int i0 = 0; i0 < m && static_cast<int>(out.size()) < max_cuts; ++i0) {
-    // Start only from rows with integer columns, or continuous ones with a variable bound
-    // (which brings in its binary), that hold at the LP point with equality.
+    // Start from rows with integer columns, or continuous ones with a variable bound (which
+    // brings in its integer); rows slack at the LP point too (aggregation may make them tight).
     bool has_int = false;
     for (int k = cp.rstart[i0]; k < cp.rstart[i0 + 1] && !has_int; ++k) {
       const auto j = static_cast<std::size_t>(cp.rindex[k]);
@@ -574,15 +593,13 @@ inline std::vector<cut> mir_cuts(const cut_problem& cp, std::span<const double> 
       const double b0 = side == 0 ? lp.row_up[i0] : -lp.row_lo[i0];
       if (!std::isfinite(b0)) continue;
       const double s = side == 0 ? 1.0 : -1.0;
-      const double slack = b0 - s * row_activity[static_cast<std::size_t>(i0)];
-      if (slack > 1e-6 * (1 + std::abs(b0))) continue;
       base.clear();
       for (int k = cp.rstart[i0]; k < cp.rstart[i0 + 1]; ++k)
         base.add(cp.rindex[k], s * cp.rvalue[k]);
       double b = b0;
       used.assign(1, i0);
-      for (int agg = 0; agg < 3; ++agg) {
-        cut c = detail::cmir(cp, vb, base, b, x);
+      for (int agg = 0; agg < 6; ++agg) {
+        cut c = detail::cmir(cp, vb, base, b, x, extra, acc);
         if (!c.index.empty() && clean_cut(c, cp.lo, cp.up) && c.efficacy(x) >= 1e-5) {
           out.push_back(std::move(c));
           break;
