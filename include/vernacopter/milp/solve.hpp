@@ -168,8 +168,9 @@ inline result solve(const model& m, const options& opt = {}) {
     s.deadline = deadline_after(t0, opt.time_limit);  // huge limits: none (deadline.hpp)
     s.sense = sense;
     // Root cuts: the search runs on the presolved problem with the binding cuts appended.
+    // (Not when any feasible point will do: cuts serve the bound.)
     cut_settings cs;
-    cs.families = opt.cuts;
+    cs.families = opt.feasibility_only ? "" : opt.cuts;
     cs.deadline = s.deadline;
     cs.sense = sense;
     const root_cut_outcome cuts = root_cuts(pre.reduced, cs);
