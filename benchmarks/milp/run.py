@@ -42,12 +42,13 @@ def stream(cmd, timeout):
 
 
 def answer(status="error", objective=None, first=None, optimal=None, wall=None, note="",
-           bound=None):
-    """One solve's outcome. bound: the solver's final dual bound (the objective when optimal)."""
+           bound=None, root=None):
+    """One solve's outcome. bound: the solver's final dual bound (the objective when optimal);
+    root: its bound at the end of the root node's cut loop, where its log gives one."""
     if status == "optimal" and bound is None:
         bound = objective
     return {"status": status, "objective": objective, "first": first, "optimal": optimal,
-            "wall": wall, "note": note, "bound": bound}
+            "wall": wall, "note": note, "bound": bound, "root": root}
 
 
 def gap(r):
@@ -59,9 +60,13 @@ def gap(r):
     return abs(r["objective"] - r["bound"]) / max(1e-9, abs(r["objective"]))
 
 
+OURS_ROOT = re.compile(r"^cuts: .*; root bound \S+ -> (\S+)$")
+
+
 def run_ours(tool, model, limit):
-    rc, lines, wall = stream([tool, "milp", model + ".mps", "--json", "--time-limit", str(limit)],
-                             limit * 2 + 30)
+    rc, lines, wall = stream([tool, "milp", model + ".mps", "--json", "--verbose", "--time-limit",
+                              str(limit)], limit * 2 + 30)
+    root = last_number(lines, OURS_ROOT)
     for _, l in reversed(lines):
         if l.startswith("{"):
             j = json.loads(l)
@@ -69,7 +74,7 @@ def run_ours(tool, model, limit):
             return answer(st, j.get("objective"), j.get("first_incumbent_seconds"),
                           j.get("seconds") if st == "optimal" else None, wall,
                           j.get("message", "") if st not in ("optimal", "feasible") else "",
-                          j.get("bound"))
+                          j.get("bound"), root)
     if rc is None:
         return answer("killed", wall=wall, note="no answer within the grace time")
     return answer("error", wall=wall, note="exit %s, no JSON" % rc)
@@ -79,6 +84,7 @@ CBC_INCUMBENT = re.compile(r"Cbc00(04|12)I|Cbc0038I.*[Ss]olution found|Cbc0045I"
 CBC_SECONDS = re.compile(r"\(([\d.]+) seconds\)")
 CBC_BOUND = re.compile(r"best possible (\S+?)\)?[ ,]")
 # glpsol progress: "+ ITER: >>>>> OBJ >= BOUND GAP (..)" or "+ ITER: mip = OBJ >= BOUND".
+CBC_ROOT = re.compile(r"Cbc0013I At root node, .* to (\S+) in")
 GLPSOL_BOUND = re.compile(r">=\s+(-?[\d.]+e[-+]\d+)")
 
 
@@ -113,16 +119,19 @@ def run_cbc(cbc, model, limit, scratch):
         head = f.readline().strip()
     m = re.search(r"objective value\s+(\S+)", head)
     obj = float(m.group(1)) if m else None
+    root = last_number(lines, CBC_ROOT)
     if head.startswith("Optimal"):
-        return answer("optimal", obj, first if first is not None else wall, wall, wall)
+        return answer("optimal", obj, first if first is not None else wall, wall, wall,
+                      root=root)
     if "nfeasible" in head:
         return answer("infeasible", wall=wall)
     if head.startswith("Unbounded"):
         return answer("unbounded", wall=wall)
     if head.startswith("Stopped"):
         if first is not None:
-            return answer("feasible", obj, first, None, wall, bound=last_number(lines, CBC_BOUND))
-        return answer("limit", wall=wall)
+            return answer("feasible", obj, first, None, wall, bound=last_number(lines, CBC_BOUND),
+                          root=root)
+        return answer("limit", wall=wall, root=root)
     return answer("error", wall=wall, note=head)
 
 
@@ -222,9 +231,9 @@ def main():
     print("time limit %g s per solve; times in seconds (wall clock); '!' marks an objective"
           " that differs from the best proven optimum by more than 1e-6 relative" % a.time_limit)
     print()
-    print("| model | size (rows x cols, ints) | solver | status | objective | bound | gap |"
-          " first incumbent | optimal | wall |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| model | size (rows x cols, ints) | solver | status | objective | root bound | bound |"
+          " gap | first incumbent | optimal | wall |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name in models:
         opt = [results[(name, s)]["objective"] for s in solvers
                if results[(name, s)]["status"] == "optimal"
@@ -238,8 +247,9 @@ def main():
                 obj += " !"
             status = r["status"] + (" (%s)" % r["note"][:60] if r["note"] else "")
             g = gap(r)
-            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                name, sizes.get(name, ""), s, status, obj, fmt(r["bound"], 6),
+            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                name, sizes.get(name, ""), s, status, obj, fmt(r.get("root"), 6),
+                fmt(r["bound"], 6),
                 "-" if g is None else "%.1f%%" % (100 * g), fmt(r["first"], 3),
                 fmt(r["optimal"], 3), fmt(r["wall"], 3)))
     if a.json:
