@@ -14,7 +14,11 @@ import os
 import re
 import resource
 import subprocess
+import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run import fmt  # noqa: E402  (the table's number format, shared with run.py)
 
 DEFAULT = ("afiro adlittle blending avgas sctest scrs8 shell standata stair israel e226 25fv47 "
            "egout flugpl gt2 lseu rgn bell5 dcmulti p0548 gesa2 infeasible-mip0 "
@@ -94,11 +98,7 @@ def run_highs(highs, path, limit, gap, scratch):
 
 
 def num(v, digits=4):
-    if v is None:
-        return "-"
-    if isinstance(v, float):
-        return "%.*g" % (digits, v)
-    return str(v)
+    return fmt(v, digits)
 
 
 def main():
