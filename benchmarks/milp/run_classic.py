@@ -25,11 +25,12 @@ DEFAULT = ("afiro adlittle blending avgas sctest scrs8 shell standata stair isra
            "infeasible-mip1").split()
 
 
-def timed(cmd, timeout):
+def timed(cmd, timeout, cwd=None):
     """Runs cmd; returns (exit code, stdout, stderr, CPU seconds of the child)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, errors="replace")
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, errors="replace",
+                           cwd=cwd)
         rc, out, err = p.returncode, p.stdout, p.stderr
     except subprocess.TimeoutExpired as e:
         rc, out, err = None, e.stdout or "", e.stderr or ""
@@ -67,8 +68,9 @@ def run_highs(highs, path, limit, gap, scratch):
     opts = os.path.join(scratch, "highs.opt")
     with open(opts, "w") as f:
         f.write("threads = 1\nmip_rel_gap = %g\ntime_limit = %g\n" % (gap, limit))
-    rc, out, err, cpu = timed([highs, "--model_file", path, "--options_file", opts],
-                              2 * limit + 30)
+    # (in the scratch directory: HiGHS writes Highs.log where it runs)
+    rc, out, err, cpu = timed([highs, "--model_file", os.path.abspath(path), "--options_file",
+                               opts], 2 * limit + 30, cwd=scratch)
     r = {"cpu": cpu, "status": "killed" if rc is None else "error"}
     text = out + err
     # LP answers: "Model status : X", "Objective value : X", "HiGHS run time : X"; MIP answers:
