@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "random_models.hpp"
@@ -79,6 +80,35 @@ BOOST_AUTO_TEST_CASE(gomory_cut_of_the_textbook_example) {
   expect_cut(cuts[0], {0.0, 1.0}, 1.0);
   BOOST_TEST(cuts[0].family == 'g');
   BOOST_TEST(cuts[0].efficacy(x) > 0.49);
+}
+
+// The loop on the same example: the cut x2 ≤ 1 makes the LP optimum integral, so the root
+// bound moves from the LP's 3/2 to the integer optimum 1 (−1.5 to −1 in minimisation form)
+// and the loop stops; the binding cuts are passed on as rows, with an optimal basis.
+BOOST_AUTO_TEST_CASE(root_loop_closes_the_textbook_example) {
+  model m;
+  m.add_integer("x1", 0, 10, 0.0);
+  m.add_integer("x2", 0, 10, 1.0);
+  m.set_sense(objective_sense::maximize);
+  m.add_row("a", -inf, 6, {{0, 3.0}, {1, 2.0}});
+  m.add_row("b", -inf, 0, {{0, -3.0}, {1, 2.0}});
+  const auto p = mip_problem::from_model(m);
+  const auto out = root_cuts(p, cut_settings{});
+  BOOST_TEST(out.summary.bound_before == -1.5, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(out.summary.bound_after == -1.0, boost::test_tools::tolerance(1e-7));
+  BOOST_TEST(out.summary.rounds >= 1);
+  BOOST_TEST(out.summary.added[0] >= 1);  // Gomory
+  BOOST_REQUIRE(out.prob.lp.rows > 2);    // the binding cuts appended to the two rows
+  BOOST_TEST(out.basis.status.size() == static_cast<std::size_t>(2 + out.prob.lp.rows));
+  const std::string line = out.summary.text(-1.0);
+  BOOST_TEST(line.find("gomory") != std::string::npos);
+  BOOST_TEST(line.find("root bound 1.5 -> 1") != std::string::npos, line);
+  // The search on the problem with the cut starts from that basis at the integer optimum.
+  simplex lp(out.prob.lp);
+  lp.set_basis(out.basis);
+  BOOST_REQUIRE(lp.solve() == lp_status::optimal);
+  BOOST_TEST(lp.objective() == -1.0, boost::test_tools::tolerance(1e-7));
+  BOOST_TEST(lp.iterations() == 0);
 }
 
 // Knapsack 2x1 + 2x2 + 2x3 ≤ 3 over binaries at x = (1/2, 1, 1/2): {x1, x2} is a minimal

@@ -4,10 +4,12 @@
 ///
 ///     milp::result r = milp::solve(model, options);
 ///
-/// Linear models (continuous or mixed-integer): presolve (presolve.hpp), then branch and bound
-/// (branch_and_bound.hpp) on the dual simplex (simplex.hpp); a model without integer columns is
-/// a single root LP. Continuous models with a quadratic objective go to the interior point QP
-/// solver (qp.hpp); mixed-integer quadratic models are rejected with status::error.
+/// Linear models (continuous or mixed-integer): presolve (presolve.hpp), the root cut loop
+/// (cut_loop.hpp; not for feasibility-only solves), then branch and bound (branch_and_bound.hpp)
+/// on the dual simplex (simplex.hpp) over the presolved rows and the cuts; a model without
+/// integer columns is a single root LP. Continuous models with a quadratic objective go to the
+/// interior point QP solver (qp.hpp); mixed-integer quadratic models are rejected with
+/// status::error.
 ///
 /// Guarantees:
 ///   - any x returned (status optimal or feasible) keeps every bound and row of the ORIGINAL
