@@ -4,10 +4,12 @@
 ///
 ///     milp::result r = milp::solve(model, options);
 ///
-/// Linear models (continuous or mixed-integer): presolve (presolve.hpp), then branch and bound
-/// (branch_and_bound.hpp) on the dual simplex (simplex.hpp); a model without integer columns is
-/// a single root LP. Continuous models with a quadratic objective go to the interior point QP
-/// solver (qp.hpp); mixed-integer quadratic models are rejected with status::error.
+/// Linear models (continuous or mixed-integer): presolve (presolve.hpp), the root cut loop
+/// (cut_loop.hpp; not for feasibility-only solves), then branch and bound (branch_and_bound.hpp)
+/// on the dual simplex (simplex.hpp) over the presolved rows and the cuts; a model without
+/// integer columns is a single root LP. Continuous models with a quadratic objective go to the
+/// interior point QP solver (qp.hpp); mixed-integer quadratic models are rejected with
+/// status::error.
 ///
 /// Guarantees:
 ///   - any x returned (status optimal or feasible) keeps every bound and row of the ORIGINAL
@@ -22,6 +24,7 @@
 ///   - the model's initial solution, if feasible, is the first incumbent.
 
 #include "branch_and_bound.hpp"
+#include "cut_loop.hpp"
 #include "deadline.hpp"
 #include "model.hpp"
 #include "options.hpp"
@@ -169,11 +172,25 @@ inline result solve(const model& m, const options& opt = {}) {
     s.start = t0;
     s.deadline = deadline;
     s.sense = sense;
-    branch_and_bound bnb(pre.reduced, s, [&](const std::vector<double>& x) {
+    // Root cuts: the search runs on the presolved problem with the binding cuts appended.
+    // (Not when any feasible point will do: cuts serve the bound.)
+    cut_settings cs;
+    cs.families = opt.feasibility_only ? "" : opt.cuts;
+    cs.deadline = s.deadline;
+    cs.sense = sense;
+    const root_cut_outcome cuts = root_cuts(pre.reduced, cs);
+    if (opt.verbosity >= 1 && !std::isnan(cuts.summary.bound_before)) {
+      std::ostream& log = opt.log ? *opt.log : std::clog;
+      if (opt.verbosity >= 2)
+        for (auto& line : cuts.summary.round_lines) log << line << '\n';
+      log << cuts.summary.text(sense) << '\n';
+    }
+    branch_and_bound bnb(cuts.prob, s, [&](const std::vector<double>& x) {
       return detail::acceptable(m, pre.expand(x), opt);
     });
     // The search uses the initial point (guided dives, RINS) when it maps into the reduced
     // space; otherwise it only looks for something better.
+    bnb.set_root_basis(cuts.basis);
     if (has_outside && !bnb.try_incumbent(pre.restrict(outside), false, 'I'))
       bnb.set_cutoff(outside_obj);
     out = bnb.run();
