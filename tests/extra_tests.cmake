@@ -176,7 +176,7 @@ if(VERNACOPTER_BUILD_TOOLS)
 endif()
 
 # ---- agent layer (issue 11): backends, loops, `vernacopter plan`, the corpus replay -----------
-# The Boost suites tests/agent/*.cpp are made by tests/CMakeLists.txt (test_agent, linked to
+# The Boost suites tests/agent/*.cpp are made by tests/CMakeLists.txt (test_planning, linked to
 # vernacopter::agent where it exists; without it the HTTP suite is left out).
 if(TEST agent_openai)
   set_tests_properties(agent_openai PROPERTIES TIMEOUT 120)
