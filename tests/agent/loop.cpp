@@ -265,6 +265,29 @@ BOOST_AUTO_TEST_CASE(semantic_rounds_stop_at_the_cap) {
   BOOST_TEST(!r.path.empty());  // the last planned path stays in the record
 }
 
+// The bound eval announces before a paid run: reached, call for call, by the worst case.
+BOOST_AUTO_TEST_CASE(the_worst_case_makes_exactly_the_announced_number_of_calls) {
+  auto c = config(true, true);
+  c.max_nudges = 2;
+  c.syntax_rounds = 2;
+  c.semantic_rounds = 2;
+  BOOST_TEST(agent::max_one_shot_calls(c) == 2 * (1 + 2) + 2 + 2);
+  const std::string unknown = "<F[0s, 8s] inside(somewhere_far_away)>";
+  scripted b;
+  b.replies[purpose::planner] = {"no spec here", "still none", unknown, unknown};
+  b.replies[purpose::syntax_checker] = {unknown, good, unknown, good};
+  b.replies[purpose::semantic_checker] = {"<rejected>", "<rejected>"};
+  const auto r = agent::run(c, b, room, "reach the goal");
+  BOOST_TEST(agent::to_string(r.status) == "rejected");
+  BOOST_TEST(static_cast<long>(b.seen.size()) == agent::max_one_shot_calls(c));
+  BOOST_TEST(r.llm_calls == 10);
+  // Without the semantic checker: one ask, its syntax rounds, the nudges.
+  c.semantic_checker = false;
+  BOOST_TEST(agent::max_one_shot_calls(c) == 1 + 2 + 2);
+  c.syntax_checker = false;
+  BOOST_TEST(agent::max_one_shot_calls(c) == 1 + 2);
+}
+
 BOOST_AUTO_TEST_CASE(a_backend_without_a_model_skips_the_semantic_check_and_says_so) {
   scripted b;
   b.model = false;

@@ -22,6 +22,7 @@
 #include <vernacopter/agent/openai.hpp>
 #endif
 
+#include "agent_run.hpp"
 #include "args.hpp"
 #include "command.hpp"
 #include "output.hpp"
@@ -101,26 +102,11 @@ without one; 2 bad usage, an unreadable scenario, prompt or transcript, or a bac
 cannot be used (bad URL, refused key, unreachable after retries), with the reason on stderr.
 )";
 
-/// The final path of a run, flown. One segment is judged against its spec too; the segments of
-/// a conversation, which have a spec each, by the task checks only.
-sim::flight fly(const plan::scenario& sc, const agent::run_record& rec) {
-  if (rec.segments.size() <= 1 && !rec.formula.empty()) {
-    stl::parse_options po;
-    po.dt = sc.dt;
-    po.horizon = sc.steps();
-    return sim::simulate(sc, rec, stl::parse(rec.formula, sc.scene(), po));
-  }
-  return sim::simulate(sc, rec.path, nullptr);
-}
-
 int run(std::span<const std::string> argv) {
-  cli::args a(
-      argv, {"--json", "--help", "--first-plan", "--quiet", "--simulate"},
-      {"--scenario",     "--one-shot", "--backend",    "--base-url",      "--model",
-       "--temperature",  "--seed",     "--max-tokens", "--timeout",       "--replay",
-       "--replay-index", "--checkers", "--approach",   "--syntax-rounds", "--semantic-rounds",
-       "--max-nudges",   "--times",    "--prompts",    "--time-limit",    "--transcript-out",
-       "--svg",          "--retries",  "--html",       "--flight-svg"});
+  cli::args a(argv, {"--json", "--help", "--first-plan", "--quiet", "--simulate"},
+              cli::with_loop_options({"--scenario", "--one-shot", "--approach", "--replay",
+                                      "--replay-index", "--transcript-out", "--svg", "--html",
+                                      "--flight-svg"}));
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -133,25 +119,8 @@ int run(std::span<const std::string> argv) {
   std::ostream& shown = json ? std::cerr : std::cout;
 
   // The backend.
-  auto set = [](const char* name) {
-    const char* v = std::getenv(name);
-    return v && *v;  // an empty variable counts as unset
-  };
-  const bool have_env = set("OPENAI_BASE_URL") || set("OPENAI_API_KEY");
-  std::string backend_name;
-  if (auto b = a.value("--backend")) {
-    backend_name = *b;
-  } else {
-    backend_name = a.value("--replay") ? "replay" : have_env ? "openai" : "offline";
-    std::cerr << "vernacopter plan: backend " << backend_name
-              << (backend_name == "replay" ? " (--replay given)"
-                  : backend_name == "openai"
-                      ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
-                      : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
-              << '\n';
-  }
-  if (backend_name != "offline" && backend_name != "openai" && backend_name != "replay")
-    return usage("--backend must be offline, openai or replay, not '" + backend_name + "'");
+  const std::string backend_name = cli::backend_choice("plan", a, a.value("--replay").has_value());
+  if (auto why = cli::check_backend_name(backend_name)) return usage(*why);
 
   std::optional<agent::transcript> recording;
   if (backend_name == "replay") {
@@ -182,121 +151,39 @@ int run(std::span<const std::string> argv) {
   if (!loaded) return cli::exit_usage;
   const plan::scenario& sc = *loaded;
 
-  // The loop's configuration.
+  // The loop's configuration, the prompts and the backend, as `eval` runs each trial.
   agent::run_config cfg;
-  std::string checkers = "both";
-  if (auto c = a.value("--checkers"))
-    checkers = *c;
-  else if (recording)
-    checkers = recording->syntax_checker && recording->semantic_checker ? "both"
-               : recording->syntax_checker                              ? "syntax"
-               : recording->semantic_checker                            ? "semantic"
-                                                                        : "none";
-  if (checkers != "none" && checkers != "syntax" && checkers != "semantic" && checkers != "both")
-    return usage("--checkers must be none, syntax, semantic or both");
-  cfg.syntax_checker = checkers == "syntax" || checkers == "both";
-  cfg.semantic_checker = checkers == "semantic" || checkers == "both";
-  const std::string approach = a.value("--approach").value_or("vernacopter");
-  if (approach != "vernacopter" && approach != "conventional")
+  if (auto why = cli::read_loop_options(a, backend_name, recording ? &*recording : nullptr, cfg))
+    return usage(*why);
+  if (auto ap = cli::approach_named(a.value("--approach").value_or("vernacopter")))
+    cfg.approach = *ap;
+  else
     return usage("--approach must be vernacopter or conventional");
-  cfg.approach =
-      approach == "conventional" ? agent::approach::conventional : agent::approach::vernacopter;
-  auto count = [&](const char* flag, int fallback, int& out) {
-    const double v = a.number(flag, fallback);
-    if (!(v >= 0) || v != static_cast<double>(static_cast<int>(v))) return false;
-    out = static_cast<int>(v);
-    return true;
-  };
-  if (!count("--syntax-rounds", cfg.syntax_rounds, cfg.syntax_rounds) ||
-      !count("--semantic-rounds", cfg.semantic_rounds, cfg.semantic_rounds) ||
-      !count("--max-nudges", cfg.max_nudges, cfg.max_nudges))
-    return usage("--syntax-rounds, --semantic-rounds and --max-nudges take whole numbers >= 0");
-  std::string times = backend_name == "openai" ? "seconds" : "steps";
-  if (recording) times = recording->times;
-  if (auto t = a.value("--times")) times = *t;
-  if (times != "seconds" && times != "steps") return usage("--times must be seconds or steps");
-  cfg.times = times == "seconds" ? agent::time_unit::seconds : agent::time_unit::steps;
-  cfg.chat.model = a.value("--model").value_or(cfg.chat.model);
-  cfg.chat.temperature = a.number("--temperature", cfg.chat.temperature);
-  if (!(cfg.chat.temperature >= 0 && cfg.chat.temperature <= 2))
-    return usage("--temperature must be between 0 and 2");
-  cfg.chat.timeout = a.number("--timeout", cfg.chat.timeout);
-  if (!(cfg.chat.timeout > 0)) return usage("--timeout must be positive");
-  if (a.value("--seed")) cfg.chat.seed = static_cast<long>(a.number("--seed", 0));
-  if (a.value("--max-tokens")) {
-    const double m = a.number("--max-tokens", 0);
-    if (!(m >= 1)) return usage("--max-tokens must be at least 1");
-    cfg.chat.max_tokens = static_cast<int>(m);
-  }
-  cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
-  if (!(cfg.planner.time_limit > 0)) return usage("--time-limit must be positive");
-  cfg.planner.diagnosis_time_limit =
-      std::min(cfg.planner.diagnosis_time_limit, cfg.planner.time_limit);
-  cfg.planner.first_plan_only = a.flag("--first-plan");
   if (!quiet) cfg.log = &shown;
-
-  // Prompts: every one filled once now, so that a broken prompt file is a usage error.
+  cli::http_options http;
+  if (backend_name == "openai")
+    if (auto why = cli::read_http_options(a, http)) return usage(*why);
+  std::unique_ptr<agent::backend> backend;
   try {
-    cfg.prompts = agent::load_prompts(cli::prompt_dir(a.value("--prompts")));
-    const auto values = agent::prompt_values(sc);
-    for (const std::string* p :
-         {&cfg.prompts.planner_one_shot, &cfg.prompts.planner_conversation,
-          &cfg.prompts.syntax_checker, &cfg.prompts.semantic_checker, &cfg.prompts.conventional})
-      (void)agent::fill(*p, values);
+    cli::load_prompts_for(a, sc, cfg);
+    backend = cli::make_backend(backend_name, sc, cfg, http, recording ? &*recording : nullptr);
   } catch (const agent::prompt_error& e) {
     std::cerr << "vernacopter plan: " << e.what() << '\n';
     return cli::exit_usage;
-  }
-
-  std::unique_ptr<agent::backend> backend;
-  agent::replay_backend* replay = nullptr;
-  try {
-    if (backend_name == "replay") {
-      auto r = std::make_unique<agent::replay_backend>(*recording);
-      replay = r.get();
-      backend = std::move(r);
-    } else if (backend_name == "openai") {
-#ifdef VERNACOPTER_AGENT_HTTP
-      agent::openai_config oc = agent::openai_config::from_environment();
-      if (auto u = a.value("--base-url")) oc.base_url = *u;
-      const double tries = a.number("--retries", oc.max_tries);
-      if (!(tries >= 1 && tries <= 100) || tries != static_cast<double>(static_cast<int>(tries)))
-        return usage("--retries must be a whole number from 1 to 100");
-      oc.max_tries = static_cast<int>(tries);
-      backend = std::make_unique<agent::openai_backend>(oc);
-#else
-      std::cerr << "vernacopter plan: this build has no HTTP backend (configure with "
-                   "-DVERNACOPTER_WITH_HTTP=ON)\n";
-      return cli::exit_usage;
-#endif
-    } else {
-      if (cfg.approach == agent::approach::conventional) {
-        std::cerr << "vernacopter plan: the offline translator writes specifications, not "
-                     "waypoints; use --backend openai or replay for --approach conventional\n";
-        return cli::exit_usage;
-      }
-      backend = std::make_unique<agent::offline_backend>(sc);
-    }
   } catch (const agent::backend_error& e) {
     std::cerr << "vernacopter plan: " << e.what() << '\n';
     return cli::exit_usage;
   }
-  if (a.value("--base-url") && backend_name != "openai")
-    return usage("--base-url goes with --backend openai");
 
   // The run.
-  agent::run_record rec;
   std::optional<std::string> command = a.value("--one-shot");
-  if (!command && recording && recording->mode != "conversation")
-    command = recording->first_command();
-  if (command) {
-    // An empty recording has no command; the replay then ends transcript_exhausted.
-    if (!recording && command->find_first_not_of(" \t\r\n") == std::string::npos)
-      return usage("--one-shot needs a command");
-    rec = agent::run(cfg, *backend, sc, *command);
-  } else if (replay) {
-    agent::replay_person person(*replay);
-    rec = agent::converse(cfg, *backend, sc, person);
+  if (!command && recording) command = cli::recorded_command(*recording);
+  // An empty recording has no command; the replay then ends transcript_exhausted.
+  if (command && !recording && command->find_first_not_of(" \t\r\n") == std::string::npos)
+    return usage("--one-shot needs a command");
+  agent::run_record rec;
+  if (auto unattended = cli::run_unattended(cfg, *backend, sc, command)) {
+    rec = std::move(*unattended);
   } else {
     shown << "Conversation with the planning assistant (" << backend->name() << ") in scenario "
           << sc.name << ". Type a command; `quit` ends.\n";
@@ -335,7 +222,7 @@ int run(std::span<const std::string> argv) {
       if (code == cli::exit_ok) code = cli::exit_negative;
     } else {
       try {
-        flight = fly(sc, rec);
+        flight = cli::fly(sc, rec);
         viz::flight_labels labels;
         labels.title = sc.title + " — flown, max tracking error " +
                        cli::number(flight->error.max * 100, 3) + " cm";
@@ -350,14 +237,7 @@ int run(std::span<const std::string> argv) {
   }
   if (json) {
     nlohmann::json j = agent::to_json(rec);
-    if (flight) {
-      j["flown_robustness"] = cli::num(flight->flown_robustness);
-      j["flown_goal_reaching"] = flight->flown_tasks.goal_reaching;
-      j["flown_collision_free"] = flight->flown_tasks.collision_free;
-      j["max_tracking_error"] = flight->error.max;
-      j["rms_tracking_error"] = flight->error.rms;
-      j["kept_promises"] = flight->kept_promises();
-    }
+    if (flight) cli::add_flight_json(j, *flight);
     std::cout << cli::dump(j) << '\n';
   } else {
     std::cout << "\nstatus: " << agent::to_string(rec.status)

@@ -1,0 +1,253 @@
+#pragma once
+/// \file
+/// The paper's tables from trial records (trial.hpp): one table per scene, one row per
+/// approach, with goal-reaching and collision-free counts, percentages and 95 % Wilson
+/// intervals (wilson.hpp), the paper's own figures beside them for its two scenes
+/// (paper.hpp), the original's sample-only check on the same paths, the status breakdown and
+/// the mean number of model calls per trial.
+///
+///     std::vector<eval::trial> ts = ...;              // read_trial of every line
+///     auto tables = eval::aggregate(ts);
+///     std::cout << eval::markdown(tables);            // also DIR/report.md
+///     std::cout << eval::to_json(tables).dump();      // --json
+///
+/// "Success" is ours: status satisfied, goal-reaching and collision-free along the path
+/// (task_check.hpp). Rows come in the order vernacopter, conventional, then any other; scenes
+/// in name order. An approach of the paper that was not run still gets its row, with the
+/// paper's figures only.
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "paper.hpp"
+#include "trial.hpp"
+#include "wilson.hpp"
+
+namespace vernacopter::eval {
+
+/// Every status a run can end with, in the order the breakdown lists them.
+inline constexpr std::array<std::string_view, 8> statuses = {
+    "satisfied", "infeasible", "invalid_spec",         "limit",
+    "rejected",  "no_spec",    "transcript_exhausted", "error"};
+
+struct row {
+  std::string approach;
+  int trials = 0;
+  int goal_reaching = 0, collision_free = 0, success = 0;
+  int with_path = 0;  ///< trials with a path, on which the original's check ran
+  int original_goal_reaching = 0, original_collision_free = 0, original_success = 0;
+  int recorded = 0, recorded_success = 0;  ///< replayed recordings' own flags
+  int flown = 0, flown_goal_reaching = 0, flown_collision_free = 0;
+  std::map<std::string, int> status_counts;
+  long calls = 0;
+  std::optional<paper_figure> paper;
+  double mean_calls() const { return trials ? static_cast<double>(calls) / trials : 0.0; }
+};
+
+struct table {
+  std::string scenario;
+  std::vector<row> rows;
+};
+
+namespace detail {
+
+inline int approach_rank(std::string_view a) {
+  return a == "vernacopter" ? 0 : a == "conventional" ? 1 : 2;
+}
+
+inline std::string percent(int k, int n) {
+  if (n == 0) return "—";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%d/%d (%.0f %%)", k, n, 100.0 * k / n);
+  return buf;
+}
+
+inline std::string ci_text(int k, int n) {
+  if (n == 0) return "—";
+  const interval ci = wilson(k, n);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f–%.0f %%", 100 * ci.low, 100 * ci.high);
+  return buf;
+}
+
+}  // namespace detail
+
+inline std::vector<table> aggregate(const std::vector<trial>& trials) {
+  std::map<std::string, std::map<std::string, row>> by;
+  for (const auto& t : trials) {
+    row& r = by[t.key.scenario][t.key.approach];
+    r.approach = t.key.approach;
+    ++r.trials;
+    r.goal_reaching += t.goal_reaching;
+    r.collision_free += t.collision_free;
+    r.success += t.success();
+    if (t.original_check) {
+      ++r.with_path;
+      r.original_goal_reaching += t.original_check->goal_reaching;
+      r.original_collision_free += t.original_check->collision_free;
+      r.original_success += t.original_check->success();
+    }
+    if (t.recorded_original) {
+      ++r.recorded;
+      r.recorded_success += *t.recorded_original;
+    }
+    if (t.flown_goal_reaching && t.flown_collision_free) {
+      ++r.flown;
+      r.flown_goal_reaching += *t.flown_goal_reaching;
+      r.flown_collision_free += *t.flown_collision_free;
+    }
+    ++r.status_counts[t.status];
+    r.calls += t.llm_calls;
+  }
+  std::vector<table> out;
+  for (auto& [scenario, rows] : by) {
+    table tb{scenario, {}};
+    for (auto& [approach, r] : rows) {
+      r.paper = paper_figures(scenario, approach);
+      tb.rows.push_back(r);
+    }
+    for (const auto& f : paper_table)
+      if (f.scenario == scenario && !rows.count(std::string(f.approach))) {
+        row r;
+        r.approach = std::string(f.approach);
+        r.paper = f;
+        tb.rows.push_back(r);
+      }
+    std::stable_sort(tb.rows.begin(), tb.rows.end(), [](const row& a, const row& b) {
+      return detail::approach_rank(a.approach) < detail::approach_rank(b.approach);
+    });
+    out.push_back(std::move(tb));
+  }
+  return out;
+}
+
+/// The tables as Markdown (see the file comment).
+inline std::string markdown(const std::vector<table>& tables) {
+  using detail::ci_text;
+  using detail::percent;
+  std::string out;
+  for (const auto& tb : tables) {
+    bool recorded = false, flown = false;
+    for (const auto& r : tb.rows) {
+      recorded = recorded || r.recorded > 0;
+      flown = flown || r.flown > 0;
+    }
+    out.append("### ").append(tb.scenario).append("\n\n");
+    out +=
+        "| approach | trials | goal-reaching | 95 % CI | collision-free | 95 % CI | both | "
+        "original's check (samples) |";
+    if (recorded) out += " recorded original |";
+    if (flown) out += " flown goal-reaching | flown collision-free |";
+    out +=
+        " paper: goal-reaching | paper: collision-free |\n|---|---:|---:|---:|---:|---:|---:|---:|";
+    if (recorded) out += "---:|";
+    if (flown) out += "---:|---:|";
+    out += "---:|---:|\n";
+    // Cells are appended piecewise: g++ 12 warns falsely (-Wrestrict) on `" " + std::string`.
+    auto cell = [&out](const std::string& text) { out.append(" ").append(text).append(" |"); };
+    for (const auto& r : tb.rows) {
+      out.append("|");
+      cell(r.approach);
+      if (r.trials == 0) {
+        out += " not run | | | | | | |";
+        if (recorded) out += " |";
+        if (flown) out += " | |";
+      } else {
+        cell(std::to_string(r.trials));
+        cell(percent(r.goal_reaching, r.trials));
+        cell(ci_text(r.goal_reaching, r.trials));
+        cell(percent(r.collision_free, r.trials));
+        cell(ci_text(r.collision_free, r.trials));
+        cell(percent(r.success, r.trials));
+        cell(percent(r.original_success, r.trials));
+        if (recorded) cell(percent(r.recorded_success, r.recorded));
+        if (flown) {
+          cell(percent(r.flown_goal_reaching, r.flown));
+          cell(percent(r.flown_collision_free, r.flown));
+        }
+      }
+      if (r.paper) {
+        cell(percent(r.paper->goal_reaching, r.paper->trials));
+        cell(percent(r.paper->collision_free, r.paper->trials));
+      } else {
+        out += " | |";
+      }
+      out += "\n";
+    }
+    out +=
+        "\n| approach | satisfied | infeasible | invalid spec | limit | rejected | no spec | "
+        "transcript exhausted | error | model calls per trial |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& r : tb.rows) {
+      if (r.trials == 0) continue;
+      out.append("|");
+      cell(r.approach);
+      for (auto st : statuses) {
+        auto it = r.status_counts.find(std::string(st));
+        cell(std::to_string(it == r.status_counts.end() ? 0 : it->second));
+      }
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", r.mean_calls());
+      cell(buf);
+      out += "\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+inline nlohmann::json to_json(const std::vector<table>& tables) {
+  auto count = [](int k, int n) {
+    const interval ci = wilson(k, n);
+    return nlohmann::json{{"count", k},
+                          {"trials", n},
+                          {"fraction", n ? nlohmann::json(static_cast<double>(k) / n) : nullptr},
+                          {"ci95", {ci.low, ci.high}}};
+  };
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& tb : tables) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : tb.rows) {
+      nlohmann::json j = {{"approach", r.approach}, {"trials", r.trials}};
+      if (r.trials > 0) {
+        j["goal_reaching"] = count(r.goal_reaching, r.trials);
+        j["collision_free"] = count(r.collision_free, r.trials);
+        j["success"] = count(r.success, r.trials);
+        j["original_check"] = {{"with_path", r.with_path},
+                               {"goal_reaching", r.original_goal_reaching},
+                               {"collision_free", r.original_collision_free},
+                               {"success", r.original_success}};
+        if (r.recorded)
+          j["recorded_original"] = {{"trials", r.recorded}, {"success", r.recorded_success}};
+        if (r.flown)
+          j["flown"] = {{"trials", r.flown},
+                        {"goal_reaching", r.flown_goal_reaching},
+                        {"collision_free", r.flown_collision_free}};
+        nlohmann::json st = nlohmann::json::object();
+        for (auto s : statuses) {
+          auto it = r.status_counts.find(std::string(s));
+          st[std::string(s)] = it == r.status_counts.end() ? 0 : it->second;
+        }
+        j["statuses"] = st;
+        j["mean_calls"] = r.mean_calls();
+      }
+      if (r.paper)
+        j["paper"] = {{"trials", r.paper->trials},
+                      {"goal_reaching", r.paper->goal_reaching},
+                      {"collision_free", r.paper->collision_free}};
+      rows.push_back(std::move(j));
+    }
+    out.push_back({{"scenario", tb.scenario}, {"rows", std::move(rows)}});
+  }
+  return out;
+}
+
+}  // namespace vernacopter::eval

@@ -1,0 +1,242 @@
+#pragma once
+// What `vernacopter plan` and `vernacopter eval` share, so that an evaluated trial is run exactly
+// as `plan` runs it: the backend's name (default from the environment, the choice printed), the
+// loop's options (checkers, approach, rounds, time unit, sampling, planner limits), the prompts
+// (each filled once so that a broken file is a usage error), the backend itself, and the flight
+// of the final path with its JSON fields. Each reader returns the usage error's text, or
+// nothing when the options are good.
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <vernacopter/agent/loop.hpp>
+#include <vernacopter/agent/offline_backend.hpp>
+#include <vernacopter/agent/prompts.hpp>
+#include <vernacopter/agent/replay.hpp>
+#include <vernacopter/agent/replay_person.hpp>
+#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/sim/simulate.hpp>
+#include <vernacopter/stl/parse.hpp>
+#ifdef VERNACOPTER_AGENT_HTTP
+#include <vernacopter/agent/openai.hpp>
+#endif
+
+#include "args.hpp"
+#include "output.hpp"
+#include "prompt_dirs.hpp"
+
+namespace vernacopter::cli {
+
+/// The options of the loop and the backends, for the args scanner of a command that runs it.
+inline const std::set<std::string> loop_options = {
+    "--backend",         "--base-url",   "--model",   "--temperature", "--seed",
+    "--max-tokens",      "--timeout",    "--retries", "--checkers",    "--syntax-rounds",
+    "--semantic-rounds", "--max-nudges", "--times",   "--prompts",     "--time-limit"};
+
+inline std::set<std::string> with_loop_options(std::set<std::string> own) {
+  own.insert(loop_options.begin(), loop_options.end());
+  return own;
+}
+
+/// --backend, or the default: replay when `replay_given`, openai when OPENAI_BASE_URL or
+/// OPENAI_API_KEY is set, otherwise offline; a default is printed on stderr.
+inline std::string backend_choice(std::string_view command, const args& a, bool replay_given) {
+  if (auto b = a.value("--backend")) return *b;
+  auto set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;  // an empty variable counts as unset
+  };
+  const bool have_env = set("OPENAI_BASE_URL") || set("OPENAI_API_KEY");
+  const std::string name = replay_given ? "replay" : have_env ? "openai" : "offline";
+  std::cerr << "vernacopter " << command << ": backend " << name
+            << (name == "replay"   ? " (--replay given)"
+                : name == "openai" ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
+                                   : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
+            << '\n';
+  return name;
+}
+
+inline std::optional<std::string> check_backend_name(const std::string& name) {
+  if (name != "offline" && name != "openai" && name != "replay")
+    return "--backend must be offline, openai or replay, not '" + name + "'";
+  return std::nullopt;
+}
+
+/// The checkers of a recording, as --checkers names them.
+inline std::string recorded_checkers(const agent::transcript& t) {
+  return t.syntax_checker && t.semantic_checker ? "both"
+         : t.syntax_checker                     ? "syntax"
+         : t.semantic_checker                   ? "semantic"
+                                                : "none";
+}
+
+/// The approach called `name` (vernacopter, conventional), or nothing.
+inline std::optional<agent::approach> approach_named(std::string_view name) {
+  if (name == "vernacopter") return agent::approach::vernacopter;
+  if (name == "conventional") return agent::approach::conventional;
+  return std::nullopt;
+}
+
+/// Fills `cfg` (all but the approach, the prompts and the log) from the options. With a
+/// `recording`, the checkers and the time unit default to the recording's.
+inline std::optional<std::string> read_loop_options(const args& a, const std::string& backend_name,
+                                                    const agent::transcript* recording,
+                                                    agent::run_config& cfg) {
+  std::string checkers = "both";
+  if (auto c = a.value("--checkers"))
+    checkers = *c;
+  else if (recording)
+    checkers = recorded_checkers(*recording);
+  if (checkers != "none" && checkers != "syntax" && checkers != "semantic" && checkers != "both")
+    return "--checkers must be none, syntax, semantic or both";
+  cfg.syntax_checker = checkers == "syntax" || checkers == "both";
+  cfg.semantic_checker = checkers == "semantic" || checkers == "both";
+  auto count = [&](const char* flag, int fallback, int& out) {
+    const double v = a.number(flag, fallback);
+    if (!(v >= 0) || v != static_cast<double>(static_cast<int>(v))) return false;
+    out = static_cast<int>(v);
+    return true;
+  };
+  if (!count("--syntax-rounds", cfg.syntax_rounds, cfg.syntax_rounds) ||
+      !count("--semantic-rounds", cfg.semantic_rounds, cfg.semantic_rounds) ||
+      !count("--max-nudges", cfg.max_nudges, cfg.max_nudges))
+    return "--syntax-rounds, --semantic-rounds and --max-nudges take whole numbers >= 0";
+  std::string times = backend_name == "openai" ? "seconds" : "steps";
+  if (recording) times = recording->times;
+  if (auto t = a.value("--times")) times = *t;
+  if (times != "seconds" && times != "steps") return "--times must be seconds or steps";
+  cfg.times = times == "seconds" ? agent::time_unit::seconds : agent::time_unit::steps;
+  cfg.chat.model = a.value("--model").value_or(cfg.chat.model);
+  cfg.chat.temperature = a.number("--temperature", cfg.chat.temperature);
+  if (!(cfg.chat.temperature >= 0 && cfg.chat.temperature <= 2))
+    return "--temperature must be between 0 and 2";
+  cfg.chat.timeout = a.number("--timeout", cfg.chat.timeout);
+  if (!(cfg.chat.timeout > 0)) return "--timeout must be positive";
+  if (a.value("--seed")) cfg.chat.seed = static_cast<long>(a.number("--seed", 0));
+  if (a.value("--max-tokens")) {
+    const double m = a.number("--max-tokens", 0);
+    if (!(m >= 1)) return "--max-tokens must be at least 1";
+    cfg.chat.max_tokens = static_cast<int>(m);
+  }
+  cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
+  if (!(cfg.planner.time_limit > 0)) return "--time-limit must be positive";
+  cfg.planner.diagnosis_time_limit =
+      std::min(cfg.planner.diagnosis_time_limit, cfg.planner.time_limit);
+  cfg.planner.first_plan_only = a.flag("--first-plan");
+  if (a.value("--base-url") && backend_name != "openai")
+    return "--base-url goes with --backend openai";
+  return std::nullopt;
+}
+
+/// Loads the prompts into `cfg` and fills every one for `sc` once; a prompt_error says what is
+/// wrong.
+inline void load_prompts_for(const args& a, const plan::scenario& sc, agent::run_config& cfg) {
+  cfg.prompts = agent::load_prompts(prompt_dir(a.value("--prompts")));
+  const auto values = agent::prompt_values(sc);
+  for (const std::string* p :
+       {&cfg.prompts.planner_one_shot, &cfg.prompts.planner_conversation,
+        &cfg.prompts.syntax_checker, &cfg.prompts.semantic_checker, &cfg.prompts.conventional})
+    (void)agent::fill(*p, values);
+}
+
+/// How to reach an OpenAI-compatible server: the environment, --base-url and --retries.
+struct http_options {
+  std::string base_url, api_key;
+  int max_tries = 5;
+};
+
+inline std::optional<std::string> read_http_options(const args& a, http_options& h) {
+#ifdef VERNACOPTER_AGENT_HTTP
+  const agent::openai_config oc = agent::openai_config::from_environment();
+  h.base_url = oc.base_url;
+  h.api_key = oc.api_key;
+  h.max_tries = oc.max_tries;
+#endif
+  if (auto u = a.value("--base-url")) h.base_url = *u;
+  const double tries = a.number("--retries", h.max_tries);
+  if (!(tries >= 1 && tries <= 100) || tries != static_cast<double>(static_cast<int>(tries)))
+    return "--retries must be a whole number from 1 to 100";
+  h.max_tries = static_cast<int>(tries);
+  return std::nullopt;
+}
+
+/// The backend a run talks to; backend_error (with what to check) when it cannot be made.
+/// `recording` is needed for replay.
+inline std::unique_ptr<agent::backend> make_backend(const std::string& name,
+                                                    const plan::scenario& sc,
+                                                    const agent::run_config& cfg,
+                                                    const http_options& http,
+                                                    const agent::transcript* recording) {
+  if (name == "replay") {
+    if (!recording) throw agent::backend_error("--backend replay needs --replay FILE");
+    return std::make_unique<agent::replay_backend>(*recording);
+  }
+  if (name == "openai") {
+#ifdef VERNACOPTER_AGENT_HTTP
+    agent::openai_config oc;
+    oc.base_url = http.base_url;
+    oc.api_key = http.api_key;
+    oc.max_tries = http.max_tries;
+    return std::make_unique<agent::openai_backend>(oc);
+#else
+    (void)http;
+    throw agent::backend_error(
+        "this build has no HTTP backend (configure with -DVERNACOPTER_WITH_HTTP=ON)");
+#endif
+  }
+  if (cfg.approach == agent::approach::conventional)
+    throw agent::backend_error(
+        "the offline translator writes specifications, not waypoints; use --backend openai or "
+        "replay for --approach conventional");
+  return std::make_unique<agent::offline_backend>(sc);
+}
+
+/// The command a recording's run starts from: its first words for a one-shot recording, none
+/// for a conversation (which is replayed turn by turn).
+inline std::optional<std::string> recorded_command(const agent::transcript& t) {
+  if (t.mode == "conversation") return std::nullopt;
+  return t.first_command();
+}
+
+/// A run without a person at the terminal: one-shot from `command`, or else the recorded
+/// conversation of a replay backend; nothing when neither applies (the caller talks).
+inline std::optional<agent::run_record> run_unattended(const agent::run_config& cfg,
+                                                       agent::backend& b, const plan::scenario& sc,
+                                                       const std::optional<std::string>& command) {
+  if (command) return agent::run(cfg, b, sc, *command);
+  if (auto* replay = dynamic_cast<agent::replay_backend*>(&b)) {
+    agent::replay_person person(*replay);
+    return agent::converse(cfg, b, sc, person);
+  }
+  return std::nullopt;
+}
+
+/// The final path of a run, flown. One segment is judged against its spec too; the segments of
+/// a conversation, which have a spec each, by the task checks only.
+inline sim::flight fly(const plan::scenario& sc, const agent::run_record& rec) {
+  if (rec.segments.size() <= 1 && !rec.formula.empty()) {
+    stl::parse_options po;
+    po.dt = sc.dt;
+    po.horizon = sc.steps();
+    return sim::simulate(sc, rec, stl::parse(rec.formula, sc.scene(), po));
+  }
+  return sim::simulate(sc, rec.path, nullptr);
+}
+
+/// The flight's fields of a run's JSON object.
+inline void add_flight_json(nlohmann::json& j, const sim::flight& f) {
+  j["flown_robustness"] = num(f.flown_robustness);
+  j["flown_goal_reaching"] = f.flown_tasks.goal_reaching;
+  j["flown_collision_free"] = f.flown_tasks.collision_free;
+  j["max_tracking_error"] = f.error.max;
+  j["rms_tracking_error"] = f.error.rms;
+  j["kept_promises"] = f.kept_promises();
+}
+
+}  // namespace vernacopter::cli
