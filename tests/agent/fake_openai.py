@@ -11,8 +11,11 @@ script: a list of entries, served one per request, in order:
   {"raw": "..."}                           200 with this body as it is (malformed JSON)
   {"echo_auth": true}                      put the request's Authorization header in the body
 
-When the script is used up it answers 400 "fake server: script exhausted". Every request is
-recorded (path, headers, JSON body); GET /_requests returns them.
+When the script is used up it answers 400 "fake server: script exhausted". Instead of a
+script, a `responder` (a function of the request's JSON body returning one such entry) can
+answer each request, which keeps parallel clients deterministic. Every request is recorded
+(path, headers, JSON body); GET /_requests returns them; `max_in_flight` is the most requests
+that were being answered at once.
 
 As a program: fake_openai.py SCRIPT.json prints "PORT <n>" on its first line and serves until
 killed. As a module: FakeServer(script) runs it in a thread (.port, .requests, .set_script).
@@ -60,7 +63,19 @@ class _Handler(BaseHTTPRequestHandler):
         with self.server.lock:
             self.server.requests.append(
                 {"path": self.path, "headers": dict(self.headers.items()), "body": body})
-            entry = self.server.script.pop(0) if self.server.script else None
+            self.server.in_flight += 1
+            self.server.max_in_flight = max(self.server.max_in_flight, self.server.in_flight)
+            responder = self.server.responder
+            entry = None if responder else (self.server.script.pop(0) if self.server.script else None)
+        try:
+            if responder:
+                entry = responder(body)
+            self._answer(body, entry)
+        finally:
+            with self.server.lock:
+                self.server.in_flight -= 1
+
+    def _answer(self, body, entry):
         if self.path != "/v1/chat/completions":
             self._send(404, json.dumps({"error": {"message": "unknown path " + self.path}}))
             return
@@ -93,12 +108,15 @@ class _Handler(BaseHTTPRequestHandler):
 
 
 class FakeServer:
-    def __init__(self, script=None):
+    def __init__(self, script=None, responder=None):
         self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), _Handler)
         self.httpd.daemon_threads = True
         self.httpd.lock = threading.Lock()
         self.httpd.requests = []
         self.httpd.script = list(script or [])
+        self.httpd.responder = responder
+        self.httpd.in_flight = 0
+        self.httpd.max_in_flight = 0
         self.port = self.httpd.server_address[1]
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
         self.thread.start()
@@ -112,10 +130,22 @@ class FakeServer:
         with self.httpd.lock:
             return list(self.httpd.requests)
 
+    @property
+    def max_in_flight(self):
+        with self.httpd.lock:
+            return self.httpd.max_in_flight
+
     def set_script(self, script):
         with self.httpd.lock:
             self.httpd.script = list(script)
+            self.httpd.responder = None
             self.httpd.requests = []
+
+    def set_responder(self, responder):
+        with self.httpd.lock:
+            self.httpd.responder = responder
+            self.httpd.requests = []
+            self.httpd.max_in_flight = 0
 
     def close(self):
         self.httpd.shutdown()
