@@ -205,6 +205,49 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
     set_tests_properties(tool_plan_replay_corpus PROPERTIES DISABLED ON)
   endif()
 endif()
+# ---- `vernacopter eval` (issue 16): the paper's tables over N trials -----------------------
+# Five offline trials per paper scene, twice (the records must be the same); the reach-avoid
+# recordings of the corpus (39 of the 67: the treasure hunt's plans are slow under the
+# sanitizers; all 67 are run by hand for benchmarks/README.md); the fake server for the
+# conventional baseline, --jobs and --resume. The page of the offline run is opened in Chromium.
+if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
+  set(eval_scenes reach_avoid,treasure_hunt)
+  set(eval_pictures 3)  # a paths figure per scene and the bar chart
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+    set(eval_scenes reach_avoid)  # the treasure hunt's offline plan takes minutes under ASan
+    set(eval_pictures 2)
+  endif()
+  set(eval_html ${CMAKE_CURRENT_BINARY_DIR}/eval_report.html)
+  add_test(NAME tool_eval_offline
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/eval_cli.py
+                   --tool $<TARGET_FILE:vernacopter_cli> --group eval_offline
+                   --scenarios ${eval_scenes} --html-out ${eval_html}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/eval_cli)
+  set_tests_properties(tool_eval_offline PROPERTIES LABELS "tool;agent;eval" TIMEOUT 900
+                       FIXTURES_SETUP eval_report)
+  add_test(NAME tool_eval_replay
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/eval_cli.py
+                   --tool $<TARGET_FILE:vernacopter_cli> --group eval_replay
+                   --scenarios reach_avoid --corpus ${corpus}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/eval_cli)
+  set_tests_properties(tool_eval_replay PROPERTIES LABELS "tool;agent;eval" TIMEOUT 600)
+  if(NOT EXISTS ${corpus})
+    set_tests_properties(tool_eval_replay PROPERTIES DISABLED ON)
+  endif()
+  if(TARGET vernacopter_agent)
+    add_test(NAME tool_eval_http
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/eval_cli.py
+                     --tool $<TARGET_FILE:vernacopter_cli> --group eval_http
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/eval_cli)
+    set_tests_properties(tool_eval_http PROPERTIES LABELS "tool;agent;eval" TIMEOUT 600)
+  endif()
+  add_test(NAME browser_eval_report
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viz/report_browser_check.py
+                   --self-test --min-svgs ${eval_pictures} ${eval_html})
+  set_tests_properties(browser_eval_report PROPERTIES FIXTURES_REQUIRED eval_report
+                       SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "browser;viz;eval")
+endif()
+# ---- end of `vernacopter eval` ---------------------------------------------------------------
 # The example agent loop program is run from examples/CMakeLists.txt (the examples come later).
 # ---- end agent layer --------------------------------------------------------------------------
 

@@ -157,12 +157,14 @@ def group_eval_offline(tool, work, scenarios, html_out):
     pj = run(tool, common + ["--out", a, "--resume", "--json"])
     j = json.loads(pj.stdout)
     check(j["tables"][0]["rows"][0]["goal_reaching"]["count"] == 5, "--json: the aggregates")
-    # A record is a transcript: it replays through `plan`.
+    # A record is a transcript: it replays through `plan`. (The offline backend skipped the
+    # semantic checker, which the record shows as on; a replay has a "model", so it is turned
+    # off here.)
     first = sorted(records(a), key=key)[0]
     idx = [key(r) for r in records(a)].index(key(first))
     p5 = subprocess.run([tool, "plan", "--backend", "replay", "--replay",
                          os.path.join(a, "trials.jsonl"), "--replay-index", str(idx),
-                         "--first-plan", "--time-limit", "300", "--json"],
+                         "--checkers", "syntax", "--first-plan", "--time-limit", "300", "--json"],
                         capture_output=True, text=True, env=env(), timeout=600)
     check(p5.returncode == 0 and json.loads(p5.stdout)["formula"] == first["result"]["formula"],
           "a trial record replays through vernacopter plan to the same spec")
