@@ -24,7 +24,7 @@ find_package(Boost 1.74 REQUIRED)
 # /usr/include:
 #   vernacopter::vernacopter  everything but the two below
 #   vernacopter::json         plan/scenario_json.hpp (reading scenario files): + nlohmann/json
-#   vernacopter::agent        agent/ (chat backends, loops; VERNACOPTER_WITH_HTTP): + libcurl
+#   vernacopter::agent        agent/ (chat backends, loops; VERNACOPTER_WITH_HTTP), eval/: + libcurl
 add_library(vernacopter INTERFACE)
 add_library(vernacopter::vernacopter ALIAS vernacopter)
 target_compile_features(vernacopter INTERFACE cxx_std_20)

@@ -3,11 +3,11 @@
 // alone for an approach not run), the status breakdown, mean calls, the original's check on
 // the same path, the JSON form, the pictures (one panel per approach, failing trials marked)
 // and a record that goes to JSON and back.
+#include <vernacopter/agent/replay.hpp>
 #include <vernacopter/eval/figures.hpp>
 #include <vernacopter/eval/report.hpp>
 #include <vernacopter/eval/report_html.hpp>
 #include <vernacopter/eval/trial.hpp>
-#include <vernacopter/agent/replay.hpp>
 #include <vernacopter/plan/scenario_json.hpp>
 
 #include <boost/test/unit_test.hpp>
@@ -21,8 +21,8 @@ namespace agent = vernacopter::agent;
 
 namespace {
 
-const vp::scenario scene = vp::load_scenario(std::string(VERNACOPTER_SHARED_DIR) +
-                                             "/scenarios/reach_avoid.json");
+const vp::scenario scene =
+    vp::load_scenario(std::string(VERNACOPTER_SHARED_DIR) + "/scenarios/reach_avoid.json");
 
 ev::trial make(std::string approach, int n, std::string status, bool goal, bool free, int calls,
                std::optional<bool> original = std::nullopt) {
@@ -142,7 +142,9 @@ BOOST_AUTO_TEST_CASE(a_record_goes_to_json_and_back_with_the_originals_check) {
   r.backend = "openai";
   r.model = "m";
   r.times = "seconds";
-  r.path = {{0, {-3.5, -3.5, 0.5}}, {5, {-3.2, -0.3, 1.5}}, {10, {-0.8, -0.3, 1.5}},
+  r.path = {{0, {-3.5, -3.5, 0.5}},
+            {5, {-3.2, -0.3, 1.5}},
+            {10, {-0.8, -0.3, 1.5}},
             {25, {4.5, 4.5, 4.5}}};
   const auto tasks = vp::check_tasks(r.path, scene);
   r.goal_reaching = tasks.goal_reaching;

@@ -52,7 +52,7 @@ inline std::string render_trials_svg(const plan::scenario& s, const std::vector<
     views.push_back(v);
     left += v.width() + gap;
   }
-  const double width = std::max(left - gap + 30, margin_left + 600);  // room for the legend
+  const double width = std::max(left - gap + 30, margin_left + 720);  // room for the legend
   const double height = margin_top + views.front().height() + 90;
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
