@@ -427,7 +427,10 @@ int run(std::span<const std::string> argv) {
       try {
         auto backend =
             cli::make_backend(backend_name, sc, p.cfg, http, p.recording ? &*p.recording : nullptr);
-        rec = *cli::run_unattended(p.cfg, *backend, sc, p.command);
+        auto r = cli::run_unattended(p.cfg, *backend, sc, p.command);
+        if (!r)
+          throw std::runtime_error("trial " + std::to_string(p.key.number) + " has no command");
+        rec = std::move(*r);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mu);
         if (failure.empty()) failure = e.what();
