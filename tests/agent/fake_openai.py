@@ -15,7 +15,7 @@ When the script is used up it answers 400 "fake server: script exhausted". Inste
 script, a `responder` (a function of the request's JSON body returning one such entry) can
 answer each request, which keeps parallel clients deterministic. Every request is recorded
 (path, headers, JSON body); GET /_requests returns them; `max_in_flight` is the most requests
-that were being answered at once.
+that were being answered at once (in the responder, before the reply is sent).
 
 As a program: fake_openai.py SCRIPT.json prints "PORT <n>" on its first line and serves until
 killed. As a module: FakeServer(script) runs it in a thread (.port, .requests, .set_script).
@@ -70,10 +70,12 @@ class _Handler(BaseHTTPRequestHandler):
         try:
             if responder:
                 entry = responder(body)
-            self._answer(body, entry)
         finally:
+            # Counted down before the reply is sent: a sequential client's next request can
+            # arrive before this thread would get back to it afterwards.
             with self.server.lock:
                 self.server.in_flight -= 1
+        self._answer(body, entry)
 
     def _answer(self, body, entry):
         if self.path != "/v1/chat/completions":
