@@ -121,7 +121,7 @@ struct run_config {
 /// one when it is on) asks the planning assistant once, may use every syntax round, and is
 /// judged once; the nudges are shared by the whole run. A conversation has no such bound (the
 /// person decides how long it lasts).
-constexpr long max_one_shot_calls(const run_config& c) {
+inline long max_one_shot_calls(const run_config& c) {
   const long syntax = c.syntax_checker ? c.syntax_rounds : 0;
   const long semantic = c.semantic_checker ? (c.semantic_rounds > 1 ? c.semantic_rounds : 1) : 0;
   const long asks = semantic > 0 ? semantic : 1;

@@ -33,7 +33,8 @@ inline double attribute(std::string_view doc, std::string_view tag, std::string_
   const auto t = doc.find(tag);
   if (t == std::string_view::npos) return 0;
   const auto close = doc.find('>', t);
-  const std::string key = " " + std::string(name) + "=\"";
+  std::string key = " ";  // appended: g++ 12 warns falsely (-Wrestrict) on `" " + std::string`
+  key.append(name).append("=\"");
   const auto at = doc.find(key, t);
   if (at == std::string_view::npos || at > close) return 0;
   return std::stod(std::string(doc.substr(at + key.size(), 24)));

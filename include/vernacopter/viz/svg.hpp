@@ -93,6 +93,25 @@ inline std::string num(double v) {
   return s;
 }
 
+/// The start of every SVG document of viz/: the declaration, the root element, the shared
+/// style, a white background and the title at (title_x, 26).
+inline void document_start(std::string& out, double width, double height, double title_x,
+                           std::string_view title) {
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  emit(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", num(width), "\" height=\"",
+       num(height), "\" viewBox=\"0 0 ", num(width), " ", num(height),
+       "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n");
+  out +=
+      "<style>.tick{font-size:11px;fill:#333}.axis{font-size:13px;fill:#111}"
+      ".caption{font-size:14px;font-weight:bold;fill:#111}.label{fill:#111;paint-"
+      "order:stroke;stroke:#fff;stroke-width:2.5px;stroke-linejoin:round}"
+      ".title{font-size:17px;font-weight:bold;fill:#111}.legend{font-size:12px;fill:#111}"
+      "</style>\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  emit(out, "<text x=\"", num(title_x), "\" y=\"26\" class=\"title\">", xml_escape(title),
+       "</text>\n");
+}
+
 struct role_style {
   const char* fill;
   const char* stroke;
@@ -319,21 +338,7 @@ inline std::string render_svg(const plan::scenario& s, const std::vector<labelle
   const double height = std::max(plots_bottom + 50, legend_bottom + 10);
 
   std::string out;
-  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  detail::emit(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", detail::num(width),
-               "\" height=\"", detail::num(height), "\" viewBox=\"0 0 ", detail::num(width), " ",
-               detail::num(height),
-               "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n");
-  out +=
-      "<style>.tick{font-size:11px;fill:#333}.axis{font-size:13px;fill:#111}"
-      ".caption{font-size:14px;font-weight:bold;fill:#111}.label{fill:#111;paint-"
-      "order:stroke;stroke:#fff;stroke-width:2.5px;stroke-linejoin:round}"
-      ".title{font-size:17px;font-weight:bold;fill:#111}.legend{font-size:12px;fill:#111}"
-      "</style>\n";
-  out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  const std::string title = opt.title.empty() ? s.title : opt.title;
-  detail::emit(out, "<text x=\"", detail::num(margin_left), "\" y=\"26\" class=\"title\">",
-               detail::xml_escape(title), "</text>\n");
+  detail::document_start(out, width, height, margin_left, opt.title.empty() ? s.title : opt.title);
 
   detail::axes(out, top, "x [m]", "y [m]", "top view (x–y)");
   detail::boxes(out, top, s, opt.object_labels);

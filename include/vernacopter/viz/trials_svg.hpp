@@ -55,18 +55,7 @@ inline std::string render_trials_svg(const plan::scenario& s, const std::vector<
   const double width = std::max(left - gap + 30, margin_left + 720);  // room for the legend
   const double height = margin_top + views.front().height() + 90;
   std::string out;
-  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  emit(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", num(width), "\" height=\"",
-       num(height), "\" viewBox=\"0 0 ", num(width), " ", num(height),
-       "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n");
-  out +=
-      "<style>.tick{font-size:11px;fill:#333}.axis{font-size:13px;fill:#111}"
-      ".caption{font-size:14px;font-weight:bold;fill:#111}.label{fill:#111;paint-"
-      "order:stroke;stroke:#fff;stroke-width:2.5px;stroke-linejoin:round}"
-      ".title{font-size:17px;font-weight:bold;fill:#111}.legend{font-size:12px;fill:#111}"
-      "</style>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  emit(out, "<text x=\"", num(margin_left), "\" y=\"26\" class=\"title\">",
-       detail::xml_escape(title), "</text>\n");
+  detail::document_start(out, width, height, margin_left, title);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const detail::view& w = views[i];
     detail::axes(out, w, "x [m]", "y [m]", ps[i].title);
@@ -140,16 +129,7 @@ inline std::string render_bar_chart(const std::vector<bar_group>& groups,
   const double height = top + plot_h + 80;
   auto y_of = [&](double v) { return top + plot_h * (1 - std::clamp(v, 0.0, 1.0)); };
   std::string out;
-  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  emit(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", num(width), "\" height=\"",
-       num(height), "\" viewBox=\"0 0 ", num(width), " ", num(height),
-       "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n");
-  out +=
-      "<style>.tick{font-size:11px;fill:#333}.title{font-size:17px;font-weight:bold;fill:#111}"
-      ".legend{font-size:12px;fill:#111}.group{font-size:12px;fill:#111}</style>\n"
-      "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  emit(out, "<text x=\"", num(left), "\" y=\"26\" class=\"title\">", detail::xml_escape(title),
-       "</text>\n");
+  detail::document_start(out, width, height, left, title);
   for (int p = 0; p <= 100; p += 20) {
     const double y = y_of(p / 100.0);
     emit(out, "<line x1=\"", num(left), "\" y1=\"", num(y), "\" x2=\"", num(left + plot_w),
@@ -185,7 +165,7 @@ inline std::string render_bar_chart(const std::vector<bar_group>& groups,
       std::size_t e = g.label.find('\n', b);
       if (e == std::string::npos) e = g.label.size();
       emit(out, "<text x=\"", num((gx + x) / 2), "\" y=\"", num(ty),
-           "\" text-anchor=\"middle\" class=\"group\">",
+           "\" text-anchor=\"middle\" class=\"legend\">",
            detail::xml_escape(std::string_view(g.label).substr(b, e - b)), "</text>\n");
       ty += 15;
       b = e + 1;
