@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The paper's own figures (van de Laar et al., VernaCopter, the table of its Section V), as
+/// The paper's own figures (van de Laar et al., VernaCopter, its table of results), as
 /// data beside which `vernacopter eval` prints ours for the two paper scenes: 50 one-shot
 /// trials per scene and planner; the conventional planner (the model writes the waypoints)
 /// had 45 usable reach-avoid trials.
