@@ -63,6 +63,8 @@ inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan:
   out["gap"] = num(st.gap);
   out["first_plan_seconds"] = num(st.first_plan_seconds);
   out["solve_seconds"] = st.seconds;
+  out["last_improvement_seconds"] = num(st.last_improvement_seconds);
+  out["stopped_stale"] = st.stopped_stale;
   out["polished"] = st.polished;
   out["effort"] = num(r.effort);
   out["quadratic_cost"] = num(r.quadratic_cost);

@@ -69,8 +69,9 @@ options:
 
 JSON fields: status (satisfied, infeasible, limit, invalid_spec, unverified, error), message,
 formula, horizon, robustness, goal_reaching, collision_free, task_problems, binaries, rows,
-columns, nodes, gap, first_plan_seconds, solve_seconds, polished, effort, quadratic_cost,
-path_analysis, waypoints ([t, x, y, z] per sample), velocities ([vx, vy, vz]), diagnosis
+columns, nodes, gap, first_plan_seconds, solve_seconds, last_improvement_seconds,
+stopped_stale (the search ended before the limit: the plan had stopped improving), polished,
+effort, quadratic_cost, path_analysis, waypoints ([t, x, y, z] per sample), velocities ([vx, vy, vz]), diagnosis
 (for infeasible: conjuncts, conflict, culprits, window_fixes, text).
 
 exit status: 0 a verified plan; 1 no plan (invalid specification, infeasible, time limit, or a

@@ -155,6 +155,7 @@ inline void improve_near(const lazy_context& c, const lazy_split& split, lazy_ou
       if (!better) break;
       out.best_states = st;
       out.best_cost = rr.objective;
+      c.stats.last_improvement_seconds = c.elapsed();
     }
   }
 }
@@ -177,6 +178,7 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
     out.best_states = st;
     out.best_cost = cost;
     if (!std::isfinite(c.stats.first_plan_seconds)) c.stats.first_plan_seconds = c.elapsed();
+    c.stats.last_improvement_seconds = c.elapsed();
   };
   if (incumbent) {
     out.best_states = incumbent->best_states;

@@ -50,10 +50,12 @@
 #include "diagnose.hpp"
 #include "lazy.hpp"
 #include "lazy_search.hpp"
+#include "legs.hpp"
 #include "path.hpp"
 #include "problem.hpp"
 #include "result.hpp"
 #include "scenario.hpp"
+#include "until_deadlines.hpp"
 
 namespace vernacopter::plan {
 
@@ -140,19 +142,70 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   lazy_split split;
   if (lazy) split = split_lazy(spec);
-  const lazy_context ctx{s,    o, mo, [&] { return w.remaining(); }, [&] { return w.elapsed(); },
-                         stats};
+  // Once there is a plan, the time left ends where the plan has stopped improving
+  // (options::stop_when_stale): 1.5 times the time of the last improvement, and at least
+  // stale_seconds after it.
+  auto remaining = [&] {
+    const double left = w.remaining();
+    const double last = stats.last_improvement_seconds;
+    if (!o.stop_when_stale || !std::isfinite(last)) return left;
+    const double stale = std::max(1.5 * last, last + o.stale_seconds) - w.elapsed();
+    if (stale < left) stats.stopped_stale = stale <= 0;
+    return std::clamp(stale, 0.0, left);
+  };
+  const lazy_context ctx{s, o, mo, remaining, [&] { return w.elapsed(); }, stats};
   std::optional<lazy_outcome> first;
-  if (lazy)
-    if (auto strong = strengthen_untils(spec)) {
-      // The untils' left sides held up to the window's end: a stronger spec with lazy
-      // avoidance, whose plan is a first plan of this one (lazy.hpp).
-      if (o.verbosity > 0) ctx.log() << "first plan with the untils strengthened\n";
-      first = lazy_search(ctx, split_lazy(*strong), nullptr, true);
-      first->lower = -milp::inf;  // a bound of the stronger spec, not of this one
-      first->terminal.reset();    // and its infeasibility proves nothing
-      if (first->best_states.cols() == 0) first.reset();
+  // A plan of a stronger spec with lazy avoidance is a first plan of this one, found within
+  // `share` of the time left: its bound and its infeasibility prove nothing here.
+  auto strong_first = [&](const stl::formula& strong, double share, const char* what) {
+    if (o.verbosity > 0) ctx.log() << "first plan with the untils " << what << "\n";
+    const double until = w.elapsed() + share * w.remaining();
+    const lazy_context sc{s,
+                          o,
+                          mo,
+                          [&w, until] { return std::max(0.0, until - w.elapsed()); },
+                          [&] { return w.elapsed(); },
+                          stats};
+    lazy_outcome out = lazy_search(sc, split_lazy(strong), nullptr, true);
+    out.lower = -milp::inf;
+    out.terminal.reset();
+    if (out.best_states.cols() > 0) first = std::move(out);
+  };
+  if (lazy) {
+    // Goals and guards only (untils given deadlines first): legs (legs.hpp).
+    const std::optional<stl::formula> deadlines = until_deadlines(s, spec);
+    const double until = w.elapsed() + 0.5 * w.remaining();
+    const lazy_context lc{s,
+                          o,
+                          mo,
+                          [&w, until] { return std::max(0.0, until - w.elapsed()); },
+                          [&] { return w.elapsed(); },
+                          stats};
+    std::vector<std::pair<stl::formula, stl::formula>> untils;
+    for (const auto& f : conjuncts_of(stl::to_nnf(spec)))
+      if (const auto* u =
+              std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&f.node().value))
+        untils.emplace_back(u->left, u->right);
+    if (auto legs = legs_first_plan(lc, deadlines ? *deadlines : spec, untils)) {
+      if (o.verbosity > 0) ctx.log() << "first plan from legs, " << w.elapsed() << " s\n";
+      first = std::move(legs);
+      stats.first_plan_seconds = stats.last_improvement_seconds = w.elapsed();
     }
+  }
+  if (lazy && !first) {
+    // Untils with deadlines from the grid's reach times (until_deadlines.hpp), wider ones if
+    // those leave no plan, then the left sides over the whole window (lazy.hpp).
+    std::optional<stl::formula> tried;
+    for (const auto& [slack, share] : {std::pair{1.3, 0.6}, std::pair{2.0, 0.5}}) {
+      if (first) break;
+      auto strong = until_deadlines(s, spec, slack);
+      if (!strong || (tried && *strong == *tried)) continue;
+      strong_first(*strong, share, "given deadlines");
+      tried = strong;
+    }
+    if (!first)
+      if (auto strong = strengthen_untils(spec)) strong_first(*strong, 0.5, "strengthened");
+  }
   if (!split.lazy.empty() && !(first && o.first_plan_only)) {
     lazy_outcome out = lazy_search(ctx, split, first ? &*first : nullptr, o.first_plan_only);
     if (out.terminal) {

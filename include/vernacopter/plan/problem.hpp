@@ -52,6 +52,11 @@ struct options {
   double relative_gap = 1e-2;
   /// Stop at the first feasible plan (then polish it).
   bool first_plan_only = false;
+  /// Stop improving once the plan has stopped improving: no better plan in the last third of
+  /// the elapsed time, and none for `stale_seconds` (the time limit then bounds the worst case
+  /// only). Applies to the lazy search's rounds (planner.hpp); a full-model solve runs on.
+  bool stop_when_stale = true;
+  double stale_seconds = 1.0;
   /// The MILP asks ρ(φ, 0) ≥ margin; see the file comment. Metres, like the robustness.
   double margin = 1e-4;
   /// The margin of the conjuncts that become column bounds (see the file comment); negative:

@@ -54,6 +54,9 @@ struct solver_stats {
   milp::status milp_status = milp::status::error;
   double milp_seconds = 0;
   double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();
+  /// When the last better plan was found (the first plan, if none improved on it).
+  double last_improvement_seconds = std::numeric_limits<double>::quiet_NaN();
+  bool stopped_stale = false;  ///< the search stopped early: its plan had stopped improving
   double gap = std::numeric_limits<double>::infinity();  ///< of the L1 objective
   double milp_objective = std::numeric_limits<double>::quiet_NaN();
   double milp_bound = std::numeric_limits<double>::quiet_NaN();

@@ -1,0 +1,251 @@
+#!/usr/bin/env python3
+"""The spec-family benchmark of issue 13 (benchmarks/specs/members.tsv, made by make_specs.py).
+
+For every member: `vernacopter solve --first-plan` (first verified plan: its time, wall and
+CPU seconds of the process), the default run (`--no-polish`, so that its cost is the MILP's L1
+effort, comparable to the other solvers' objective; when it returns and why), and HiGHS
+(native binary if given, else the npm WebAssembly build) and cbc on the very model the planner
+builds (`--export-mps`), each with the same time limit. Writes one JSON line per member to
+--out and prints the tables of benchmarks/README.md (--table-only FILE [FILE2] prints them
+from saved results, FILE2 being the baseline to compare with).
+
+usage: benchmarks/run_specs.py [--vernacopter BIN] [--time-limit S] [--highs BIN] [--no-others]
+                               [--filter SUBSTRING] [--out FILE]
+       benchmarks/run_specs.py --table-only AFTER.jsonl [BEFORE.jsonl]
+"""
+import argparse
+import json
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+here = pathlib.Path(__file__).resolve().parent
+root = here.parent
+
+
+def run(cmd, timeout):
+    """(stdout, wall seconds, CPU seconds of the child) of cmd."""
+    t0 = time.monotonic()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        out, _ = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        out, _ = p.communicate()
+    wall = time.monotonic() - t0
+    # The child's rusage, read by wait4 before communicate() reaped it is not available, so
+    # use the difference of RUSAGE_CHILDREN (runs are sequential).
+    return out, wall
+
+
+def children_cpu():
+    r = os.times()
+    return r.children_user + r.children_system
+
+
+def ours(binary, scene, spec, limit, extra):
+    scen = str(here / "specs" / scene) if scene.endswith(".json") else scene
+    c0 = children_cpu()
+    out, wall = run([binary, "solve", "--scenario", scen, "--json", "--quiet",
+                     "--time-limit", str(limit)] + extra + [spec], limit * 3 + 60)
+    cpu = children_cpu() - c0
+    try:
+        d = json.loads(out[out.index("{"):])
+    except ValueError:
+        d = {"status": "crash", "message": out[-300:]}
+    diag = d.get("diagnosis") or {}
+    return {"status": d.get("status"), "first": d.get("first_plan_seconds"),
+            "seconds": d.get("solve_seconds"), "wall": wall, "cpu": cpu,
+            "effort": d.get("effort"), "robustness": d.get("robustness"),
+            "binaries": d.get("binaries"), "gap": d.get("gap"),
+            "culprits": diag.get("culprits"), "message": (d.get("message") or "")[:300]}
+
+
+def highs_native(binary, mps, limit):
+    with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as f:
+        f.write("threads = 1\nmip_rel_gap = 1e-4\n")
+        opts = f.name
+    out, wall = run([binary, "--model_file", mps, "--time_limit", str(limit),
+                     "--options_file", opts], limit + 60)
+    os.unlink(opts)
+    first = None
+    for line in out.splitlines():
+        f = line.split()
+        if f and re.fullmatch(r"[A-Za-z]", f[0]):
+            f = f[1:]
+        if len(f) < 12 or not f[3].endswith("%") or not f[-1].endswith("s"):
+            continue
+        try:
+            best, t = float(f[5]), float(f[-1][:-1])
+        except ValueError:
+            continue
+        if best == best and abs(best) != float("inf"):
+            first = t
+            break
+    m = re.search(r"Model status\s*:\s*(.+)", out)
+    status = m.group(1).strip() if m else "?"
+    m = re.search(r"Primal bound\s+(\S+)", out)
+    obj = float(m.group(1)) if m and m.group(1) not in ("inf", "-inf") else None
+    return {"status": status, "first": first, "objective": obj, "wall": wall}
+
+
+def highs_npm(lp, limit):
+    out, wall = run(["node", str(here / "milp" / "highs_run.js"), lp, str(limit)], limit + 60)
+    try:
+        d = json.loads(out.strip().splitlines()[-1])
+    except (ValueError, IndexError):
+        return {"status": "error", "first": None, "objective": None, "wall": wall}
+    return {"status": d.get("status"), "first": d.get("first_incumbent_seconds"),
+            "objective": d.get("objective"), "wall": wall}
+
+
+def cbc(mps, limit):
+    out, wall = run(["cbc", mps, "sec", str(limit), "solve"], limit + 60)
+    m = re.search(r"Result - ([A-Za-z ]+)", out)
+    status = m.group(1).strip() if m else "?"
+    m = re.search(r"(?:Objective value:|best objective)\s+([-0-9.e+]+)", out)
+    obj = float(m.group(1)) if m and "No feasible solution" not in out else None
+    if obj is not None and abs(obj) >= 1e49:
+        obj = None
+    m = re.search(r"Cbc00(?:12|04)I Integer solution of \S+ found .*?\(([0-9.]+) seconds\)", out)
+    first = float(m.group(1)) if m else None
+    return {"status": status, "first": first, "objective": obj, "wall": wall}
+
+
+def members(filt):
+    for line in (here / "specs" / "members.tsv").read_text().splitlines():
+        if line.startswith("#") or not line.strip():
+            continue
+        mid, scene, family, expect, spec = line.split("\t")
+        if filt and filt not in mid:
+            continue
+        yield {"id": mid, "scene": scene, "family": family, "expect": expect, "spec": spec}
+
+
+def verdict(r):
+    """feasible / infeasible / unknown, from every solver of the run."""
+    found = [r["first_plan"]["status"] == "satisfied", r.get("final", {}).get("status") == "satisfied"]
+    for s in ("highs", "cbc"):
+        o = r.get(s) or {}
+        found.append(o.get("objective") is not None and "nfeas" not in str(o.get("status")))
+    if any(found):
+        return "feasible"
+    proofs = [r["first_plan"]["status"] == "infeasible"]
+    for s in ("highs", "cbc"):
+        proofs.append("nfeasible" in str((r.get(s) or {}).get("status")))
+    if any(proofs):
+        return "infeasible"
+    if r["first_plan"]["status"] == "invalid_spec":
+        return "invalid"
+    return "unknown"
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def family_group(f):
+    for p in ("order", "dwell", "hover", "choice", "any_order", "door", "nested", "corpus",
+              "translate", "altitude"):
+        if f.startswith(p):
+            return {"hover": "dwell", "any_order": "choice"}.get(p, p)
+    return "infeasible" if f in ("deadline_short", "goal_in_obstacle") else f
+
+
+def tables(rows, before=None):
+    bmap = {r["id"]: r for r in (before or [])}
+    print("| member | verdict | ours first plan [s] (CPU) | ours status | default run: L1, returns at [s] "
+          "| HiGHS first [s], L1 | cbc first [s], L1 |" + (" before: first [s] (CPU), status |" if before else ""))
+    print("|---|---|---|---|---|---|---|" + ("---|" if before else ""))
+    for r in rows:
+        fp, fi = r["first_plan"], r.get("final") or {}
+        h, c = r.get("highs") or {}, r.get("cbc") or {}
+        line = (f"| {r['id']} | {r['verdict']} | {fmt(fp['first'])} ({fmt(fp['cpu'])}) | "
+                f"{fp['status']} | {fmt(fi.get('effort'), 5)}, {fmt(fi.get('seconds'))} | "
+                f"{fmt(h.get('first'))}, {fmt(h.get('objective'), 5)} | "
+                f"{fmt(c.get('first'))}, {fmt(c.get('objective'), 5)} |")
+        if before:
+            b = bmap.get(r["id"])
+            line += (f" {fmt(b['first_plan']['first'])} ({fmt(b['first_plan']['cpu'])}), "
+                     f"{b['first_plan']['status']} |" if b else " - |")
+        print(line)
+    print()
+    print("| family | members | feasible | first plan < 2 s | < 10 s | worst [s] | median [s] |"
+          " infeasible: proven / diagnosed | default run returns before the limit |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    groups = {}
+    for r in rows:
+        groups.setdefault(family_group(r["family"]), []).append(r)
+    groups["all"] = rows
+    for g, rs in groups.items():
+        feas = [r for r in rs if r["verdict"] == "feasible"]
+        times = sorted((r["first_plan"]["first"] if r["first_plan"]["status"] == "satisfied"
+                        and r["first_plan"]["first"] is not None else float("inf")) for r in feas)
+        inf_ = [r for r in rs if r["verdict"] == "infeasible"]
+        proven = sum(r["first_plan"]["status"] == "infeasible" for r in inf_)
+        diagnosed = sum(bool(r["first_plan"].get("culprits")) for r in inf_)
+        early = [r for r in feas if (r.get("final") or {}).get("seconds") is not None]
+        n_early = sum(r["final"]["seconds"] < 0.9 * r["limit"] for r in early)
+        print(f"| {g} | {len(rs)} | {len(feas)} | {sum(t < 2 for t in times)} | "
+              f"{sum(t < 10 for t in times)} | {fmt(times[-1]) if times else '-'} | "
+              f"{fmt(times[len(times) // 2]) if times else '-'} | {proven} / {diagnosed} of {len(inf_)} | "
+              f"{n_early} of {len(early)} |")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--vernacopter", default=str(root / "build/release/tools/vernacopter"))
+    ap.add_argument("--time-limit", type=float, default=10)
+    ap.add_argument("--highs", default="/work/highs-src/build/bin/highs")
+    ap.add_argument("--no-others", action="store_true", help="only the bundled solver")
+    ap.add_argument("--no-final", action="store_true", help="no default (improving) run")
+    ap.add_argument("--filter", default="")
+    ap.add_argument("--out", default="specs_results.jsonl")
+    ap.add_argument("--table-only", nargs="+")
+    a = ap.parse_args()
+    if a.table_only:
+        load = lambda p: [json.loads(l) for l in open(p)]
+        tables(load(a.table_only[0]), load(a.table_only[1]) if len(a.table_only) > 1 else None)
+        return
+    native = os.path.exists(a.highs)
+    work = tempfile.mkdtemp()
+    rows = []
+    with open(a.out, "w") as out:
+        for m in members(a.filter):
+            mps = os.path.join(work, "m.mps")
+            lp = os.path.join(work, "m.lp")
+            r = dict(m, limit=a.time_limit)
+            r["first_plan"] = ours(a.vernacopter, m["scene"], m["spec"], a.time_limit,
+                                   ["--first-plan", "--export-mps", mps, "--export-lp", lp])
+            if not a.no_final and r["first_plan"]["status"] not in ("invalid_spec", "crash"):
+                r["final"] = ours(a.vernacopter, m["scene"], m["spec"], a.time_limit, ["--no-polish"])
+            if not a.no_others and os.path.exists(mps):
+                r["highs"] = highs_native(a.highs, mps, a.time_limit) if native else highs_npm(lp, a.time_limit)
+                r["highs"]["build"] = "native" if native else "npm"
+                if shutil.which("cbc"):
+                    r["cbc"] = cbc(mps, a.time_limit)
+            r["verdict"] = verdict(r)
+            rows.append(r)
+            out.write(json.dumps(r) + "\n")
+            out.flush()
+            fp = r["first_plan"]
+            print(f"{m['id']}: {fp['status']} first {fmt(fp['first'])} s cpu {fmt(fp['cpu'])} "
+                  f"verdict {r['verdict']}", file=sys.stderr)
+            for f in (mps, lp):
+                if os.path.exists(f):
+                    os.unlink(f)
+    shutil.rmtree(work, ignore_errors=True)
+    tables(rows)
+
+
+if __name__ == "__main__":
+    main()
