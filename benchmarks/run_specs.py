@@ -10,7 +10,7 @@ builds (`--export-mps`), each with the same time limit. Writes one JSON line per
 from saved results, FILE2 being the baseline to compare with).
 
 usage: benchmarks/run_specs.py [--vernacopter BIN] [--time-limit S] [--highs BIN] [--no-others]
-                               [--filter SUBSTRING] [--out FILE]
+                               [--filter SUBSTRING] [--exclude SUBSTRING] [--out FILE]
        benchmarks/run_specs.py --table-only AFTER.jsonl [BEFORE.jsonl]
 """
 import argparse
@@ -209,6 +209,7 @@ def main():
     ap.add_argument("--no-others", action="store_true", help="only the bundled solver")
     ap.add_argument("--no-final", action="store_true", help="no default (improving) run")
     ap.add_argument("--filter", default="")
+    ap.add_argument("--exclude", default=None, help="skip members whose id contains this")
     ap.add_argument("--out", default="specs_results.jsonl")
     ap.add_argument("--table-only", nargs="+")
     a = ap.parse_args()
@@ -221,6 +222,8 @@ def main():
     rows = []
     with open(a.out, "w") as out:
         for m in members(a.filter):
+            if a.exclude and a.exclude in m["id"]:
+                continue
             mps = os.path.join(work, "m.mps")
             lp = os.path.join(work, "m.lp")
             r = dict(m, limit=a.time_limit)

@@ -2,25 +2,29 @@
 /// \file
 /// A first plan from legs: a spec that is a conjunction of goals `F[a,b] ψ` and guards
 /// `G[c,d] φ` (ψ, φ temporal-free: what until_deadlines.hpp makes of "X, then Y, then Z") is
-/// planned one goal at a time. Goals in order of their windows' ends; each leg starts where
-/// the last one met its goal (position, velocity, step t0) and must reach the next goal by
-/// a deadline from the grid's reach time (until_deadlines.hpp's reach_grid: 1.3 times it
-/// plus two steps, clipped to the goal's window), keeping the guards that overlap it, shifted
-/// by t0; a last leg keeps the guards to the end. Each leg is a small reach-avoid problem for
-/// the lazy search (lazy_search.hpp), fast where the whole model, with a choice of witness
-/// for every goal, is not.
+/// planned one goal at a time, in order of the goals' windows' ends. The way to a goal is the
+/// grid's (until_deadlines.hpp's reach_grid: a shortest way through the cells the guards that
+/// hold until the goal's deadline allow); every ten or so steps of it a small box around a
+/// cell is a waypoint, reached at the earliest step from the grid's time on that works (a
+/// column bound: no choice), then the goal likewise, or anywhere in its window. Each leg
+/// starts where the last one ended (position, velocity, step t0), keeps the guards that
+/// overlap it, shifted by t0, and looks one step past its end (that sample follows from the
+/// velocity there); a last leg keeps the guards to the end. Each leg is a small reach-avoid
+/// problem for the lazy search (lazy_search.hpp), fast where the whole model, with a choice
+/// of witness for every goal and of side for every box at every step, is not.
 ///
-/// The legs' paths joined are a path of the double integrator from the scenario's start
-/// (each leg starts in the state the previous one ended in) that meets every goal at its
-/// witness and every guard at every sample and segment, so it is a plan of the spec; the
-/// planner completes it to a point of the full model as it does with the lazy search's plans,
-/// and the MILP then improves it. A leg without a plan ends the attempt (nullopt): it proves
-/// nothing, the legs' order and deadlines being choices.
+/// The legs' paths joined are a path of the double integrator from the scenario's start that
+/// meets every goal at its witness and every guard at every sample and segment, so it is a
+/// plan of the spec; the planner completes it to a point of the full model as it does with
+/// the lazy search's plans, and the MILP then improves it. A leg without a plan ends the
+/// attempt (nullopt): that proves nothing, the order, the way and the times being choices.
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "../stl/builders.hpp"
@@ -163,25 +167,10 @@ inline std::optional<lazy_outcome> legs_first_plan(
     if (best < 0) return std::nullopt;
     // Waypoints: every stride-th cell of the way back from the goal (a detour round a wall
     // becomes short, nearly straight legs, each a round or two of the lazy search).
-    std::vector<int> way;
-    for (int cell = best; d[static_cast<std::size_t>(cell)] > 0;) {
-      const int i = cell % grid.nx, j = (cell / grid.nx) % grid.ny, k = cell / (grid.nx * grid.ny);
-      int prev = -1;
-      for (int dk = -1; dk <= 1 && prev < 0; ++dk)
-        for (int dj = -1; dj <= 1 && prev < 0; ++dj)
-          for (int di = -1; di <= 1 && prev < 0; ++di) {
-            const int a = i + di, b = j + dj, e = k + dk;
-            if (a < 0 || b < 0 || e < 0 || a >= grid.nx || b >= grid.ny || e >= grid.nz) continue;
-            const int n = grid.index(a, b, e);
-            if (d[static_cast<std::size_t>(n)] == d[static_cast<std::size_t>(cell)] - 1) prev = n;
-          }
-      cell = prev;
-      way.push_back(cell);
-    }
-    std::reverse(way.begin(), way.end());  // from the start's cell on
+    const std::vector<int> way = grid.way_back(d, best);
     int done = 0;
     for (int w = stride; w + stride / 2 < static_cast<int>(way.size()); w += stride) {
-      const auto p = grid.centre(way[static_cast<std::size_t>(w)]);
+      const auto p = grid.centre(way[static_cast<std::size_t>(w) - 1]);  // d = w
       const double r = grid.h;
       const stl::formula near =
           stl::inside(stl::box{p(0) - r, p(0) + r, p(1) - r, p(1) + r, p(2) - r, p(2) + r}, 0.0);

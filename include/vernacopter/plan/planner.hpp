@@ -15,10 +15,15 @@
 ///     violates nothing; that path is then completed to a point of the full model. With segment
 ///     safety the rounds first check samples only and repair the segments of their path
 ///     afterwards. An infeasible round proves infeasibility; an optimal round that violates
-///     nothing is the full optimum. A top-level `φ U[a,b] ψ` gets its first plan from the
-///     stronger `G[0,b] φ ∧ F[a,b] ψ` (lazy when φ is an avoidance); the rounds of the spec
-///     itself then improve it. Without lazy conjuncts (or if completion fails) the full model
-///     is solved, from the first plan if there is one;
+///     nothing is the full optimum. The first plan comes, where it can, from a stronger spec:
+///     each top-level `φ U[a,b] ψ` becomes `G[0,d] φ ∧ F[a,d] ψ` with d from the grid's reach
+///     times (until_deadlines.hpp), and a spec of goals and guards only is planned in legs,
+///     goal after goal (legs.hpp), within half the time; else the stronger spec's own lazy
+///     rounds (wider deadlines if those fail, then d = b), within shares of the time left.
+///     The rounds of the spec itself then improve that plan, until it stops improving (no
+///     better plan in the last third of the elapsed time, nor for options::stale_seconds:
+///     options::stop_when_stale) or the time is up. Without lazy conjuncts (or if completion
+///     fails) the full model is solved, from the first plan if there is one;
 ///  3. polish: the binaries fixed at their values (lo = hi), the objective replaced by
 ///     Σ_k ‖a_k‖² (the paper's cost), solved by the QP (milp::solve_qp) — every constraint is
 ///     kept, so the plan's logic does not change, only its smoothness; if the polish fails or

@@ -28,7 +28,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -108,6 +107,36 @@ struct reach_grid {
     return out;
   }
 
+  /// Calls f(neighbour) for each of the up to 26 cells around cell c.
+  template <class F>
+  void around(int c, F&& f) const {
+    const int i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj, e = k + dk;
+          if ((di || dj || dk) && a >= 0 && b >= 0 && e >= 0 && a < nx && b < ny && e < nz)
+            f(index(a, b, e));
+        }
+  }
+
+  /// A shortest way to `cell` in the distances `d` of distances(): the cells from one after
+  /// the source to `cell`, in order.
+  std::vector<int> way_back(const std::vector<int>& d, int cell) const {
+    std::vector<int> way;
+    while (d[static_cast<std::size_t>(cell)] > 0) {
+      way.push_back(cell);
+      int prev = -1;
+      around(cell, [&](int n) {
+        if (prev < 0 && d[static_cast<std::size_t>(n)] == d[static_cast<std::size_t>(cell)] - 1)
+          prev = n;
+      });
+      cell = prev;
+    }
+    std::reverse(way.begin(), way.end());
+    return way;
+  }
+
   /// Cell steps from `sources` to every cell through cells with `free` set (sources are
   /// entered whatever `free` says); −1 where none.
   std::vector<int> distances(const std::vector<int>& sources, const std::vector<char>& free) const {
@@ -121,17 +150,11 @@ struct reach_grid {
     while (!q.empty()) {
       const int c = q.front();
       q.pop_front();
-      const int i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
-      for (int dk = -1; dk <= 1; ++dk)
-        for (int dj = -1; dj <= 1; ++dj)
-          for (int di = -1; di <= 1; ++di) {
-            const int a = i + di, b = j + dj, e = k + dk;
-            if (a < 0 || b < 0 || e < 0 || a >= nx || b >= ny || e >= nz) continue;
-            const int n = index(a, b, e);
-            if (d[static_cast<std::size_t>(n)] >= 0 || !free[static_cast<std::size_t>(n)]) continue;
-            d[static_cast<std::size_t>(n)] = d[static_cast<std::size_t>(c)] + 1;
-            q.push_back(n);
-          }
+      around(c, [&](int n) {
+        if (d[static_cast<std::size_t>(n)] >= 0 || !free[static_cast<std::size_t>(n)]) return;
+        d[static_cast<std::size_t>(n)] = d[static_cast<std::size_t>(c)] + 1;
+        q.push_back(n);
+      });
     }
     return d;
   }

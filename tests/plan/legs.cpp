@@ -1,0 +1,172 @@
+#include <vernacopter/plan/legs.hpp>
+#include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/stl/parse.hpp>
+
+#include <boost/test/unit_test.hpp>
+#include <string>
+
+#include "../encode/cbc.hpp"
+
+namespace plan_legs_test {
+
+namespace vp = vernacopter::plan;
+namespace stl = vernacopter::stl;
+
+namespace {
+
+// A hall of our own, small enough for quick tests: a wall across it with a door at its north
+// end, a key and goal a on the start's side, goals b and c beyond the wall.
+const char* hall_json = R"({
+  "name": "hall", "start": [0.5, 0.5, 1.0], "horizon_s": 20.0, "dt": 0.5,
+  "max_speed": 1.0, "max_acceleration": 4.0, "workspace": [0, 10, 0, 6, 0, 3],
+  "objects": [
+    {"name": "key",  "role": "key",      "box": [1.0, 2.0, 2.5, 3.5, 0.5, 1.5]},
+    {"name": "a",    "role": "goal",     "box": [2.0, 3.0, 4.5, 5.5, 0.5, 1.5]},
+    {"name": "b",    "role": "goal",     "box": [6.0, 7.0, 4.5, 5.5, 0.5, 1.5]},
+    {"name": "c",    "role": "goal",     "box": [8.0, 9.0, 0.5, 1.5, 0.5, 1.5]},
+    {"name": "door", "role": "door",     "box": [4.0, 4.5, 3.5, 6.0, 0.0, 3.0]},
+    {"name": "wall", "role": "obstacle", "box": [4.0, 4.5, 0.0, 3.5, 0.0, 3.0]},
+    {"name": "pole", "role": "obstacle", "box": [7.0, 7.5, 2.5, 3.0, 0.0, 3.0]}
+  ]})";
+
+const vp::scenario& hall() {
+  static const vp::scenario s = vp::parse_scenario(hall_json);
+  return s;
+}
+
+const std::string avoid = " & G[0s,20s] outside(wall) & G[0s,20s] outside(pole)";
+
+stl::formula spec(const std::string& text) {
+  return stl::parse(text + avoid, hall().scene(), {.seconds = false, .dt = hall().dt});
+}
+
+vp::options first_plan() {
+  vp::options o;
+  o.first_plan_only = true;
+  o.time_limit = 60;
+  return o;
+}
+
+/// A plan, judged by the robustness evaluator on its states, not by the planner's word.
+void satisfied(const std::string& text) {
+  const auto f = spec(text);
+  const auto r = vp::solve(hall(), f, first_plan());
+  BOOST_TEST_INFO(text << ": " << r.message);
+  BOOST_REQUIRE(r.status == vp::status::satisfied);
+  BOOST_TEST(stl::robustness(f, r.states) >= 0.0);
+  // Segment safety: consecutive samples share a side of every avoided box.
+  auto split = vp::split_lazy(f);
+  BOOST_TEST(vp::enforce_violations(split, r.states, 0.0, true, 0) == 0);
+}
+
+/// No plan, with the culprit named; cbc on the very model agrees there is none.
+void infeasible(const std::string& text, const std::string& culprit) {
+  const auto f = spec(text);
+  vp::options o = first_plan();
+  o.diagnosis_time_limit = 30;
+  const auto r = vp::solve(hall(), f, o);
+  BOOST_TEST_INFO(text << ": " << r.message);
+  BOOST_REQUIRE(r.status == vp::status::infeasible);
+  BOOST_REQUIRE(r.diagnosis.has_value());
+  BOOST_TEST(r.diagnosis->text.find(culprit) != std::string::npos);
+  namespace oracle = vernacopter::encode::testing;
+  if (oracle::have_cbc()) {
+    vp::options o0 = o;
+    o0.margin = o0.bound_margin = 0;
+    BOOST_TEST(oracle::run_cbc(vp::build_problem(hall(), f, o0).model).infeasible);
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(legs)
+
+BOOST_AUTO_TEST_CASE(ordered_visits_as_untils) {
+  // "a, then b, then c", each "not the next before the previous" over the whole horizon.
+  satisfied(
+      "(!inside(b) U[0s,20s] inside(a)) & (!inside(c) U[0s,20s] inside(b)) & F[0s,20s] inside(a)"
+      " & F[0s,20s] inside(b) & F[0s,20s] inside(c)");
+}
+
+BOOST_AUTO_TEST_CASE(ordered_visits_with_deadlines) {
+  satisfied("(!inside(b) U[0s,8s] inside(a)) & F[0s,8s] inside(a) & F[0s,16s] inside(b)");
+}
+
+BOOST_AUTO_TEST_CASE(key_before_door_and_goal) {
+  // The headline shape of issue 13: the door and the goal both kept until the key.
+  satisfied(
+      "(!inside(door) U[0s,20s] inside(key)) & (!inside(b) U[0s,20s] inside(key)) & "
+      "F[0s,20s] inside(key) & F[0s,20s] inside(b)");
+}
+
+BOOST_AUTO_TEST_CASE(dwell_and_hover_at_the_end) {
+  satisfied("F[0s,15s] G[0s,3s] inside(a)");
+  satisfied("G[20s,20s] inside(c)");
+  satisfied("G[17s,20s] inside(b)");
+}
+
+BOOST_AUTO_TEST_CASE(choices) {
+  satisfied("(F[0s,20s] inside(a) | F[0s,20s] inside(c)) & F[0s,20s] inside(b)");
+  satisfied("F[0s,20s] inside(c) & F[0s,20s] inside(a)");  // any order
+}
+
+BOOST_AUTO_TEST_CASE(altitude_band_and_position_limit) {
+  satisfied(
+      "G[0s,3s] z <= 1.2 & G[0s,20s] (z >= 0.3 & z <= 2) & G[0s,5s] x <= 2 & "
+      "F[0s,20s] inside(b)");
+}
+
+BOOST_AUTO_TEST_CASE(nested_eventually) {
+  satisfied("F[0s,10s] (inside(a) & F[0s,8s] inside(b))");
+}
+
+BOOST_AUTO_TEST_CASE(deadline_too_short) {
+  infeasible("F[0s,1s] inside(c)", "F[0,2]");
+}
+
+BOOST_AUTO_TEST_CASE(goal_inside_an_obstacle) {
+  infeasible("F[0s,20s] inside(wall)", "inside(wall)");
+}
+
+BOOST_AUTO_TEST_CASE(legs_plan_meets_every_goal_and_guard) {
+  // legs_first_plan on its own: a path of the dynamics from the start that satisfies the
+  // goals-and-guards spec (the evaluator's verdict), each goal in its window.
+  const auto f = spec("F[0s,10s] inside(a) & F[0s,20s] inside(c) & G[0s,20s] z >= 0.3");
+  const vp::options o = first_plan();
+  vp::solver_stats stats;
+  vernacopter::milp::options mo;
+  const vp::detail::lazy_context c{hall(), o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
+  const auto out = vp::detail::legs_first_plan(c, f);
+  BOOST_REQUIRE(out.has_value());
+  BOOST_REQUIRE(out->best_states.cols() == hall().steps() + 1);
+  BOOST_TEST(stl::robustness(f, out->best_states) >= 0.0);
+  BOOST_TEST(out->best_states(0, 0) == 0.5);
+  for (int k = 0; k < hall().steps(); ++k)  // p+ = p + dt v, |v| <= v_max
+    for (int i = 0; i < 3; ++i) {
+      BOOST_TEST(std::abs(out->best_states(i, k + 1) - out->best_states(i, k) -
+                          hall().dt * out->best_states(3 + i, k)) <= 1e-6);
+      BOOST_TEST(std::abs(out->best_states(3 + i, k)) <= hall().max_speed + 1e-6);
+    }
+  BOOST_TEST(stats.lazy_rounds > 0);
+  BOOST_TEST(std::isnan(stats.first_plan_seconds));  // a leg's plan is not the spec's
+}
+
+BOOST_AUTO_TEST_CASE(default_run_keeps_the_plan_it_returns) {
+  // The default run (improving, stopping once the plan stops improving) returns a plan at
+  // least as cheap as the first one and still satisfied.
+  const auto f = spec("(!inside(b) U[0s,20s] inside(a)) & F[0s,20s] inside(b)");
+  vp::options o;
+  o.time_limit = 30;
+  o.polish = false;
+  const auto first = vp::solve(hall(), f, first_plan());
+  const auto r = vp::solve(hall(), f, o);
+  BOOST_REQUIRE(first.status == vp::status::satisfied);
+  BOOST_REQUIRE(r.status == vp::status::satisfied);
+  BOOST_TEST(stl::robustness(f, r.states) >= 0.0);
+  BOOST_TEST(r.stats.last_improvement_seconds >= r.stats.first_plan_seconds);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_legs_test
