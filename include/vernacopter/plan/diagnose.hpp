@@ -32,6 +32,7 @@
 #include "../stl/measure.hpp"
 #include "../stl/print.hpp"
 #include "../stl/print_scene.hpp"
+#include "conflict.hpp"
 #include "problem.hpp"
 
 namespace vernacopter::plan {
@@ -87,6 +88,7 @@ class relaxer {
       : s_(s), o_(o), start_(std::chrono::steady_clock::now()) {}
 
   verdict solve(const std::vector<stl::formula>& parts) {
+    if (obvious_conflict(parts)) return verdict::infeasible;  // no solver needed
     const double left = o_.diagnosis_time_limit - seconds();
     if (left <= 0) return verdict::unknown;
     ++count;

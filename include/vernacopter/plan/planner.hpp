@@ -52,6 +52,7 @@
 #include "../model/double_integrator.hpp"
 #include "../stl/measure.hpp"
 #include "../stl/robustness.hpp"
+#include "conflict.hpp"
 #include "diagnose.hpp"
 #include "lazy.hpp"
 #include "lazy_search.hpp"
@@ -431,6 +432,12 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   };
   std::optional<problem> p = detail::build(s, spec, o, r);  // 1.
   if (!p) return done();
+  if (obvious_conflict(conjuncts_of(stl::to_nnf(spec)))) {  // conflict.hpp: no solver needed
+    milp::result none;
+    none.status = milp::status::infeasible;
+    detail::plan_found(none, s, spec, o, r);  // 5.
+    return done();
+  }
   const milp::options mo = detail::milp_options(o);
   const milp::result mr = detail::solve_model(s, spec, o, *p, mo, w, r.stats);  // 2.
   if (mr.status == milp::status::infeasible && detail::has_margin(o))
