@@ -49,6 +49,10 @@ struct lazy_context {
   const milp::options& mo;
   std::function<double()> remaining, elapsed;
   solver_stats& stats;
+  /// True once the best plan has stopped improving (options::stop_when_stale): the rounds
+  /// that improve it stop there. Null: never.
+  std::function<bool()> stale = nullptr;
+  bool is_stale() const { return stale && stale(); }
   std::ostream& log() const { return o.log ? *o.log : std::clog; }
   /// The MILP options for the inner solves: no progress callback, no solver log.
   milp::options quiet() const {
@@ -131,7 +135,7 @@ inline void improve_near(const lazy_context& c, const lazy_split& split, lazy_ou
   for (auto& l : unchecked.lazy) std::fill(l.enforced.begin(), l.enforced.end(), false);
   for (double near : {0.3, 0.6, 1.2}) {  // metres
     for (;;) {
-      if (c.remaining() <= reserve) return;
+      if (c.remaining() <= reserve || c.is_stale()) return;
       lazy_split trial = split;
       const int loose = commit_segments(trial, out.best_states, pass, 1, near);
       if (loose == 0) break;
@@ -187,6 +191,7 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
   }
   bool searched_near = false;
   for (;;) {
+    if (improving && c.is_stale()) break;
     if (improving && !searched_near && !first_only) {
       // Cheaper plans near the first one, then rounds that may find others and tighten the bound.
       searched_near = true;

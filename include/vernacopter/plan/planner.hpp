@@ -148,18 +148,22 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   lazy_split split;
   if (lazy) split = split_lazy(spec);
-  // Once there is a plan, the time left ends where the plan has stopped improving
-  // (options::stop_when_stale): 1.5 times the time of the last improvement, and at least
-  // stale_seconds after it.
-  auto remaining = [&] {
-    const double left = w.remaining();
+  // Once there is a plan, it has stopped improving (options::stop_when_stale) at 1.5 times
+  // the time of the last improvement, and no sooner than stale_seconds after it; rounds that
+  // improve it stop there, and each gets at least stale_seconds (a round cut short finds
+  // nothing).
+  auto stale_left = [&] {
     const double last = stats.last_improvement_seconds;
-    if (!o.stop_when_stale || !std::isfinite(last)) return left;
-    const double stale = std::max(1.5 * last, last + o.stale_seconds) - w.elapsed();
-    if (stale < left) stats.stopped_stale = stale <= 0;
-    return std::clamp(stale, 0.0, left);
+    if (!o.stop_when_stale || !std::isfinite(last)) return milp::inf;
+    return std::max(1.5 * last, last + o.stale_seconds) - w.elapsed();
   };
-  const lazy_context ctx{s, o, mo, remaining, [&] { return w.elapsed(); }, stats};
+  auto remaining = [&] { return std::min(w.remaining(), std::max(stale_left(), o.stale_seconds)); };
+  auto stale = [&] {
+    const bool yes = stale_left() <= 0 && w.remaining() > 0;
+    stats.stopped_stale = stats.stopped_stale || yes;
+    return yes;
+  };
+  const lazy_context ctx{s, o, mo, remaining, [&] { return w.elapsed(); }, stats, stale};
   std::optional<lazy_outcome> first;
   // A plan of a stronger spec with lazy avoidance is a first plan of this one, found within
   // `share` of the time left: its bound and its infeasibility prove nothing here.

@@ -56,7 +56,7 @@ struct options {
   /// the elapsed time, and none for `stale_seconds` (the time limit then bounds the worst case
   /// only). Applies to the lazy search's rounds (planner.hpp); a full-model solve runs on.
   bool stop_when_stale = true;
-  double stale_seconds = 1.0;
+  double stale_seconds = 2.0;
   /// The MILP asks ρ(φ, 0) ≥ margin; see the file comment. Metres, like the robustness.
   double margin = 1e-4;
   /// The margin of the conjuncts that become column bounds (see the file comment); negative:
