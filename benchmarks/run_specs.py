@@ -28,19 +28,18 @@ here = pathlib.Path(__file__).resolve().parent
 root = here.parent
 
 
-def run(cmd, timeout):
-    """(stdout, wall seconds, CPU seconds of the child) of cmd."""
+def run(cmd, timeout, cwd=None):
+    """(stdout, wall seconds) of cmd."""
     t0 = time.monotonic()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         cwd=cwd)
     try:
         out, _ = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
         p.kill()
         out, _ = p.communicate()
     wall = time.monotonic() - t0
-    # The child's rusage, read by wait4 before communicate() reaped it is not available, so
-    # use the difference of RUSAGE_CHILDREN (runs are sequential).
-    return out, wall
+    return out, wall  # CPU: the callers read RUSAGE_CHILDREN around it (runs are sequential)
 
 
 def children_cpu():
@@ -71,7 +70,7 @@ def highs_native(binary, mps, limit):
         f.write("threads = 1\nmip_rel_gap = 1e-4\n")
         opts = f.name
     out, wall = run([binary, "--model_file", mps, "--time_limit", str(limit),
-                     "--options_file", opts], limit + 60)
+                     "--options_file", opts], limit + 60, cwd=tempfile.gettempdir())  # its Highs.log
     os.unlink(opts)
     first = None
     for line in out.splitlines():
