@@ -56,6 +56,8 @@ options:
   --reply FILE         take the specification from this chat reply (`-`: standard input)
   --time-limit S       seconds for the MILP search (default 10; 1e9 or more: no limit); the
                        first plan usually comes much sooner, the rest of the time improves it
+                       until it stops improving (no better plan in the last third of the
+                       elapsed time, nor for 2 s), when the command returns early
   --first-plan         stop at the first plan (then polish it)
   --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
   --no-polish          keep the MILP's path (L1 effort) instead of the smoothed one
@@ -69,8 +71,9 @@ options:
 
 JSON fields: status (satisfied, infeasible, limit, invalid_spec, unverified, error), message,
 formula, horizon, robustness, goal_reaching, collision_free, task_problems, binaries, rows,
-columns, nodes, gap, first_plan_seconds, solve_seconds, polished, effort, quadratic_cost,
-path_analysis, waypoints ([t, x, y, z] per sample), velocities ([vx, vy, vz]), diagnosis
+columns, nodes, gap, first_plan_seconds, solve_seconds, last_improvement_seconds,
+stopped_stale (the search ended before the limit: the plan had stopped improving), polished,
+effort, quadratic_cost, path_analysis, waypoints ([t, x, y, z] per sample), velocities ([vx, vy, vz]), diagnosis
 (for infeasible: conjuncts, conflict, culprits, window_fixes, text).
 
 exit status: 0 a verified plan; 1 no plan (invalid specification, infeasible, time limit, or a

@@ -15,10 +15,15 @@
 ///     violates nothing; that path is then completed to a point of the full model. With segment
 ///     safety the rounds first check samples only and repair the segments of their path
 ///     afterwards. An infeasible round proves infeasibility; an optimal round that violates
-///     nothing is the full optimum. A top-level `φ U[a,b] ψ` gets its first plan from the
-///     stronger `G[0,b] φ ∧ F[a,b] ψ` (lazy when φ is an avoidance); the rounds of the spec
-///     itself then improve it. Without lazy conjuncts (or if completion fails) the full model
-///     is solved, from the first plan if there is one;
+///     nothing is the full optimum. The first plan comes, where it can, from a stronger spec:
+///     each top-level `φ U[a,b] ψ` becomes `G[0,d] φ ∧ F[a,d] ψ` with d from the grid's reach
+///     times (until_deadlines.hpp), and a spec of goals and guards only is planned in legs,
+///     goal after goal (legs.hpp), within half the time; else the stronger spec's own lazy
+///     rounds (wider deadlines if those fail, then d = b), within shares of the time left.
+///     The rounds of the spec itself then improve that plan, until it stops improving (no
+///     better plan in the last third of the elapsed time, nor for options::stale_seconds:
+///     options::stop_when_stale) or the time is up. Without lazy conjuncts (or if completion
+///     fails) the full model is solved, from the first plan if there is one;
 ///  3. polish: the binaries fixed at their values (lo = hi), the objective replaced by
 ///     Σ_k ‖a_k‖² (the paper's cost), solved by the QP (milp::solve_qp) — every constraint is
 ///     kept, so the plan's logic does not change, only its smoothness; if the polish fails or
@@ -47,13 +52,16 @@
 #include "../model/double_integrator.hpp"
 #include "../stl/measure.hpp"
 #include "../stl/robustness.hpp"
+#include "conflict.hpp"
 #include "diagnose.hpp"
 #include "lazy.hpp"
 #include "lazy_search.hpp"
+#include "legs.hpp"
 #include "path.hpp"
 #include "problem.hpp"
 #include "result.hpp"
 #include "scenario.hpp"
+#include "until_deadlines.hpp"
 
 namespace vernacopter::plan {
 
@@ -140,19 +148,74 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   lazy_split split;
   if (lazy) split = split_lazy(spec);
-  const lazy_context ctx{s,    o, mo, [&] { return w.remaining(); }, [&] { return w.elapsed(); },
-                         stats};
+  // Once there is a plan, it has stopped improving (options::stop_when_stale) at 1.5 times
+  // the time of the last improvement, and no sooner than stale_seconds after it; rounds that
+  // improve it stop there, and each gets at least stale_seconds (a round cut short finds
+  // nothing).
+  auto stale_left = [&] {
+    const double last = stats.last_improvement_seconds;
+    if (!o.stop_when_stale || !std::isfinite(last)) return milp::inf;
+    return std::max(1.5 * last, last + o.stale_seconds) - w.elapsed();
+  };
+  auto remaining = [&] { return std::min(w.remaining(), std::max(stale_left(), o.stale_seconds)); };
+  auto stale = [&] {
+    const bool yes = stale_left() <= 0 && w.remaining() > 0;
+    stats.stopped_stale = stats.stopped_stale || yes;
+    return yes;
+  };
+  const lazy_context ctx{s, o, mo, remaining, [&] { return w.elapsed(); }, stats, stale};
   std::optional<lazy_outcome> first;
-  if (lazy)
-    if (auto strong = strengthen_untils(spec)) {
-      // The untils' left sides held up to the window's end: a stronger spec with lazy
-      // avoidance, whose plan is a first plan of this one (lazy.hpp).
-      if (o.verbosity > 0) ctx.log() << "first plan with the untils strengthened\n";
-      first = lazy_search(ctx, split_lazy(*strong), nullptr, true);
-      first->lower = -milp::inf;  // a bound of the stronger spec, not of this one
-      first->terminal.reset();    // and its infeasibility proves nothing
-      if (first->best_states.cols() == 0) first.reset();
+  // A plan of a stronger spec with lazy avoidance is a first plan of this one, found within
+  // `share` of the time left: its bound and its infeasibility prove nothing here.
+  auto strong_first = [&](const stl::formula& strong, double share, const char* what) {
+    if (o.verbosity > 0) ctx.log() << "first plan with the untils " << what << "\n";
+    const double until = w.elapsed() + share * w.remaining();
+    const lazy_context sc{s,
+                          o,
+                          mo,
+                          [&w, until] { return std::max(0.0, until - w.elapsed()); },
+                          [&] { return w.elapsed(); },
+                          stats};
+    lazy_outcome out = lazy_search(sc, split_lazy(strong), nullptr, true);
+    out.lower = -milp::inf;
+    out.terminal.reset();
+    if (out.best_states.cols() > 0) first = std::move(out);
+  };
+  if (lazy) {
+    // Goals and guards only (untils given deadlines first): legs (legs.hpp).
+    const std::optional<stl::formula> deadlines = until_deadlines(s, spec);
+    const double until = w.elapsed() + 0.5 * w.remaining();
+    const lazy_context lc{s,
+                          o,
+                          mo,
+                          [&w, until] { return std::max(0.0, until - w.elapsed()); },
+                          [&] { return w.elapsed(); },
+                          stats};
+    std::vector<std::pair<stl::formula, stl::formula>> untils;
+    for (const auto& f : conjuncts_of(stl::to_nnf(spec)))
+      if (const auto* u =
+              std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&f.node().value))
+        untils.emplace_back(u->left, u->right);
+    if (auto legs = legs_first_plan(lc, deadlines ? *deadlines : spec, untils)) {
+      if (o.verbosity > 0) ctx.log() << "first plan from legs, " << w.elapsed() << " s\n";
+      first = std::move(legs);
+      stats.first_plan_seconds = stats.last_improvement_seconds = w.elapsed();
     }
+  }
+  if (lazy && !first) {
+    // Untils with deadlines from the grid's reach times (until_deadlines.hpp), wider ones if
+    // those leave no plan, then the left sides over the whole window (lazy.hpp).
+    std::optional<stl::formula> tried;
+    for (const auto& [slack, share] : {std::pair{1.3, 0.6}, std::pair{2.0, 0.5}}) {
+      if (first) break;
+      auto strong = until_deadlines(s, spec, slack);
+      if (!strong || (tried && *strong == *tried)) continue;
+      strong_first(*strong, share, "given deadlines");
+      tried = strong;
+    }
+    if (!first)
+      if (auto strong = strengthen_untils(spec)) strong_first(*strong, 0.5, "strengthened");
+  }
   if (!split.lazy.empty() && !(first && o.first_plan_only)) {
     lazy_outcome out = lazy_search(ctx, split, first ? &*first : nullptr, o.first_plan_only);
     if (out.terminal) {
@@ -377,6 +440,12 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   };
   std::optional<problem> p = detail::build(s, spec, o, r);  // 1.
   if (!p) return done();
+  if (obvious_conflict(conjuncts_of(stl::to_nnf(spec)))) {  // conflict.hpp: no solver needed
+    milp::result none;
+    none.status = milp::status::infeasible;
+    detail::plan_found(none, s, spec, o, r);  // 5.
+    return done();
+  }
   const milp::options mo = detail::milp_options(o);
   const milp::result mr = detail::solve_model(s, spec, o, *p, mo, w, r.stats);  // 2.
   if (mr.status == milp::status::infeasible && detail::has_margin(o))
