@@ -106,18 +106,37 @@ inline lazy_split split_lazy(const stl::formula& spec) {
   if (const auto* c =
           std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&nnf.node().value))
     if (!c->children.empty()) parts = c->children;
-  for (const auto& f : parts) {
+  auto take = [&](const stl::formula& body, stl::interval window) {
     lazy_conjunct l;
+    if (!detail::convex_alternatives(body, l.alternatives)) return false;
+    l.body = body;
+    l.window = window;
+    l.enforced.assign(static_cast<std::size_t>(window.width() + 1), false);
+    l.committed.assign(static_cast<std::size_t>(window.width()), -1);
+    out.lazy.push_back(std::move(l));
+    return true;
+  };
+  for (const auto& f : parts) {
     const auto* g = std::get_if<stl::nodes::always<stl::formula>>(&f.node().value);
-    if (g && detail::convex_alternatives(g->child, l.alternatives)) {
-      l.body = g->child;
-      l.window = g->window;
-      l.enforced.assign(static_cast<std::size_t>(g->window.width() + 1), false);
-      l.committed.assign(static_cast<std::size_t>(g->window.width()), -1);
-      out.lazy.push_back(std::move(l));
-    } else {
+    if (!g) {
       out.rest.push_back(f);
+      continue;
     }
+    // G distributes over ∧: `G (outside(A) & outside(B))`, as people group their avoidances,
+    // is one lazy conjunct per avoidance, the rest of the group kept whole.
+    const auto* group =
+        std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&g->child.node().value);
+    if (!group) {
+      if (!take(g->child, g->window)) out.rest.push_back(f);
+      continue;
+    }
+    std::vector<stl::formula> kept;
+    for (const auto& c : group->children)
+      if (!take(c, g->window)) kept.push_back(c);
+    if (kept.size() == group->children.size())
+      out.rest.push_back(f);
+    else if (!kept.empty())
+      out.rest.push_back(stl::always(stl::conjunction(std::move(kept)), g->window.a, g->window.b));
   }
   return out;
 }

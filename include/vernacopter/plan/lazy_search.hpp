@@ -172,7 +172,9 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
   const options& o = c.o;
   lazy_outcome out;
   options lo = o;
-  bool samples_only = o.segment_safety;  // phase A: sample-safe relaxations, then repairs
+  // Phase A: sample-safe relaxations, then repairs of the lazy conjuncts' segments. Without
+  // lazy conjuncts nothing would repair the rest's segments: segment-safe from the start.
+  bool samples_only = o.segment_safety && !split.lazy.empty();
   lo.segment_safety = !samples_only;
   const double pass = o.margin - 1e-6;
   milp::options mlo = c.quiet();
