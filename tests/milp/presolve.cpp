@@ -45,15 +45,9 @@ double brute_force(const mip_problem& p, std::vector<double>* argmin = nullptr) 
   return best;
 }
 
-}  // namespace
-
-BOOST_AUTO_TEST_SUITE(milp_presolve)
-
-// A one-axis box avoidance whose lower face cannot be reached: p ∈ [0, 2], box [3, 4],
-// "p ≤ 3 or p ≥ 4" with big-M 7. The "below" row holds for every reachable p, so its binary is
-// free to be 1 (dual fixing), which satisfies the disjunction; the other binary then can only
-// be 0 (propagation: p ≥ 4 is out of reach).
-BOOST_AUTO_TEST_CASE(dual_fixing_settles_a_disjunction_with_an_unreachable_face) {
+/// A one-axis box avoidance whose lower face cannot be reached: p ∈ [0, 2], box [3, 4],
+/// "p ≤ 3 or p ≥ 4" with big-M 7. Columns: p 0, below 1, above 2.
+model unreachable_face() {
   model m("unreachable_face");
   const int p = m.add_continuous("p", 0, 2, 1.0);
   const int below = m.add_binary("below");
@@ -61,6 +55,19 @@ BOOST_AUTO_TEST_CASE(dual_fixing_settles_a_disjunction_with_an_unreachable_face)
   m.add_row("below_face", -inf, 3 + 7, {{p, 1}, {below, 7}});
   m.add_row("above_face", 4 - 7, inf, {{p, 1}, {above, -7}});
   m.add_row("avoid", 1, inf, {{below, 1}, {above, 1}});
+  return m;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(milp_presolve)
+
+// The "below" row of unreachable_face() holds for every reachable p, so its binary is free to
+// be 1 (dual fixing), which satisfies the disjunction; the other binary then can only be 0
+// (propagation: p ≥ 4 is out of reach).
+BOOST_AUTO_TEST_CASE(dual_fixing_settles_a_disjunction_with_an_unreachable_face) {
+  const model m = unreachable_face();
+  const int below = 1, above = 2;
   const auto pre = presolve(mip_problem::from_model(m));
   BOOST_REQUIRE(!pre.infeasible);
   BOOST_CHECK_EQUAL(pre.dual_fixed, 1);
@@ -75,13 +82,7 @@ BOOST_AUTO_TEST_CASE(dual_fixing_settles_a_disjunction_with_an_unreachable_face)
 
 // Past its deadline presolve starts no pass: the problem comes back as it was, still solvable.
 BOOST_AUTO_TEST_CASE(a_past_deadline_stops_before_the_first_pass) {
-  model m("unreachable_face");
-  const int p = m.add_continuous("p", 0, 2, 1.0);
-  const int below = m.add_binary("below");
-  const int above = m.add_binary("above");
-  m.add_row("below_face", -inf, 3 + 7, {{p, 1}, {below, 7}});
-  m.add_row("above_face", 4 - 7, inf, {{p, 1}, {above, -7}});
-  m.add_row("avoid", 1, inf, {{below, 1}, {above, 1}});
+  const model m = unreachable_face();
   const auto full = mip_problem::from_model(m);
   const auto pre = presolve(full, 1e-6, 1e-6, std::chrono::steady_clock::now());
   BOOST_CHECK(pre.stopped_at_deadline);
