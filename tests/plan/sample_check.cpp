@@ -7,27 +7,16 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "small_hunt.hpp"
+
 namespace plan_sample_check_test {
 
 namespace vp = vernacopter::plan;
 
 namespace {
 
-// The scene of task_check.cpp's tests: key east, door in a wall to the north, chest behind it.
-const std::vector<vp::object> scene{
-    {"key", vp::role::key, {3, 4, 0, 1, 0, 1}},
-    {"chest", vp::role::goal, {0, 1, 4, 5, 0, 1}},
-    {"door", vp::role::door, {-1, 2, 2, 2.5, 0, 1}},
-    {"room", vp::role::bounds, {-2, 5, -2, 6, 0, 2}},
-    {"pillar", vp::role::obstacle, {1.5, 2, -1, 1.5, 0, 2}},
-};
-
-vp::path through(std::initializer_list<std::array<double, 2>> xy) {
-  vp::path p;
-  double t = 0;
-  for (auto [x, y] : xy) p.push_back({t, {x, y, 0.5}}), t += 0.7;
-  return p;
-}
+using vernacopter::test::small_hunt::scene;
+using vernacopter::test::small_hunt::through;
 
 }  // namespace
 

@@ -1,7 +1,10 @@
 #include <vernacopter/plan/task_check.hpp>
 
 #include <boost/test/unit_test.hpp>
+
 #include <string>
+
+#include "small_hunt.hpp"
 
 namespace plan_task_check_test {
 
@@ -10,22 +13,8 @@ using vernacopter::stl::box;
 
 namespace {
 
-// A small treasure hunt on the z = 0.5 plane: start near the origin, key to the east, door in
-// a wall to the north, chest behind it; everything inside a room.
-const std::vector<vp::object> scene{
-    {"key", vp::role::key, {3, 4, 0, 1, 0, 1}},
-    {"chest", vp::role::goal, {0, 1, 4, 5, 0, 1}},
-    {"door", vp::role::door, {-1, 2, 2, 2.5, 0, 1}},
-    {"room", vp::role::bounds, {-2, 5, -2, 6, 0, 2}},
-    {"pillar", vp::role::obstacle, {1.5, 2, -1, 1.5, 0, 2}},
-};
-
-vp::path through(std::initializer_list<std::array<double, 2>> xy) {
-  vp::path p;
-  double t = 0;
-  for (auto [x, y] : xy) p.push_back({t, {x, y, 0.5}}), t += 0.7;
-  return p;
-}
+using vernacopter::test::small_hunt::scene;
+using vernacopter::test::small_hunt::through;
 
 bool mentions(const vp::task_report& r, const std::string& what) {
   for (const auto& s : r.problems)
