@@ -1,3 +1,8 @@
+# The pages the tool writes, opened in headless Chromium. What the browser sees does not depend
+# on how the tool was compiled, so one build opens them (the release preset); the sanitize
+# build still writes them, under ASan and UBSan.
+option(VERNACOPTER_BROWSER_TESTS "Open the HTML pages the tool writes in headless Chromium" ON)
+
 # ---- install check (issue "STL core") -------------------------------------------------------
 # Installs the library from this source tree into a scratch prefix and builds and runs the
 # consumer project tests/install/ against it with find_package(vernacopter CONFIG). These check
@@ -244,11 +249,13 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
                      --work ${CMAKE_CURRENT_BINARY_DIR}/eval_cli)
     set_tests_properties(tool_eval_http PROPERTIES LABELS "tool;agent;eval" TIMEOUT 600)
   endif()
-  add_test(NAME browser_eval_report
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viz/report_browser_check.py
-                   --self-test --min-svgs ${eval_pictures} ${eval_html})
-  set_tests_properties(browser_eval_report PROPERTIES FIXTURES_REQUIRED eval_report
-                       SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "browser;viz;eval")
+  if(VERNACOPTER_BROWSER_TESTS)
+    add_test(NAME browser_eval_report
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viz/report_browser_check.py
+                     --self-test --min-svgs ${eval_pictures} ${eval_html})
+    set_tests_properties(browser_eval_report PROPERTIES FIXTURES_REQUIRED eval_report
+                         SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "browser;viz;eval")
+  endif()
 endif()
 # ---- end of `vernacopter eval` ---------------------------------------------------------------
 # The example agent loop program is run from examples/CMakeLists.txt (the examples come later).
@@ -365,7 +372,7 @@ if(VERNACOPTER_BUILD_TOOLS)
   set_tests_properties(tool_simulate_treasure_hunt tool_simulate_wind_breaks_promise
                        tool_simulate_bad_wind tool_simulate_help PROPERTIES LABELS "tool;sim")
   find_package(Python3 COMPONENTS Interpreter)
-  if(Python3_Interpreter_FOUND)
+  if(Python3_Interpreter_FOUND AND VERNACOPTER_BROWSER_TESTS)
     add_test(NAME browser_flight_viewer
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viz/browser_check.py
                      --self-test ${viewer_html})
