@@ -208,6 +208,25 @@ BOOST_AUTO_TEST_CASE(an_infeasible_spec_goes_to_the_syntax_checker_with_the_diag
   BOOST_TEST(r.attempts[1].source == "syntax_checker");
 }
 
+BOOST_AUTO_TEST_CASE(parse_warnings_are_recorded_and_reach_the_syntax_checker) {
+  scripted b;
+  // 10.4 s is past the room's 10 s: the window is cut at the last sample, with a warning. The
+  // deadline of 1 s still makes the spec infeasible, so the syntax checker hears both.
+  b.replies[purpose::planner] = {"<F[0s, 1s] inside(goal) & G[0s, 10.4s] outside(pillar)>"};
+  b.replies[purpose::syntax_checker] = {"A later deadline. " + good};
+  const agent::run_record r = agent::run(config(), b, room, "goal");
+  BOOST_TEST(agent::to_string(r.status) == "satisfied");
+  BOOST_REQUIRE(r.attempts.size() == 2u);
+  BOOST_REQUIRE(r.attempts[0].warnings.size() == 1u);
+  BOOST_TEST(contains(r.attempts[0].warnings[0], "line 1, column 32: the end time 10.4s"));
+  BOOST_TEST(contains(r.attempts[0].warnings[0], "past the scenario's end (10 s)"));
+  BOOST_TEST(r.attempts[1].warnings.empty());
+  const std::string& facts = b.seen[1].second[1].content;
+  BOOST_TEST(contains(facts, "no flight satisfies it"));
+  BOOST_TEST(contains(facts, "The parser also warned: line 1, column 32: the end time 10.4s"));
+  BOOST_TEST(agent::to_json(r)["attempts"][0]["warnings"].size() == 1u);
+}
+
 BOOST_AUTO_TEST_CASE(without_the_syntax_checker_an_error_ends_the_run) {
   scripted b;
   b.replies[purpose::planner] = {"<F[0s, 8s] inside(goall)>"};
@@ -511,6 +530,17 @@ BOOST_AUTO_TEST_CASE(the_translator_plans_without_a_model_and_the_record_says_so
   BOOST_TEST(contains(r.semantic_note, "skipped: the offline backend has no model"));
   BOOST_TEST(contains(r.formula, "inside(goal)"));
   BOOST_TEST(contains(r.formula, "outside(obstacle7)"));
+  // Its transcript replays with the checkers it records: the skipped one is recorded off, so
+  // the replay asks for no verdict the recording does not have.
+  const agent::transcript t = agent::transcript_from_json(
+      nlohmann::json::parse(agent::dump(agent::transcript_json(r, "1"))), "t");
+  BOOST_TEST(t.syntax_checker);
+  BOOST_TEST(!t.semantic_checker);
+  agent::replay_backend rb(t);
+  const agent::run_record again =
+      agent::run(config(t.syntax_checker, t.semantic_checker), rb, ra, t.first_command());
+  BOOST_TEST(agent::to_string(again.status) == "satisfied");
+  BOOST_TEST(again.formula == r.formula);
 }
 
 BOOST_AUTO_TEST_CASE(a_refusal_ends_at_once) {

@@ -141,13 +141,14 @@ struct call_record {
 /// One spec (or waypoint list) that the loop tried: parsed, repaired, planned, judged.
 struct attempt_record {
   int segment = 0;
-  std::string source;          ///< planner, repair, syntax_checker
-  std::string spec;            ///< the text given to the parser
-  std::string formula;         ///< normalised (stl::to_string), when it parsed
-  std::string error;           ///< why it did not parse
-  std::string repair;          ///< the deterministic repair made after this attempt
-  std::string planner_status;  ///< plan::status, empty if not planned
-  std::string message;         ///< the planner's message (diagnosis included)
+  std::string source;                 ///< planner, repair, syntax_checker
+  std::string spec;                   ///< the text given to the parser
+  std::string formula;                ///< normalised (stl::to_string), when it parsed
+  std::string error;                  ///< why it did not parse
+  std::vector<std::string> warnings;  ///< what the parser accepted but doubted (parse_warning)
+  std::string repair;                 ///< the deterministic repair made after this attempt
+  std::string planner_status;         ///< plan::status, empty if not planned
+  std::string message;                ///< the planner's message (diagnosis included)
   double robustness = std::numeric_limits<double>::quiet_NaN();
   double planner_seconds = 0;
   std::string verdict;       ///< accepted, rejected, no_verdict, skipped; empty: not judged
@@ -488,6 +489,7 @@ class session {
     po.seconds = c_.times == time_unit::seconds;
     po.dt = seg.dt;
     po.horizon = seg.steps();
+    po.horizon_seconds = seg.horizon_seconds;
     return po;
   }
 
@@ -553,8 +555,13 @@ class session {
         }
       }
       stl::formula f;
+      std::vector<stl::parse_warning> warnings;
       try {
-        f = stl::parse(text, scene, po);
+        f = stl::parse(text, scene, po, &warnings);
+        for (const auto& w : warnings) {
+          a.warnings.push_back(w.what());
+          show("spec warning: " + w.what() + "\n");
+        }
       } catch (const stl::parse_error& e) {
         a.error = e.what();
         if (c_.syntax_checker && repairs < 32)
@@ -621,6 +628,8 @@ class session {
             return {run_status::error, "planner: " + pr.message, {}};
         }
         if (!model_rounds || rounds >= c_.syntax_rounds) return {failure, pr.message, {}};
+        // What the parser doubted may be why (a window cut at the scenario's end, say).
+        for (const auto& w : a.warnings) facts += "\nThe parser also warned: " + w;
       }
       // The model's round: the spec and the facts to the syntax checker.
       ++rounds;

@@ -46,6 +46,7 @@ inline nlohmann::json to_json(const attempt_record& a) {
                       {"spec", a.spec},
                       {"formula", a.formula},
                       {"error", a.error},
+                      {"warnings", a.warnings},
                       {"repair", a.repair},
                       {"planner_status", a.planner_status},
                       {"message", a.message},
@@ -127,7 +128,8 @@ inline nlohmann::json transcript_json(const run_record& r, const std::string& ru
                       {"run", run},
                       {"model", r.model.empty() ? r.backend : r.model},
                       {"syntax_checker", r.syntax_checker},
-                      {"semantic_checker", r.semantic_checker},
+                      // What the recording holds: a skipped checker left no replies to replay.
+                      {"semantic_checker", r.semantic_checker && r.semantic_note.empty()},
                       {"task_accomplished", r.success()},
                       {"times", r.times}};
   auto& ms = j["messages"] = nlohmann::json::array();
