@@ -123,8 +123,8 @@ struct parsed {
 class parser {
  public:
   parser(std::string_view text, const scene& s, const parse_options& o,
-         std::vector<parse_warning>* warnings)
-      : text_(text), scene_(s), opt_(o), lex_(text), warnings_(*warnings) {}
+         std::vector<parse_warning>& warnings)
+      : text_(text), scene_(s), opt_(o), lex_(text), warnings_(warnings) {}
 
   formula run() {
     if (text_.size() > opt_.max_length)
@@ -1022,7 +1022,7 @@ class parser {
 inline formula parse(std::string_view text, const scene& s, parse_options options = {},
                      std::vector<parse_warning>* warnings = nullptr) {
   std::vector<parse_warning> found;  // kept only if the whole text parses
-  detail::parser p(text, s, options, &found);
+  detail::parser p(text, s, options, found);
   formula f = p.run();
   if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
   return f;
