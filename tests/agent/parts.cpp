@@ -170,8 +170,8 @@ BOOST_AUTO_TEST_CASE(names_within_two_edits_of_exactly_one_object) {
   BOOST_TEST(r->text == R"(STL_formulas.inside_cuboid(objects["door_key"]).eventually(0, 30))");
   BOOST_TEST(r->description == "object 'door_kye' read as 'door_key'");
   BOOST_TEST(repair("F[0,10] inside(Chest)", s)->text == "F[0,10] inside(chest)");
-  BOOST_TEST(!repair("F[0,10] inside(region_bounds)", s));  // far from room_bounds
-  BOOST_TEST(!repair("F[0,10] inside(walls)", s));          // close to none
+  BOOST_TEST(!repair("F[0,10] inside(arena_bounds)", s));  // far from room_bounds
+  BOOST_TEST(!repair("F[0,10] inside(walls)", s));         // close to none
   const plan::scenario ra = scenario("reach_avoid");
   BOOST_TEST(!repair("G[0,10] outside(obstacle)", ra));   // one edit from seven names
   BOOST_TEST(!repair("G[0,10] outside(Obstacle7)", ra));  // within 2 of all seven

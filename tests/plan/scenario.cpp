@@ -1,4 +1,6 @@
 #include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/stl/parse.hpp>
+#include <vernacopter/stl/print_scene.hpp>
 
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
@@ -80,6 +82,39 @@ BOOST_AUTO_TEST_CASE(parses_minimal_file_with_defaults) {
   BOOST_TEST((*scene.find("goal") == s.box("goal")));
   BOOST_TEST(s.with_role(vp::role::goal).size() == 1u);
   BOOST_TEST(s.with_role(vp::role::key).empty());
+}
+
+BOOST_AUTO_TEST_CASE(aliases_name_the_same_object_and_print_as_its_name) {
+  const auto s = vp::parse_scenario(
+      edit(R"("name": "wall", "role": "obstacle",)",
+           R"("name": "wall", "aliases": ["old_wall", "barrier"], "role": "obstacle",)"),
+      "t.json");
+  BOOST_REQUIRE(s.objects[1].aliases.size() == 2u);
+  BOOST_TEST(s.find("barrier") == &s.objects[1]);
+  BOOST_TEST((s.box("old_wall") == s.box("wall")));
+  const auto f =
+      vernacopter::stl::parse("G[0,35] outside(old_wall) & F[0,35] inside(goal)", s.scene());
+  BOOST_TEST(vernacopter::stl::to_string(f, s.scene()) ==
+             "G[0,35] outside(wall) & F[0,35] inside(goal)");
+  const auto rename = [](const std::string& aliases) {
+    return edit(R"("name": "wall", "role": "obstacle",)",
+                R"("name": "wall", "aliases": )" + aliases + R"(, "role": "obstacle",)");
+  };
+  check_error(rename(R"(["goal"])"), "t.json: objects[1].aliases[0]: duplicate object name 'goal'");
+  check_error(rename(R"(["wall"])"), "objects[1].aliases[0]: duplicate object name 'wall'");
+  check_error(rename(R"(["a", "a"])"), "objects[1].aliases[1]: duplicate object name 'a'");
+  check_error(rename(R"(["2nd"])"), "objects[1].aliases[0]: '2nd' is not an identifier");
+  check_error(rename(R"("old_wall")"), "objects[1].aliases: expected an array, found string");
+  check_error(rename(R"([7])"), "objects[1].aliases[0]: expected a string, found number");
+}
+
+BOOST_AUTO_TEST_CASE(the_treasure_hunt_knows_the_original_name_of_its_bounds) {
+  // Some of the original experiments' prompts called room_bounds region_bounds (transcripts
+  // 39, 40, 59 and 60 of the shared corpus), and the model's specs use that name.
+  const auto s =
+      vp::load_scenario(fs::path(VERNACOPTER_SHARE_DIR) / "scenarios/treasure_hunt.json");
+  const auto f = vernacopter::stl::parse("G[0,100] inside(region_bounds)", s.scene());
+  BOOST_TEST(vernacopter::stl::to_string(f, s.scene()) == "G[0,100] inside(room_bounds)");
 }
 
 BOOST_AUTO_TEST_CASE(steps_floor_with_float_slack) {

@@ -38,7 +38,7 @@ const scenario_context& context(const std::string& name) {
   if (it != cache.end()) return it->second;
   const plan::scenario s =
       plan::load_scenario(fs::path(VERNACOPTER_SHARE_DIR) / "scenarios" / (name + ".json"));
-  scenario_context c{stl::scene(s.boxes()), {}};
+  scenario_context c{s.scene(), {}};
   c.options.horizon = s.steps();
   c.options.dt = s.dt;
   return cache.emplace(name, std::move(c)).first->second;
@@ -53,7 +53,7 @@ struct outcome {
 
 /// The scene the model was shown: the objects dictionary of the transcript's system prompt,
 /// `{'goal': (4.0, 5.0, 4.0, 5.0, 4.0, 5.0), ...}` (some early treasure_hunt runs called the
-/// bounds `region_bounds` where the shipped scenario says `room_bounds`). Empty if there is none.
+/// bounds `region_bounds`, which the shipped scenario keeps as an alias). Empty if there is none.
 stl::scene prompt_scene(const nlohmann::json& record) {
   stl::scene s;
   for (const auto& m : record.at("messages")) {

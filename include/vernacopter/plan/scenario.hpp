@@ -26,6 +26,10 @@
 ///       "objects": [ {"name": "door_key", "role": "key", "box": [6 numbers]}, ... ]
 ///     }
 ///
+/// An object may also carry `"aliases": ["name", ...]`: other names a spec may use for it (the
+/// original experiments' treasure hunt once called `room_bounds` `region_bounds`, and models
+/// wrote that). They follow the rules of names; printing and prompts use the name.
+///
 /// Roles: goal (to be reached), obstacle (never entered), key (reached before any goal),
 /// door (not entered before the key), bounds (never left). Object names are identifiers
 /// (letters, digits, underscores, not starting with a digit) because specs name them, and
@@ -85,6 +89,7 @@ struct object {
   std::string name;
   plan::role role = role::obstacle;
   stl::box box;
+  std::vector<std::string> aliases{};  ///< other names a spec may use (see the file comment)
   friend bool operator==(const object&, const object&) = default;
 };
 
@@ -111,7 +116,8 @@ struct scenario {
   /// The object called `n`, or null.
   const object* find(std::string_view n) const {
     for (const auto& o : objects)
-      if (o.name == n) return &o;
+      if (o.name == n || std::find(o.aliases.begin(), o.aliases.end(), n) != o.aliases.end())
+        return &o;
     return nullptr;
   }
 
@@ -134,7 +140,7 @@ struct scenario {
   /// The objects as the spec parser's scene (stl/scene.hpp): names, boxes, file order.
   stl::scene scene() const {
     stl::scene out;
-    for (const auto& o : objects) out.add(o.name, o.box);
+    for (const auto& o : objects) out.add(o.name, o.box, o.aliases);
     return out;
   }
 

@@ -151,14 +151,31 @@ class scenario_reader {
       const std::string path = "objects[" + std::to_string(i) + "]";
       const auto& o = objs[i];
       if (!o.is_object()) fail(path, "expected an object, found " + type_name(o));
-      only_keys(o, path, {"name", "role", "box"});
+      only_keys(o, path, {"name", "role", "box", "aliases"});
       object obj;
-      obj.name = text(member(o, path, "name"), path + ".name");
-      if (!is_identifier(obj.name))
-        fail(path + ".name", "'" + printable(obj.name) +
-                                 "' is not an identifier (letters, digits, underscores; "
-                                 "specs refer to objects by name)");
-      if (s.find(obj.name)) fail(path + ".name", "duplicate object name '" + obj.name + "'");
+      // The name, then the aliases: each an identifier that names no other object.
+      auto check_name = [&](const std::string& n, const std::string& where) {
+        if (!is_identifier(n))
+          fail(where, "'" + printable(n) +
+                          "' is not an identifier (letters, digits, underscores; specs refer "
+                          "to objects by name)");
+        if (s.find(n) || n == obj.name ||
+            std::find(obj.aliases.begin(), obj.aliases.end(), n) != obj.aliases.end())
+          fail(where, "duplicate object name '" + n + "'");
+      };
+      const std::string name = text(member(o, path, "name"), path + ".name");
+      check_name(name, path + ".name");
+      obj.name = name;
+      if (o.contains("aliases")) {
+        const auto& as = o["aliases"];
+        if (!as.is_array()) fail(path + ".aliases", "expected an array, found " + type_name(as));
+        for (std::size_t k = 0; k < as.size(); ++k) {
+          const std::string where = path + ".aliases[" + std::to_string(k) + "]";
+          std::string alias = text(as[k], where);
+          check_name(alias, where);
+          obj.aliases.push_back(std::move(alias));
+        }
+      }
       std::string r = text(member(o, path, "role"), path + ".role");
       auto parsed = parse_role(r);
       if (!parsed) {

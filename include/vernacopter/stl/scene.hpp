@@ -80,40 +80,49 @@ inline std::vector<std::string> closest_names(std::string_view name,
   return out;
 }
 
-/// An ordered list of named boxes. Names are unique and case-sensitive.
+/// An ordered list of named boxes. Names are unique and case-sensitive. An object may also
+/// answer to aliases (another version of a scene called it otherwise, say): a spec may use
+/// them, and printing writes the name.
 class scene {
  public:
   struct object {
     std::string name;
     box bounds;
+    std::vector<std::string> aliases{};  // {} so that {name, box} still initializes fully
   };
 
   scene() = default;
   scene(std::initializer_list<object> objects) {
-    for (const auto& o : objects) add(o.name, o.bounds);
+    for (const auto& o : objects) add(o.name, o.bounds, o.aliases);
   }
   explicit scene(const std::vector<object>& objects) {
-    for (const auto& o : objects) add(o.name, o.bounds);
+    for (const auto& o : objects) add(o.name, o.bounds, o.aliases);
   }
   /// From (name, box) pairs, e.g. `plan::scenario::boxes()`.
   explicit scene(const std::vector<std::pair<std::string, box>>& objects) {
     for (const auto& [name, bounds] : objects) add(name, bounds);
   }
 
-  /// Appends an object; throws `std::invalid_argument` for an empty or duplicate name or a
-  /// box whose min exceeds its max.
-  void add(std::string name, const box& bounds) {
-    if (name.empty()) throw std::invalid_argument("scene: object name must not be empty");
-    if (find(name)) throw std::invalid_argument("scene: duplicate object name '" + name + "'");
+  /// Appends an object; throws `std::invalid_argument` for an empty name or alias, one that
+  /// an object already has (or this one twice), or a box whose min exceeds its max.
+  void add(std::string name, const box& bounds, std::vector<std::string> aliases = {}) {
+    std::vector<std::string_view> all{name};
+    all.insert(all.end(), aliases.begin(), aliases.end());
+    for (auto n = all.begin(); n != all.end(); ++n) {
+      if (n->empty()) throw std::invalid_argument("scene: object name must not be empty");
+      if (find(*n) || std::find(all.begin(), n, *n) != n)
+        throw std::invalid_argument("scene: duplicate object name '" + std::string(*n) + "'");
+    }
     if (!bounds.valid())
       throw std::invalid_argument("scene: object '" + name + "' has a box with min > max");
-    objects_.push_back({std::move(name), bounds});
+    objects_.push_back({std::move(name), bounds, std::move(aliases)});
   }
 
-  /// The box called `name`, or nullptr.
+  /// The box called `name` (its name or an alias), or nullptr.
   const box* find(std::string_view name) const {
     for (const auto& o : objects_)
-      if (o.name == name) return &o.bounds;
+      if (o.name == name || std::find(o.aliases.begin(), o.aliases.end(), name) != o.aliases.end())
+        return &o.bounds;
     return nullptr;
   }
   /// The box called `name`; throws `std::out_of_range` naming the closest names otherwise.
