@@ -19,7 +19,10 @@
 ///     each top-level `φ U[a,b] ψ` becomes `G[0,d] φ ∧ F[a,d] ψ` with d from the grid's reach
 ///     times (until_deadlines.hpp), and a spec of goals and guards only is planned in legs,
 ///     goal after goal (legs.hpp), within half the time; else the stronger spec's own lazy
-///     rounds (wider deadlines if those fail, then d = b), within shares of the time left.
+///     rounds (wider deadlines if those fail, then d = b), within shares of the time left. A
+///     spec with a choice (choices.hpp: a disjunction among its conjuncts, a nested eventually)
+///     goes these routes with the choice fixed first, one alternative after another. Conjuncts
+///     that others imply are dropped first (until_deadlines.hpp's without_implied).
 ///     The rounds of the spec itself then improve that plan, until it stops improving (no
 ///     better plan in the last third of the elapsed time, nor for options::stale_seconds:
 ///     options::stop_when_stale) or the time is up. Without lazy conjuncts (or if completion
@@ -52,6 +55,7 @@
 #include "../model/double_integrator.hpp"
 #include "../stl/measure.hpp"
 #include "../stl/robustness.hpp"
+#include "choices.hpp"
 #include "conflict.hpp"
 #include "diagnose.hpp"
 #include "lazy.hpp"
@@ -146,8 +150,11 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   milp::result mr;
   bool solved = false;
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
+  // The spec without the conjuncts others imply (until_deadlines.hpp): equivalent, with fewer
+  // witnesses to choose in every round.
+  const stl::formula lean = stl::conjunction(without_implied(conjuncts_of(stl::to_nnf(spec))));
   lazy_split split;
-  if (lazy) split = split_lazy(spec);
+  if (lazy) split = split_lazy(lean);
   // Once there is a plan, it has stopped improving (options::stop_when_stale) at 1.5 times
   // the time of the last improvement, and no sooner than stale_seconds after it; rounds that
   // improve it stop there, and each gets at least stale_seconds (a round cut short finds
@@ -165,56 +172,65 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   };
   const lazy_context ctx{s, o, mo, remaining, [&] { return w.elapsed(); }, stats, stale};
   std::optional<lazy_outcome> first;
-  // A plan of a stronger spec with lazy avoidance is a first plan of this one, found within
-  // `share` of the time left: its bound and its infeasibility prove nothing here.
-  auto strong_first = [&](const stl::formula& strong, double share, const char* what) {
-    if (o.verbosity > 0) ctx.log() << "first plan with the untils " << what << "\n";
-    const double until = w.elapsed() + share * w.remaining();
-    const lazy_context sc{s,
-                          o,
-                          mo,
-                          [&w, until] { return std::max(0.0, until - w.elapsed()); },
-                          [&] { return w.elapsed(); },
-                          stats};
-    lazy_outcome out = lazy_search(sc, split_lazy(strong), nullptr, true);
+  // The routes to a first plan below search stronger specs up to a time `until`: their
+  // bounds and their infeasibility prove nothing here.
+  auto context_until = [&](double until) {
+    return lazy_context{s,
+                        o,
+                        mo,
+                        [&w, until] { return std::max(0.0, until - w.elapsed()); },
+                        [&] { return w.elapsed(); },
+                        stats};
+  };
+  // A plan of a stronger spec with lazy avoidance is a first plan of this one.
+  auto strong_first = [&](const stl::formula& strong, double until, const char* what) {
+    if (o.verbosity > 0) ctx.log() << "first plan with " << what << "\n";
+    lazy_outcome out = lazy_search(context_until(until), split_lazy(strong), nullptr, true);
     out.lower = -milp::inf;
     out.terminal.reset();
     if (out.best_states.cols() > 0) first = std::move(out);
   };
-  if (lazy) {
-    // Goals and guards only (untils given deadlines first): legs (legs.hpp).
-    const std::optional<stl::formula> deadlines = until_deadlines(s, spec);
-    const double until = w.elapsed() + 0.5 * w.remaining();
-    const lazy_context lc{s,
-                          o,
-                          mo,
-                          [&w, until] { return std::max(0.0, until - w.elapsed()); },
-                          [&] { return w.elapsed(); },
-                          stats};
+  // The routes for f (the spec, or one with a choice fixed) up to `end`, each within a share
+  // of the time left: goals and guards only (untils given deadlines first) in legs (legs.hpp);
+  // untils with deadlines from the grid's reach times (until_deadlines.hpp), wider ones if
+  // those leave no plan, then the left sides over the whole window (lazy.hpp); a spec with a
+  // choice fixed then by its own lazy rounds (the spec's own follow below).
+  auto first_plan_of = [&](const stl::formula& f, double end, bool fixed_choice) {
+    auto at = [&](double share) { return w.elapsed() + share * std::max(0.0, end - w.elapsed()); };
+    const std::optional<stl::formula> deadlines = until_deadlines(s, f);
     std::vector<std::pair<stl::formula, stl::formula>> untils;
-    for (const auto& f : conjuncts_of(stl::to_nnf(spec)))
+    for (const auto& g : conjuncts_of(stl::to_nnf(f)))
       if (const auto* u =
-              std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&f.node().value))
+              std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&g.node().value))
         untils.emplace_back(u->left, u->right);
-    if (auto legs = legs_first_plan(lc, deadlines ? *deadlines : spec, untils)) {
+    if (auto legs = legs_first_plan(context_until(at(0.5)), deadlines ? *deadlines : f, untils)) {
       if (o.verbosity > 0) ctx.log() << "first plan from legs, " << w.elapsed() << " s\n";
       first = std::move(legs);
       stats.first_plan_seconds = stats.last_improvement_seconds = w.elapsed();
+      return;
     }
-  }
-  if (lazy && !first) {
-    // Untils with deadlines from the grid's reach times (until_deadlines.hpp), wider ones if
-    // those leave no plan, then the left sides over the whole window (lazy.hpp).
     std::optional<stl::formula> tried;
     for (const auto& [slack, share] : {std::pair{1.3, 0.6}, std::pair{2.0, 0.5}}) {
-      if (first) break;
-      auto strong = until_deadlines(s, spec, slack);
+      if (first) return;
+      auto strong = until_deadlines(s, f, slack);
       if (!strong || (tried && *strong == *tried)) continue;
-      strong_first(*strong, share, "given deadlines");
+      strong_first(*strong, at(share), "the untils given deadlines");
       tried = strong;
     }
     if (!first)
-      if (auto strong = strengthen_untils(spec)) strong_first(*strong, 0.5, "strengthened");
+      if (auto strong = strengthen_untils(f))
+        strong_first(*strong, at(0.5), "the untils strengthened");
+    if (!first && fixed_choice) strong_first(f, end, "a choice fixed");
+  };
+  if (lazy) {
+    // A choice fixed (choices.hpp): each alternative in turn, in a share of the time left
+    // (the later ones a larger share of what the earlier left); then the spec itself.
+    const std::vector<stl::formula> choices = fixed_choices(s, lean);
+    for (std::size_t i = 0; i < choices.size() && !first; ++i)
+      first_plan_of(choices[i],
+                    w.elapsed() + 0.6 * w.remaining() / static_cast<double>(choices.size() - i),
+                    true);
+    if (!first) first_plan_of(lean, w.limit, false);
   }
   if (!split.lazy.empty() && !(first && o.first_plan_only)) {
     lazy_outcome out = lazy_search(ctx, split, first ? &*first : nullptr, o.first_plan_only);

@@ -160,6 +160,34 @@ struct reach_grid {
   }
 };
 
+/// `parts` (conjuncts) without those that others imply, so an equivalent conjunction:
+/// duplicates, `F[a,b] ψ` where an `F[c,d] ψ` with [c,d] ⊆ [a,b] is kept, `G[a,b] φ` where a
+/// `G[c,d] φ` with [a,b] ⊆ [c,d] is. A model that writes "the key within 30 s" and again
+/// "the key some time" leaves the MILP a second witness to choose for nothing.
+inline std::vector<stl::formula> without_implied(std::vector<stl::formula> parts) {
+  using F = stl::nodes::eventually<stl::formula>;
+  using G = stl::nodes::always<stl::formula>;
+  auto covers = [](const stl::formula& x, const stl::formula& y) {  // x implies y
+    if (const auto* ey = std::get_if<F>(&y.node().value))
+      if (const auto* ex = std::get_if<F>(&x.node().value))
+        return ex->child == ey->child && ey->window.a <= ex->window.a &&
+               ex->window.b <= ey->window.b;
+    if (const auto* gy = std::get_if<G>(&y.node().value))
+      if (const auto* gx = std::get_if<G>(&x.node().value))
+        return gx->child == gy->child && gx->window.a <= gy->window.a &&
+               gy->window.b <= gx->window.b;
+    return x == y;
+  };
+  std::vector<stl::formula> out;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    bool implied = false;
+    for (std::size_t j = 0; j < parts.size() && !implied; ++j)  // of two equal ones, the first
+      implied = j != i && covers(parts[j], parts[i]) && (j < i || !covers(parts[i], parts[j]));
+    if (!implied) out.push_back(parts[i]);
+  }
+  return out;
+}
+
 /// The conjuncts of a strengthened spec cut into legs (each step a strengthening or an
 /// equivalence, so a plan of the result is still a plan of the spec): duplicates dropped,
 /// `F[a,b] ψ` dropped where an `F[c,d] ψ` with [c,d] ⊆ [a,b] is kept, and an `F[a,b] ψ`
@@ -202,19 +230,7 @@ inline stl::formula into_legs(const reach_grid& grid, std::vector<stl::formula> 
     }
     if (!moved) break;
   }
-  std::vector<stl::formula> out;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const F* e = ev(kept[i]);
-    bool implied = false;
-    for (std::size_t j = 0; e && j < kept.size() && !implied; ++j) {
-      const F* o = ev(kept[j]);
-      implied = j != i && o && o->child == e->child && e->window.a <= o->window.a &&
-                o->window.b <= e->window.b &&
-                (o->window.a != e->window.a || o->window.b != e->window.b || j < i);
-    }
-    if (!implied) out.push_back(kept[i]);
-  }
-  return stl::conjunction(out);
+  return stl::conjunction(without_implied(std::move(kept)));
 }
 
 }  // namespace detail
