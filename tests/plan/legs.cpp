@@ -109,6 +109,12 @@ BOOST_AUTO_TEST_CASE(dwell_and_hover_at_the_end) {
 BOOST_AUTO_TEST_CASE(choices) {
   satisfied("(F[0s,20s] inside(a) | F[0s,20s] inside(c)) & F[0s,20s] inside(b)");
   satisfied("F[0s,20s] inside(c) & F[0s,20s] inside(a)");  // any order
+  satisfied("F[0s,20s] inside(a) | F[0s,20s] inside(b)");  // no until: a choice fixed
+}
+
+BOOST_AUTO_TEST_CASE(a_goal_said_twice) {
+  // The key within 8 s and the key some time (a transcript's shape): the second is implied.
+  satisfied("F[0s,8s] inside(key) & F[8s,20s] inside(b) & F[0s,20s] inside(key)");
 }
 
 BOOST_AUTO_TEST_CASE(altitude_band_and_position_limit) {
