@@ -7,6 +7,8 @@
 #include <boost/test/unit_test.hpp>
 #include <string>
 
+#include "empty_room.hpp"
+
 namespace plan_choices_test {
 
 namespace vp = vernacopter::plan;
@@ -14,23 +16,8 @@ namespace stl = vernacopter::stl;
 
 namespace {
 
-// An empty room: a at 4 m (Chebyshev) from the start, b 4 m beyond a, c near the start.
-// dt 0.5 s, 1 m/s: 8 steps from the start to a, 8 more to b.
-const vp::scenario& room() {
-  static const vp::scenario s = vp::parse_scenario(R"({
-    "name": "room", "start": [0.5, 0.5, 1.0], "horizon_s": 20.0, "dt": 0.5,
-    "max_speed": 1.0, "max_acceleration": 4.0, "workspace": [0, 10, 0, 6, 0, 3],
-    "objects": [
-      {"name": "a", "role": "goal", "box": [4.5, 5.5, 0.0, 1.0, 0.5, 1.5]},
-      {"name": "b", "role": "goal", "box": [8.5, 9.5, 0.0, 1.0, 0.5, 1.5]},
-      {"name": "c", "role": "goal", "box": [0.5, 1.5, 4.5, 5.5, 0.5, 1.5]}
-    ]})");
-  return s;
-}
-
-stl::formula parse(const std::string& text) {
-  return stl::parse(text, room().scene());
-}
+using vernacopter::test::empty_room::parse;
+using vernacopter::test::empty_room::room;
 
 std::vector<std::string> printed(const std::vector<stl::formula>& fs) {
   std::vector<std::string> out;

@@ -4,6 +4,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "empty_room.hpp"
+
 namespace plan_until_deadlines_test {
 
 namespace vp = vernacopter::plan;
@@ -11,21 +13,8 @@ namespace stl = vernacopter::stl;
 
 namespace {
 
-// An empty room: a at 4 m (Chebyshev) from the start, b 4 m further on. dt 0.5 s, 1 m/s.
-const vp::scenario& room() {
-  static const vp::scenario s = vp::parse_scenario(R"({
-    "name": "room", "start": [0.5, 0.5, 1.0], "horizon_s": 20.0, "dt": 0.5,
-    "max_speed": 1.0, "max_acceleration": 4.0, "workspace": [0, 10, 0, 6, 0, 3],
-    "objects": [
-      {"name": "a", "role": "goal", "box": [4.5, 5.5, 0.0, 1.0, 0.5, 1.5]},
-      {"name": "b", "role": "goal", "box": [8.5, 9.5, 0.0, 1.0, 0.5, 1.5]}
-    ]})");
-  return s;
-}
-
-stl::formula parse(const std::string& text) {
-  return stl::parse(text, room().scene());
-}
+using vernacopter::test::empty_room::parse;
+using vernacopter::test::empty_room::room;
 
 /// The windows of the result's `F` and `G` conjuncts whose child is `child`.
 std::vector<stl::interval> windows(const stl::formula& f, const stl::formula& child, bool always) {
