@@ -1,5 +1,6 @@
 #include <vernacopter/milp/cut_loop.hpp>
 #include <vernacopter/milp/cuts.hpp>
+#include <vernacopter/milp/probing.hpp>
 #include <vernacopter/milp/simplex.hpp>
 
 #include <boost/test/unit_test.hpp>
@@ -200,8 +201,39 @@ BOOST_AUTO_TEST_CASE(clean_cut_relaxes_and_rejects) {
   BOOST_TEST(!clean_cut(unbounded, lo, open_up));
 }
 
-// Property: on small random MILPs, every cut of every family, and every cut the root loop
-// passes on, is satisfied by every integer-feasible point (the integers enumerated, the
+// Probing on z1, z2, z3 binary, x in [0, 10], rows x + 8 z1 ≤ 10 (z1 = 1 ⇒ x ≤ 2),
+// x − 5 z2 ≥ 0 (z2 = 1 ⇒ x ≥ 5), x − 11 z3 ≥ 0. By hand: z3 = 1 forces x ≥ 11, so z3 is
+// fixed at 0; z1 = 1 gives x ≤ 2, then z2 ≤ 2/5, so z2 = 0; z2 = 1 gives x ≥ 5, then
+// z1 ≤ 5/8, so z1 = 0. At (z1, z2, z3, x) = (0.7, 0.6, 0, 3), which keeps every row, the
+// clique z1 + z2 ≤ 1 is violated and is the implied-bound cut found.
+BOOST_AUTO_TEST_CASE(probing_fixes_and_finds_the_clique) {
+  model m;
+  const int z1 = m.add_binary("z1"), z2 = m.add_binary("z2"), z3 = m.add_binary("z3");
+  const int x = m.add_continuous("x", 0, 10);
+  m.add_row("vub", -inf, 10, {{x, 1.0}, {z1, 8.0}});
+  m.add_row("vlb", 0, inf, {{x, 1.0}, {z2, -5.0}});
+  m.add_row("never", 0, inf, {{x, 1.0}, {z3, -11.0}});
+  const auto p = mip_problem::from_model(m);
+  const probing_result pr = probe_binaries(p);
+  BOOST_TEST(pr.ran);
+  BOOST_TEST(pr.probed == 3);
+  BOOST_TEST(pr.fixed == 1);
+  BOOST_TEST(pr.up[static_cast<std::size_t>(z3)] == 0.0);
+  bool z1_implies_z2 = false;
+  for (auto& im : pr.implied)
+    if (im.z == z1 && im.j == z2) z1_implies_z2 = im.up1 == 0.0 && im.up0 == 1.0;
+  BOOST_TEST(z1_implies_z2);
+  const std::vector<double> point{0.7, 0.6, 0.0, 3.0};
+  const auto cuts = implied_bound_cuts(pr.implied, point, pr.lo, pr.up, 10);
+  BOOST_REQUIRE(!cuts.empty());
+  expect_cut(cuts[0], {1.0, 1.0, 0.0, 0.0}, 1.0);
+  BOOST_TEST(cuts[0].family == 'i');
+  BOOST_TEST(cuts[0].efficacy(point) > 0.2);
+}
+
+// Property: on small random MILPs, every cut of every family (implied-bound cuts from probing
+// included), every cut the root loop passes on and every column bound its probing tightened
+// is satisfied by every integer-feasible point (the integers enumerated, the
 // continuous part maximising the cut's left side by LP), and each separated cut cuts off the
 // LP optimum it was separated from.
 BOOST_AUTO_TEST_CASE(cuts_are_valid_on_random_models) {
@@ -248,8 +280,18 @@ BOOST_AUTO_TEST_CASE(cuts_are_valid_on_random_models) {
     for (auto& c : mir_cuts(cp, x, activities(p, x), 50)) cuts.push_back(c);
     for (auto& c : cover_cuts(cp, x, 50)) cuts.push_back(c);
     for (auto& c : cuts) BOOST_TEST(c.efficacy(x) > 0.0);
+    for (auto& c : implied_bound_cuts(probe_binaries(p).implied, x, p.lp.col_lo, p.lp.col_up, 50))
+      cuts.push_back(c);
     cut_settings s;
+    s.families = seed % 3 == 0 ? "gmc" : "gmcp";
     const auto loop = root_cuts(p, s);
+    // Bounds the loop (probing) tightened are cuts too: x_j ≤ up_j, −x_j ≤ −lo_j.
+    for (int j = 0; j < n; ++j) {
+      if (loop.prob.lp.col_up[j] < p.lp.col_up[j])
+        cuts.push_back(cut{{j}, {1.0}, loop.prob.lp.col_up[j], 'B'});
+      if (loop.prob.lp.col_lo[j] > p.lp.col_lo[j])
+        cuts.push_back(cut{{j}, {-1.0}, -loop.prob.lp.col_lo[j], 'B'});
+    }
     for (int i = p.lp.rows; i < loop.prob.lp.rows; ++i) {
       cut c;
       c.rhs = loop.prob.lp.row_up[i];

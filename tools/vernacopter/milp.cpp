@@ -35,7 +35,8 @@ options:
   --gap G          stop when the relative gap is at most G; default: 1e-4
   --feasibility    stop at the first feasible solution
   --cuts FAMILIES  root cut families, any of g (Gomory mixed-integer), m (mixed-integer
-                   rounding), c (knapsack cover), or none; default: gmc
+                   rounding), c (knapsack cover), p (probing on binaries: fixings, bounds,
+                   implied-bound cuts), or none; default: gmc
   --solution OUT   write the solution, one `name value` line per column, to OUT
   --json           print one JSON object: status (optimal|feasible|infeasible|unbounded|limit|
                    error), objective, bound, gap, nodes, seconds, first_incumbent_seconds,
@@ -73,8 +74,8 @@ int run(std::span<const std::string> argv) {
   opt.feasibility_only = a.flag("--feasibility");
   if (auto c = a.value("--cuts")) {
     opt.cuts = *c == "none" ? "" : *c;
-    if (opt.cuts.find_first_not_of("gmc") != std::string::npos)
-      return cli::report_error("milp", "--cuts takes letters from g, m, c, or none");
+    if (opt.cuts.find_first_not_of("gmcp") != std::string::npos)
+      return cli::report_error("milp", "--cuts takes letters from g, m, c, p, or none");
   }
   opt.verbosity = a.flag("--verbose") ? 1 : 0;
   opt.log = &std::cerr;

@@ -9,14 +9,21 @@
 /// the cuts are valid for every integer point, so the search space is unchanged.
 ///
 /// The pool: candidates of a round are sorted by efficacy (distance cut off); one is taken
-/// only if it is not nearly parallel (cosine above 0.98) to a cut taken before it or already in
-/// the LP. Cuts age while their row is slack and leave the LP after three slack rounds. Limits:
-/// at most max_rounds rounds, per round at most max(20, rows/4) cuts, in all at most
-/// max(50, rows) cut rows, and the loop's LP work at most 50 times the first root LP's (plus
-/// 5000 iterations). The loop stops when no cut is found, or when five rounds in a row move
-/// the bound by less than 1e-4 of what the loop has gained so far.
+/// only if it is not nearly parallel (cosine above 0.98) to a cut taken before it in the same
+/// round (a violated cut parallel to one already in the LP is stronger than it at this point:
+/// on the planning models' degenerate LPs the bound moves only with these). Cuts age while their
+/// row is slack and leave the LP after three slack rounds. Limits: at most max_rounds rounds, per
+/// round at most max(20, rows/4) cuts, in all at most max(50, rows) cut rows, and the loop's LP
+/// work at most 50 times the first root LP's (plus 5000 iterations). The loop stops when no cut is
+/// found, or when twenty rounds in a row move the bound by less than 1e-4 of what the loop has
+/// gained so far.
+///
+/// With probing (family p, probing.hpp) the loop first probes the binaries: its fixings and
+/// hull bounds become the column bounds of the problem the loop and the search run on, and
+/// its implications are separated as implied-bound cuts in every round.
 
 #include "cuts.hpp"
+#include "probing.hpp"
 #include "problem.hpp"
 #include "simplex.hpp"
 
@@ -36,19 +43,32 @@ namespace vernacopter::milp {
 struct cut_summary {
   int rounds = 0;
   double bound_before = std::nan(""), bound_after = std::nan("");  ///< minimisation form
-  std::array<int, 3> added{};  ///< per family (Gomory, MIR, cover): cuts put into the LP
-  std::array<int, 3> kept{};   ///< per family: cuts binding at the end (passed to the search)
+  std::array<int, 4> added{};  ///< per family (Gomory, MIR, cover, implied): cuts put into the LP
+  std::array<int, 4> kept{};   ///< per family: cuts binding at the end (passed to the search)
+  int probed = 0, probe_fixed = 0, probe_tightened = 0;  ///< probing: binaries, fixings, bounds
+  long implications = 0;
+  double probe_seconds = 0.0;
   std::vector<std::string> round_lines;  ///< one per round: what was added, the bound after
   long lp_iterations = 0;
   double seconds = 0.0;
 
-  static int slot(char family) { return family == 'g' ? 0 : family == 'm' ? 1 : 2; }
+  static int slot(char family) {
+    return family == 'g' ? 0 : family == 'm' ? 1 : family == 'c' ? 2 : 3;
+  }
   /// One line: families that fired, what they added and kept, the bound before and after
   /// (sense: −1 shows a maximisation model's bound in its own sense).
   std::string text(double sense) const {
-    static constexpr const char* names[3] = {"gomory", "mir", "cover"};
+    static constexpr const char* names[4] = {"gomory", "mir", "cover", "implied"};
     std::string s = "cuts: " + std::to_string(rounds) + " rounds";
-    for (int f = 0; f < 3; ++f)
+    if (probed > 0) {
+      char pb[160];
+      std::snprintf(pb, sizeof pb,
+                    ", probing %d binaries (%d fixed, %d bounds tightened, %ld implications, "
+                    "%.3g s)",
+                    probed, probe_fixed, probe_tightened, implications, probe_seconds);
+      s += pb;
+    }
+    for (int f = 0; f < 4; ++f)
       if (added[static_cast<std::size_t>(f)] > 0)
         s += ", " + std::string(names[f]) + " " +
              std::to_string(added[static_cast<std::size_t>(f)]) + " (" +
@@ -61,7 +81,7 @@ struct cut_summary {
 };
 
 struct cut_settings {
-  std::string families = "gmc";  ///< g Gomory, m MIR, c cover
+  std::string families = "gmc";  ///< g Gomory, m MIR, c cover, p probing (implied bounds)
   int max_rounds = 100;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   double sense = 1.0;  ///< for the round lines only
@@ -129,9 +149,28 @@ inline double parallelism(const cut& a, const cut& b) {
 }  // namespace detail
 
 /// The root cut loop on p (see the file comment).
-inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
+inline root_cut_outcome root_cuts(const mip_problem& original, const cut_settings& s) {
   const auto t0 = std::chrono::steady_clock::now();
+  const bool use_p = s.families.find('p') != std::string::npos;
+  probing_result pr;
+  if (use_p && original.num_integer() > 0 && original.lp.rows > 0) {
+    probing_limits pl;
+    pl.deadline = s.deadline;
+    pr = probe_binaries(original, pl);
+  }
+  mip_problem probed;
+  if (pr.ran) {
+    probed = original;
+    probed.lp.col_lo = pr.lo;
+    probed.lp.col_up = pr.up;
+  }
+  const mip_problem& p = pr.ran ? probed : original;
   root_cut_outcome out{p, {}, {}};
+  out.summary.probed = pr.probed;
+  out.summary.probe_fixed = pr.fixed;
+  out.summary.probe_tightened = pr.tightened;
+  out.summary.implications = static_cast<long>(pr.implied.size());
+  out.summary.probe_seconds = pr.seconds;
   const auto& base = p.lp;
   const int n = base.cols, m0 = base.rows;
   if (s.families.empty() || p.num_integer() == 0 || m0 == 0) return out;
@@ -196,6 +235,10 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
       auto cc = cover_cuts(cp, x, 2 * per_round);
       cands.insert(cands.end(), cc.begin(), cc.end());
     }
+    if (use_p) {
+      auto ic = implied_bound_cuts(pr.implied, x, base.col_lo, base.col_up, 2 * per_round);
+      cands.insert(cands.end(), ic.begin(), ic.end());
+    }
     // Selection: efficacy order, parallelism filter, limits.
     std::vector<double> eff(cands.size());
     for (std::size_t k = 0; k < cands.size(); ++k) eff[k] = cands[k].efficacy(x);
@@ -218,9 +261,7 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
       next_age.push_back(a);
       st.push_back(old.status[static_cast<std::size_t>(jl)]);
     }
-    std::array<int, 3> round_added{};
-    std::vector<const cut*> taken;
-    for (auto& c : next) taken.push_back(&c);
+    std::array<int, 4> round_added{};
     const std::size_t first_new = next.size();
     std::vector<cut> fresh;
     for (std::size_t k : order) {
@@ -228,12 +269,9 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
           static_cast<int>(first_new + fresh.size()) >= most)
         break;
       if (eff[k] < 1e-5) break;
+      // Only against this round's cuts: a violated cut nearly parallel to one in the LP is a
+      // different, stronger one at this point (the planning models' degenerate LPs need these).
       bool parallel = false;
-      for (const cut* t : taken)
-        if (detail::parallelism(cands[k], *t) > 0.98) {
-          parallel = true;
-          break;
-        }
       for (const cut& t : fresh)
         if (!parallel && detail::parallelism(cands[k], t) > 0.98) parallel = true;
       if (parallel) continue;
@@ -257,19 +295,20 @@ inline root_cut_outcome root_cuts(const mip_problem& p, const cut_settings& s) {
     active = std::move(next);
     age = std::move(next_age);
     ++sum.rounds;
-    for (int f = 0; f < 3; ++f)
+    for (int f = 0; f < 4; ++f)
       sum.added[static_cast<std::size_t>(f)] += round_added[static_cast<std::size_t>(f)];
     sum.bound_after = std::max(sum.bound_after, z);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "cut round %d: +%d gomory +%d mir +%d cover, bound %.10g",
-                  sum.rounds, round_added[0], round_added[1], round_added[2], s.sense * z);
+    std::snprintf(buf, sizeof buf,
+                  "cut round %d: +%d gomory +%d mir +%d cover +%d implied, bound %.10g", sum.rounds,
+                  round_added[0], round_added[1], round_added[2], round_added[3], s.sense * z);
     sum.round_lines.emplace_back(buf);
     // A stall: the round moved the bound by less than 1e-4 of what the loop gained
     // (measured against 1e-6 of the bound's size while the gain is still tiny).
     const double moved = z - z_old;
     const double gained = std::max(z - sum.bound_before, 1e-6 * std::max(1.0, std::abs(z)));
     stalls = moved < 1e-4 * gained ? stalls + 1 : 0;
-    if (stalls >= 5) break;
+    if (stalls >= 20) break;
   }
   sum.lp_iterations = iters;
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -33,7 +33,7 @@ struct options {
   double feasibility_tolerance = 1e-6;  ///< rows and bounds, absolute, after unscaling
   double integrality_tolerance = 1e-6;
   /// Cut families of the root cut loop (cut_loop.hpp): g Gomory mixed-integer, m mixed-integer
-  /// rounding, c knapsack cover; empty: no cuts.
+  /// rounding, c knapsack cover, p probing on binaries (probing.hpp); empty: no cuts.
   std::string cuts = "gmc";
 };
 
