@@ -14,9 +14,9 @@
 /// on the planning models' degenerate LPs the bound moves only with these). Cuts age while their
 /// row is slack and leave the LP after three slack rounds. Limits: at most max_rounds rounds, per
 /// round at most max(20, rows/4) cuts, in all at most max(50, rows) cut rows, and the loop's LP
-/// work at most 50 times the first root LP's (plus 5000 iterations). The loop stops when no cut is
-/// found, or when twenty rounds in a row move the bound by less than 1e-4 of what the loop has
-/// gained so far.
+/// work at most 50 times the first root LP's (plus 5000 iterations), and under a time limit at
+/// most 30 % of the time left. The loop stops when no cut is found, or when twenty rounds in a row
+/// move the bound by less than 1e-4 of what the loop has gained so far.
 ///
 /// With probing (family p, probing.hpp) the loop first probes the binaries: its fixings and
 /// hull bounds become the column bounds of the problem the loop and the search run on, and
@@ -187,6 +187,12 @@ inline root_cut_outcome root_cuts(const mip_problem& original, const cut_setting
 
   lp_limits lim;
   lim.deadline = s.deadline;
+  // Under a time limit the loop takes at most 30 % of what is left: the search needs the rest.
+  auto loop_end = s.deadline;
+  if (s.deadline != std::chrono::steady_clock::time_point::max()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (s.deadline > now) loop_end = now + (s.deadline - now) * 3 / 10;
+  }
   auto lp = std::make_unique<simplex>(base);
   if (lp->solve(lim) != lp_status::optimal) return out;
   const long first_iters = lp->iterations();
@@ -202,7 +208,7 @@ inline root_cut_outcome root_cuts(const mip_problem& original, const cut_setting
   const int per_round = std::max(20, m0 / 4), most = std::max(50, m0);
   int stalls = 0;
   for (int round = 0; round < s.max_rounds; ++round) {
-    if (std::chrono::steady_clock::now() >= s.deadline || iters > budget) break;
+    if (std::chrono::steady_clock::now() >= loop_end || iters > budget) break;
     const auto x = lp->solution();
     bool fractional = false;
     for (int j = 0; j < n && !fractional; ++j)
