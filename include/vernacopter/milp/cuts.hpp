@@ -6,7 +6,7 @@
 /// MILP satisfies and the current LP point violates. Each works on the problem's rows and the
 /// global column bounds (so the cuts are valid in the whole tree):
 ///   - Gomory mixed-integer (GMI) cuts from rows of the optimal simplex tableau whose basic
-///     variable is an integer column at a fractional value;
+///     variable is an integer column at a fractional value (at least 0.02 from an integer);
 ///   - knapsack cover cuts on rows that, with the non-binary terms at their smallest value,
 ///     are knapsacks over binaries (extended covers: items at least as heavy as the heaviest
 ///     cover item join with coefficient 1);
@@ -174,7 +174,10 @@ inline std::vector<cut> gomory_cuts(simplex& lp, const cut_problem& cp,
     if (p >= n || !cp.prob.integer[static_cast<std::size_t>(p)]) continue;
     const double v = x[static_cast<std::size_t>(p)];
     const double f = v - std::floor(v);
-    if (f < 0.005 || f > 0.995 || std::abs(v) > 1e7) continue;
+    // Rows whose fractionality is within 0.02 of an integer give GMI coefficients up to 50
+    // times the tableau's, and with them its rounding errors: with 0.005 such cuts cut off
+    // the optimum of plan3d_n50_o4_ev (benchmarks/milp/), reporting 0.7917 for 0.7755.
+    if (f < 0.02 || f > 0.98 || std::abs(v) > 1e7) continue;
     cands.push_back({r, std::abs(f - 0.5)});
   }
   std::stable_sort(cands.begin(), cands.end(),
