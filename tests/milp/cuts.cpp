@@ -54,6 +54,17 @@ std::vector<double> activities(const mip_problem& p, const std::vector<double>& 
   return act;
 }
 
+/// max x2 s.t. 3x1 + 2x2 ≤ 6, −3x1 + 2x2 ≤ 0, x integer in [0, 10] (see the first test).
+model textbook_example() {
+  model m;
+  m.add_integer("x1", 0, 10, 0.0);
+  m.add_integer("x2", 0, 10, 1.0);
+  m.set_sense(objective_sense::maximize);
+  m.add_row("a", -inf, 6, {{0, 3.0}, {1, 2.0}});
+  m.add_row("b", -inf, 0, {{0, -3.0}, {1, 2.0}});
+  return m;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(milp_cuts)
@@ -63,13 +74,7 @@ BOOST_AUTO_TEST_SUITE(milp_cuts)
 // x2 + y1/4 + y2/4 = 3/2; f0 = 1/2, f = 1/4 ≤ f0, so the GMI cut is y1/2 + y2/2 ≥ 1, which is
 // 6 − 4 x2 ≥ 2, i.e. x2 ≤ 1. The row of x1 has x1 = 1: no cut.
 BOOST_AUTO_TEST_CASE(gomory_cut_of_the_textbook_example) {
-  model m;
-  m.add_integer("x1", 0, 10, 0.0);
-  m.add_integer("x2", 0, 10, 1.0);
-  m.set_sense(objective_sense::maximize);
-  m.add_row("a", -inf, 6, {{0, 3.0}, {1, 2.0}});
-  m.add_row("b", -inf, 0, {{0, -3.0}, {1, 2.0}});
-  const auto p = mip_problem::from_model(m);
+  const auto p = mip_problem::from_model(textbook_example());
   simplex lp(p.lp);
   const auto x = lp_point(lp);
   BOOST_TEST(x[0] == 1.0, boost::test_tools::tolerance(1e-9));
@@ -87,13 +92,7 @@ BOOST_AUTO_TEST_CASE(gomory_cut_of_the_textbook_example) {
 // bound moves from the LP's 3/2 to the integer optimum 1 (−1.5 to −1 in minimisation form)
 // and the loop stops; the binding cuts are passed on as rows, with an optimal basis.
 BOOST_AUTO_TEST_CASE(root_loop_closes_the_textbook_example) {
-  model m;
-  m.add_integer("x1", 0, 10, 0.0);
-  m.add_integer("x2", 0, 10, 1.0);
-  m.set_sense(objective_sense::maximize);
-  m.add_row("a", -inf, 6, {{0, 3.0}, {1, 2.0}});
-  m.add_row("b", -inf, 0, {{0, -3.0}, {1, 2.0}});
-  const auto p = mip_problem::from_model(m);
+  const auto p = mip_problem::from_model(textbook_example());
   const auto out = root_cuts(p, cut_settings{});
   BOOST_TEST(out.summary.bound_before == -1.5, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(out.summary.bound_after == -1.0, boost::test_tools::tolerance(1e-7));
