@@ -90,6 +90,10 @@ struct object {
   plan::role role = role::obstacle;
   stl::box box;
   std::vector<std::string> aliases{};  ///< other names a spec may use (see the file comment)
+  /// Whether `n` is its name or one of its aliases.
+  bool answers_to(std::string_view n) const {
+    return name == n || std::find(aliases.begin(), aliases.end(), n) != aliases.end();
+  }
   friend bool operator==(const object&, const object&) = default;
 };
 
@@ -116,8 +120,7 @@ struct scenario {
   /// The object called `n`, or null.
   const object* find(std::string_view n) const {
     for (const auto& o : objects)
-      if (o.name == n || std::find(o.aliases.begin(), o.aliases.end(), n) != o.aliases.end())
-        return &o;
+      if (o.answers_to(n)) return &o;
     return nullptr;
   }
 

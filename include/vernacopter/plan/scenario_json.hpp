@@ -159,9 +159,7 @@ class scenario_reader {
           fail(where, "'" + printable(n) +
                           "' is not an identifier (letters, digits, underscores; specs refer "
                           "to objects by name)");
-        if (s.find(n) || n == obj.name ||
-            std::find(obj.aliases.begin(), obj.aliases.end(), n) != obj.aliases.end())
-          fail(where, "duplicate object name '" + n + "'");
+        if (s.find(n) || obj.answers_to(n)) fail(where, "duplicate object name '" + n + "'");
       };
       const std::string name = text(member(o, path, "name"), path + ".name");
       check_name(name, path + ".name");

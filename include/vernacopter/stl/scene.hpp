@@ -89,6 +89,10 @@ class scene {
     std::string name;
     box bounds;
     std::vector<std::string> aliases{};  // {} so that {name, box} still initializes fully
+    /// Whether `n` is its name or one of its aliases.
+    bool answers_to(std::string_view n) const {
+      return name == n || std::find(aliases.begin(), aliases.end(), n) != aliases.end();
+    }
   };
 
   scene() = default;
@@ -121,8 +125,7 @@ class scene {
   /// The box called `name` (its name or an alias), or nullptr.
   const box* find(std::string_view name) const {
     for (const auto& o : objects_)
-      if (o.name == name || std::find(o.aliases.begin(), o.aliases.end(), name) != o.aliases.end())
-        return &o.bounds;
+      if (o.answers_to(name)) return &o.bounds;
     return nullptr;
   }
   /// The box called `name`; throws `std::out_of_range` naming the closest names otherwise.
