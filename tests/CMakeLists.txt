@@ -1,79 +1,84 @@
 # The Boost.Test suites: tests/<area>/<name>.cpp mirrors include/vernacopter/<area>/<name>.hpp (or
 # names the concern it tests). New files are picked up without editing this file.
-find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+# The Boost suites can be left out of a build (VERNACOPTER_UNIT_TESTS=OFF) that only adds what
+# a second compiler checks: CI runs them once, under the sanitizers (see tools/test.sh).
+option(VERNACOPTER_UNIT_TESTS "Build and run the Boost.Test suites of tests/<area>/" ON)
+if(VERNACOPTER_UNIT_TESTS)
+  find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
-add_library(vernacopter_test_main STATIC test_main.cpp)
-target_link_libraries(vernacopter_test_main PUBLIC vernacopter::json vernacopter_warnings
-                      Boost::unit_test_framework)
-target_compile_definitions(vernacopter_test_main PUBLIC BOOST_TEST_DYN_LINK
-  VERNACOPTER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  VERNACOPTER_SHARE_DIR="${VERNACOPTER_SHARE_DIR}"
-  VERNACOPTER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  add_library(vernacopter_test_main STATIC test_main.cpp)
+  target_link_libraries(vernacopter_test_main PUBLIC vernacopter::json vernacopter_warnings
+                        Boost::unit_test_framework)
+  target_compile_definitions(vernacopter_test_main PUBLIC BOOST_TEST_DYN_LINK
+    VERNACOPTER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    VERNACOPTER_SHARE_DIR="${VERNACOPTER_SHARE_DIR}"
+    VERNACOPTER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
-# One executable per area (tests/<area>/*.cpp), built as one translation unit (a unity build):
-# the solver and planner headers are parsed and compiled once per area, not once per file. The
-# areas that run the planner share one executable, test_planning: compiling the planner and
-# solver is most of a test area's build time, so it is paid once for all of them. For that,
-# each file's content lives in a namespace named after it (<area>_<file>_test), and top-level
-# suite names are unique across the tests. Every file is still its own CTest test,
-# <area>_<file>, which runs that file's top-level suites.
-option(VERNACOPTER_UNITY_TESTS "Build each test area as one translation unit" ON)
-set(vernacopter_planning_areas encode plan agent sim viz eval)
-file(GLOB vernacopter_test_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-set(vernacopter_test_targets)
-set(vernacopter_suites_seen)
-foreach(dir IN LISTS vernacopter_test_areas)
-  get_filename_component(area ${dir} NAME)
-  # Fuzz targets are libFuzzer programs, not Boost.Test suites (see extra_tests.cmake).
-  if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "fuzz")
-    continue()
-  endif()
-  file(GLOB area_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
-  if(area STREQUAL "agent" AND NOT TARGET vernacopter_agent)
-    list(FILTER area_sources EXCLUDE REGEX "/openai\\.cpp$")  # needs libcurl
-  endif()
-  if(NOT area_sources)
-    continue()
-  endif()
-  set(target test_${area})
-  if(area IN_LIST vernacopter_planning_areas)
-    set(target test_planning)
-  endif()
-  list(APPEND vernacopter_test_targets ${target})
-  list(APPEND ${target}_sources ${area_sources})
-  foreach(src IN LISTS area_sources)
-    get_filename_component(file ${src} NAME_WE)
-    file(STRINGS ${src} suite_lines REGEX "^BOOST_AUTO_TEST_SUITE\\([a-z_0-9]+\\)")
-    if(NOT suite_lines)
-      message(FATAL_ERROR "${src}: put its tests in a BOOST_AUTO_TEST_SUITE (ctest runs a file's suites)")
+  # One executable per area (tests/<area>/*.cpp), built as one translation unit (a unity build):
+  # the solver and planner headers are parsed and compiled once per area, not once per file. The
+  # areas that run the planner share one executable, test_planning: compiling the planner and
+  # solver is most of a test area's build time, so it is paid once for all of them. For that,
+  # each file's content lives in a namespace named after it (<area>_<file>_test), and top-level
+  # suite names are unique across the tests. Every file is still its own CTest test,
+  # <area>_<file>, which runs that file's top-level suites.
+  option(VERNACOPTER_UNITY_TESTS "Build each test area as one translation unit" ON)
+  set(vernacopter_planning_areas encode plan agent sim viz eval)
+  file(GLOB vernacopter_test_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  set(vernacopter_test_targets)
+  set(vernacopter_suites_seen)
+  foreach(dir IN LISTS vernacopter_test_areas)
+    get_filename_component(area ${dir} NAME)
+    # Fuzz targets are libFuzzer programs, not Boost.Test suites (see extra_tests.cmake).
+    if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "fuzz")
+      continue()
     endif()
-    set(suites)
-    foreach(line IN LISTS suite_lines)
-      string(REGEX REPLACE "^BOOST_AUTO_TEST_SUITE\\(([a-z_0-9]+)\\).*" "\\1" suite "${line}")
-      if(suite IN_LIST vernacopter_suites_seen)
-        message(FATAL_ERROR "${src}: top-level suite '${suite}' is used by another test file too")
+    file(GLOB area_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(area STREQUAL "agent" AND NOT TARGET vernacopter_agent)
+      list(FILTER area_sources EXCLUDE REGEX "/openai\\.cpp$")  # needs libcurl
+    endif()
+    if(NOT area_sources)
+      continue()
+    endif()
+    set(target test_${area})
+    if(area IN_LIST vernacopter_planning_areas)
+      set(target test_planning)
+    endif()
+    list(APPEND vernacopter_test_targets ${target})
+    list(APPEND ${target}_sources ${area_sources})
+    foreach(src IN LISTS area_sources)
+      get_filename_component(file ${src} NAME_WE)
+      file(STRINGS ${src} suite_lines REGEX "^BOOST_AUTO_TEST_SUITE\\([a-z_0-9]+\\)")
+      if(NOT suite_lines)
+        message(FATAL_ERROR "${src}: put its tests in a BOOST_AUTO_TEST_SUITE (ctest runs a file's suites)")
       endif()
-      list(APPEND vernacopter_suites_seen ${suite})
-      list(APPEND suites ${suite})
+      set(suites)
+      foreach(line IN LISTS suite_lines)
+        string(REGEX REPLACE "^BOOST_AUTO_TEST_SUITE\\(([a-z_0-9]+)\\).*" "\\1" suite "${line}")
+        if(suite IN_LIST vernacopter_suites_seen)
+          message(FATAL_ERROR "${src}: top-level suite '${suite}' is used by another test file too")
+        endif()
+        list(APPEND vernacopter_suites_seen ${suite})
+        list(APPEND suites ${suite})
+      endforeach()
+      list(JOIN suites ":" filter)
+      add_test(NAME ${area}_${file} COMMAND ${target} --run_test=${filter})
+      set_tests_properties(${area}_${file} PROPERTIES LABELS "${area}_${file}")
     endforeach()
-    list(JOIN suites ":" filter)
-    add_test(NAME ${area}_${file} COMMAND ${target} --run_test=${filter})
-    set_tests_properties(${area}_${file} PROPERTIES LABELS "${area}_${file}")
   endforeach()
-endforeach()
-list(REMOVE_DUPLICATES vernacopter_test_targets)
-foreach(target IN LISTS vernacopter_test_targets)
-  add_executable(${target} ${${target}_sources})
-  target_link_libraries(${target} PRIVATE vernacopter_test_main)
-  set_target_properties(${target} PROPERTIES UNITY_BUILD ${VERNACOPTER_UNITY_TESTS}
-                                             UNITY_BUILD_BATCH_SIZE 0)
-endforeach()
-if(TARGET test_planning AND TARGET vernacopter_agent)
-  target_link_libraries(test_planning PRIVATE vernacopter::agent)
+  list(REMOVE_DUPLICATES vernacopter_test_targets)
+  foreach(target IN LISTS vernacopter_test_targets)
+    add_executable(${target} ${${target}_sources})
+    target_link_libraries(${target} PRIVATE vernacopter_test_main)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ${VERNACOPTER_UNITY_TESTS}
+                                               UNITY_BUILD_BATCH_SIZE 0)
+  endforeach()
+  if(TARGET test_planning AND TARGET vernacopter_agent)
+    target_link_libraries(test_planning PRIVATE vernacopter::agent)
+  endif()
 endif()
 
 # Extra tests that are not one-file suites (install consumer, fuzz runs, tool runs) live here.
-include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake)
 
 # ---- every public header compiles on its own (as Boost.Hana's test/ does) ----------------------
 # One generated translation unit per header, holding nothing but its #include: a header that

@@ -57,41 +57,35 @@ endif()
 # reply fixtures as seeds, with a dictionary of the language's tokens; any crash, leak, UB
 # report, timeout or failed property (fuzz/parse_fuzz.cpp) fails the test.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_parse ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/parse_fuzz.cpp)
-  target_link_libraries(fuzz_parse PRIVATE vernacopter::vernacopter vernacopter_warnings)
-  target_compile_options(fuzz_parse PRIVATE -fsanitize=fuzzer,address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-  target_link_options(fuzz_parse PRIVATE -fsanitize=fuzzer,address,undefined)
-  set(fuzz_parse_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_parse_corpus)
-  file(MAKE_DIRECTORY ${fuzz_parse_work})
-  add_test(NAME fuzz_parse
-           COMMAND fuzz_parse -runs=100000 -seed=1 -max_len=2048 -timeout=10 -rss_limit_mb=2048
-                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/parse.dict
-                   ${fuzz_parse_work} ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
-  set_tests_properties(fuzz_parse PROPERTIES LABELS "fuzz;stl" TIMEOUT 300
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  # One program for the four targets (tests/fuzz/fuzz_main.cpp): the headers they share are
+  # compiled once. Each CTest run names its target in VERNACOPTER_FUZZ_TARGET.
+  add_executable(vernacopter_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/parse_fuzz.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/model_fuzz.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate_fuzz.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_main.cpp)
+  target_link_libraries(vernacopter_fuzz PRIVATE vernacopter::json vernacopter_warnings)
+  target_compile_options(vernacopter_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
+  target_link_options(vernacopter_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(vernacopter_fuzz PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  # vernacopter_fuzz_test(NAME RUNS MAX_LEN LABELS SEEDS...): a libFuzzer run of target NAME
+  # from the seed folders, with tests/fuzz/NAME.dict; its corpus grows in fuzz_NAME_corpus.
+  function(vernacopter_fuzz_test name runs max_len labels)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}_corpus)
+    file(MAKE_DIRECTORY ${work})
+    add_test(NAME fuzz_${name}
+             COMMAND vernacopter_fuzz -runs=${runs} -seed=1 -max_len=${max_len} -timeout=10
+                     -rss_limit_mb=2048 -print_final_stats=1
+                     -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.dict ${work} ${ARGN})
+    set_tests_properties(fuzz_${name} PROPERTIES LABELS "${labels}" TIMEOUT 300 ENVIRONMENT
+      "VERNACOPTER_FUZZ_TARGET=${name};ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  endfunction()
+  vernacopter_fuzz_test(parse 100000 2048 "fuzz;stl" ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
   # Issue 14: the scenario JSON reader (seeds share/scenarios) and the MPS/LP readers with the
   # solver on small models (seeds tests/data/milp), the same way; properties in the sources.
-  foreach(target scenario model)
-    add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target}_fuzz.cpp)
-    target_link_libraries(fuzz_${target} PRIVATE vernacopter::json vernacopter_warnings)
-    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined
-                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${target}_corpus)
-  endforeach()
-  add_test(NAME fuzz_scenario
-           COMMAND fuzz_scenario -runs=100000 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048
-                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario.dict
-                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_scenario_corpus ${PROJECT_SOURCE_DIR}/share/scenarios)
-  add_test(NAME fuzz_model
-           COMMAND fuzz_model -runs=100000 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048
-                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/model.dict
-                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_model_corpus ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
-  set_tests_properties(fuzz_scenario PROPERTIES LABELS "fuzz;plan" TIMEOUT 300
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
-  set_tests_properties(fuzz_model PROPERTIES LABELS "fuzz;milp" TIMEOUT 300
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  vernacopter_fuzz_test(scenario 100000 4096 "fuzz;plan" ${PROJECT_SOURCE_DIR}/share/scenarios)
+  vernacopter_fuzz_test(model 100000 4096 "fuzz;milp" ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)
@@ -265,15 +259,9 @@ endif()
 # The fuzz target (clang only, always ASan+UBSan like fuzz_parse) starts from the commands of
 # the test set, one seed file each, the first byte picking the scene ('0' reach_avoid, '1'
 # treasure_hunt, '2' warehouse); 30k executions with the grammar's words as a dictionary.
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_translate ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate_fuzz.cpp)
-  target_link_libraries(fuzz_translate PRIVATE vernacopter::json vernacopter_warnings)
-  target_compile_options(fuzz_translate PRIVATE -fsanitize=fuzzer,address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
-  target_link_options(fuzz_translate PRIVATE -fsanitize=fuzzer,address,undefined)
-  set(fuzz_translate_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_translate_corpus)
+if(TARGET vernacopter_fuzz)
   set(fuzz_translate_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_translate_seeds)
-  file(MAKE_DIRECTORY ${fuzz_translate_work} ${fuzz_translate_seeds})
+  file(MAKE_DIRECTORY ${fuzz_translate_seeds})
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/data/translate/commands.tsv translate_lines)
   set(translate_seed 0)
   foreach(line IN LISTS translate_lines)
@@ -288,12 +276,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
       file(WRITE ${fuzz_translate_seeds}/seed_${translate_seed} "${scene_byte}${CMAKE_MATCH_2}")
     endif()
   endforeach()
-  add_test(NAME fuzz_translate
-           COMMAND fuzz_translate -runs=30000 -seed=1 -max_len=1024 -timeout=10 -rss_limit_mb=2048
-                   -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/translate.dict
-                   ${fuzz_translate_work} ${fuzz_translate_seeds})
-  set_tests_properties(fuzz_translate PROPERTIES LABELS "fuzz;agent" TIMEOUT 300
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  vernacopter_fuzz_test(translate 30000 1024 "fuzz;agent" ${fuzz_translate_seeds})
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)

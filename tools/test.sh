@@ -1,20 +1,43 @@
 #!/usr/bin/env bash
-# The whole test suite: release build with g++, ASan+UBSan build with clang++ (which also
-# builds and runs the libFuzzer target), each through ctest. This is what CI runs (.ci/run) and
-# what the README's quick start names. VERNACOPTER_TEST_PRESETS picks others (clang: a plain
-# clang++ release build; see CMakePresets.json).
+# The whole test suite: what CI runs (.ci/run) and what the README's quick start names. Every
+# test runs once, in one of two builds:
+#   sanitize  clang++ 14, ASan+UBSan: the Boost suites, the tool's end-to-end tests, the
+#             libFuzzer runs, every 4th recorded transcript
+#   gcc       g++ 12, -O2: every public header compiled on its own, the examples, the tool's
+#             end-to-end tests, all 67 recorded transcripts, the browser checks, the install
+#             and add_subdirectory consumers
+# The two build and run side by side: on 2 cores each one's long compiles and waiting tests
+# fill the other's idle time. Their lines come out prefixed with the preset's name.
+# VERNACOPTER_TEST_PRESETS picks others (release: everything in one g++ -O3 build; clang: a
+# plain clang++ build; see CMakePresets.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
-presets=(${VERNACOPTER_TEST_PRESETS:-release sanitize})
+presets=(${VERNACOPTER_TEST_PRESETS:-sanitize gcc})
+
+run_preset() {
+  local p=$1 start=$SECONDS
+  echo "== configure and build"
+  cmake --preset "$p" >/dev/null && cmake --build --preset "$p" || return 1
+  echo "== built in $((SECONDS - start)) s; ctest"
+  ctest --preset "$p" -j2 || return 1
+  echo "== passed, $((SECONDS - start)) s in all"
+}
+
+pids=()
 for p in "${presets[@]}"; do
-  echo "== preset $p: configure and build"
-  cmake --preset "$p" >/dev/null
-  cmake --build --preset "$p"
+  (
+    set +e
+    run_preset "$p" 2>&1 | sed -u "s/^/[$p] /"
+    exit "${PIPESTATUS[0]}"
+  ) &
+  pids+=($!)
 done
 status=0
-for p in "${presets[@]}"; do
-  echo "== preset $p: ctest"
-  ctest --preset "$p" -j2 || status=1
+for i in "${!pids[@]}"; do
+  if ! wait "${pids[$i]}"; then
+    echo "== preset ${presets[$i]}: FAILED (its lines above, prefixed [${presets[$i]}])"
+    status=1
+  fi
 done
 exit $status

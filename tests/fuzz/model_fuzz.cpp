@@ -22,7 +22,7 @@
 
 namespace milp = vernacopter::milp;
 
-namespace {
+namespace fuzz_model {
 
 void check(bool ok) {
   if (!ok) __builtin_trap();
@@ -64,9 +64,7 @@ int lines_of(std::string_view text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
 }
 
-}  // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int one_input(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   for (int format = 0; format < 2; ++format) {
     std::istringstream in(text);
@@ -79,3 +77,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   return 0;
 }
+
+}  // namespace fuzz_model

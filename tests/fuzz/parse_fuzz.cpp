@@ -18,7 +18,7 @@
 
 namespace stl = vernacopter::stl;
 
-namespace {
+namespace fuzz_parse {
 
 // The objects of both paper scenes (share/scenarios), so that corpus replies resolve.
 const stl::scene& fuzz_scene() {
@@ -67,9 +67,7 @@ void check_round_trip(const stl::formula& f) {
   }
 }
 
-}  // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int one_input(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::uint8_t flags = data[0];
   std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
@@ -98,3 +96,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   return 0;
 }
+
+}  // namespace fuzz_parse

@@ -21,7 +21,7 @@ namespace agent = vernacopter::agent;
 namespace plan = vernacopter::plan;
 namespace stl = vernacopter::stl;
 
-namespace {
+namespace fuzz_translate {
 
 const plan::scenario& scene(int which) {
   static const plan::scenario ra = plan::parse_scenario(R"({
@@ -71,9 +71,7 @@ void check(bool ok) {
   if (!ok) __builtin_trap();
 }
 
-}  // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int one_input(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const plan::scenario& s = scene(data[0] % 3);
   const std::string_view command(reinterpret_cast<const char*>(data + 1), size - 1);
@@ -102,3 +100,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   return 0;
 }
+
+}  // namespace fuzz_translate
