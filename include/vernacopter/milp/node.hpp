@@ -40,10 +40,6 @@ struct node {
 class node_queue {
  public:
   void push(std::shared_ptr<node> n) {
-    if (n->taken) {  // back again (a limit hit): a fresh entry, the stale one stays skipped
-      n = std::make_shared<node>(*n);
-      n->taken = false;
-    }
     by_bound_.push(n);
     by_estimate_.push(n);
     ++size_;
@@ -54,11 +50,15 @@ class node_queue {
     purge(by_bound_);
     return by_bound_.top();
   }
+  /// The node comes out as a copy: the caller changes its bound, and the original still sits
+  /// in the other order's heap (skipped there), whose order a changed key would break.
   std::shared_ptr<node> pop(bool by_estimate) {
     auto n = by_estimate ? take(by_estimate_) : take(by_bound_);
     n->taken = true;
     --size_;
-    return n;
+    auto copy = std::make_shared<node>(*n);
+    copy->taken = false;
+    return copy;
   }
 
  private:
