@@ -6,7 +6,7 @@
 /// MILP satisfies and the current LP point violates. Each works on the problem's rows and the
 /// global column bounds (so the cuts are valid in the whole tree):
 ///   - Gomory mixed-integer (GMI) cuts from rows of the optimal simplex tableau whose basic
-///     variable is an integer column at a fractional value (at least 0.01 from an integer);
+///     variable is an integer column at a fractional value (at least 0.005 from an integer);
 ///   - knapsack cover cuts on rows that, with the non-binary terms at their smallest value,
 ///     are knapsacks over binaries (extended covers: items at least as heavy as the heaviest
 ///     cover item join with coefficient 1);
@@ -174,11 +174,11 @@ inline std::vector<cut> gomory_cuts(simplex& lp, const cut_problem& cp,
     if (p >= n || !cp.prob.integer[static_cast<std::size_t>(p)]) continue;
     const double v = x[static_cast<std::size_t>(p)];
     const double f = v - std::floor(v);
-    // Rows whose fractionality is within 0.01 of an integer give GMI coefficients up to 100
-    // times the tableau's, and with them its rounding errors: with 0.005 such cuts cut off
-    // the optimum of plan3d_n50_o4_ev (benchmarks/milp/), reporting 0.7917 for 0.7755.
-    // (0.02 is as safe there but leaves bell5 unproven in 60 s.)
-    if (f < 0.01 || f > 0.99 || std::abs(v) > 1e7) continue;
+    // Rows within 0.005 of an integer give GMI coefficients over 200 times the tableau's, and
+    // with them its rounding errors. (0.005 rather than 0.01: plan3d_n50_o4_ev's and
+    // plan3d_n100_o7_end's root bounds reach cbc's only with these rows, and bell5 takes a
+    // third of the nodes. Its wrong optimum once put down to them came from the node queue.)
+    if (f < 0.005 || f > 0.995 || std::abs(v) > 1e7) continue;
     cands.push_back({r, std::abs(f - 0.5)});
   }
   std::stable_sort(cands.begin(), cands.end(),
