@@ -1,4 +1,5 @@
 #include <vernacopter/milp/node.hpp>
+#include <vernacopter/milp/solve.hpp>
 
 #include <boost/test/unit_test.hpp>
 
@@ -7,6 +8,9 @@
 #include <memory>
 #include <random>
 #include <vector>
+
+#include "cbc_oracle.hpp"
+#include "planning_model.hpp"
 
 namespace milp_node_test {
 
@@ -79,6 +83,31 @@ BOOST_AUTO_TEST_CASE(a_node_pushed_back_is_open_again) {
   BOOST_TEST(q.pop(false)->bound == 0.0);
   BOOST_TEST(q.pop(false)->bound == 1.0);
   BOOST_TEST(q.empty());
+}
+
+// The same fault at model size: on this 3-D planning model (20 steps, three obstacles, one
+// goal: 626 columns, 380 binaries, 781 rows) the old queue stopped at "optimal 5.73911" (430
+// nodes, with this branch's cuts); cbc proves 5.49954887.
+BOOST_AUTO_TEST_CASE(the_search_keeps_the_optimum_of_a_3d_planning_model) {
+  testing::planning_spec s = testing::scene_3d(20);
+  s.obstacles.resize(3);
+  s.goals.resize(1);
+  const model m = testing::planning_model(s);
+  const result r = solve(m);
+  BOOST_REQUIRE(r.status == status::optimal);
+  BOOST_CHECK_LE(m.check(r.x).max(), 1e-6);
+  BOOST_TEST_MESSAGE(m.num_variables()
+                     << " columns, " << m.num_integer() << " binaries, " << m.num_rows()
+                     << " rows; ours: " << r.objective << ", " << r.nodes << " nodes");
+  // Without cbc: its answer, cbc 2.10.8 (Debian) on this model written as portable CPLEX LP,
+  // `cbc m.lp solve`: "Optimal solution found", "Objective value: 5.49954887" (230 nodes).
+  double expected = 5.49954887;
+  if (testing::have_cbc()) {
+    const auto ref = testing::run_cbc(m, "node_plan3d");
+    BOOST_REQUIRE_EQUAL(ref.status, "optimal");
+    expected = ref.objective;
+  }
+  BOOST_CHECK_SMALL(r.objective - expected, 1e-6 * std::abs(expected));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
