@@ -82,7 +82,7 @@ struct cut_summary {
 
 struct cut_settings {
   std::string families = "gmc";  ///< g Gomory, m MIR, c cover, p probing (implied bounds)
-  int max_rounds = 100;
+  int max_rounds = 200;          ///< (plan2d_n40_o3_ev's bound still moves after 100)
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   double sense = 1.0;  ///< for the round lines only
 };

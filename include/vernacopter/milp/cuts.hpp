@@ -17,10 +17,12 @@
 ///     x ≥ l·z from a two-term row, z integer: the big-M shape), divisors from the integer
 ///     coefficients (and halves of the best), then integers complemented where that helps.
 ///
-/// Numerics (clean_cut): coefficients below 1e-9 of the largest are removed with the
+/// Numerics (clean_cut): coefficients below 3e-8 of the largest are removed with the
 /// right-hand side relaxed over the column's bounds, cuts with a dynamism (largest / smallest
 /// coefficient) above 1e6 or a huge right-hand side are rejected, and the right-hand side
-/// gets a relative safety margin of 1e-9.
+/// gets a relative safety margin of 1e-9. (Removing only those below 1e-9, the planning
+/// models' last Gomory rows were all rejected for their dynamism: plan2d_n40_o3_ev's loop ran
+/// dry at a root bound of 0.156, 0.216 with 3e-8; see benchmarks/README.md, issue 17.)
 
 #include "problem.hpp"
 #include "simplex.hpp"
@@ -127,7 +129,7 @@ inline bool clean_cut(cut& c, std::span<const double> lo, std::span<const double
   for (std::size_t k = 0; k < c.index.size(); ++k) {
     const double v = c.value[k];
     const auto j = static_cast<std::size_t>(c.index[k]);
-    if (std::abs(v) < 1e-9) {
+    if (std::abs(v) < 3e-8) {
       // Dropping v·x_j: relax by the largest value v·x_j can take.
       const double worst = v > 0 ? v * lo[j] : v * up[j];
       if (lo[j] == up[j]) {
