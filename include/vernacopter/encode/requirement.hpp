@@ -21,7 +21,9 @@
 /// A disjunction or window with one alternative passes the activation through; the empty
 /// disjunction ("false") asks activation ≤ 0. With segment safety (segment.hpp) G[a,b] ψ over
 /// a temporal-free ψ with choices makes one set of choices per step j < k+b, binding both j
-/// and j+1 (the last sample is covered by the choice of the one before).
+/// and j+1 (the last sample is covered by the choice of the one before). An until whose left
+/// side is such a ψ (`!inside(door) U inside(key)`) is the same avoidance over [k, witness]:
+/// the choices of step j bind j and j+1 under h(j+1) ("the witness is after j").
 
 #include <limits>
 #include <stdexcept>
@@ -81,11 +83,29 @@ class walker {
   constexpr void require(const stl::nodes::until<L, R>& n, int k, const activation& act) {
     const int a = n.window.a, count = n.window.width() + 1;
     const activation base = count > 1 ? simplify(act) : act;
-    for (int i = k; i < k + a; ++i) require(n.left, i, base);
+    // Segment-safe left side (segment.hpp): the segment j → j+1 is bound when the witness is
+    // after j; the witness's own sample gets the predicates its segment left out (mode last),
+    // or all of φ when it is the first sample.
+    const bool safe = opt_.segment_safety && segment_safe_candidate(n);
+    for (int i = k; i < k + a; ++i) {
+      if (safe)
+        segment(n.left, i, base, mode::free);
+      else
+        require(n.left, i, base);
+    }
     const chain witness(sink_, count, base, opt_.disjunctions);
     for (int t = 0; t < count; ++t) {
-      require(n.left, k + a + t, witness.h(t));
-      require(n.right, k + a + t, witness.alternative(t));
+      const int j = k + a + t;
+      if (!safe) {
+        require(n.left, j, witness.h(t));
+      } else {
+        if (j == k)
+          require(n.left, j, witness.alternative(0));
+        else
+          segment(n.left, j, witness.alternative(t), mode::last);
+        if (t + 1 < count) segment(n.left, j, witness.h(t + 1), mode::free);
+      }
+      require(n.right, j, witness.alternative(t));
     }
   }
 

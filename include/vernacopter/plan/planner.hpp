@@ -66,6 +66,7 @@
 #include "result.hpp"
 #include "scenario.hpp"
 #include "until_deadlines.hpp"
+#include "visit_order.hpp"
 
 namespace vernacopter::plan {
 
@@ -80,13 +81,18 @@ struct stopwatch {
   double remaining() const { return std::max(0.0, limit - elapsed()); }
 };
 
-/// A path of the model with its independently evaluated robustness.
+/// A path of the model with its independently evaluated robustness, on the samples and (with
+/// segment safety) on the segments.
 struct candidate {
   Eigen::MatrixXd states, accel;
   double rho = -std::numeric_limits<double>::infinity();
+  double segment_rho = std::numeric_limits<double>::infinity();
+  double checked() const { return std::min(rho, segment_rho); }
 };
 
-inline candidate evaluate(const problem& p, const stl::formula& spec, std::span<const double> x) {
+/// `segments`: the spec's segment reading (encode::segment_reading), or null.
+inline candidate evaluate(const problem& p, const stl::formula& spec, std::span<const double> x,
+                          const stl::formula* segments) {
   // Solvers meet column bounds only to their tolerance (x = -3.5 - 9e-16 under x >= -3.5);
   // clamped, a bound-like conjunct (problem.hpp) that holds with zero margin verifies exactly.
   std::vector<double> y(x.begin(), x.end());
@@ -98,6 +104,10 @@ inline candidate evaluate(const problem& p, const stl::formula& spec, std::span<
   c.accel = model::accelerations(p.vars, y);
   c.rho = stl::robustness(spec, c.states);
   if (std::isnan(c.rho)) c.rho = -std::numeric_limits<double>::infinity();
+  if (segments) {
+    c.segment_rho = stl::robustness(*segments, c.states);
+    if (std::isnan(c.segment_rho)) c.segment_rho = -std::numeric_limits<double>::infinity();
+  }
   return c;
 }
 
@@ -335,7 +345,11 @@ inline milp::model polish_model(const problem& p, std::span<const double> x) {
 inline candidate polish(const problem& p, const stl::formula& spec, const milp::result& mr,
                         const options& o, const milp::options& mo, const stopwatch& w,
                         solver_stats& stats) {
-  candidate best = evaluate(p, spec, mr.x);
+  // The independent check reads the segments as the encoding kept them (segment.hpp).
+  const std::optional<stl::formula> segments =
+      o.segment_safety ? std::optional(encode::segment_reading(stl::to_nnf(spec))) : std::nullopt;
+  const stl::formula* seg = segments ? &*segments : nullptr;
+  candidate best = evaluate(p, spec, mr.x, seg);
   if (!o.polish) return best;
   const auto tp = stopwatch::clock::now();
   milp::model q = polish_model(p, mr.x);
@@ -349,9 +363,9 @@ inline candidate polish(const problem& p, const stl::formula& spec, const milp::
   const milp::result pr = milp::solve_qp(q, qo, hint);
   stats.polish_seconds = std::chrono::duration<double>(stopwatch::clock::now() - tp).count();
   if (pr.has_solution()) {
-    candidate c = evaluate(p, spec, pr.x);
+    candidate c = evaluate(p, spec, pr.x, seg);
     // The polished path keeps every constraint, so it verifies unless the QP was inexact.
-    if (c.rho >= 0 || c.rho >= best.rho) {
+    if (c.checked() >= 0 || c.checked() >= best.checked()) {
       best = std::move(c);
       stats.polished = true;
     }
@@ -364,14 +378,21 @@ inline void verify(candidate best, result& r) {
   r.states = std::move(best.states);
   r.accelerations = std::move(best.accel);
   r.robustness = best.rho;
+  r.segment_robustness = best.segment_rho;
   r.effort = r.accelerations.cwiseAbs().sum();
   r.quadratic_cost = r.accelerations.squaredNorm();
-  if (r.robustness >= 0) {
+  if (r.robustness >= 0 && r.segment_robustness >= 0) {
     r.status = status::satisfied;
-  } else {
+  } else if (r.robustness < 0) {
     r.status = status::unverified;
     r.message = "the solver's plan fails the independent check: robustness " +
                 std::to_string(r.robustness) + " < 0";
+  } else {
+    r.status = status::unverified;
+    r.message =
+        "the solver's plan fails the independent check on its segments: a straight "
+        "segment between two samples leaves an avoided region by " +
+        std::to_string(-r.segment_robustness);
   }
 }
 
@@ -387,6 +408,68 @@ inline bool bound_margin_left(const options& o) {
 }
 inline bool has_margin(const options& o) {
   return o.margin > 0 || bound_margin_left(o);
+}
+
+/// The diagnosis of a proof of visit_order.hpp: its conjuncts as the conflict (the proof fails
+/// without any of them: a deletion filter over the proof itself), and, if o.diagnose, as
+/// culprits those untils and eventuallys of it whose removal alone lets the planner find a
+/// verified plan of the rest (each within a share of `seconds`).
+inline diagnosis proof_diagnosis(const scenario& s, const stl::formula& spec,
+                                 const visit_proof& proof, const options& o, double seconds) {
+  const stopwatch w{seconds};
+  diagnosis d;
+  const std::vector<stl::formula> parts = conjuncts_of(spec);
+  const stl::scene names = s.scene();
+  for (const auto& c : parts) d.conjuncts.push_back(stl::to_string(c, names));
+  // A deletion filter over the proof's conjuncts: each one it still holds without goes.
+  std::vector<char> use(parts.size(), 0);
+  for (std::size_t i : proof.conjuncts) use[i] = 1;
+  std::string why = proof.text;
+  for (std::size_t i : proof.conjuncts) {
+    use[i] = 0;
+    if (auto p = visit_order_conflict(s, parts, o, &use))
+      why = p->text;
+    else
+      use[i] = 1;
+  }
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (use[i]) keep.push_back(i);
+  d.conflict = keep;
+  if (o.diagnose) {
+    options sub = o;
+    sub.diagnose = false;
+    sub.first_plan_only = true;
+    std::vector<std::size_t> timed;
+    for (std::size_t i : keep)
+      if (!std::holds_alternative<stl::nodes::always<stl::formula>>(
+              stl::to_nnf(parts[i]).node().value))
+        timed.push_back(i);
+    for (std::size_t k = 0; k < timed.size(); ++k) {
+      std::vector<stl::formula> rest;
+      for (std::size_t j = 0; j < parts.size(); ++j)
+        if (j != timed[k]) rest.push_back(parts[j]);
+      sub.time_limit = w.remaining() / static_cast<double>(timed.size() - k);
+      if (sub.time_limit < 0.05) break;
+      ++d.relaxations;
+      if (plan::solve(s, stl::conjunction(rest), sub).status == status::satisfied)
+        d.culprits.push_back(timed[k]);
+      else
+        d.complete = false;
+    }
+  }
+  d.seconds = w.elapsed();
+  d.text =
+      "No path from the start state within the speed limit satisfies the specification, "
+      "without a solver: ";
+  d.text += why;
+  if (d.culprits.size() == 1)
+    d.text += "Dropping conjunct " + std::to_string(d.culprits[0] + 1) +
+              " alone makes the rest satisfiable.\n";
+  else if (!d.culprits.empty())
+    d.text += "Dropping any one of conjuncts " + list_indices(d.culprits) +
+              " makes the rest satisfiable.\n";
+  return d;
 }
 
 /// No plan keeps options::margin: the spec may still hold with robustness exactly 0 (the start
@@ -436,6 +519,12 @@ inline result retry_without_margin(const scenario& s, const stl::formula& spec, 
     default:
       break;  // infeasible even at margin 0 (diagnosed there), or an error: as it says
   }
+  // A proof at the margin (visit_order.hpp) still says why no plan keeps it (the outermost
+  // level's, which named the culprits).
+  if ((r.status == status::limit || r.status == status::unverified) && first.diagnosis) {
+    r.diagnosis = first.diagnosis;
+    r.message += "\n" + r.diagnosis->text;
+  }
   return r;
 }
 
@@ -460,6 +549,14 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
     milp::result none;
     none.status = milp::status::infeasible;
     detail::plan_found(none, s, spec, o, r);  // 5.
+    return done();
+  }
+  // visit_order.hpp: the order the untils force cannot be flown, at this margin.
+  if (auto proof = visit_order_conflict(s, conjuncts_of(spec), o)) {
+    r.diagnosis = detail::proof_diagnosis(s, spec, *proof, o, 0.5 * w.remaining());
+    if (detail::has_margin(o)) return detail::retry_without_margin(s, spec, o, r, w.elapsed());
+    r.status = status::infeasible;
+    r.message = "no plan satisfies the specification\n" + r.diagnosis->text;
     return done();
   }
   const milp::options mo = detail::milp_options(o);

@@ -75,6 +75,10 @@ struct result {
   Eigen::MatrixXd accelerations;  ///< 3 × N
   /// ρ(spec, 0) of `states` by the robustness evaluator; NaN without a plan.
   double robustness = std::numeric_limits<double>::quiet_NaN();
+  /// With segment safety: the same evaluator on the spec as the segment-safe encoding reads
+  /// it (encode::segment_reading: avoidances kept on the segments between samples, those of
+  /// an until's left side included); +∞ without segment safety, NaN without a plan.
+  double segment_robustness = std::numeric_limits<double>::quiet_NaN();
   double effort = std::numeric_limits<double>::quiet_NaN();          ///< Σ_k Σ_i |a_k,i|
   double quadratic_cost = std::numeric_limits<double>::quiet_NaN();  ///< Σ_k ‖a_k‖²
   solver_stats stats;

@@ -1,0 +1,196 @@
+#include <vernacopter/encode/segment.hpp>
+#include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/plan/visit_order.hpp>
+#include <vernacopter/stl/parse.hpp>
+#include <vernacopter/stl/robustness.hpp>
+
+#include <boost/test/unit_test.hpp>
+#include <cstdlib>
+#include <string>
+
+#include "empty_room.hpp"
+
+namespace plan_visit_order_test {
+
+namespace vp = vernacopter::plan;
+namespace stl = vernacopter::stl;
+namespace enc = vernacopter::encode;
+
+namespace {
+
+// The hall of legs.cpp (a wall across it, a door 0.5 m thick at its north end, steps of
+// 0.5 m), with the room as a bounds box: the door's box shrunk by 0.1 m then meets the wall
+// grown by 0.1 m and the room shrunk by 0.1 m face to face, so with any margin > 0 the door
+// is the only way east. `east` lies just past the wall at the start's y.
+const vp::scenario& hall() {
+  static const vp::scenario s = vp::parse_scenario(R"({
+    "name": "hall_room", "start": [0.5, 0.5, 1.0], "horizon_s": 20.0, "dt": 0.5,
+    "max_speed": 1.0, "max_acceleration": 4.0, "workspace": [0, 10, 0, 6, 0, 3],
+    "objects": [
+      {"name": "key",  "role": "key",      "box": [1.0, 2.0, 2.5, 3.5, 0.5, 1.5]},
+      {"name": "b",    "role": "goal",     "box": [6.0, 7.0, 4.5, 5.5, 0.5, 1.5]},
+      {"name": "east", "role": "goal",     "box": [5.0, 6.0, 0.5, 1.5, 0.5, 1.5]},
+      {"name": "door", "role": "door",     "box": [4.0, 4.5, 3.5, 6.0, 0.0, 3.0]},
+      {"name": "wall", "role": "obstacle", "box": [4.0, 4.5, 0.0, 3.5, 0.0, 3.0]},
+      {"name": "room", "role": "bounds",   "box": [0.0, 10.0, 0.0, 6.0, 0.0, 3.0]}
+    ]})");
+  return s;
+}
+
+const std::string walls = " & G[0s,20s] outside(wall) & G[0s,20s] inside(room)";
+
+stl::formula spec(const std::string& text) {
+  return stl::parse(text + walls, hall().scene(), {.seconds = false, .dt = hall().dt});
+}
+
+// b before the key, and the door shut until the key: b lies behind the door.
+const std::string forbidden =
+    "(!inside(door) U[0s,20s] inside(key)) & F[0s,20s] inside(key) & F[0s,20s] inside(b) & "
+    "(!inside(key) U[0s,20s] inside(b))";
+// The key first: the order the door allows.
+const std::string allowed =
+    "(!inside(door) U[0s,20s] inside(key)) & F[0s,20s] inside(key) & F[0s,20s] inside(b) & "
+    "(!inside(b) U[0s,20s] inside(key))";
+
+/// The "at least X s of flight" of a proof's text.
+double seconds_of(const std::string& text) {
+  const auto at = text.find("at least ");
+  BOOST_REQUIRE(at != std::string::npos);
+  return std::strtod(text.c_str() + at + 9, nullptr);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(visit_order)
+
+BOOST_AUTO_TEST_CASE(segment_reading_keeps_the_door_between_samples) {
+  // x only: the door is x in (1, 2) (a box shrunk to 1.1..1.9 by inside()), the key at x >= 4.
+  const stl::box door{1, 2, -10, 10, -10, 10}, key{4, 5, -10, 10, -10, 10};
+  const stl::formula u = stl::until(!stl::inside(door), stl::inside(key), 0, 3);
+  auto trace = [](std::initializer_list<double> xs) {
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(xs.size()));
+    Eigen::Index k = 0;
+    for (double x : xs) t(0, k++) = x;
+    return t;
+  };
+  const stl::formula seg = enc::segment_reading(stl::to_nnf(u));
+  // Over the door between samples 0 and 1, the key at 2: the samples pass (x = 0.5 is 0.6
+  // from the door's face), the segment 0 → 1 does not (its best face keeps x <= 1.1 at
+  // both ends: 1.1 - 2.5 = -1.4).
+  const auto jump = trace({0.5, 2.5, 4.5, 4.5});
+  BOOST_TEST(stl::robustness(u, jump) == 0.4, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(stl::robustness(seg, jump) == -1.4, boost::test_tools::tolerance(1e-12));
+  // The key at the first sample: no segment before the witness.
+  const auto at_once = trace({4.5, 2.5, 1.5, 0.5});
+  BOOST_TEST(stl::robustness(seg, at_once) == stl::robustness(u, at_once));
+  // The door passed after the key: allowed.
+  const auto after = trace({3.5, 4.5, 2.5, 0.5});
+  BOOST_TEST(stl::robustness(seg, after) >= 0.0);
+  // G outside(box) reads the same way: a segment through the box fails.
+  const stl::formula g = stl::always(stl::outside(door), 0, 3);
+  BOOST_TEST(stl::robustness(g, jump) > 0.0);
+  BOOST_TEST(stl::robustness(enc::segment_reading(stl::to_nnf(g)), jump) < 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(the_order_the_door_forbids_is_diagnosed) {
+  // It used to plan in 0.21 s by passing the door between two samples. Now: no way east
+  // before the key, with the planner's margin; the culprits named and checked by planning
+  // the rest without them.
+  const auto f = spec(forbidden);
+  vp::options o;
+  o.first_plan_only = true;
+  o.time_limit = 1.0;
+  const auto proof = vp::visit_order_conflict(hall(), vp::conjuncts_of(f), o);
+  BOOST_REQUIRE(proof.has_value());
+  BOOST_TEST(proof->text.find("No way leads from the start to inside(b)") != std::string::npos);
+  // The two untils are the culprits: without either the rest plans (checked by planning).
+  const auto d = vp::detail::proof_diagnosis(hall(), f, *proof, o, 5.0);
+  BOOST_TEST(d.culprits == (std::vector<std::size_t>{0, 3}), boost::test_tools::per_element());
+  BOOST_TEST(d.conflict == (std::vector<std::size_t>{0, 3, 4, 5}),
+             boost::test_tools::per_element());
+  // The planner: no plan keeps the margin; the diagnosis says why.
+  const auto r = vp::solve(hall(), f, o);
+  BOOST_TEST_INFO(r.message);
+  BOOST_TEST_CONTEXT(vp::to_string(r.status) << ": " << r.message) {
+    BOOST_TEST((r.status != vp::status::satisfied));
+    BOOST_REQUIRE(r.diagnosis.has_value());
+  }
+  BOOST_TEST(r.message.find("No way leads from the start to inside(b)") != std::string::npos);
+  // With margin 0 a sample on the key's face is inside it and outside it (robustness 0
+  // both): the order is not forced, and nothing is proven.
+  vp::options o0 = o;
+  o0.margin = 0;
+  o0.bound_margin = 0;
+  BOOST_TEST(!vp::visit_order_conflict(hall(), vp::conjuncts_of(f), o0).has_value());
+}
+
+BOOST_AUTO_TEST_CASE(the_order_the_door_allows_plans_and_keeps_the_door_shut) {
+  const auto f = spec(allowed);
+  vp::options o;
+  o.first_plan_only = true;
+  o.time_limit = 10;
+  BOOST_TEST(!vp::visit_order_conflict(hall(), vp::conjuncts_of(f), o).has_value());
+  const auto r = vp::solve(hall(), f, o);
+  BOOST_TEST_INFO(r.message);
+  BOOST_REQUIRE(r.status == vp::status::satisfied);
+  BOOST_TEST(r.segment_robustness >= 0.0);
+  // Densified: 20 points per segment, none inside the shrunk door before the key is first
+  // reached.
+  const stl::formula door = stl::inside(stl::box{4.0, 4.5, 3.5, 6.0, 0.0, 3.0});
+  const stl::formula key = stl::inside(stl::box{1.0, 2.0, 2.5, 3.5, 0.5, 1.5});
+  Eigen::MatrixXd one(6, 1);
+  bool unlocked = false;
+  for (Eigen::Index k = 0; k + 1 < r.states.cols() && !unlocked; ++k)
+    for (int i = 0; i <= 20 && !unlocked; ++i) {
+      one = r.states.col(k) + (r.states.col(k + 1) - r.states.col(k)) * (i / 20.0);
+      if (stl::robustness(key, one) >= 0) unlocked = i == 0;
+      if (!unlocked) BOOST_TEST(stl::robustness(door, one) < 0.0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(travel_time_bound_against_hand_computed_distances) {
+  // From the start (0.5, 0.5) to `east` (x >= 5.1, y <= 1.4 shrunk): round the wall's grown
+  // end at y = 3.6 between x = 3.9 and 4.6. Chebyshev: to (4.6, 3.6) 4.1 m (a diagonal to
+  // (3.6, 3.6), then along x), down to (5.1, 1.4) 2.2 m: 6.3 m, 6.3 s at 1 m/s per axis
+  // (the straight way would be 4.6 m). The bound must not pass 6.3 s (sound) and may fall
+  // short of it by the grid's two cells (about 0.11 m each) at most.
+  vp::options o;
+  auto proof = [&](int steps) {
+    const auto f = spec("F[0," + std::to_string(steps) + "] inside(east)");
+    return vp::visit_order_conflict(hall(), vp::conjuncts_of(f), o);
+  };
+  const auto p11 = proof(11);  // 5.5 s
+  BOOST_REQUIRE(p11.has_value());
+  const double need = seconds_of(p11->text);
+  BOOST_TEST(need <= 6.3 + 1e-3);
+  BOOST_TEST(need >= 6.3 - 0.25);
+  BOOST_TEST(!proof(13).has_value());  // 6.5 s: it must not claim more than the truth
+  BOOST_TEST(!proof(40).has_value());
+  // Two legs in the empty room: a (x >= 4.6: 4.1 m) then b (x >= 8.6: 4.0 m more): 8.1 s.
+  namespace room = vernacopter::test::empty_room;
+  const auto ab =
+      room::parse("(!inside(b) U[0,14] inside(a)) & F[0,14] inside(b) & G[0,40] z >= 0.2");
+  const auto pab = vp::visit_order_conflict(room::room(), vp::conjuncts_of(ab), o);
+  BOOST_REQUIRE(pab.has_value());
+  BOOST_TEST(pab->text.find("Visiting inside(a) then inside(b)") != std::string::npos);
+  const double two = seconds_of(pab->text);
+  BOOST_TEST(two <= 8.1 + 1e-3);
+  BOOST_TEST(two >= 8.1 - 0.5);
+  const auto ab17 =
+      room::parse("(!inside(b) U[0,17] inside(a)) & F[0,17] inside(b) & G[0,40] z >= 0.2");
+  BOOST_TEST(!vp::visit_order_conflict(room::room(), vp::conjuncts_of(ab17), o).has_value());
+}
+
+BOOST_AUTO_TEST_CASE(an_order_in_a_cycle) {
+  namespace room = vernacopter::test::empty_room;
+  const auto f = room::parse("(!inside(b) U[0,40] inside(a)) & (!inside(a) U[0,40] inside(b))");
+  const auto p = vp::visit_order_conflict(room::room(), vp::conjuncts_of(f), vp::options{});
+  BOOST_REQUIRE(p.has_value());
+  BOOST_TEST(p->text.find("cycle") != std::string::npos);
+  BOOST_TEST(p->conjuncts == (std::vector<std::size_t>{0, 1}), boost::test_tools::per_element());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace plan_visit_order_test
