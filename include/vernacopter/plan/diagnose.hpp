@@ -34,6 +34,7 @@
 #include "../stl/print_scene.hpp"
 #include "conflict.hpp"
 #include "problem.hpp"
+#include "visit_order.hpp"
 
 namespace vernacopter::plan {
 
@@ -88,7 +89,8 @@ class relaxer {
       : s_(s), o_(o), start_(std::chrono::steady_clock::now()) {}
 
   verdict solve(const std::vector<stl::formula>& parts) {
-    if (obvious_conflict(parts)) return verdict::infeasible;  // no solver needed
+    // No solver needed (conflict.hpp, visit_order.hpp).
+    if (obvious_conflict(parts) || visit_order_conflict(s_, parts, o_)) return verdict::infeasible;
     const double left = o_.diagnosis_time_limit - seconds();
     if (left <= 0) return verdict::unknown;
     ++count;

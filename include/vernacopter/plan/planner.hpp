@@ -553,11 +553,23 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   }
   // visit_order.hpp: the order the untils force cannot be flown, at this margin.
   if (auto proof = visit_order_conflict(s, conjuncts_of(spec), o)) {
-    r.diagnosis = detail::proof_diagnosis(s, spec, *proof, o, 0.5 * w.remaining());
-    if (detail::has_margin(o)) return detail::retry_without_margin(s, spec, o, r, w.elapsed());
-    r.status = status::infeasible;
-    r.message = "no plan satisfies the specification\n" + r.diagnosis->text;
-    return done();
+    options o0 = o;
+    o0.margin = o0.bound_margin = 0;
+    if (!detail::has_margin(o) || visit_order_conflict(s, conjuncts_of(spec), o0)) {
+      milp::result none;  // whatever the margin: diagnosed at zero margin, as the retry does
+      none.status = milp::status::infeasible;
+      detail::plan_found(none, s, spec, o0, r);  // 5.
+      return done();
+    }
+    // Only the margin rules the plans out (a sample on a face would do): the retry decides,
+    // and if it cannot, this says why no plan keeps the margin.
+    if (o.diagnose) {
+      r.diagnosis = detail::proof_diagnosis(s, spec, *proof, o, 0.5 * w.remaining());
+    } else {
+      r.diagnosis.emplace();
+      r.diagnosis->text = proof->text;
+    }
+    return detail::retry_without_margin(s, spec, o, r, w.elapsed());
   }
   const milp::options mo = detail::milp_options(o);
   const milp::result mr = detail::solve_model(s, spec, o, *p, mo, w, r.stats);  // 2.

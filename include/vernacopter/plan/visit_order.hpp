@@ -60,6 +60,7 @@
 #include "conflict.hpp"
 #include "problem.hpp"
 #include "scenario.hpp"
+#include "until_deadlines.hpp"
 
 namespace vernacopter::plan {
 
@@ -337,11 +338,13 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
           used.push_back(g.part);
         }
       used.push_back(goal.part);
-      auto free = [&](long e) {
+      std::vector<char> ok(static_cast<std::size_t>(cells.size()));
+      for (long e = 0; e < cells.size(); ++e) {
         const auto p = cells.point(e);
-        return std::all_of(keep.begin(), keep.end(),
-                           [&](const auto* set) { return detail::in_union(*set, p); });
-      };
+        ok[static_cast<std::size_t>(e)] = std::all_of(
+            keep.begin(), keep.end(), [&](const auto* set) { return detail::in_union(*set, p); });
+      }
+      auto free = [&](long e) { return ok[static_cast<std::size_t>(e)] != 0; };
       // The elements reachable from the sources.
       std::vector<char> seen(static_cast<std::size_t>(cells.size()), 0);
       std::deque<long> q;
