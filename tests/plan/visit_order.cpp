@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "../encode/cbc.hpp"
 #include "empty_room.hpp"
 
 namespace plan_visit_order_test {
@@ -93,10 +94,47 @@ BOOST_AUTO_TEST_CASE(segment_reading_keeps_the_door_between_samples) {
   BOOST_TEST(stl::robustness(enc::segment_reading(stl::to_nnf(g)), jump) < 0.0);
 }
 
+BOOST_AUTO_TEST_CASE(the_encoding_keeps_the_door_on_the_segments) {
+  // The `jump` path of the case above as a path of the double integrator (dt 1 s, the start
+  // moving at 2 m/s), fixed in the planning MILP of `!inside(door) U[0,3] inside(key)`: a
+  // point of the model exists without segment safety, none with it (the bundled solver and,
+  // where installed, cbc on the same model).
+  const vp::scenario s = vp::parse_scenario(R"({
+    "name": "line", "start": [0.5, 0.0, 1.0], "start_velocity": [2.0, 0.0, 0.0],
+    "horizon_s": 3.0, "dt": 1.0, "max_speed": 3.0, "max_acceleration": 10.0,
+    "workspace": [0, 6, -1, 1, 0, 2],
+    "objects": [
+      {"name": "door", "role": "door", "box": [1, 2, -2, 2, -1, 3]},
+      {"name": "key",  "role": "key",  "box": [4, 5, -2, 2, -1, 3]}
+    ]})");
+  const auto f = stl::parse("!inside(door) U[0,3] inside(key)", s.scene());
+  Eigen::MatrixXd path = Eigen::MatrixXd::Zero(6, 4);
+  path.row(0) << 0.5, 2.5, 4.5, 4.5;
+  path.row(2).setConstant(1.0);
+  path.row(3) << 2, 2, 0, 0;
+  for (bool safe : {false, true}) {
+    vp::options o;
+    o.segment_safety = safe;
+    const vp::problem p = vp::build_problem(s, f, o);
+    BOOST_TEST(vp::detail::complete(p, path, {}).has_value() == !safe);
+    namespace oracle = vernacopter::encode::testing;
+    if (oracle::have_cbc()) {
+      vp::problem q = p;
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 3; ++i) {
+          auto& v =
+              q.model.var(p.vars.state[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
+          v.lower = v.upper = path(i, k);
+        }
+      BOOST_TEST(oracle::run_cbc(q.model).infeasible == safe);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_order_the_door_forbids_is_diagnosed) {
-  // It used to plan in 0.21 s by passing the door between two samples. Now: no way east
-  // before the key, with the planner's margin; the culprits named and checked by planning
-  // the rest without them.
+  // Before the until's left side was segment-safe this planned, the door passed between two
+  // samples. Now: no way east before the key, with the planner's margin; the culprits named
+  // and checked by planning the rest without them.
   const auto f = spec(forbidden);
   vp::options o;
   o.first_plan_only = true;
@@ -109,7 +147,9 @@ BOOST_AUTO_TEST_CASE(the_order_the_door_forbids_is_diagnosed) {
   BOOST_TEST(d.culprits == (std::vector<std::size_t>{0, 3}), boost::test_tools::per_element());
   BOOST_TEST(d.conflict == (std::vector<std::size_t>{0, 3, 4, 5}),
              boost::test_tools::per_element());
-  // The planner: no plan keeps the margin; the diagnosis says why.
+  // The planner: no plan keeps the margin; the proof says why (culprits not planned here).
+  o.diagnose = false;
+  o.time_limit = 0.5;
   const auto r = vp::solve(hall(), f, o);
   BOOST_TEST_INFO(r.message);
   BOOST_TEST_CONTEXT(vp::to_string(r.status) << ": " << r.message) {
