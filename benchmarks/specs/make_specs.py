@@ -93,7 +93,11 @@ def members():
             add(name, "door_order", "feasible",
                 f"{kd} & F[0s,{T}s] inside({sc['key']}) & F[0s,{T}s] inside({sc['behind']}) & "
                 f"(!inside({sc['behind']}) U[0s,{T}s] inside({sc['key']})) & {W}")
-            # The order the door forbids: the goal behind it before the key.
+            # The order the door forbids: the goal behind it before the key. Infeasible with
+            # any margin > 0 (the planner's 1e-4), proven by plan/visit_order.hpp: in the depot
+            # the gate, kept on the segments too, is the only way east; in the treasure hunt
+            # the chest first needs 72.9 s of flight in 70. With robustness exactly 0 a sample
+            # on the key's face is inside and not inside it, so the order is not forced there.
             add(name, "door_forbids", "infeasible",
                 f"{kd} & F[0s,{T}s] inside({sc['key']}) & F[0s,{T}s] inside({sc['behind']}) & "
                 f"(!inside({sc['key']}) U[0s,{T}s] inside({sc['behind']})) & {W}")
