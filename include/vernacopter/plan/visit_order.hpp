@@ -301,154 +301,152 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
     return std::pair{a, b};
   };
 
-  // Every chain of the order from a first goal (none before it) along `before`, depth first.
-  std::vector<std::vector<std::size_t>> chains;
-  std::vector<std::size_t> chain;
-  auto extend = [&](auto&& self, std::size_t i) -> void {
-    if (chains.size() >= 64) return;
-    chain.push_back(i);
-    bool longer = false;
+  // Every chain of the order from a first goal (none before it) along `before`, depth first,
+  // each leg flown once for all the chains that share the legs before it.
+  int legs = 0;
+  std::vector<std::size_t> ch;
+  auto fly = [&](auto&& self, std::vector<long> sources, const std::vector<int>& cost,
+                 std::vector<std::size_t> used) -> std::optional<visit_proof> {
+    if (++legs > 256) return std::nullopt;
+    const std::size_t t = ch.size() - 1;
+    const detail::visit& goal = visits[ch[t]];
+    // This leg's constraints.
+    std::vector<const std::vector<detail::position_box>*> keep;
+    for (std::size_t i = 0; i < n; ++i)
+      if (visits[i].phi && (i == ch[t] || after[ch[t]][i])) {
+        keep.push_back(&visits[i].phi_boxes);
+        used.push_back(visits[i].part);
+      }
+    for (const auto& g : guards)
+      if (g.until >= goal.deadline) {
+        keep.push_back(&g.boxes);
+        used.push_back(g.part);
+      }
+    used.push_back(goal.part);
+    std::vector<char> ok(static_cast<std::size_t>(cells.size()));
+    for (long e = 0; e < cells.size(); ++e) {
+      const auto p = cells.point(e);
+      ok[static_cast<std::size_t>(e)] = std::all_of(
+          keep.begin(), keep.end(), [&](const auto* set) { return detail::in_union(*set, p); });
+    }
+    auto free = [&](long e) { return ok[static_cast<std::size_t>(e)] != 0; };
+    // The elements reachable from the sources.
+    std::vector<char> seen(static_cast<std::size_t>(cells.size()), 0);
+    std::deque<long> q;
+    for (long e : sources)
+      if (!seen[static_cast<std::size_t>(e)] && free(e)) {
+        seen[static_cast<std::size_t>(e)] = 1;
+        q.push_back(e);
+      }
+    std::vector<long> reached, targets;
+    while (!q.empty()) {
+      const long e = q.front();
+      q.pop_front();
+      reached.push_back(e);
+      if (detail::in_union(goal.psi_boxes, cells.point(e))) targets.push_back(e);
+      cells.around(e, [&](long x) {
+        if (seen[static_cast<std::size_t>(x)] || !free(x)) return;
+        seen[static_cast<std::size_t>(x)] = 1;
+        q.push_back(x);
+      });
+    }
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    const std::string from =
+        t == 0 ? std::string("the start")
+               : "where " + stl::to_string(visits[ch[t - 1]].psi, names) + " is met";
+    if (targets.empty()) {
+      visit_proof p;
+      p.conjuncts = used;
+      p.text = "No way leads from " + from + " to " + stl::to_string(goal.psi, names) +
+               " while the conjuncts that hold until then do (with margin " + std::to_string(m) +
+               "):\n";
+      for (std::size_t u : used) p.text += "  " + said(u) + '\n';
+      if (t > 0)
+        p.text += "The untils put " + stl::to_string(goal.psi, names) + " after " +
+                  stl::to_string(visits[ch[t - 1]].psi, names) + ".\n";
+      return p;
+    }
+    // The time: grid distances through the cells that meet a reached element.
+    std::vector<char> usable(static_cast<std::size_t>(grid.size()), 0), ends(usable.size(), 0),
+        starts(usable.size(), 0);
+    auto mark = [&](long e, std::vector<char>& into) {
+      const auto a = cells.axes(e);
+      const auto [x0, x1] = cell_range(0, cells.lo(0, a[0]), cells.hi(0, a[0]), grid.nx);
+      const auto [y0, y1] = cell_range(1, cells.lo(1, a[1]), cells.hi(1, a[1]), grid.ny);
+      const auto [z0, z1] = cell_range(2, cells.lo(2, a[2]), cells.hi(2, a[2]), grid.nz);
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) into[static_cast<std::size_t>(grid.index(x, y, z))] = 1;
+    };
+    for (long e : reached) mark(e, usable);
+    for (long e : targets) mark(e, ends);
+    std::vector<int> d(usable.size(), -1);
+    std::vector<std::vector<int>> bucket(1);
+    if (t == 0) {
+      const int c = grid.cell_of(s.start);  // the floor cell, as in the file comment
+      d[static_cast<std::size_t>(c)] = 0;
+      bucket[0].push_back(c);
+    } else {
+      for (long e : sources) mark(e, starts);
+      for (std::size_t c = 0; c < d.size(); ++c)
+        if (starts[c] && usable[c] && cost[c] >= 0) {
+          d[c] = cost[c];
+          if (bucket.size() <= static_cast<std::size_t>(cost[c])) bucket.resize(cost[c] + 1);
+          bucket[static_cast<std::size_t>(cost[c])].push_back(static_cast<int>(c));
+        }
+    }
+    for (std::size_t b = 0; b < bucket.size(); ++b)
+      for (std::size_t i = 0; i < bucket[b].size(); ++i) {
+        const int c = bucket[b][i];
+        if (d[static_cast<std::size_t>(c)] != static_cast<int>(b)) continue;
+        grid.around(c, [&](int x) {
+          auto& dx = d[static_cast<std::size_t>(x)];
+          if (!usable[static_cast<std::size_t>(x)] || (dx >= 0 && dx <= static_cast<int>(b) + 1))
+            return;
+          dx = static_cast<int>(b) + 1;
+          if (bucket.size() <= b + 1) bucket.resize(b + 2);
+          bucket[b + 1].push_back(x);
+        });
+      }
+    int best = -1;
+    for (std::size_t c = 0; c < d.size(); ++c)
+      if (ends[c] && d[c] >= 0 && (best < 0 || d[c] < best)) best = d[c];
+    if (best < 0) return std::nullopt;  // cannot happen (the targets were reached)
+    const double metres = std::max(0.0, (best - static_cast<double>(t + 1)) * grid.h);
+    const double need = metres / v_max, have = goal.deadline * s.dt;
+    if (need > have) {
+      visit_proof p;
+      p.conjuncts = used;
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "needs at least %.1f s of flight (%.1f m at %.2f m/s per axis); the spec "
+                    "gives %.1f s (with margin %g):\n",
+                    need, metres, v_max, have, m);
+      std::string order;
+      for (std::size_t u = 0; u <= t; ++u)
+        order += (u ? " then " : "") + stl::to_string(visits[ch[u]].psi, names);
+      p.text = "Visiting " + order + " " + buf;
+      for (std::size_t u : used) p.text += "  " + said(u) + '\n';
+      return p;
+    }
+    sources.clear();
+    for (long e : targets) sources.push_back(e);
     for (std::size_t j = 0; j < n; ++j)
-      if (before[i][j]) longer = true, self(self, j);
-    if (!longer) chains.push_back(chain);
-    chain.pop_back();
+      if (before[ch.back()][j]) {
+        ch.push_back(j);
+        auto p = self(self, sources, d, used);
+        ch.pop_back();
+        if (p) return p;
+      }
+    return std::nullopt;
   };
   for (std::size_t i = 0; i < n; ++i) {
     bool first = true;
     for (std::size_t j = 0; j < n; ++j) first = first && !before[j][i];
-    if (first) extend(extend, i);
-  }
-
-  for (const auto& ch : chains) {
-    std::vector<long> sources{start};
-    std::vector<int> cost;  // grid distance summed over the legs so far, per cell (−1: none)
-    std::vector<std::size_t> used;
-    for (std::size_t t = 0; t < ch.size(); ++t) {
-      const detail::visit& goal = visits[ch[t]];
-      // This leg's constraints.
-      std::vector<const std::vector<detail::position_box>*> keep;
-      for (std::size_t i = 0; i < n; ++i)
-        if (visits[i].phi && (i == ch[t] || after[ch[t]][i])) {
-          keep.push_back(&visits[i].phi_boxes);
-          used.push_back(visits[i].part);
-        }
-      for (const auto& g : guards)
-        if (g.until >= goal.deadline) {
-          keep.push_back(&g.boxes);
-          used.push_back(g.part);
-        }
-      used.push_back(goal.part);
-      std::vector<char> ok(static_cast<std::size_t>(cells.size()));
-      for (long e = 0; e < cells.size(); ++e) {
-        const auto p = cells.point(e);
-        ok[static_cast<std::size_t>(e)] = std::all_of(
-            keep.begin(), keep.end(), [&](const auto* set) { return detail::in_union(*set, p); });
-      }
-      auto free = [&](long e) { return ok[static_cast<std::size_t>(e)] != 0; };
-      // The elements reachable from the sources.
-      std::vector<char> seen(static_cast<std::size_t>(cells.size()), 0);
-      std::deque<long> q;
-      for (long e : sources)
-        if (!seen[static_cast<std::size_t>(e)] && free(e)) {
-          seen[static_cast<std::size_t>(e)] = 1;
-          q.push_back(e);
-        }
-      std::vector<long> reached, targets;
-      while (!q.empty()) {
-        const long e = q.front();
-        q.pop_front();
-        reached.push_back(e);
-        if (detail::in_union(goal.psi_boxes, cells.point(e))) targets.push_back(e);
-        cells.around(e, [&](long x) {
-          if (seen[static_cast<std::size_t>(x)] || !free(x)) return;
-          seen[static_cast<std::size_t>(x)] = 1;
-          q.push_back(x);
-        });
-      }
-      std::sort(used.begin(), used.end());
-      used.erase(std::unique(used.begin(), used.end()), used.end());
-      const std::string from =
-          t == 0 ? std::string("the start")
-                 : "where " + stl::to_string(visits[ch[t - 1]].psi, names) + " is met";
-      if (targets.empty()) {
-        visit_proof p;
-        p.conjuncts = used;
-        p.text = "No way leads from " + from + " to " + stl::to_string(goal.psi, names) +
-                 " while the conjuncts that hold until then do (with margin " + std::to_string(m) +
-                 "):\n";
-        for (std::size_t u : used) p.text += "  " + said(u) + '\n';
-        if (t > 0)
-          p.text += "The untils put " + stl::to_string(goal.psi, names) + " after " +
-                    stl::to_string(visits[ch[t - 1]].psi, names) + ".\n";
-        return p;
-      }
-      // The time: grid distances through the cells that meet a reached element.
-      std::vector<char> usable(static_cast<std::size_t>(grid.size()), 0), ends(usable.size(), 0),
-          starts(usable.size(), 0);
-      auto mark = [&](long e, std::vector<char>& into) {
-        const auto a = cells.axes(e);
-        const auto [x0, x1] = cell_range(0, cells.lo(0, a[0]), cells.hi(0, a[0]), grid.nx);
-        const auto [y0, y1] = cell_range(1, cells.lo(1, a[1]), cells.hi(1, a[1]), grid.ny);
-        const auto [z0, z1] = cell_range(2, cells.lo(2, a[2]), cells.hi(2, a[2]), grid.nz);
-        for (int z = z0; z <= z1; ++z)
-          for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) into[static_cast<std::size_t>(grid.index(x, y, z))] = 1;
-      };
-      for (long e : reached) mark(e, usable);
-      for (long e : targets) mark(e, ends);
-      std::vector<int> d(usable.size(), -1);
-      std::vector<std::vector<int>> bucket(1);
-      if (t == 0) {
-        const int c = grid.cell_of(s.start);  // the floor cell, as in the file comment
-        d[static_cast<std::size_t>(c)] = 0;
-        bucket[0].push_back(c);
-      } else {
-        for (long e : sources) mark(e, starts);
-        for (std::size_t c = 0; c < d.size(); ++c)
-          if (starts[c] && usable[c] && cost[c] >= 0) {
-            d[c] = cost[c];
-            if (bucket.size() <= static_cast<std::size_t>(cost[c])) bucket.resize(cost[c] + 1);
-            bucket[static_cast<std::size_t>(cost[c])].push_back(static_cast<int>(c));
-          }
-      }
-      for (std::size_t b = 0; b < bucket.size(); ++b)
-        for (std::size_t i = 0; i < bucket[b].size(); ++i) {
-          const int c = bucket[b][i];
-          if (d[static_cast<std::size_t>(c)] != static_cast<int>(b)) continue;
-          grid.around(c, [&](int x) {
-            auto& dx = d[static_cast<std::size_t>(x)];
-            if (!usable[static_cast<std::size_t>(x)] || (dx >= 0 && dx <= static_cast<int>(b) + 1))
-              return;
-            dx = static_cast<int>(b) + 1;
-            if (bucket.size() <= b + 1) bucket.resize(b + 2);
-            bucket[b + 1].push_back(x);
-          });
-        }
-      int best = -1;
-      for (std::size_t c = 0; c < d.size(); ++c)
-        if (ends[c] && d[c] >= 0 && (best < 0 || d[c] < best)) best = d[c];
-      if (best < 0) break;  // cannot happen (the targets were reached); no proof then
-      const double metres = std::max(0.0, (best - static_cast<double>(t + 1)) * grid.h);
-      const double need = metres / v_max, have = goal.deadline * s.dt;
-      if (need > have) {
-        visit_proof p;
-        p.conjuncts = used;
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "needs at least %.1f s of flight (%.1f m at %.2f m/s per axis); the spec "
-                      "gives %.1f s (with margin %g):\n",
-                      need, metres, v_max, have, m);
-        std::string order;
-        for (std::size_t u = 0; u <= t; ++u)
-          order += (u ? " then " : "") + stl::to_string(visits[ch[u]].psi, names);
-        p.text = "Visiting " + order + " " + buf;
-        for (std::size_t u : used) p.text += "  " + said(u) + '\n';
-        return p;
-      }
-      cost = std::move(d);
-      sources.clear();
-      for (long e : targets) sources.push_back(e);
-    }
+    if (!first) continue;
+    ch = {i};
+    if (auto p = fly(fly, {start}, {}, {})) return p;
   }
   return std::nullopt;
 }
