@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "loop.hpp"
+#include "run_record.hpp"
 
 namespace vernacopter::agent {
 

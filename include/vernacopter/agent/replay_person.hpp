@@ -9,8 +9,8 @@
 ///     agent::replay_person p(b);
 ///     auto record = agent::converse(config, b, scenario, p);
 
-#include "loop.hpp"
 #include "replay.hpp"
+#include "run_record.hpp"
 
 namespace vernacopter::agent {
 

@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "../milp/result.hpp"
-#include "diagnose.hpp"
+#include "diagnosis.hpp"
 #include "path.hpp"
 
 namespace vernacopter::plan {

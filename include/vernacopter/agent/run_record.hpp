@@ -1,0 +1,212 @@
+#pragma once
+/// \file
+/// What a run of the VernaCopter loops (loop.hpp) reports: its configuration, the record of
+/// every backend call, attempt and segment, and the run's outcome (`run_record`, written as
+/// JSON by record.hpp); and the person a conversation talks to. Data and interfaces only, so
+/// that reports and evaluations read records without the loops behind them.
+
+#include <Eigen/Core>
+#include <array>
+#include <cctype>
+#include <istream>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "../plan/path.hpp"
+#include "../plan/problem.hpp"
+#include "../plan/task_check.hpp"
+#include "backend.hpp"
+#include "extract.hpp"
+#include "prompts.hpp"
+
+namespace vernacopter::agent {
+
+enum class run_status {
+  satisfied,
+  infeasible,
+  invalid_spec,
+  limit,
+  rejected,
+  no_spec,
+  transcript_exhausted,
+  error
+};
+
+constexpr std::string_view to_string(run_status s) {
+  switch (s) {
+    case run_status::satisfied:
+      return "satisfied";
+    case run_status::infeasible:
+      return "infeasible";
+    case run_status::invalid_spec:
+      return "invalid_spec";
+    case run_status::limit:
+      return "limit";
+    case run_status::rejected:
+      return "rejected";
+    case run_status::no_spec:
+      return "no_spec";
+    case run_status::transcript_exhausted:
+      return "transcript_exhausted";
+    case run_status::error:
+      return "error";
+  }
+  return "error";
+}
+
+enum class approach { vernacopter, conventional };
+/// How bare numbers in a spec's windows read: our prompts ask for seconds; the recorded
+/// corpus (and `stl::to_string`) writes steps.
+enum class time_unit { seconds, steps };
+
+struct run_config {
+  agent::approach approach = approach::vernacopter;
+  bool syntax_checker = true;
+  bool semantic_checker = true;
+  int max_nudges = 10;
+  int syntax_rounds = 5;
+  int semantic_rounds = 5;
+  time_unit times = time_unit::seconds;
+  chat_options chat;
+  plan::options planner;
+  prompt_set prompts;
+  /// What happens, for a person watching (replies, specs, statuses); null: silent.
+  std::ostream* log = nullptr;
+};
+
+/// The most backend calls one one-shot run with `c` can make: what an evaluation against a
+/// paid endpoint announces before it starts. Each of the semantic checker's rounds (at least
+/// one when it is on) asks the planning assistant once, may use every syntax round, and is
+/// judged once; the nudges are shared by the whole run. A conversation has no such bound (the
+/// person decides how long it lasts).
+inline long max_one_shot_calls(const run_config& c) {
+  const long syntax = c.syntax_checker ? c.syntax_rounds : 0;
+  const long semantic = c.semantic_checker ? (c.semantic_rounds > 1 ? c.semantic_rounds : 1) : 0;
+  const long asks = semantic > 0 ? semantic : 1;
+  return asks * (1 + syntax) + semantic + c.max_nudges;
+}
+
+struct call_record {
+  agent::purpose purpose = purpose::planner;
+  int segment = 0;
+  std::string reply;
+  double seconds = 0;
+  int tries = 1;
+  std::optional<long> prompt_tokens, completion_tokens;
+  std::string note;
+};
+
+/// One spec (or waypoint list) that the loop tried: parsed, repaired, planned, judged.
+struct attempt_record {
+  int segment = 0;
+  std::string source;                 ///< planner, repair, syntax_checker
+  std::string spec;                   ///< the text given to the parser
+  std::string formula;                ///< normalised (stl::to_string), when it parsed
+  std::string error;                  ///< why it did not parse
+  std::vector<std::string> warnings;  ///< what the parser accepted but doubted (parse_warning)
+  std::string repair;                 ///< the deterministic repair made after this attempt
+  std::string planner_status;         ///< plan::status, empty if not planned
+  std::string message;                ///< the planner's message (diagnosis included)
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  double planner_seconds = 0;
+  std::string verdict;       ///< accepted, rejected, no_verdict, skipped; empty: not judged
+  std::string verdict_text;  ///< the checker's reasoning
+};
+
+struct segment_record {
+  int index = 0;
+  std::string command;  ///< the person's words this segment plans
+  std::string spec, formula;
+  std::array<double, 3> start{}, start_velocity{};
+  double time_offset = 0;  ///< seconds from the start of the run
+  Eigen::MatrixXd states;  ///< 6 × (N+1), segment-local; empty for the conventional baseline
+  plan::path path;         ///< segment-local times
+  double robustness = std::numeric_limits<double>::quiet_NaN();
+  plan::task_report tasks;
+  std::string analysis;
+  std::string verdict;
+  bool accepted = false;
+};
+
+struct run_record {
+  run_status status = run_status::error;
+  std::string reason;
+  bool backend_failed = false;  ///< the backend could not be used (bad URL, key, unreachable)
+  std::string backend, model, mode, approach, scenario, times;
+  bool syntax_checker = false, semantic_checker = false;
+  std::string semantic_note;  ///< why the semantic checker did not run, when it did not
+  std::vector<std::string> commands;
+  conversation messages;  ///< the planning assistant's conversation
+  std::vector<call_record> calls;
+  std::vector<attempt_record> attempts;
+  std::vector<segment_record> segments;  ///< accepted (conversation) / final (one-shot)
+  /// The final result: the accepted segments end to end, or else the last planned one.
+  std::string spec, formula;
+  double dt = 0;
+  Eigen::MatrixXd states;  ///< 6 × samples, all segments; empty for the conventional baseline
+  plan::path path;
+  double robustness = std::numeric_limits<double>::quiet_NaN();  ///< the least over segments
+  bool goal_reaching = false, collision_free = false;
+  std::vector<std::string> task_problems;
+  std::string path_analysis;
+  int llm_calls = 0, syntax_rounds = 0, semantic_rounds = 0, nudges = 0, repairs = 0;
+  double seconds = 0, llm_seconds = 0, planner_seconds = 0;
+  long prompt_tokens = 0, completion_tokens = 0;
+  bool tokens_reported = false;
+
+  /// A satisfied plan that passes both task checks.
+  bool success() const {
+    return status == run_status::satisfied && goal_reaching && collision_free;
+  }
+};
+
+/// The person in conversation mode.
+class person {
+ public:
+  virtual ~person() = default;
+  /// The person's next words; nothing: the session ends.
+  virtual std::optional<std::string> say() = 0;
+  /// Whether the person accepts this planned segment.
+  virtual bool accept(const segment_record& s) = 0;
+};
+
+/// A person at a terminal (or a pipe): `quit`, `exit` or the end of input end the session;
+/// empty lines are skipped; y/yes and n/no answer the acceptance question.
+class stream_person : public person {
+ public:
+  stream_person(std::istream& in, std::ostream& out) : in_(in), out_(out) {}
+  std::optional<std::string> say() override {
+    std::string line;
+    for (;;) {
+      out_ << "you> " << std::flush;
+      if (!std::getline(in_, line)) {
+        out_ << '\n';
+        return std::nullopt;
+      }
+      const std::string t = detail::trim(line);
+      if (t == "quit" || t == "exit") return std::nullopt;
+      if (!t.empty()) return t;
+    }
+  }
+  bool accept(const segment_record&) override {
+    std::string line;
+    for (;;) {
+      out_ << "accept this path? [y/n] " << std::flush;
+      if (!std::getline(in_, line)) return false;
+      std::string t = detail::trim(line);
+      for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (t == "y" || t == "yes") return true;
+      if (t == "n" || t == "no") return false;
+    }
+  }
+
+ private:
+  std::istream& in_;
+  std::ostream& out_;
+};
+
+}  // namespace vernacopter::agent
