@@ -1,12 +1,12 @@
 # The pages the tool writes, opened in headless Chromium. What the browser sees does not depend
-# on how the tool was compiled, so one build opens them (the release preset); the sanitize
+# on how the tool was compiled, so one build opens them (the gcc and release presets); the sanitize
 # build still writes them, under ASan and UBSan.
 option(VERNACOPTER_BROWSER_TESTS "Open the HTML pages the tool writes in headless Chromium" ON)
 
 # ---- install check (issue "STL core") -------------------------------------------------------
 # Installs the library from this source tree into a scratch prefix and builds and runs the
 # consumer project tests/install/ against it with find_package(vernacopter CONFIG). These check
-# packaging, not behaviour: one build (the release preset) runs them.
+# packaging, not behaviour: one build (the gcc and release presets) runs them.
 option(VERNACOPTER_PACKAGING_TESTS "Install and add_subdirectory consumer tests" ON)
 if(VERNACOPTER_PACKAGING_TESTS)
 add_test(NAME install_consumer
@@ -194,7 +194,8 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
   endif()
   # All 67 recorded transcripts through `vernacopter plan --backend replay` (first plans,
   # short limits): no crash, every run ends with a documented status. The sanitizer build
-  # replays every 4th (its planner runs several times slower; the release build replays all).
+  # replays every 4th (its planner runs several times slower; the gcc and release builds replay
+  # all).
   set(VERNACOPTER_REPLAY_EVERY 1 CACHE STRING "Replay every Nth recorded transcript in ctest")
   set(corpus ${PROJECT_SOURCE_DIR}/../shared/corpus/vernacopter-transcripts.jsonl)
   add_test(NAME tool_plan_replay_corpus
