@@ -101,3 +101,15 @@ if(VERNACOPTER_HEADER_CHECK)
     target_link_libraries(header_check PRIVATE vernacopter::agent)
   endif()
 endif()
+
+# ---- the long tests first ------------------------------------------------------------------
+# A clean build has no timings from earlier runs (CTest's COST), so `ctest -j2` would start
+# the long tests wherever they fall and end on one of them alone. These took 20 s or more in
+# one of the two CI builds (tools/test.sh); started first, the short ones fill the other slot.
+foreach(test tool_plan_replay_corpus install_consumer browser_eval_report browser_flight_viewer
+             plan_planner milp_branch_and_bound tool_eval_replay tool_eval_http plan_legs
+             fuzz_parse fuzz_model fuzz_scenario fuzz_translate subdirectory_consumer)
+  if(TEST ${test})
+    set_tests_properties(${test} PROPERTIES COST 100)
+  endif()
+endforeach()
