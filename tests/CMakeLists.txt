@@ -75,6 +75,12 @@ if(VERNACOPTER_UNIT_TESTS)
   if(TARGET test_planning AND TARGET vernacopter_agent)
     target_link_libraries(test_planning PRIVATE vernacopter::agent)
   endif()
+  # Under the sanitizers the STL suites build at -O0: they instantiate many formula types and
+  # run little (clang 14, ASan+UBSan: 17 CPU s to compile and 13 s to run at -O0, against 49 s
+  # and 6 s at -O1). The solver's and planner's suites run long, so they keep -O1.
+  if(TARGET test_stl AND CMAKE_CXX_FLAGS MATCHES "sanitize")
+    target_compile_options(test_stl PRIVATE -O0)
+  endif()
 endif()
 
 # Extra tests that are not one-file suites (install consumer, fuzz runs, tool runs) live here.

@@ -203,7 +203,7 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
                    --tool $<TARGET_FILE:vernacopter_cli> --corpus ${corpus}
                    --every ${VERNACOPTER_REPLAY_EVERY}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/agent_replay)
-  set_tests_properties(tool_plan_replay_corpus PROPERTIES LABELS "tool;agent" TIMEOUT 600)
+  set_tests_properties(tool_plan_replay_corpus PROPERTIES LABELS "tool;agent;transcripts" TIMEOUT 600)
   if(NOT EXISTS ${corpus})
     set_tests_properties(tool_plan_replay_corpus PROPERTIES DISABLED ON)
   endif()

@@ -3,9 +3,10 @@
 # test runs once, in one of two builds:
 #   sanitize  clang++ 14, ASan+UBSan: the Boost suites, the tool's end-to-end tests, the
 #             libFuzzer runs, every 4th recorded transcript
-#   gcc       g++ 12, -O2: every public header compiled on its own, the examples, the tool's
-#             end-to-end tests, all 67 recorded transcripts, the browser checks, the install
-#             and add_subdirectory consumers
+#   gcc       g++ 12, -O2: every public header compiled on its own, the examples and the tool
+#             built (the example agent loop run), all 67 recorded transcripts, the browser
+#             checks of the pages the tool writes, the install and add_subdirectory consumers
+#             (the test preset's label filter; CMakePresets.json)
 # The two build and run side by side: on 2 cores each one's long compiles and waiting tests
 # fill the other's idle time. Their lines come out prefixed with the preset's name.
 # VERNACOPTER_TEST_PRESETS picks others (release: everything in one g++ -O3 build; clang: a
