@@ -177,6 +177,29 @@ BOOST_AUTO_TEST_CASE(random_binary_problems_keep_their_optimum) {
   BOOST_CHECK_GT(fired, 300);
 }
 
+// An ignored row is left to the LP: with x fixed at 1, x + y ≤ 1 puts y at 0 by propagation;
+// once that row is ignored y keeps [0, 1] (the other row, x + y ≥ 0, implies nothing).
+BOOST_AUTO_TEST_CASE(ignored_row_is_not_propagated) {
+  model m("ignore");
+  const int x = m.add_binary("x");
+  const int y = m.add_binary("y");
+  m.add_row("pack", -inf, 1, {{x, 1}, {y, 1}});
+  m.add_row("cover", 0, inf, {{x, 1}, {y, 1}});
+  const auto p = mip_problem::from_model(m);
+  for (bool ignore : {false, true}) {
+    propagator prop(p);
+    if (ignore) prop.ignore_row(0);
+    std::vector<double> lo{1, 0}, up{1, 1};
+    const std::vector<int> changed{x};
+    BOOST_REQUIRE(prop.propagate(lo, up, changed));
+    BOOST_CHECK_EQUAL(up[1], ignore ? 1.0 : 0.0);
+    // all_rows must skip it too
+    std::vector<double> lo2{1, 0}, up2{1, 1};
+    BOOST_REQUIRE(prop.propagate(lo2, up2, {}, true));
+    BOOST_CHECK_EQUAL(up2[1], ignore ? 1.0 : 0.0);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace milp_presolve_test

@@ -13,7 +13,8 @@
 ///
 /// Nodes: bound changes are a chain shared with the ancestors; at a node the integer bounds are
 /// rebuilt from the root's, propagated (propagate.hpp) and only integer bounds that differ are
-/// handed to the warm-started dual simplex, which stops early at the incumbent cutoff.
+/// handed to the warm-started dual simplex, which stops early at the incumbent cutoff. Root
+/// cuts with more than 20 entries are not propagated (the LP enforces them).
 ///
 /// Branching: reliability branching. Pseudo-costs (pseudocost.hpp) are learned from child
 /// nodes; columns not yet reliable are strong-branched (a few dozen dual iterations per side,
@@ -60,9 +61,10 @@ struct search_settings {
   options opt;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
-  bool sub_mip = false;  ///< no logging, no nested sub-MIPs
-  double cutoff = inf;   ///< only solutions below this (minimisation) are wanted
-  double sense = 1.0;    ///< −1 when the user maximises (for logs and progress only)
+  bool sub_mip = false;    ///< no logging, no nested sub-MIPs
+  double cutoff = inf;     ///< only solutions below this (minimisation) are wanted
+  double sense = 1.0;      ///< −1 when the user maximises (for logs and progress only)
+  int first_cut_row = -1;  ///< rows from here on are root cuts (-1: none)
 };
 
 /// Result of a search in the space of the problem it was given (minimisation form).
@@ -93,6 +95,11 @@ class branch_and_bound {
         gup_(p.lp.col_up) {
     prop_.feasibility_tol = set_.opt.feasibility_tolerance;
     prop_.integrality_tol = set_.opt.integrality_tolerance;
+    // Dense root cuts (Gomory rows span most columns) are left to the LP: propagating them at
+    // every node took a fifth of the search's time on the planning models and rarely tightened.
+    if (set_.first_cut_row >= 0)
+      for (int i = set_.first_cut_row; i < p.lp.rows; ++i)
+        if (prop_.row_index(i).size() > 20) prop_.ignore_row(i);
     const int n = p.lp.cols;
     objective_step_ = 0.0;
     bool integral = true;
@@ -682,6 +689,7 @@ class branch_and_bound {
     if (pre.infeasible) return true;
     search_settings ss = set_;
     ss.sub_mip = true;
+    ss.first_cut_row = -1;
     ss.opt.node_limit = 300;
     ss.opt.feasibility_only = false;
     ss.cutoff = threshold();

@@ -98,7 +98,8 @@ class propagator {
       }
     };
     if (all_rows) {
-      for (int i = 0; i < m_; ++i) queued_[i] = 1, queue_.push_back(i);
+      for (int i = 0; i < m_; ++i)
+        if (!queued_[i]) queued_[i] = 1, queue_.push_back(i);
     } else {
       for (int j : changed) enqueue_col(j);
     }
@@ -147,6 +148,10 @@ class propagator {
     }
     return ok;
   }
+
+  /// Row i is never examined again (the LP still enforces it): for rows whose propagation
+  /// costs more than it finds, such as the root's dense cuts.
+  void ignore_row(int i) { queued_[static_cast<std::size_t>(i)] = 2; }
 
   int rows() const { return m_; }
   int cols() const { return n_; }

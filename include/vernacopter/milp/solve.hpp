@@ -185,6 +185,7 @@ inline result solve(const model& m, const options& opt = {}) {
         for (auto& line : cuts.summary.round_lines) log << line << '\n';
       log << cuts.summary.text(sense) << '\n';
     }
+    if (cuts.prob.lp.rows > pre.reduced.lp.rows) s.first_cut_row = pre.reduced.lp.rows;
     branch_and_bound bnb(cuts.prob, s, [&](const std::vector<double>& x) {
       return detail::acceptable(m, pre.expand(x), opt);
     });
