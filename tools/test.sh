@@ -21,7 +21,9 @@ run_preset() {
   echo "== configure and build"
   cmake --preset "$p" >/dev/null && cmake --build --preset "$p" || return 1
   echo "== built in $((SECONDS - start)) s; ctest"
-  ctest --preset "$p" -j2 || return 1
+  # Three at a time on 2 cores: several tests spend seconds waiting (a browser, a fake chat
+  # server's delays), and a third keeps the cores busy meanwhile.
+  ctest --preset "$p" -j3 || return 1
   echo "== passed, $((SECONDS - start)) s in all"
 }
 
