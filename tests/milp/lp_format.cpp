@@ -275,6 +275,12 @@ BOOST_AUTO_TEST_CASE(errors_name_the_line) {
     BOOST_TEST(m.rfind("coefficient of 'x' -1e+308 is out of range", 0) == 0);
     BOOST_TEST(error_line("Minimize\n obj: x\nSubject To\n c: inf x + y >= 1\nEnd\n", &m) == 4);
     BOOST_TEST(m.rfind("coefficient of 'x' inf is out of range", 0) == 0);
+    // Found by fuzz_model: a constant that saturates to infinity (a model without columns was
+    // then "infeasible", and the file written back did not read).
+    BOOST_TEST(error_line("\\hteger\nMinimize\n obj: 1e3010\n\nEnd\n", &m) == 3);
+    BOOST_TEST(m.rfind("constant term inf is out of range", 0) == 0);
+    BOOST_TEST(error_line("Minimize\n obj: x\nSubject To\n c: x + 1e30 >= 1\nEnd\n", &m) == 4);
+    BOOST_TEST(m.rfind("constant term 1e+30 is out of range", 0) == 0);
   }
   std::string msg;
   BOOST_TEST(error_line("Minimize\n obj: x\nSubject To\n c1: x + y\n + z >= 1\n c2: x <= \nEnd\n",

@@ -317,6 +317,11 @@ BOOST_AUTO_TEST_CASE(errors_name_the_line) {
   BOOST_TEST(msg == "unknown row 'q' in COLUMNS");
   BOOST_TEST(error_line(head + " x obj one\nENDATA\n", &msg) == 6);
   BOOST_TEST(msg == "expected a number, found 'one'");
+  // The objective's constant saturating to infinity (found in the LP reader by fuzz_model):
+  // the model was solved as "infeasible".
+  BOOST_TEST(error_line(head + " x obj 1\nRHS\n rhs obj 1e3010\nENDATA\n", &msg) == 8);
+  BOOST_TEST(msg.rfind("objective constant (RHS of the objective row) inf is out of range", 0) ==
+             0);
   BOOST_TEST(error_line(head + " x obj 1\nBOUNDS\n XX BND x 1\nENDATA\n", &msg) == 8);
   BOOST_TEST(msg == "unsupported bound type 'XX'");
   BOOST_TEST(error_line(head + " x obj 1\nBOUNDS\n UP BND y 1\nENDATA\n", &msg) == 8);

@@ -495,9 +495,13 @@ class lp_reader {
       double coef = s;
       if (p->kind == tok::number) {
         coef *= p->value;
+        const int line = p->line;
         ++c.k;
         p = c.peek();
         if (!p || p->kind != tok::name || (!objective && c.is_op(":", 1))) {
+          // `obj: 1e3010` saturates to infinity: no finite model holds that constant.
+          if (!file_coefficient_in_range(coef))
+            fail(line, file_coefficient_message("constant term", coef));
           constant += coef;
           continue;
         }

@@ -514,9 +514,12 @@ class mps_reader {
   }
   void add_rhs_line(const std::vector<std::string>& f) {
     pairs(f, rhs_set_, "RHS", [&](int i, double v) {
-      if (i < 0)
+      if (i < 0) {
+        // The objective's constant: one that saturates to infinity leaves no finite model.
+        if (!file_coefficient_in_range(v))
+          fail(file_coefficient_message("objective constant (RHS of the objective row)", v));
         offset_ = -v;
-      else
+      } else
         rows_[static_cast<std::size_t>(i)].rhs = v;
     });
   }
