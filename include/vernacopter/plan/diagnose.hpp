@@ -109,6 +109,19 @@ inline std::string list_indices(const std::vector<std::size_t>& idx) {
 
 }  // namespace detail
 
+namespace detail {
+
+/// What dropping one of `culprits` (not empty) does, as the diagnoses say it.
+inline std::string culprit_sentence(const std::vector<std::size_t>& culprits) {
+  if (culprits.size() == 1)
+    return "Dropping conjunct " + std::to_string(culprits[0] + 1) +
+           " alone makes the rest satisfiable.\n";
+  return "Dropping any one of conjuncts " + list_indices(culprits) +
+         " makes the rest satisfiable.\n";
+}
+
+}  // namespace detail
+
 /// Diagnoses an infeasible specification (see the file comment). `spec` should be known to be
 /// infeasible for `s`; if it is not, the diagnosis says that nothing conflicts.
 inline diagnosis diagnose(const scenario& s, const stl::formula& spec, const options& o = {}) {
@@ -192,12 +205,8 @@ inline diagnosis diagnose(const scenario& s, const stl::formula& spec, const opt
     if (d.culprits.empty())
       t += "Dropping any single conjunct does not help: the conflict needs more than one "
            "change.\n";
-    else if (d.culprits.size() == 1)
-      t += "Dropping conjunct " + std::to_string(d.culprits[0] + 1) +
-           " alone makes the rest satisfiable.\n";
     else
-      t += "Dropping any one of conjuncts " + detail::list_indices(d.culprits) +
-           " makes the rest satisfiable.\n";
+      t += detail::culprit_sentence(d.culprits);
   }
   for (const auto& f : d.window_fixes) {
     char secs[32];

@@ -463,12 +463,7 @@ inline diagnosis proof_diagnosis(const scenario& s, const stl::formula& spec,
       "No path from the start state within the speed limit satisfies the specification, "
       "without a solver: ";
   d.text += why;
-  if (d.culprits.size() == 1)
-    d.text += "Dropping conjunct " + std::to_string(d.culprits[0] + 1) +
-              " alone makes the rest satisfiable.\n";
-  else if (!d.culprits.empty())
-    d.text += "Dropping any one of conjuncts " + list_indices(d.culprits) +
-              " makes the rest satisfiable.\n";
+  if (!d.culprits.empty()) d.text += culprit_sentence(d.culprits);
   return d;
 }
 
