@@ -88,8 +88,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake)
 
 # ---- every public header compiles on its own (as Boost.Hana's test/ does) ----------------------
 # One generated translation unit per header, holding nothing but its #include: a header that
-# uses what it does not include fails here. Off in the sanitize preset (it checks the text of
-# the headers, not their behaviour, so one build is enough).
+# uses what it does not include fails here. Off in the gcc preset (it checks the text of the
+# headers, not their behaviour, so one build is enough; clang parses them faster).
 option(VERNACOPTER_HEADER_CHECK "Compile every public header on its own" ON)
 if(VERNACOPTER_HEADER_CHECK)
   file(GLOB_RECURSE vernacopter_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include

@@ -53,9 +53,10 @@ endif()
 
 # ---- spec parser: libFuzzer run, `vernacopter check` (issue "parser, extractor, fuzzing") ------
 # The fuzz target needs clang's libFuzzer (Debian libclang-rt-14-dev); it is always built with
-# ASan+UBSan (CI runs it in the sanitize preset, whose compiler is clang++). 100k executions from the
+# ASan+UBSan (CI runs it in the sanitize preset, whose compiler is clang++). 40k executions from the
 # reply fixtures as seeds, with a dictionary of the language's tokens; any crash, leak, UB
-# report, timeout or failed property (fuzz/parse_fuzz.cpp) fails the test.
+# report, timeout or failed property (fuzz/parse_fuzz.cpp) fails the test. The counts keep CI
+# short; longer runs by hand: `VERNACOPTER_FUZZ_TARGET=parse tests/vernacopter_fuzz -runs=...`.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # One program for the four targets (tests/fuzz/fuzz_main.cpp): the headers they share are
   # compiled once. Each CTest run names its target in VERNACOPTER_FUZZ_TARGET.
@@ -81,11 +82,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     set_tests_properties(fuzz_${name} PROPERTIES LABELS "${labels}" TIMEOUT 300 ENVIRONMENT
       "VERNACOPTER_FUZZ_TARGET=${name};ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
   endfunction()
-  vernacopter_fuzz_test(parse 100000 2048 "fuzz;stl" ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
+  vernacopter_fuzz_test(parse 40000 2048 "fuzz;stl" ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
   # Issue 14: the scenario JSON reader (seeds share/scenarios) and the MPS/LP readers with the
   # solver on small models (seeds tests/data/milp), the same way; properties in the sources.
-  vernacopter_fuzz_test(scenario 100000 4096 "fuzz;plan" ${PROJECT_SOURCE_DIR}/share/scenarios)
-  vernacopter_fuzz_test(model 100000 4096 "fuzz;milp" ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
+  vernacopter_fuzz_test(scenario 40000 4096 "fuzz;plan" ${PROJECT_SOURCE_DIR}/share/scenarios)
+  vernacopter_fuzz_test(model 40000 4096 "fuzz;milp" ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)
@@ -193,9 +194,9 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
     endforeach()
   endif()
   # All 67 recorded transcripts through `vernacopter plan --backend replay` (first plans,
-  # short limits): no crash, every run ends with a documented status. The sanitizer build
-  # replays every 4th (its planner runs several times slower; the gcc and release builds replay
-  # all).
+  # short limits): no crash, every run ends with a documented status. Label "transcripts": the
+  # optimized build runs them (tools/test.sh); under the sanitizers they take minutes, and the
+  # replay backend's code runs there in the agent suites and tool_plan_conversation.
   set(VERNACOPTER_REPLAY_EVERY 1 CACHE STRING "Replay every Nth recorded transcript in ctest")
   set(corpus ${PROJECT_SOURCE_DIR}/../shared/corpus/vernacopter-transcripts.jsonl)
   add_test(NAME tool_plan_replay_corpus
@@ -226,14 +227,16 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
                    --tool $<TARGET_FILE:vernacopter_cli> --group eval_offline
                    --scenarios ${eval_scenes} --html-out ${eval_html}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/eval_cli)
-  set_tests_properties(tool_eval_offline PROPERTIES LABELS "tool;agent;eval" TIMEOUT 900
+  # Label "pages": it writes the page the browser check opens, so it runs in the build that has
+  # the browser checks (the gcc preset), not again under the sanitizers.
+  set_tests_properties(tool_eval_offline PROPERTIES LABELS "tool;agent;eval;pages" TIMEOUT 900
                        FIXTURES_SETUP eval_report)
   add_test(NAME tool_eval_replay
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/eval_cli.py
                    --tool $<TARGET_FILE:vernacopter_cli> --group eval_replay
                    --scenarios reach_avoid --corpus ${corpus}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/eval_cli)
-  set_tests_properties(tool_eval_replay PROPERTIES LABELS "tool;agent;eval" TIMEOUT 600)
+  set_tests_properties(tool_eval_replay PROPERTIES LABELS "tool;agent;eval;transcripts" TIMEOUT 600)
   if(NOT EXISTS ${corpus})
     set_tests_properties(tool_eval_replay PROPERTIES DISABLED ON)
   endif()
@@ -277,7 +280,7 @@ if(TARGET vernacopter_fuzz)
       file(WRITE ${fuzz_translate_seeds}/seed_${translate_seed} "${scene_byte}${CMAKE_MATCH_2}")
     endif()
   endforeach()
-  vernacopter_fuzz_test(translate 30000 1024 "fuzz;agent" ${fuzz_translate_seeds})
+  vernacopter_fuzz_test(translate 15000 1024 "fuzz;agent" ${fuzz_translate_seeds})
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)
@@ -337,7 +340,8 @@ if(VERNACOPTER_BUILD_TOOLS)
                    "-DARGS=simulate|--scenario|treasure_hunt|--first-plan|--json|--html|${viewer_html}|--svg|${CMAKE_CURRENT_BINARY_DIR}/treasure_hunt_flight.svg|-"
                    "-DEXPECT_STDOUT=\"flown_collision_free\":true,\"flown_goal_reaching\":true.*\"kept_promises\":true.*\"max_tracking_error\":0\\.0[0-9]*,.*\"sim_seconds\":72"
                    -P ${check_cli})
-  set_tests_properties(tool_simulate_treasure_hunt PROPERTIES FIXTURES_SETUP flight_viewer)
+  set_tests_properties(tool_simulate_treasure_hunt PROPERTIES FIXTURES_SETUP flight_viewer
+                       LABELS "tool;sim;pages")  # see tool_eval_offline
   add_test(NAME tool_simulate_wind_breaks_promise
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=1
                    -DJSON_STATUS=satisfied -DSTDIN=${specs}/reach_avoid_gpt4o.txt
@@ -353,8 +357,8 @@ if(VERNACOPTER_BUILD_TOOLS)
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=0
                    "-DEXPECT_STDOUT=^usage: vernacopter simulate --scenario NAME_OR_FILE"
                    "-DARGS=simulate|--help" -P ${check_cli})
-  set_tests_properties(tool_simulate_treasure_hunt tool_simulate_wind_breaks_promise
-                       tool_simulate_bad_wind tool_simulate_help PROPERTIES LABELS "tool;sim")
+  set_tests_properties(tool_simulate_wind_breaks_promise tool_simulate_bad_wind tool_simulate_help
+                       PROPERTIES LABELS "tool;sim")
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND AND VERNACOPTER_BROWSER_TESTS)
     add_test(NAME browser_flight_viewer

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite: what CI runs (.ci/run) and what the README's quick start names. Every
 # test runs once, in one of two builds:
-#   sanitize  clang++ 14, ASan+UBSan: the Boost suites, the tool's end-to-end tests, the
-#             libFuzzer runs, every 4th recorded transcript
-#   gcc       g++ 12, -O2: every public header compiled on its own, the examples and the tool
-#             built (the example agent loop run), all 67 recorded transcripts, the browser
-#             checks of the pages the tool writes, the install and add_subdirectory consumers
-#             (the test preset's label filter; CMakePresets.json)
+#   sanitize  clang++ 14, ASan+UBSan: every public header compiled on its own (clang parses
+#             them about a sixth faster than g++), the Boost suites, the tool's end-to-end
+#             tests, the libFuzzer runs
+#   gcc       g++ 12, -O2: the examples and the tool built with g++'s warnings (the example
+#             agent loop run), the 67 recorded transcripts (plan and eval replays), the pages
+#             the tool writes and their browser checks, the install and add_subdirectory
+#             consumers (the test presets' label filters; CMakePresets.json)
 # The two build and run side by side: on 2 cores each one's long compiles and waiting tests
 # fill the other's idle time. Their lines come out prefixed with the preset's name.
 # VERNACOPTER_TEST_PRESETS picks others (release: everything in one g++ -O3 build; clang: a

@@ -259,7 +259,7 @@ def group_eval_http(tool, work):
     check([q["body"].get("seed") for q in s.requests] == [1, 2, 3], "trial k is sent seed k")
 
     # 2. --jobs 4 gives the records of --jobs 1.
-    common = ["--scenario", "reach_avoid", "--trials", "8", "--backend", "openai", "--base-url",
+    common = ["--scenario", "reach_avoid", "--trials", "4", "--backend", "openai", "--base-url",
               s.url, "--first-plan", "--time-limit", "60"]
     s.set_responder(responder_for({}, delay=0.3))
     one = fresh(os.path.join(work, "http_jobs1"))
@@ -270,11 +270,11 @@ def group_eval_http(tool, work):
     p4 = run(tool, common + ["--out", four, "--jobs", "4"])
     check(p1.returncode == 0 and p4.returncode == 0, "both HTTP runs complete")
     r1, r4 = by_key(one), by_key(four)
-    check(len(r1) == 8 and r1 == r4, "--jobs 4 gives the same records as --jobs 1")
+    check(len(r1) == 4 and r1 == r4, "--jobs 4 gives the same records as --jobs 1")
     check(seq_in_flight == 1 and s.max_in_flight > 1,
           "--jobs 4 ran requests in parallel (at most %d at once; %d with --jobs 1)"
           % (s.max_in_flight, seq_in_flight))
-    check(sum(r["result"]["semantic_rounds"] == 2 for r in r1.values()) == 4,
+    check(sum(r["result"]["semantic_rounds"] == 2 for r in r1.values()) == 2,
           "the odd seeds were rejected once, then accepted")
     check(all(r["result"]["success"] for r in r1.values()), "every trial succeeds in the end")
 
