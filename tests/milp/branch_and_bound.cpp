@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <chrono>
+#include <cmath>
 
 #include "cbc_oracle.hpp"
 #include "planning_model.hpp"
@@ -130,6 +131,40 @@ BOOST_AUTO_TEST_CASE(node_limit_reports_a_checked_incumbent_and_an_honest_bound)
     BOOST_CHECK_CLOSE(q.objective, -r.objective, 1e-9);
     BOOST_CHECK_GE(q.bound, q.objective - 1e-9);
   }
+}
+
+BOOST_AUTO_TEST_CASE(stop_when_ends_the_search_with_an_honest_bound) {
+  // The same model to optimality, then with a caller's rule that stops the search at its
+  // first snapshot with an incumbent and more than five nodes: fewer nodes, the incumbent a
+  // checked point, the bound below the optimum (cbc's when installed).
+  planning_spec s = testing::scene_2d(22, 3);
+  model m = testing::planning_model(s);
+  options o;
+  o.cuts = "";  // a tree to stop in
+  const result full = solve(m, o);
+  BOOST_REQUIRE(full.status == status::optimal);
+  BOOST_REQUIRE_GT(full.nodes, 20);
+  int asked = 0;
+  o.stop_when = [&](const progress& pr) {
+    ++asked;
+    return std::isfinite(pr.incumbent) && pr.nodes > 5;
+  };
+  const result r = solve(m, o);
+  BOOST_TEST_MESSAGE("stopped after " << r.nodes << " nodes (" << full.nodes << " to optimality), "
+                                      << asked << " snapshots, gap " << r.gap);
+  BOOST_CHECK_GT(asked, 0);
+  BOOST_REQUIRE(r.has_solution());
+  BOOST_CHECK(r.status == status::feasible);
+  BOOST_CHECK_LT(r.nodes, full.nodes);
+  BOOST_CHECK_LE(m.check(r.x).max(), 1e-6);
+  double optimum = full.objective;
+  if (testing::have_cbc()) {
+    auto ref = testing::run_cbc(m, "stopwhen");
+    BOOST_REQUIRE_EQUAL(ref.status, "optimal");
+    optimum = ref.objective;
+  }
+  BOOST_CHECK_LE(r.bound, optimum + 1e-6 * std::max(1.0, std::abs(optimum)));
+  BOOST_CHECK_GE(r.objective, optimum - 1e-6 * std::max(1.0, std::abs(optimum)));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -4,6 +4,7 @@
 #include <vernacopter/stl/parse.hpp>
 
 #include <boost/test/unit_test.hpp>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -250,6 +251,50 @@ BOOST_AUTO_TEST_CASE(start_outside_a_bounds_conjunct_is_infeasible) {
   const auto f = stl::parse("G[0,10] inside(goal)", s.scene());
   const auto r = vp::solve(s, f, quick());
   BOOST_TEST((r.status == vp::status::infeasible));
+}
+
+BOOST_AUTO_TEST_CASE(proof_phase_stops_at_the_gap_or_once_it_stops_paying) {
+  // The rule of the full model's search after the lazy rounds (planner.hpp's proof_stop), on
+  // hand-made snapshots; the stopwatch is set back so that 5 s have elapsed.
+  namespace milp = vernacopter::milp;
+  vp::options o;  // relative_gap 1e-2, stale_seconds 2
+  vp::detail::stopwatch w{10.0};
+  w.t0 -= std::chrono::seconds(5);
+  vp::solver_stats stats;
+  auto snap = [](double inc, double bound) {
+    milp::progress pr;
+    pr.incumbent = inc;
+    pr.bound = bound;
+    return pr;
+  };
+  // The lazy bound 9.95 counts: the search's own 3 leaves a gap of 70 %, with it 0.5 %.
+  BOOST_TEST(vp::detail::proof_stop(o, w, stats, 9.95)(snap(10, 3)));
+  auto stop = vp::detail::proof_stop(o, w, stats, 2.0);
+  BOOST_TEST(!stop(snap(10, 3)));    // gap 70 %, the phase started at 5 s: stale at 7.5 s
+  w.t0 -= std::chrono::seconds(2);   // 7 s
+  BOOST_TEST(!stop(snap(10, 3.5)));  // 65 %, not a tenth less: still from 5 s
+  w.t0 -= std::chrono::seconds(1);   // 8 s
+  BOOST_TEST(stop(snap(10, 3.5)));   // past 7.5 s
+  BOOST_TEST(stats.stopped_stale);
+  stats.stopped_stale = false;
+  auto again = vp::detail::proof_stop(o, w, stats, 2.0);  // from 8 s: stale at 12 s
+  BOOST_TEST(!again(snap(10, 3)));
+  w.t0 -= std::chrono::seconds(3);  // 11 s
+  BOOST_TEST(!again(snap(10, 4)));  // 60 % ≤ 0.9 × 70 %: progress at 11 s, stale at 16.5 s
+  w.t0 -= std::chrono::seconds(4);  // 15 s
+  BOOST_TEST(!again(snap(9, 4)));   // a better plan: an improvement for the stats too
+  BOOST_TEST(stats.last_improvement_seconds == 15.0, boost::test_tools::tolerance(1e-3));
+  w.t0 -= std::chrono::seconds(7);  // 22 s: 1.5 × 15 is 22.5
+  BOOST_TEST(!again(snap(9, 4)));
+  w.t0 -= std::chrono::seconds(1);
+  BOOST_TEST(again(snap(9, 4)));
+  BOOST_TEST(stats.stopped_stale);
+  // Without stop_when_stale only the gap ends it.
+  o.stop_when_stale = false;
+  auto never = vp::detail::proof_stop(o, w, stats, 2.0);
+  w.t0 -= std::chrono::seconds(100);
+  BOOST_TEST(!never(snap(10, 3)));
+  BOOST_TEST(never(snap(10, 9.95)));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

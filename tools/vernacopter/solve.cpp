@@ -56,8 +56,9 @@ options:
   --reply FILE         take the specification from this chat reply (`-`: standard input)
   --time-limit S       seconds for the MILP search (default 10; 1e9 or more: no limit); the
                        first plan usually comes much sooner, the rest of the time improves it
-                       until it stops improving (no better plan in the last third of the
-                       elapsed time, nor for 2 s), when the command returns early
+                       and its bound (the gap) until neither improves (no better plan and no
+                       gap a tenth smaller in the last third of the elapsed time, nor for
+                       2 s), when the command returns early
   --first-plan         stop at the first plan (then polish it)
   --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
   --no-polish          keep the MILP's path (L1 effort) instead of the smoothed one

@@ -319,8 +319,9 @@ class branch_and_bound {
     return pr;
   }
   void report() {
-    if (set_.sub_mip || !set_.opt.on_progress) return;
-    set_.opt.on_progress(snapshot());
+    if (set_.sub_mip) return;
+    if (set_.opt.on_progress) set_.opt.on_progress(snapshot());
+    if (set_.opt.stop_when && set_.opt.stop_when(snapshot())) stop_ = limit_hit_ = true;
   }
   void log_line(char tag) {
     if (set_.sub_mip || set_.opt.verbosity < 1) return;

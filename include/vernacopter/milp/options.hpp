@@ -30,6 +30,10 @@ struct options {
   int verbosity = 0;              ///< 0 silent, 1 a log line about every second, 2 more detail
   std::ostream* log = nullptr;    ///< where log lines go; std::clog when null
   std::function<void(const progress&)> on_progress;
+  /// Asked with the same snapshots as on_progress (about once a second and at every new
+  /// incumbent); true ends the search there, as a time limit would. For a caller's own rule
+  /// of when the search has stopped paying (the planner's proof phase, planner.hpp).
+  std::function<bool(const progress&)> stop_when;
   double feasibility_tolerance = 1e-6;  ///< rows and bounds, absolute, after unscaling
   double integrality_tolerance = 1e-6;
   /// Cut families of the root cut loop (cut_loop.hpp): g Gomory mixed-integer, m mixed-integer

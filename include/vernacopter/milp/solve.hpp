@@ -209,6 +209,7 @@ inline result solve(const model& m, const options& opt = {}) {
       options fo = opt;
       fo.feasibility_only = true;
       fo.on_progress = nullptr;
+      fo.stop_when = nullptr;
       fo.time_limit = std::max(0.0, opt.time_limit - seconds());
       result f = solve(feas, fo);
       if (f.has_solution())

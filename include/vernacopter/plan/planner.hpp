@@ -25,7 +25,10 @@
 ///     that others imply are dropped first (until_deadlines.hpp's without_implied).
 ///     The rounds of the spec itself then improve that plan, until it stops improving (no
 ///     better plan in the last third of the elapsed time, nor for options::stale_seconds:
-///     options::stop_when_stale) or the time is up. Without lazy conjuncts (or if completion
+///     options::stop_when_stale) or the time is up. If time is left and the lazy rounds' bound
+///     (a relaxation's) leaves more than the gap, the full model is searched from that plan,
+///     with probing (milp/probing.hpp), until the gap or until neither the plan nor the gap
+///     improves by the same rule (proof_stop). Without lazy conjuncts (or if completion
 ///     fails) the full model is solved, from the first plan if there is one;
 ///  3. polish: the binaries fixed at their values (lo = hi), the objective replaced by
 ///     Σ_k ‖a_k‖² (the paper's cost), solved by the QP (milp::solve_qp) — every constraint is
@@ -45,6 +48,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -151,6 +155,36 @@ inline milp::options milp_options(const options& o) {
   return mo;
 }
 
+/// When the full model's search from the lazy search's plan (solve_model) stops: at the gap,
+/// with `lazy_lower` (the lazy rounds' bound) counted, or once it has stopped paying
+/// (options::stop_when_stale): no better plan and no gap shrunk by a tenth in the last third
+/// of the elapsed time, nor for stale_seconds. A better plan is an improvement for the stats.
+inline std::function<bool(const milp::progress&)> proof_stop(const options& o, const stopwatch& w,
+                                                             solver_stats& stats,
+                                                             double lazy_lower) {
+  struct last_progress {
+    double at, gap, cost;
+  };
+  auto last = std::make_shared<last_progress>(last_progress{w.elapsed(), milp::inf, milp::inf});
+  return [&o, &w, &stats, lazy_lower, last](const milp::progress& pr) {
+    if (!std::isfinite(pr.incumbent)) return false;
+    const double now = w.elapsed();
+    const double bound = std::min(std::max(pr.bound, lazy_lower), pr.incumbent);
+    const double gap = std::abs(pr.incumbent - bound) / std::max(1e-9, std::abs(pr.incumbent));
+    if (gap <= o.relative_gap) return true;
+    if (pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent))) {
+      if (std::isfinite(last->cost)) stats.last_improvement_seconds = now;
+      *last = {now, gap, pr.incumbent};
+    } else if (gap <= 0.9 * last->gap) {
+      last->at = now, last->gap = gap;
+    }
+    const bool stale =
+        o.stop_when_stale && now >= std::max(1.5 * last->at, last->at + o.stale_seconds);
+    stats.stopped_stale = stats.stopped_stale || stale;
+    return stale;
+  };
+}
+
 /// Step 2: the lazy search (lazy_search.hpp), its best path completed to a point of the full
 /// model; without lazy conjuncts, or if completion fails, the full model solved directly (from
 /// the first plan if there is one).
@@ -159,6 +193,9 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
                                 solver_stats& stats) {
   milp::result mr;
   bool solved = false;
+  bool proof = false;  // the full model searched from the plan (see below)
+  std::vector<double> lazy_plan;
+  double lazy_lower = -milp::inf;
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   // The spec without the conjuncts others imply (until_deadlines.hpp): equivalent, with fewer
   // witnesses to choose in every round.
@@ -259,8 +296,14 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
     mc.feasibility_only = true;
     mc.time_limit = std::max(0.5, w.remaining());
     std::optional<std::vector<double>> x = complete(p, out.best_states, mc);
-    if (x && split.lazy.empty() && !o.first_plan_only && w.remaining() > 0) {
-      p.model.set_initial_solution(*x);  // no lazy rounds to improve it: the full model will
+    // No lazy rounds to improve it, or rounds that stopped short of the gap (their bounds are
+    // a relaxation's): the full model goes on from the plan, the lazy bound kept.
+    proof = x && !o.first_plan_only && w.remaining() > 0 &&
+            (split.lazy.empty() || stats.gap > o.relative_gap);
+    if (proof) {
+      p.model.set_initial_solution(*x);
+      lazy_plan = std::move(*x);
+      lazy_lower = stats.milp_bound;
     } else if (x) {
       mr.status = stats.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
       mr.x = std::move(*x);
@@ -277,12 +320,34 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   }
   if (!solved) {
     mo.time_limit = w.remaining();
+    if (proof && !split.lazy.empty()) {
+      // Probing alone (milp/probing.hpp): its fixings and bounds from the start state's reach
+      // are what give the big-M rows a bound, and its loop leaves the search the time that
+      // Gomory rounds would take (the treasure hunt: gap 15 % at 10 s, with gmcp 53 %).
+      mo.cuts = "p";
+      stats.stopped_stale = false;  // the lazy rounds' stop: this search decides now
+      mo.stop_when = proof_stop(o, w, stats, lazy_lower);
+    }
     const double start = w.elapsed();
     mr = milp::solve(p.model, mo);
     if (!std::isfinite(stats.first_plan_seconds))
       stats.first_plan_seconds = start + mr.first_incumbent_seconds;
     stats.nodes += mr.nodes;
     stats.lp_iterations += mr.lp_iterations;
+    if (proof && !split.lazy.empty()) {
+      if (!mr.has_solution()) {  // cannot happen from a feasible start, but keep the plan
+        mr.x = std::move(lazy_plan);
+        mr.objective = p.model.objective_value(mr.x);
+      }
+      mr.bound = std::min(std::max(mr.bound, lazy_lower), mr.objective);
+      mr.gap = std::abs(mr.objective - mr.bound) / std::max(1e-9, std::abs(mr.objective));
+      mr.status = mr.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
+      if (o.verbosity > 0)
+        ctx.log() << "full model from the plan: L1 " << mr.objective << ", bound " << mr.bound
+                  << " (lazy rounds " << lazy_lower << "), gap " << mr.gap << ", "
+                  << (stats.stopped_stale ? "stopped paying" : "to the gap or the limit") << ", "
+                  << w.elapsed() << " s\n";
+    }
     stats.gap = mr.gap;
     stats.milp_bound = mr.bound;
   }
