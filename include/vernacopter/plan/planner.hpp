@@ -335,9 +335,12 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
     stats.nodes += mr.nodes;
     stats.lp_iterations += mr.lp_iterations;
     if (proof && !split.lazy.empty()) {
-      if (!mr.has_solution()) {  // cannot happen from a feasible start, but keep the plan
+      // Never a worse plan than the lazy rounds' (their point should be the search's start;
+      // if the solver's tolerances rejected it, the search began from nothing).
+      const double planned = p.model.objective_value(lazy_plan);
+      if (!mr.has_solution() || mr.objective > planned) {
         mr.x = std::move(lazy_plan);
-        mr.objective = p.model.objective_value(mr.x);
+        mr.objective = planned;
       }
       mr.bound = std::min(std::max(mr.bound, lazy_lower), mr.objective);
       mr.gap = std::abs(mr.objective - mr.bound) / std::max(1e-9, std::abs(mr.objective));
