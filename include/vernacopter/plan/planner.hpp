@@ -155,6 +155,11 @@ inline milp::options milp_options(const options& o) {
   return mo;
 }
 
+/// The gap of a plan's cost against a bound, as milp::result::gap measures it.
+inline double relative_gap(double cost, double bound) {
+  return std::abs(cost - bound) / std::max(1e-9, std::abs(cost));
+}
+
 /// When the full model's search from the lazy search's plan (solve_model) stops: at the gap,
 /// with `lazy_lower` (the lazy rounds' bound) counted, or once it has stopped paying
 /// (options::stop_when_stale): no better plan and no gap shrunk by a tenth in the last third
@@ -170,7 +175,7 @@ inline std::function<bool(const milp::progress&)> proof_stop(const options& o, c
     if (!std::isfinite(pr.incumbent)) return false;
     const double now = w.elapsed();
     const double bound = std::min(std::max(pr.bound, lazy_lower), pr.incumbent);
-    const double gap = std::abs(pr.incumbent - bound) / std::max(1e-9, std::abs(pr.incumbent));
+    const double gap = relative_gap(pr.incumbent, bound);
     if (gap <= o.relative_gap) return true;
     if (pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent))) {
       if (std::isfinite(last->cost)) stats.last_improvement_seconds = now;
@@ -290,8 +295,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   if (!solved && first) {
     const lazy_outcome& out = *first;
     stats.milp_bound = std::min(out.lower, out.best_cost);
-    stats.gap =
-        std::abs(out.best_cost - stats.milp_bound) / std::max(1e-9, std::abs(out.best_cost));
+    stats.gap = relative_gap(out.best_cost, stats.milp_bound);
     milp::options mc = ctx.quiet();
     mc.feasibility_only = true;
     mc.time_limit = std::max(0.5, w.remaining());
@@ -343,7 +347,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
         mr.objective = planned;
       }
       mr.bound = std::min(std::max(mr.bound, lazy_lower), mr.objective);
-      mr.gap = std::abs(mr.objective - mr.bound) / std::max(1e-9, std::abs(mr.objective));
+      mr.gap = relative_gap(mr.objective, mr.bound);
       mr.status = mr.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
       if (o.verbosity > 0)
         ctx.log() << "full model from the plan: L1 " << mr.objective << ", bound " << mr.bound
