@@ -101,11 +101,16 @@ if(VERNACOPTER_HEADER_CHECK)
     file(CONFIGURE OUTPUT ${src} CONTENT "#include <${header}>\n")
     list(APPEND header_check_sources ${src})
   endforeach()
-  add_library(header_check OBJECT ${header_check_sources})
+  # Built by a test, not by `all`: its hundred small compiles then run beside the other tests
+  # (ctest -j), filling the cores while the long ones run, instead of holding up the build.
+  add_library(header_check OBJECT EXCLUDE_FROM_ALL ${header_check_sources})
   target_link_libraries(header_check PRIVATE vernacopter::json vernacopter_warnings)
   if(TARGET vernacopter_agent)
     target_link_libraries(header_check PRIVATE vernacopter::agent)
   endif()
+  add_test(NAME header_check
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target header_check -j 2)
+  set_tests_properties(header_check PROPERTIES LABELS "headers" TIMEOUT 1200 COST 200 PROCESSORS 2)
 endif()
 
 # ---- the long tests first ------------------------------------------------------------------
