@@ -6,6 +6,7 @@
 #include <vernacopter/stl/robustness.hpp>
 
 #include <boost/test/unit_test.hpp>
+#include <chrono>
 #include <cstdlib>
 #include <string>
 
@@ -231,6 +232,60 @@ BOOST_AUTO_TEST_CASE(an_order_in_a_cycle) {
   BOOST_REQUIRE(p.has_value());
   BOOST_TEST(p->text.find("cycle") != std::string::npos);
   BOOST_TEST(p->conjuncts == (std::vector<std::size_t>{0, 1}), boost::test_tools::per_element());
+}
+
+// b from the key, by hand: inside() keeps 0.1 m (and the margin 1e-4) from each face, so the
+// key's x <= 1.8999 and b's x >= 6.1001, and the straight line between (1.8999, 3.3999) and
+// (6.1001, 4.6001) crosses x = 4..4.5 at y >= 3.9, in the doorway above the wall grown to
+// y <= 3.6: the L∞ distance 4.2002 m is the shortest way, 4.2002 s at 1 m/s per axis.
+const std::string key_then_b = "F[0s,10s] (inside(key) & F[0s,%s] inside(b))";
+
+std::string nested(const std::string& inner) {
+  std::string s = key_then_b;
+  return s.replace(s.find("%s"), 2, inner);
+}
+
+BOOST_AUTO_TEST_CASE(a_nested_eventually_too_short_for_its_leg) {
+  // 3 s for the 4.2 m from the key to b: a proof, its bound between the deadline and the true
+  // 4.2002 s; 5 s: no proof, and the planner flies it (the evaluator's verdict).
+  const auto f = spec(nested("3s"));
+  const auto p = vp::visit_order_conflict(hall(), vp::conjuncts_of(f), vp::options{});
+  BOOST_REQUIRE(p.has_value());
+  BOOST_TEST_INFO(p->text);
+  BOOST_TEST(p->text.find("Going from inside(key) to inside(b)") != std::string::npos);
+  BOOST_TEST(seconds_of(p->text) > 3.0);
+  BOOST_TEST(seconds_of(p->text) <= 4.2002);
+  BOOST_TEST(p->conjuncts.front() == 0u);
+  const auto g = spec(nested("5s"));
+  BOOST_TEST(!vp::visit_order_conflict(hall(), vp::conjuncts_of(g), vp::options{}));
+  vp::options o;
+  o.first_plan_only = true;
+  o.time_limit = 30;
+  const auto r = vp::solve(hall(), g, o);
+  BOOST_TEST_INFO(r.message);
+  BOOST_REQUIRE(r.status == vp::status::satisfied);
+  BOOST_TEST(stl::robustness(g, r.states) >= 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(the_diagnosis_keeps_to_the_time_limit) {
+  // The nested eventually above, infeasible at every margin: the solve returns within its 2 s
+  // (the diagnosis gets what the proof left, not diagnosis_time_limit on top) and names the
+  // culprit: without the nested eventually only the walls and the room are left.
+  const auto f = spec(nested("3s"));
+  vp::options o;
+  o.first_plan_only = true;
+  o.time_limit = 2;
+  o.diagnosis_time_limit = 60;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = vp::solve(hall(), f, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BOOST_TEST_INFO(r.message);
+  BOOST_REQUIRE(r.status == vp::status::infeasible);
+  BOOST_TEST(wall < o.time_limit + 0.5);
+  BOOST_TEST(r.stats.seconds <= wall);
+  BOOST_REQUIRE(r.diagnosis.has_value());
+  BOOST_TEST(r.diagnosis->culprits == (std::vector<std::size_t>{0}),
+             boost::test_tools::per_element());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

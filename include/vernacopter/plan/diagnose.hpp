@@ -19,9 +19,20 @@
 /// A relaxation that hits its time limit proves nothing; the diagnosis then says so and keeps
 /// the conjunct (`complete` is false), so a reported conflict may be larger than minimal but
 /// never misses a member.
+///
+/// Time: the relaxations share one budget (diagnosis_means::seconds, at most
+/// options::diagnosis_time_limit; the planner passes what is left of its own time limit), each
+/// a share of what is left. The checks without a solver (conflict.hpp, visit_order.hpp) run
+/// whatever is left; a solve starts only with time left and is given no more than that, so the
+/// diagnosis overruns its budget by at most the overrun of its last solve. With
+/// diagnosis_means::plan (the planner's first plan, with its lazy rounds and legs) a relaxation
+/// is feasible when that finds a verified plan of it: far sooner than the MILP on specs with
+/// untils, so that the culprits are named within the time.
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -58,20 +69,43 @@ inline std::optional<int> window_end(const stl::formula& f) {
   return std::nullopt;
 }
 
-enum class verdict { feasible, infeasible, unknown };
+}  // namespace detail
+
+/// A relaxation decided: a plan exists, none does, or not decided in its time.
+enum class relaxation_verdict { feasible, infeasible, unknown };
+
+/// What a diagnosis may spend and use (see the file comment).
+struct diagnosis_means {
+  double seconds = std::numeric_limits<double>::infinity();
+  /// Decides the relaxation `f` within `seconds`, or is empty (the MILP decides then).
+  std::function<relaxation_verdict(const stl::formula& f, double seconds)> plan;
+};
+
+namespace detail {
+
+using verdict = relaxation_verdict;
 
 /// Runs the relaxations within one time budget.
 class relaxer {
  public:
-  relaxer(const scenario& s, const options& o)
-      : s_(s), o_(o), start_(std::chrono::steady_clock::now()) {}
+  relaxer(const scenario& s, const options& o, const diagnosis_means& m)
+      : s_(s),
+        o_(o),
+        plan_(m.plan),
+        budget_(std::min(o.diagnosis_time_limit, m.seconds)),
+        start_(std::chrono::steady_clock::now()) {}
 
-  verdict solve(const std::vector<stl::formula>& parts) {
+  /// `calls_left`: this one and the solves still to come of the caller's step, among which
+  /// the time left is shared.
+  verdict solve(const std::vector<stl::formula>& parts, std::size_t calls_left = 1) {
     // No solver needed (conflict.hpp, visit_order.hpp).
     if (obvious_conflict(parts) || visit_order_conflict(s_, parts, o_)) return verdict::infeasible;
-    const double left = o_.diagnosis_time_limit - seconds();
-    if (left <= 0) return verdict::unknown;
+    const double left = budget_ - seconds();
+    if (left <= 0.01) return verdict::unknown;
+    const double share =
+        std::min(left / static_cast<double>(std::max<std::size_t>(1, calls_left)), o_.time_limit);
     ++count;
+    if (plan_) return plan_(stl::conjunction(parts), share);
     problem p;
     try {
       p = build_problem(s_, stl::conjunction(parts), o_);
@@ -80,7 +114,7 @@ class relaxer {
     }
     milp::options mo;
     mo.feasibility_only = true;
-    mo.time_limit = std::min(left, o_.time_limit);
+    mo.time_limit = std::max(0.0, std::min(share, budget_ - seconds()));
     const milp::result r = milp::solve(p.model, mo);
     if (r.has_solution()) return verdict::feasible;
     if (r.status == milp::status::infeasible) return verdict::infeasible;
@@ -95,6 +129,8 @@ class relaxer {
  private:
   const scenario& s_;
   const options& o_;
+  std::function<verdict(const stl::formula&, double)> plan_;
+  double budget_;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -124,33 +160,45 @@ inline std::string culprit_sentence(const std::vector<std::size_t>& culprits) {
 
 /// Diagnoses an infeasible specification (see the file comment). `spec` should be known to be
 /// infeasible for `s`; if it is not, the diagnosis says that nothing conflicts.
-inline diagnosis diagnose(const scenario& s, const stl::formula& spec, const options& o = {}) {
+inline diagnosis diagnose(const scenario& s, const stl::formula& spec, const options& o = {},
+                          const diagnosis_means& means = {}) {
   diagnosis d;
-  detail::relaxer rx(s, o);
+  detail::relaxer rx(s, o, means);
   const auto parts = conjuncts_of(spec);
   const stl::scene names = s.scene();
   for (const auto& c : parts) d.conjuncts.push_back(stl::to_string(c, names));
   const std::size_t n = parts.size();
 
+  // Decided sets, and what follows from them: a subset of a feasible set is feasible, a
+  // superset of an infeasible one infeasible (fewer conjuncts, a weaker spec).
   std::map<std::vector<bool>, detail::verdict> cache;
-  auto test = [&](const std::vector<bool>& keep) {
+  auto subset = [n](const std::vector<bool>& a, const std::vector<bool>& b) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (a[i] && !b[i]) return false;
+    return true;
+  };
+  auto test = [&](const std::vector<bool>& keep, std::size_t calls_left) {
     if (auto it = cache.find(keep); it != cache.end()) return it->second;
+    for (const auto& [set, v] : cache)
+      if ((v == detail::verdict::feasible && subset(keep, set)) ||
+          (v == detail::verdict::infeasible && subset(set, keep)))
+        return v;
     std::vector<stl::formula> sub;
     for (std::size_t i = 0; i < n; ++i)
       if (keep[i]) sub.push_back(parts[i]);
-    const auto v = rx.solve(sub);
+    const auto v = rx.solve(sub, calls_left);
     cache.emplace(keep, v);
     if (v == detail::verdict::unknown) d.complete = false;
     return v;
   };
 
-  // 1. Drop one at a time.
+  // 1. Drop one at a time (one share of the time kept for the steps below).
   const std::vector<bool> all(n, true);
   if (n > 1)
     for (std::size_t i = 0; i < n; ++i) {
       auto keep = all;
       keep[i] = false;
-      if (test(keep) == detail::verdict::feasible) d.culprits.push_back(i);
+      if (test(keep, n - i + 1) == detail::verdict::feasible) d.culprits.push_back(i);
     }
   else
     d.culprits.push_back(0);
@@ -159,7 +207,7 @@ inline diagnosis diagnose(const scenario& s, const stl::formula& spec, const opt
   std::vector<bool> keep = all;
   for (std::size_t i = 0; i < n && n > 1; ++i) {
     keep[i] = false;
-    if (test(keep) != detail::verdict::infeasible) keep[i] = true;
+    if (test(keep, n - i + 1) != detail::verdict::infeasible) keep[i] = true;
   }
   for (std::size_t i = 0; i < n; ++i)
     if (keep[i]) d.conflict.push_back(i);
@@ -174,7 +222,7 @@ inline diagnosis diagnose(const scenario& s, const stl::formula& spec, const opt
       std::vector<stl::formula> sub;
       for (std::size_t j : d.conflict)
         sub.push_back(j == i ? *detail::with_window_end(parts[j], b) : parts[j]);
-      const auto v = rx.solve(sub);
+      const auto v = rx.solve(sub, 4);
       if (v == detail::verdict::unknown) d.complete = false;
       return v == detail::verdict::feasible;
     };

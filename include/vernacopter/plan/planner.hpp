@@ -36,7 +36,9 @@
 ///     exactly, with no tolerance: the margin of step 1 absorbs the solvers' tolerances. A
 ///     solver answer that fails this is reported as `unverified`, never as satisfied.
 ///  5. on infeasibility, diagnose (diagnose.hpp): which conjuncts conflict, which window end
-///     would do.
+///     would do, in what is left of options::time_limit (the relaxations decided by the first
+///     plan of each, first_plan_verdict), so that solve() returns within the limit plus the
+///     overrun of the diagnosis's last relaxation.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -69,6 +71,8 @@
 #include "visit_order.hpp"
 
 namespace vernacopter::plan {
+
+inline result solve(const scenario& s, const stl::formula& spec, const options& o = {});
 
 namespace detail {
 
@@ -292,16 +296,50 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   return mr;
 }
 
-/// The statuses without a plan, with step 5 (diagnose) for an infeasible one. True when `mr`
-/// holds a plan.
+/// A relaxation decided by the planner's first plan (a verified plan, or its proof of
+/// infeasibility), within `seconds`: far sooner than the full MILP on a spec with untils.
+inline relaxation_verdict first_plan_verdict(const scenario& s, const stl::formula& f,
+                                             const options& o, double seconds) {
+  options sub = o;
+  sub.diagnose = false;
+  sub.first_plan_only = true;
+  sub.time_limit = seconds;
+  sub.verbosity = 0;
+  sub.on_progress = nullptr;  // the caller's progress is of its own solve
+  switch (plan::solve(s, f, sub).status) {
+    case status::satisfied:
+      return relaxation_verdict::feasible;
+    case status::infeasible:
+      return relaxation_verdict::infeasible;
+    default:
+      return relaxation_verdict::unknown;
+  }
+}
+
+/// Step 5 within `seconds`, at zero margin (so that no conjunct is blamed that only the margin
+/// rules out), the relaxations decided by first_plan_verdict with o's margin (a plan that keeps
+/// it is a plan at zero margin; one found at zero margin may miss by the solver's tolerances).
+inline diagnosis diagnose_within(const scenario& s, const stl::formula& spec, const options& o,
+                                 double seconds) {
+  options od = o;
+  od.margin = 0.0;
+  od.bound_margin = 0.0;
+  diagnosis_means means;
+  means.seconds = seconds;
+  means.plan = [&s, &o](const stl::formula& f, double t) { return first_plan_verdict(s, f, o, t); };
+  return diagnose(s, spec, od, means);
+}
+
+/// The statuses without a plan, with step 5 (diagnose, within `seconds`) for an infeasible
+/// one. True when `mr` holds a plan.
 inline bool plan_found(const milp::result& mr, const scenario& s, const stl::formula& spec,
-                       const options& o, result& r) {
+                       const options& o, double seconds, result& r) {
   switch (mr.status) {
     case milp::status::infeasible:
       r.status = status::infeasible;
       r.message = "no plan satisfies the specification";
       if (o.diagnose) {
-        r.diagnosis = diagnose(s, spec, o);
+        r.diagnosis = diagnose_within(s, spec, o, seconds);
         r.message += "\n" + r.diagnosis->text;
       }
       return false;
@@ -398,8 +436,6 @@ inline void verify(candidate best, result& r) {
 
 }  // namespace detail
 
-inline result solve(const scenario& s, const stl::formula& spec, const options& o = {});
-
 namespace detail {
 
 /// Whether retry_without_margin has a margin left to drop.
@@ -437,9 +473,6 @@ inline diagnosis proof_diagnosis(const scenario& s, const stl::formula& spec,
     if (use[i]) keep.push_back(i);
   d.conflict = keep;
   if (o.diagnose) {
-    options sub = o;
-    sub.diagnose = false;
-    sub.first_plan_only = true;
     std::vector<std::size_t> timed;
     for (std::size_t i : keep)
       if (!std::holds_alternative<stl::nodes::always<stl::formula>>(
@@ -449,10 +482,10 @@ inline diagnosis proof_diagnosis(const scenario& s, const stl::formula& spec,
       std::vector<stl::formula> rest;
       for (std::size_t j = 0; j < parts.size(); ++j)
         if (j != timed[k]) rest.push_back(parts[j]);
-      sub.time_limit = w.remaining() / static_cast<double>(timed.size() - k);
-      if (sub.time_limit < 0.05) break;
+      const double share = w.remaining() / static_cast<double>(timed.size() - k);
+      if (share < 0.05) break;
       ++d.relaxations;
-      if (plan::solve(s, stl::conjunction(rest), sub).status == status::satisfied)
+      if (first_plan_verdict(s, stl::conjunction(rest), o, share) == relaxation_verdict::feasible)
         d.culprits.push_back(timed[k]);
       else
         d.complete = false;
@@ -479,19 +512,24 @@ inline result retry_without_margin(const scenario& s, const stl::formula& spec, 
     o0.bound_margin = 0.0;
   else
     o0.margin = 0.0;
-  o0.time_limit = std::max(0.5, o.time_limit - spent);
-  o0.diagnose = false;  // below, with the full per-relaxation limit
-  result r = plan::solve(s, spec, o0);
+  o0.time_limit = o.time_limit - spent;
+  o0.diagnose = false;  // below, in the time the retry leaves
+  const stopwatch w{o0.time_limit};
+  result r;
+  if (o0.time_limit > 0.01) {
+    r = plan::solve(s, spec, o0);
+  } else {
+    r.status = status::limit;  // the time limit passed before the retry could start
+    r.dt = s.dt;
+    r.steps = s.steps();
+  }
   if (r.status == status::infeasible && o.diagnose && !r.diagnosis) {
-    // Infeasible with every margin dropped (the levels below ran first): diagnose at zero
-    // margin, so no conjunct is blamed that only the margin ruled out.
-    options od = o;
-    od.margin = 0.0;
-    od.bound_margin = 0.0;
-    r.diagnosis = diagnose(s, spec, od);
+    // Infeasible with every margin dropped (the levels below ran first): diagnosed at zero
+    // margin, in the time left.
+    r.diagnosis = diagnose_within(s, spec, o, w.remaining());
     r.message += "\n" + r.diagnosis->text;
   }
-  r.stats.seconds += spent;
+  r.stats.seconds = spent + w.elapsed();
   r.stats.lazy_rounds += first.stats.lazy_rounds;
   r.stats.nodes += first.stats.nodes;
   const std::string margin = std::to_string(o.margin);
@@ -543,7 +581,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   if (obvious_conflict(conjuncts_of(stl::to_nnf(spec)))) {  // conflict.hpp: no solver needed
     milp::result none;
     none.status = milp::status::infeasible;
-    detail::plan_found(none, s, spec, o, r);  // 5.
+    detail::plan_found(none, s, spec, o, w.remaining(), r);  // 5.
     return done();
   }
   // visit_order.hpp: the order the untils force cannot be flown, at this margin.
@@ -553,7 +591,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
     if (!detail::has_margin(o) || visit_order_conflict(s, conjuncts_of(spec), o0)) {
       milp::result none;  // whatever the margin: diagnosed at zero margin, as the retry does
       none.status = milp::status::infeasible;
-      detail::plan_found(none, s, spec, o0, r);  // 5.
+      detail::plan_found(none, s, spec, o, w.remaining(), r);  // 5.
       return done();
     }
     // Only the margin rules the plans out (a sample on a face would do): the retry decides,
@@ -569,9 +607,9 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   const milp::options mo = detail::milp_options(o);
   const milp::result mr = detail::solve_model(s, spec, o, *p, mo, w, r.stats);  // 2.
   if (mr.status == milp::status::infeasible && detail::has_margin(o))
-    return detail::retry_without_margin(s, spec, o, r, w.elapsed());   // 5. at zero margin
-  if (!detail::plan_found(mr, s, spec, o, r)) return done();           // 5.
-  detail::verify(detail::polish(*p, spec, mr, o, mo, w, r.stats), r);  // 3., 4.
+    return detail::retry_without_margin(s, spec, o, r, w.elapsed());         // 5. at zero margin
+  if (!detail::plan_found(mr, s, spec, o, w.remaining(), r)) return done();  // 5.
+  detail::verify(detail::polish(*p, spec, mr, o, mo, w, r.stats), r);        // 3., 4.
   return done();
 }
 

@@ -78,7 +78,7 @@ struct options {
   /// Smooth the MILP plan: binaries fixed, minimise Σ‖a_k‖² (the paper's cost) by the QP.
   bool polish = true;
   /// On infeasibility, find which top-level conjuncts are to blame (diagnose.hpp), spending at
-  /// most this many seconds in total.
+  /// most this many seconds in total, and (in plan::solve) no more than is left of time_limit.
   bool diagnose = true;
   double diagnosis_time_limit = 10.0;
   /// Solver log: 0 silent, 1 a line about every second (to `log`, std::clog when null).

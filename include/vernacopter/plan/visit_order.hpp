@@ -38,6 +38,12 @@
 /// by its deadline b·dt is a proof. Acceleration is not used, so the bound is loose by the
 /// time to speed up, and sound.
 ///
+/// A nested eventually `F[a,b] (X ∧ F[c,d] Y ∧ …)` (X, Y temporal-free; the other parts of
+/// the conjunction dropped, a relaxation) is two goals: X by b, then Y by b + d, and within d
+/// steps of X's witness. With X ∧ Y nowhere at the margin, Y comes strictly after X, so it
+/// joins the order; on a chain where Y follows X the leg from X to Y alone is bounded as above,
+/// from distance 0 at X's reached cells, against d·dt.
+///
 /// Cycles of the order (i ≺ … ≺ i: `!A U B ∧ !B U A`) are a proof as well. nullopt (no proof)
 /// when segment safety is off, for a predicate that reads several components, or when the
 /// geometry is too large (bounded element counts).
@@ -50,6 +56,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "../encode/segment.hpp"
@@ -185,14 +192,38 @@ inline bool in_union(const std::vector<position_box>& set, const std::array<doub
   return std::any_of(set.begin(), set.end(), [&](const position_box& b) { return b.holds(p); });
 }
 
-/// A goal of the order: `φ U[a,b] ψ` or `F[a,b] ψ` (φ: none), at margin m.
+/// A goal of the order: `φ U[a,b] ψ` or `F[a,b] ψ` (φ: none), at margin m; or the inner goal
+/// Y of a nested eventually, within `gap` steps of the goal `anchor` (an index of the visits).
 struct visit {
   std::size_t part = 0;
   stl::formula psi;
   std::optional<stl::formula> phi;
   int deadline = 0;
   std::vector<position_box> phi_boxes, psi_boxes;
+  int anchor = -1, gap = 0;
 };
+
+/// `F[a,b] (X ∧ F[c,d] Y ∧ …)` as (X, Y, d), X the temporal-free parts of the conjunction and
+/// Y the first eventually of a temporal-free formula; nullopt for any other child.
+inline std::optional<std::tuple<stl::formula, stl::formula, int>> nested_goals(
+    const stl::formula& child) {
+  using conj = stl::nodes::conjunction<std::vector<stl::formula>>;
+  using F = stl::nodes::eventually<stl::formula>;
+  const auto* c = std::get_if<conj>(&child.node().value);
+  if (!c) return std::nullopt;
+  std::vector<stl::formula> here;
+  const F* inner = nullptr;
+  for (const auto& x : c->children) {
+    if (encode::temporal_free(x)) {
+      here.push_back(x);
+    } else if (const auto* e = std::get_if<F>(&x.node().value);
+               e && !inner && encode::temporal_free(e->child)) {
+      inner = e;
+    }
+  }
+  if (here.empty() || !inner) return std::nullopt;
+  return std::tuple{stl::conjunction(here), inner->child, inner->window.b};
+}
 
 }  // namespace detail
 
@@ -222,6 +253,19 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
       v.psi = u->right, v.phi = u->left, v.deadline = u->window.b;
     } else if (const auto* e = std::get_if<F>(&nnf[i].node().value)) {
       v.psi = e->child, v.deadline = e->window.b;
+      if (auto nested = detail::nested_goals(e->child)) {
+        auto [x, y, gap] = *nested;
+        auto x_boxes = detail::position_boxes(x, m), y_boxes = detail::position_boxes(y, m);
+        if (!x_boxes || !y_boxes) continue;
+        v.psi = x, v.psi_boxes = std::move(*x_boxes);
+        detail::visit inner;
+        inner.part = i, inner.psi = y, inner.psi_boxes = std::move(*y_boxes);
+        inner.deadline = e->window.b + gap;
+        inner.anchor = static_cast<int>(visits.size()), inner.gap = gap;
+        visits.push_back(std::move(v));
+        visits.push_back(std::move(inner));
+        continue;
+      }
     } else {
       continue;
     }
@@ -242,8 +286,11 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
   std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
-      before[i][j] = visits[i].phi && detail::disjoint(detail::with_margin(visits[j].psi, m),
-                                                       detail::with_margin(*visits[i].phi, m));
+      before[i][j] = (visits[i].phi && detail::disjoint(detail::with_margin(visits[j].psi, m),
+                                                        detail::with_margin(*visits[i].phi, m))) ||
+                     (visits[j].anchor == static_cast<int>(i) &&
+                      detail::disjoint(detail::with_margin(visits[j].psi, m),
+                                       detail::with_margin(visits[i].psi, m)));
   std::vector<std::vector<char>> after = before;  // the transitive closure
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t i = 0; i < n; ++i)
@@ -381,54 +428,73 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
     };
     for (long e : reached) mark(e, usable);
     for (long e : targets) mark(e, ends);
-    std::vector<int> d(usable.size(), -1);
-    std::vector<std::vector<int>> bucket(1);
+    // Grid distances through the usable cells from `init` (a cost per cell, −1: not a
+    // source), and the least at an end cell.
+    auto distances = [&](std::vector<int> d) {
+      std::vector<std::vector<int>> bucket(1);
+      for (std::size_t c = 0; c < d.size(); ++c)
+        if (d[c] >= 0) {
+          if (bucket.size() <= static_cast<std::size_t>(d[c])) bucket.resize(d[c] + 1);
+          bucket[static_cast<std::size_t>(d[c])].push_back(static_cast<int>(c));
+        }
+      for (std::size_t b = 0; b < bucket.size(); ++b)
+        for (std::size_t i = 0; i < bucket[b].size(); ++i) {
+          const int c = bucket[b][i];
+          if (d[static_cast<std::size_t>(c)] != static_cast<int>(b)) continue;
+          grid.around(c, [&](int x) {
+            auto& dx = d[static_cast<std::size_t>(x)];
+            if (!usable[static_cast<std::size_t>(x)] || (dx >= 0 && dx <= static_cast<int>(b) + 1))
+              return;
+            dx = static_cast<int>(b) + 1;
+            if (bucket.size() <= b + 1) bucket.resize(b + 2);
+            bucket[b + 1].push_back(x);
+          });
+        }
+      int best = -1;
+      for (std::size_t c = 0; c < d.size(); ++c)
+        if (ends[c] && d[c] >= 0 && (best < 0 || d[c] < best)) best = d[c];
+      return std::pair{std::move(d), best};
+    };
+    std::vector<int> init(usable.size(), -1);
     if (t == 0) {
-      const int c = grid.cell_of(s.start);  // the floor cell, as in the file comment
-      d[static_cast<std::size_t>(c)] = 0;
-      bucket[0].push_back(c);
+      init[static_cast<std::size_t>(grid.cell_of(s.start))] = 0;  // the floor cell
     } else {
       for (long e : sources) mark(e, starts);
-      for (std::size_t c = 0; c < d.size(); ++c)
-        if (starts[c] && usable[c] && cost[c] >= 0) {
-          d[c] = cost[c];
-          if (bucket.size() <= static_cast<std::size_t>(cost[c])) bucket.resize(cost[c] + 1);
-          bucket[static_cast<std::size_t>(cost[c])].push_back(static_cast<int>(c));
-        }
+      for (std::size_t c = 0; c < init.size(); ++c)
+        if (starts[c] && usable[c] && cost[c] >= 0) init[c] = cost[c];
     }
-    for (std::size_t b = 0; b < bucket.size(); ++b)
-      for (std::size_t i = 0; i < bucket[b].size(); ++i) {
-        const int c = bucket[b][i];
-        if (d[static_cast<std::size_t>(c)] != static_cast<int>(b)) continue;
-        grid.around(c, [&](int x) {
-          auto& dx = d[static_cast<std::size_t>(x)];
-          if (!usable[static_cast<std::size_t>(x)] || (dx >= 0 && dx <= static_cast<int>(b) + 1))
-            return;
-          dx = static_cast<int>(b) + 1;
-          if (bucket.size() <= b + 1) bucket.resize(b + 2);
-          bucket[b + 1].push_back(x);
-        });
-      }
-    int best = -1;
-    for (std::size_t c = 0; c < d.size(); ++c)
-      if (ends[c] && d[c] >= 0 && (best < 0 || d[c] < best)) best = d[c];
+    auto [d, best] = distances(init);
     if (best < 0) return std::nullopt;  // cannot happen (the targets were reached)
     const double metres = std::max(0.0, (best - static_cast<double>(t + 1)) * grid.h);
     const double need = metres / v_max, have = goal.deadline * s.dt;
-    if (need > have) {
+    // The proof that `what` takes longer than the `have` seconds the spec gives.
+    auto too_slow = [&](const std::string& what, double metres, double have, const char* after) {
       visit_proof p;
       p.conjuncts = used;
-      char buf[160];
+      char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "needs at least %.1f s of flight (%.1f m at %.2f m/s per axis); the spec "
-                    "gives %.1f s (with margin %g):\n",
-                    need, metres, v_max, have, m);
+                    " needs at least %.1f s of flight (%.1f m at %.2f m/s per axis); the spec "
+                    "gives %.1f s%s (with margin %g):\n",
+                    metres / v_max, metres, v_max, have, after, m);
+      p.text = what + buf;
+      for (std::size_t u : used) p.text += "  " + said(u) + '\n';
+      return p;
+    };
+    if (goal.anchor >= 0 && t > 0 && ch[t - 1] == static_cast<std::size_t>(goal.anchor)) {
+      // The leg alone, from X's reached cells, against its own window.
+      for (int& c : init) c = c >= 0 ? 0 : -1;
+      const int leg = distances(init).second;
+      const double leg_metres = std::max(0.0, (leg - 1.0) * grid.h);
+      if (leg >= 0 && leg_metres / v_max > goal.gap * s.dt)
+        return too_slow("Going from " + stl::to_string(visits[ch[t - 1]].psi, names) + " to " +
+                            stl::to_string(goal.psi, names),
+                        leg_metres, goal.gap * s.dt, " after the first");
+    }
+    if (need > have) {
       std::string order;
       for (std::size_t u = 0; u <= t; ++u)
         order += (u ? " then " : "") + stl::to_string(visits[ch[u]].psi, names);
-      p.text = "Visiting " + order + " " + buf;
-      for (std::size_t u : used) p.text += "  " + said(u) + '\n';
-      return p;
+      return too_slow("Visiting " + order, metres, have, "");
     }
     sources.clear();
     for (long e : targets) sources.push_back(e);
