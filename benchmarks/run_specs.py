@@ -86,7 +86,8 @@ def highs_native(binary, mps, limit):
         if best == best and abs(best) != float("inf"):
             first = t
             break
-    m = re.search(r"Model status\s*:\s*(.+)", out)
+    # 'Model status : X' in older builds, the solving report's 'Status  X' in 1.15
+    m = re.search(r"Model status\s*:\s*(.+)", out) or re.search(r"^\s*Status\s+(\S.*)$", out, re.M)
     status = m.group(1).strip() if m else "?"
     m = re.search(r"Primal bound\s+(\S+)", out)
     obj = float(m.group(1)) if m and m.group(1) not in ("inf", "-inf") else None

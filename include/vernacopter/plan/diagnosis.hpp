@@ -26,7 +26,7 @@ struct diagnosis {
   std::vector<window_fix> window_fixes;
   /// True when every relaxation was decided (none hit its time limit).
   bool complete = true;
-  int relaxations = 0;  ///< MILPs solved
+  int relaxations = 0;  ///< relaxations solved (by the MILP, or by the planner in plan::solve)
   double seconds = 0.0;
   /// The explanation, several lines, ending in '\n'.
   std::string text;
