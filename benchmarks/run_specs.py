@@ -108,6 +108,8 @@ def cbc(mps, limit):
     out, wall = run(["cbc", mps, "sec", str(limit), "solve"], limit + 60)
     m = re.search(r"Result - ([A-Za-z ]+)", out)
     status = m.group(1).strip() if m else "?"
+    if not m and "Pre-processing says infeasible" in out:  # no Result line then
+        status = "infeasible (preprocessing)"  # or unbounded: the planning models are bounded
     m = re.search(r"(?:Objective value:|best objective)\s+([-0-9.e+]+)", out)
     obj = float(m.group(1)) if m and "No feasible solution" not in out else None
     if obj is not None and abs(obj) >= 1e49:
