@@ -59,6 +59,15 @@ if(VERNACOPTER_WITH_HTTP)
   target_compile_definitions(vernacopter_agent INTERFACE VERNACOPTER_AGENT_HTTP=1)
 endif()
 
+# The tool before the tests: its translation unit is among the longest, and Ninja starts the
+# compiles in the order they are defined (tests/CMakeLists.txt puts test_planning first too).
+if(VERNACOPTER_BUILD_TOOLS)
+  add_subdirectory(tools)
+  # `vernacopter plan` (tools/vernacopter/plan.cpp) uses the HTTP backend when it is built.
+  if(TARGET vernacopter_agent)
+    target_link_libraries(vernacopter_cli PRIVATE vernacopter::agent)
+  endif()
+endif()
 if(VERNACOPTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -71,13 +80,6 @@ if(VERNACOPTER_BUILD_BENCHMARKS)
   # benchmarks` builds all): they are measurements, not tests, and the whole-suite build (CI)
   # does not pay for them.
   add_subdirectory(benchmarks EXCLUDE_FROM_ALL)
-endif()
-if(VERNACOPTER_BUILD_TOOLS)
-  add_subdirectory(tools)
-  # `vernacopter plan` (tools/vernacopter/plan.cpp) uses the HTTP backend when it is built.
-  if(TARGET vernacopter_agent)
-    target_link_libraries(vernacopter_cli PRIVATE vernacopter::agent)
-  endif()
 endif()
 
 if(VERNACOPTER_INSTALL)

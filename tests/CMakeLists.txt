@@ -66,6 +66,12 @@ if(VERNACOPTER_UNIT_TESTS)
     endforeach()
   endforeach()
   list(REMOVE_DUPLICATES vernacopter_test_targets)
+  # The longest compile first: Ninja starts ready edges in the order they are defined, so this
+  # one no longer starts last and ends the build alone.
+  if(test_planning IN_LIST vernacopter_test_targets)
+    list(REMOVE_ITEM vernacopter_test_targets test_planning)
+    list(PREPEND vernacopter_test_targets test_planning)
+  endif()
   foreach(target IN LISTS vernacopter_test_targets)
     add_executable(${target} ${${target}_sources})
     target_link_libraries(${target} PRIVATE vernacopter_test_main)
@@ -110,7 +116,7 @@ if(VERNACOPTER_HEADER_CHECK)
   endif()
   add_test(NAME header_check
            COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target header_check -j 2)
-  set_tests_properties(header_check PROPERTIES LABELS "headers" TIMEOUT 1200 COST 200 PROCESSORS 2)
+  set_tests_properties(header_check PROPERTIES LABELS "headers" TIMEOUT 1200 COST 200)
 endif()
 
 # ---- the long tests first ------------------------------------------------------------------

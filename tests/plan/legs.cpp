@@ -163,7 +163,7 @@ BOOST_AUTO_TEST_CASE(default_run_keeps_the_plan_it_returns) {
   // least as cheap as the first one and still satisfied.
   const auto f = spec("(!inside(b) U[0s,20s] inside(a)) & F[0s,20s] inside(b)");
   vp::options o;
-  o.time_limit = 30;
+  o.time_limit = 8;  // the improving rounds and the full model's search stop by then at most
   o.polish = false;
   const auto first = vp::solve(hall(), f, first_plan());
   const auto r = vp::solve(hall(), f, o);
