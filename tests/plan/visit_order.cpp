@@ -291,22 +291,23 @@ BOOST_AUTO_TEST_CASE(the_diagnosis_keeps_to_the_time_limit) {
 
 BOOST_AUTO_TEST_CASE(the_relaxations_share_the_diagnosis_budget) {
   // A planner that decides nothing and spends all it is given: the relaxations together get
-  // the budget (0.4 s), not options::time_limit (10 s) each, and the diagnosis says it is
-  // incomplete.
+  // the budget (2 s), not options::time_limit (10 s) each, and the diagnosis says it is
+  // incomplete. The budget leaves room for the checks without a solver, which take about
+  // 0.5 s under the sanitizers (0.05 s optimized) and count against it.
   const auto f = spec("F[0s,20s] inside(key) & F[0s,20s] inside(b) & G[0s,20s] z >= 0.5");
   vp::diagnosis_means means;
-  means.seconds = 0.4;
+  means.seconds = 2.0;
   int calls = 0;
   means.plan = [&calls](const stl::formula&, double share) {
     ++calls;
     BOOST_TEST(share > 0.0);
-    BOOST_TEST(share <= 0.4);
+    BOOST_TEST(share <= 2.0);
     std::this_thread::sleep_for(std::chrono::duration<double>(share));
     return vp::relaxation_verdict::unknown;
   };
   const auto d = vp::diagnose(hall(), f, vp::options{}, means);
   BOOST_TEST(calls >= 5);  // every conjunct dropped in turn, then the deletion filter
-  BOOST_TEST(d.seconds < 0.4 + 0.2);
+  BOOST_TEST(d.seconds < 2.0 + 0.3);
   BOOST_TEST(!d.complete);
   BOOST_TEST(d.culprits.empty());
 }
