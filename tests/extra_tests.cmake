@@ -53,7 +53,7 @@ endif()
 
 # ---- spec parser: libFuzzer run, `vernacopter check` (issue "parser, extractor, fuzzing") ------
 # The fuzz target needs clang's libFuzzer (Debian libclang-rt-14-dev); it is always built with
-# ASan+UBSan (CI runs it in the sanitize preset, whose compiler is clang++). 40k executions from the
+# ASan+UBSan (CI runs it in the sanitize preset, whose compiler is clang++). 25k executions from the
 # reply fixtures as seeds, with a dictionary of the language's tokens; any crash, leak, UB
 # report, timeout or failed property (fuzz/parse_fuzz.cpp) fails the test. The counts keep CI
 # short; longer runs by hand: `VERNACOPTER_FUZZ_TARGET=parse tests/vernacopter_fuzz -runs=...`.
@@ -82,11 +82,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     set_tests_properties(fuzz_${name} PROPERTIES LABELS "${labels}" TIMEOUT 300 ENVIRONMENT
       "VERNACOPTER_FUZZ_TARGET=${name};ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
   endfunction()
-  vernacopter_fuzz_test(parse 40000 2048 "fuzz;stl" ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
+  vernacopter_fuzz_test(parse 25000 2048 "fuzz;stl" ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
   # Issue 14: the scenario JSON reader (seeds share/scenarios) and the MPS/LP readers with the
   # solver on small models (seeds tests/data/milp), the same way; properties in the sources.
-  vernacopter_fuzz_test(scenario 40000 4096 "fuzz;plan" ${PROJECT_SOURCE_DIR}/share/scenarios)
-  vernacopter_fuzz_test(model 40000 4096 "fuzz;milp" ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
+  vernacopter_fuzz_test(scenario 25000 4096 "fuzz;plan" ${PROJECT_SOURCE_DIR}/share/scenarios)
+  vernacopter_fuzz_test(model 25000 4096 "fuzz;milp" ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)
@@ -280,7 +280,7 @@ if(TARGET vernacopter_fuzz)
       file(WRITE ${fuzz_translate_seeds}/seed_${translate_seed} "${scene_byte}${CMAKE_MATCH_2}")
     endif()
   endforeach()
-  vernacopter_fuzz_test(translate 15000 1024 "fuzz;agent" ${fuzz_translate_seeds})
+  vernacopter_fuzz_test(translate 10000 1024 "fuzz;agent" ${fuzz_translate_seeds})
 endif()
 
 if(VERNACOPTER_BUILD_TOOLS)

@@ -113,6 +113,7 @@ BOOST_AUTO_TEST_CASE(node_limit_reports_a_checked_incumbent_and_an_honest_bound)
   model m = testing::planning_model(s);
   options o;
   o.node_limit = 30;
+  o.cuts = "";  // the limit's report is the point; the root's cut rounds would only cost time
   result r = solve(m, o);
   BOOST_REQUIRE(r.status == status::feasible || r.status == status::optimal ||
                 r.status == status::limit);
