@@ -126,8 +126,6 @@ inline std::optional<std::string> read_loop_options(const args& a, const std::st
   }
   cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
   if (!(cfg.planner.time_limit > 0)) return "--time-limit must be positive";
-  cfg.planner.diagnosis_time_limit =
-      std::min(cfg.planner.diagnosis_time_limit, cfg.planner.time_limit);
   cfg.planner.first_plan_only = a.flag("--first-plan");
   if (a.value("--base-url") && backend_name != "openai")
     return "--base-url goes with --backend openai";

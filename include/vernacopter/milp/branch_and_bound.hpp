@@ -314,8 +314,7 @@ class branch_and_bound {
     if (std::isfinite(inc_obj_)) b = std::min(b, inc_obj_);
     pr.incumbent = set_.sense * inc_obj_;
     pr.bound = set_.sense * b;
-    if (std::isfinite(inc_obj_) && std::isfinite(b))
-      pr.gap = std::abs(inc_obj_ - b) / std::max(1e-9, std::abs(inc_obj_));
+    if (std::isfinite(inc_obj_) && std::isfinite(b)) pr.gap = relative_gap(inc_obj_, b);
     return pr;
   }
   void report() {

@@ -305,7 +305,7 @@ inline result solve(const model& mdl, const qp_options& opt, std::span<const dou
   auto finish = [&](result r) {
     r.seconds = seconds_since(start);
     if (r.has_solution() && r.status == status::optimal && std::isfinite(r.bound))
-      r.gap = std::abs(r.objective - r.bound) / std::max(1e-9, std::abs(r.objective));
+      r.gap = relative_gap(r.objective, r.bound);
     if (opt.verbosity >= 1 && phase1_allowed)
       os << "qp: " << to_string(r.status) << " objective " << r.objective << " in "
          << r.lp_iterations << " iterations, " << r.seconds << " s"

@@ -3,6 +3,8 @@
 /// What a solve answers: its status and result. What it is asked is options.hpp; the
 /// algorithms live in solve.hpp and the headers it includes.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -32,6 +34,11 @@ constexpr std::string_view to_string(status s) {
       return "error";
   }
   return "error";
+}
+
+/// The relative gap of an objective value against a bound: result::gap and progress::gap.
+inline double relative_gap(double objective, double bound) {
+  return std::abs(objective - bound) / std::max(1e-9, std::abs(objective));
 }
 
 struct result {

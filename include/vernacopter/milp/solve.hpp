@@ -266,7 +266,7 @@ inline result solve(const model& m, const options& opt = {}) {
         obj - bound > std::max(opt.absolute_gap, opt.relative_gap * std::abs(obj)))
       bound = obj;  // closed by the integral-objective rule: nothing lies strictly between
     res.bound = sense * bound;
-    res.gap = std::abs(obj - bound) / std::max(1e-9, std::abs(obj));
+    res.gap = relative_gap(obj, bound);
   } else if (std::isfinite(out.bound) && st != status::infeasible) {
     res.bound = sense * out.bound;
   }

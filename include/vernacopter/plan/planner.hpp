@@ -159,11 +159,6 @@ inline milp::options milp_options(const options& o) {
   return mo;
 }
 
-/// The gap of a plan's cost against a bound, as milp::result::gap measures it.
-inline double relative_gap(double cost, double bound) {
-  return std::abs(cost - bound) / std::max(1e-9, std::abs(cost));
-}
-
 /// When the full model's search from the lazy search's plan (solve_model) stops: at the gap,
 /// with `lazy_lower` (the lazy rounds' bound) counted, or once it has stopped paying
 /// (options::stop_when_stale): no better plan and no gap shrunk by a tenth in the last third
@@ -179,7 +174,7 @@ inline std::function<bool(const milp::progress&)> proof_stop(const options& o, c
     if (!std::isfinite(pr.incumbent)) return false;
     const double now = w.elapsed();
     const double bound = std::min(std::max(pr.bound, lazy_lower), pr.incumbent);
-    const double gap = relative_gap(pr.incumbent, bound);
+    const double gap = milp::relative_gap(pr.incumbent, bound);
     if (gap <= o.relative_gap) return true;
     if (pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent))) {
       if (std::isfinite(last->cost)) stats.last_improvement_seconds = now;
@@ -202,7 +197,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
                                 solver_stats& stats) {
   milp::result mr;
   bool solved = false;
-  bool proof = false;  // the full model searched from the plan (see below)
+  bool proof = false;  // the full model searched from the lazy rounds' plan (see below)
   std::vector<double> lazy_plan;
   double lazy_lower = -milp::inf;
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
@@ -299,19 +294,21 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   if (!solved && first) {
     const lazy_outcome& out = *first;
     stats.milp_bound = std::min(out.lower, out.best_cost);
-    stats.gap = relative_gap(out.best_cost, stats.milp_bound);
+    stats.gap = milp::relative_gap(out.best_cost, stats.milp_bound);
     milp::options mc = ctx.quiet();
     mc.feasibility_only = true;
     mc.time_limit = std::max(0.5, w.remaining());
     std::optional<std::vector<double>> x = complete(p, out.best_states, mc);
     // No lazy rounds to improve it, or rounds that stopped short of the gap (their bounds are
     // a relaxation's): the full model goes on from the plan, the lazy bound kept.
-    proof = x && !o.first_plan_only && w.remaining() > 0 &&
-            (split.lazy.empty() || stats.gap > o.relative_gap);
-    if (proof) {
+    if (x && !o.first_plan_only && w.remaining() > 0 &&
+        (split.lazy.empty() || stats.gap > o.relative_gap)) {
       p.model.set_initial_solution(*x);
-      lazy_plan = std::move(*x);
-      lazy_lower = stats.milp_bound;
+      proof = !split.lazy.empty();
+      if (proof) {
+        lazy_plan = std::move(*x);
+        lazy_lower = stats.milp_bound;
+      }
     } else if (x) {
       mr.status = stats.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
       mr.x = std::move(*x);
@@ -328,7 +325,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   }
   if (!solved) {
     mo.time_limit = w.remaining();
-    if (proof && !split.lazy.empty()) {
+    if (proof) {
       // Probing alone (milp/probing.hpp): its fixings and bounds from the start state's reach
       // are what give the big-M rows a bound, and its loop leaves the search the time that
       // Gomory rounds would take (the treasure hunt: gap 15 % at 10 s, with gmcp 53 %).
@@ -342,7 +339,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
       stats.first_plan_seconds = start + mr.first_incumbent_seconds;
     stats.nodes += mr.nodes;
     stats.lp_iterations += mr.lp_iterations;
-    if (proof && !split.lazy.empty()) {
+    if (proof) {
       // Never a worse plan than the lazy rounds' (their point should be the search's start;
       // if the solver's tolerances rejected it, the search began from nothing).
       const double planned = p.model.objective_value(lazy_plan);
@@ -351,7 +348,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
         mr.objective = planned;
       }
       mr.bound = std::min(std::max(mr.bound, lazy_lower), mr.objective);
-      mr.gap = relative_gap(mr.objective, mr.bound);
+      mr.gap = milp::relative_gap(mr.objective, mr.bound);
       mr.status = mr.gap <= o.relative_gap ? milp::status::optimal : milp::status::feasible;
       if (o.verbosity > 0)
         ctx.log() << "full model from the plan: L1 " << mr.objective << ", bound " << mr.bound
