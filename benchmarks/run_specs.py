@@ -62,6 +62,7 @@ def ours(binary, scene, spec, limit, extra):
             "seconds": d.get("solve_seconds"), "wall": wall, "cpu": cpu,
             "effort": d.get("effort"), "robustness": d.get("robustness"),
             "binaries": d.get("binaries"), "gap": d.get("gap"),
+            "last": d.get("last_improvement_seconds"), "stale": d.get("stopped_stale"),
             "culprits": diag.get("culprits"), "message": (d.get("message") or "")[:300]}
 
 

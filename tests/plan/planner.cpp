@@ -254,8 +254,8 @@ BOOST_AUTO_TEST_CASE(start_outside_a_bounds_conjunct_is_infeasible) {
 }
 
 BOOST_AUTO_TEST_CASE(proof_phase_stops_at_the_gap_or_once_it_stops_paying) {
-  // The rule of the full model's search after the lazy rounds (planner.hpp's proof_stop), on
-  // hand-made snapshots; the stopwatch is set back so that 5 s have elapsed.
+  // The rule of the full model's search (planner.hpp's proof_stop), on hand-made snapshots;
+  // the stopwatch is set back so that 5 s have elapsed.
   namespace milp = vernacopter::milp;
   vp::options o;  // relative_gap 1e-2, stale_seconds 2
   vp::detail::stopwatch w{10.0};
@@ -267,18 +267,28 @@ BOOST_AUTO_TEST_CASE(proof_phase_stops_at_the_gap_or_once_it_stops_paying) {
     pr.bound = bound;
     return pr;
   };
+  const double before_root = -milp::inf;
   // The lazy bound 9.95 counts: the search's own 3 leaves a gap of 70 %, with it 0.5 %.
   BOOST_TEST(vp::detail::proof_stop(o, w, stats, 9.95)(snap(10, 3)));
+  // Without a plan to start from, the clock starts with the search (5 s): stale at 7.5 s.
   auto stop = vp::detail::proof_stop(o, w, stats, 2.0);
-  BOOST_TEST(!stop(snap(10, 3)));    // gap 70 %, the phase started at 5 s: stale at 7.5 s
+  BOOST_TEST(!stop(snap(10, 3)));    // gap 70 %: the first plan, from 5 s
   w.t0 -= std::chrono::seconds(2);   // 7 s
   BOOST_TEST(!stop(snap(10, 3.5)));  // 65 %, not a tenth less: still from 5 s
   w.t0 -= std::chrono::seconds(1);   // 8 s
   BOOST_TEST(stop(snap(10, 3.5)));   // past 7.5 s
   BOOST_TEST(stats.stopped_stale);
   stats.stopped_stale = false;
-  auto again = vp::detail::proof_stop(o, w, stats, 2.0);  // from 8 s: stale at 12 s
-  BOOST_TEST(!again(snap(10, 3)));
+  // From a plan of cost 10 last improved at 1 s, lazy bound 2 (gap 80 %): the clock runs
+  // from 1 s, so only progress at the root keeps the search going.
+  stats.last_improvement_seconds = 1.0;
+  auto flat = vp::detail::proof_stop(o, w, stats, 2.0, 10.0);
+  BOOST_TEST(!flat(snap(10, before_root)));  // no bound of its own yet: not judged
+  BOOST_TEST(flat(snap(10, 2.0)));           // the root bound no better than the lazy one
+  BOOST_TEST(stats.stopped_stale);
+  stats.stopped_stale = false;
+  auto again = vp::detail::proof_stop(o, w, stats, 2.0, 10.0);  // at 8 s
+  BOOST_TEST(!again(snap(10, 3)));  // 70 % ≤ 0.9 × 80 %: progress at 8 s, stale at 12 s
   w.t0 -= std::chrono::seconds(3);  // 11 s
   BOOST_TEST(!again(snap(10, 4)));  // 60 % ≤ 0.9 × 70 %: progress at 11 s, stale at 16.5 s
   w.t0 -= std::chrono::seconds(4);  // 15 s
@@ -291,7 +301,7 @@ BOOST_AUTO_TEST_CASE(proof_phase_stops_at_the_gap_or_once_it_stops_paying) {
   BOOST_TEST(stats.stopped_stale);
   // Without stop_when_stale only the gap ends it.
   o.stop_when_stale = false;
-  auto never = vp::detail::proof_stop(o, w, stats, 2.0);
+  auto never = vp::detail::proof_stop(o, w, stats, 2.0, 10.0);
   w.t0 -= std::chrono::seconds(100);
   BOOST_TEST(!never(snap(10, 3)));
   BOOST_TEST(never(snap(10, 9.95)));

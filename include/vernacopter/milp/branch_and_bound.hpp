@@ -65,6 +65,9 @@ struct search_settings {
   double cutoff = inf;     ///< only solutions below this (minimisation) are wanted
   double sense = 1.0;      ///< −1 when the user maximises (for logs and progress only)
   int first_cut_row = -1;  ///< rows from here on are root cuts (-1: none)
+  /// A sub-MIP's: whether the search that started it is to stop (options::stop_when), asked
+  /// where that search would ask (a root RINS ran 5 s past its caller's stop).
+  std::function<bool()> outer_stop;
 };
 
 /// Result of a search in the space of the problem it was given (minimisation form).
@@ -318,9 +321,13 @@ class branch_and_bound {
     return pr;
   }
   void report() {
-    if (set_.sub_mip) return;
-    if (set_.opt.on_progress) set_.opt.on_progress(snapshot());
-    if (set_.opt.stop_when && set_.opt.stop_when(snapshot())) stop_ = limit_hit_ = true;
+    if (!set_.sub_mip && set_.opt.on_progress) set_.opt.on_progress(snapshot());
+    check_stop();
+  }
+  void check_stop() {
+    if (set_.sub_mip ? set_.outer_stop && set_.outer_stop()
+                     : set_.opt.stop_when && set_.opt.stop_when(snapshot()))
+      stop_ = limit_hit_ = true;
   }
   void log_line(char tag) {
     if (set_.sub_mip || set_.opt.verbosity < 1) return;
@@ -620,12 +627,15 @@ class branch_and_bound {
     auto ctx = context();
     long before = lp_.iterations();
     rounding_heuristic(ctx, x_);
+    check_stop();
     if (!stop_) dive(ctx, lo_, up_, dive_rule::fractional, dive_budget());
+    check_stop();
     if (!stop_ && !std::isfinite(inc_obj_))
       feasibility_pump(ctx, 30, std::max(5000L, 4 * lp_.iterations()));
     if (!stop_ && !std::isfinite(inc_obj_))
       dive(ctx, lo_, up_, dive_rule::pseudocost, dive_budget());
     heur_iterations_ += lp_.iterations() - before;
+    check_stop();
     if (!stop_ && std::isfinite(inc_obj_)) rins(x_);
   }
 
@@ -693,6 +703,10 @@ class branch_and_bound {
     ss.opt.node_limit = 300;
     ss.opt.feasibility_only = false;
     ss.cutoff = threshold();
+    ss.outer_stop = [this] {
+      check_stop();
+      return stop_;
+    };
     branch_and_bound sub_bnb(pre.reduced, ss, [this, &pre, tag](const std::vector<double>& xs) {
       return try_incumbent(pre.expand(xs), false, tag);
     });

@@ -29,7 +29,7 @@
 ///     (a relaxation's) leaves more than the gap, the full model is searched from that plan,
 ///     with probing (milp/probing.hpp), until the gap or until neither the plan nor the gap
 ///     improves by the same rule (proof_stop). Without lazy conjuncts (or if completion
-///     fails) the full model is solved, from the first plan if there is one;
+///     fails) the full model is solved, from the first plan if there is one, by that rule too;
 ///  3. polish: the binaries fixed at their values (lo = hi), the objective replaced by
 ///     Σ_k ‖a_k‖² (the paper's cost), solved by the QP (milp::solve_qp) — every constraint is
 ///     kept, so the plan's logic does not change, only its smoothness; if the polish fails or
@@ -159,17 +159,25 @@ inline milp::options milp_options(const options& o) {
   return mo;
 }
 
-/// When the full model's search from the lazy search's plan (solve_model) stops: at the gap,
-/// with `lazy_lower` (the lazy rounds' bound) counted, or once it has stopped paying
-/// (options::stop_when_stale): no better plan and no gap shrunk by a tenth in the last third
-/// of the elapsed time, nor for stale_seconds. A better plan is an improvement for the stats.
+/// When a search of the full model (solve_model) stops: at the gap, with `lazy_lower` (the lazy
+/// rounds' bound) counted, or once it has stopped paying (options::stop_when_stale): no better
+/// plan than `start_cost` (the plan it starts from, if any) and no gap shrunk by a tenth in the
+/// last third of the elapsed time, nor for stale_seconds. The clock runs from the plan's last
+/// improvement (stats), not from the search's start, and staleness is judged once the search
+/// has a bound of its own: a root bound no better than the lazy rounds' ends the search there
+/// (an `F A & F B` spec's bound stays 0: 10 s spent for nothing), while the treasure hunt's
+/// probing (0.79 -> 2.9) keeps it going. A better plan is an improvement for the stats.
 inline std::function<bool(const milp::progress&)> proof_stop(const options& o, const stopwatch& w,
-                                                             solver_stats& stats,
-                                                             double lazy_lower) {
+                                                             solver_stats& stats, double lazy_lower,
+                                                             double start_cost = milp::inf) {
   struct last_progress {
     double at, gap, cost;
   };
-  auto last = std::make_shared<last_progress>(last_progress{w.elapsed(), milp::inf, milp::inf});
+  const double since = stats.last_improvement_seconds;
+  auto last = std::make_shared<last_progress>(last_progress{
+      std::isfinite(since) && std::isfinite(start_cost) ? since : w.elapsed(),
+      std::isfinite(start_cost) ? milp::relative_gap(start_cost, lazy_lower) : milp::inf,
+      start_cost});
   return [&o, &w, &stats, lazy_lower, last](const milp::progress& pr) {
     if (!std::isfinite(pr.incumbent)) return false;
     const double now = w.elapsed();
@@ -179,9 +187,10 @@ inline std::function<bool(const milp::progress&)> proof_stop(const options& o, c
     if (pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent))) {
       if (std::isfinite(last->cost)) stats.last_improvement_seconds = now;
       *last = {now, gap, pr.incumbent};
-    } else if (gap <= 0.9 * last->gap) {
+    } else if (std::isfinite(pr.bound) && gap <= 0.9 * last->gap) {
       last->at = now, last->gap = gap;
     }
+    if (!std::isfinite(pr.bound)) return false;  // before the root LP: nothing to judge yet
     const bool stale =
         o.stop_when_stale && now >= std::max(1.5 * last->at, last->at + o.stale_seconds);
     stats.stopped_stale = stats.stopped_stale || stale;
@@ -200,6 +209,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   bool proof = false;  // the full model searched from the lazy rounds' plan (see below)
   std::vector<double> lazy_plan;
   double lazy_lower = -milp::inf;
+  double start_cost = milp::inf;  // the plan the full model's search starts from
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   // The spec without the conjuncts others imply (until_deadlines.hpp): equivalent, with fewer
   // witnesses to choose in every round.
@@ -304,6 +314,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
     if (x && !o.first_plan_only && w.remaining() > 0 &&
         (split.lazy.empty() || stats.gap > o.relative_gap)) {
       p.model.set_initial_solution(*x);
+      start_cost = p.model.objective_value(*x);
       proof = !split.lazy.empty();
       if (proof) {
         lazy_plan = std::move(*x);
@@ -330,8 +341,12 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
       // are what give the big-M rows a bound, and its loop leaves the search the time that
       // Gomory rounds would take (the treasure hunt: gap 15 % at 10 s, with gmcp 53 %).
       mo.cuts = "p";
-      stats.stopped_stale = false;  // the lazy rounds' stop: this search decides now
-      mo.stop_when = proof_stop(o, w, stats, lazy_lower);
+    }
+    // The same stop for a search without lazy rounds: on `F A & F B` over the horizon the
+    // big-M bound barely moves, and the search ran to the limit with its plan final in 0.1 s.
+    if (!o.first_plan_only) {
+      stats.stopped_stale = false;  // the lazy rounds' stop, if any: this search decides now
+      mo.stop_when = proof_stop(o, w, stats, lazy_lower, start_cost);
     }
     const double start = w.elapsed();
     mr = milp::solve(p.model, mo);

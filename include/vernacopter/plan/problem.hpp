@@ -54,9 +54,8 @@ struct options {
   bool first_plan_only = false;
   /// Stop improving once the plan has stopped improving: no better plan in the last third of
   /// the elapsed time, and none for `stale_seconds` (the time limit then bounds the worst case
-  /// only). Applies to the lazy search's rounds and to the full model's search from their plan
-  /// (planner.hpp, where a gap shrunk by a tenth counts as an improvement too); a full-model
-  /// solve without lazy rounds runs on.
+  /// only). Applies to the lazy search's rounds and to every search of the full model
+  /// (planner.hpp, where a gap shrunk by a tenth counts as an improvement too).
   bool stop_when_stale = true;
   double stale_seconds = 2.0;
   /// The MILP asks ρ(φ, 0) ≥ margin; see the file comment. Metres, like the robustness.
