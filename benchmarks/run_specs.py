@@ -182,26 +182,59 @@ def tables(rows, before=None):
                      f"{b['first_plan']['status']} |" if b else " - |")
         print(line)
     print()
-    print("| family | members | feasible | first plan < 2 s | < 10 s | worst [s] | median [s] |"
-          " infeasible: proven / diagnosed | default run returns before the limit |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("| family | members | feasible | first plan < 2 s / < 10 s / worst [s] | CPU s < 2 / worst "
+          "| HiGHS first plan < 2 s / any | cbc any | infeasible: proven / culprits named / "
+          "returned by 1.05 x limit | unknown | default run: before the limit / at it, still "
+          "improving / at it, stale; median [s] | default run's L1 against HiGHS's: within 1 % "
+          "or better / worse / HiGHS none |")
+    print("|---|---:|---:|---|---|---|---|---|---|---|---|")
     groups = {}
     for r in rows:
         groups.setdefault(family_group(r["family"]), []).append(r)
     groups["all"] = rows
+    inf = float("inf")
     for g, rs in groups.items():
         feas = [r for r in rs if r["verdict"] == "feasible"]
-        times = sorted((r["first_plan"]["first"] if r["first_plan"]["status"] == "satisfied"
-                        and r["first_plan"]["first"] is not None else float("inf")) for r in feas)
+        ok = lambda r: r["first_plan"]["status"] == "satisfied" and r["first_plan"]["first"] is not None
+        times = sorted(r["first_plan"]["first"] if ok(r) else inf for r in feas)
+        cpus = sorted(r["first_plan"]["cpu"] if ok(r) else inf for r in feas)
+        hf = [(r.get("highs") or {}).get("first") for r in feas]
+        cbc_any = sum((r.get("cbc") or {}).get("objective") is not None for r in feas)
         inf_ = [r for r in rs if r["verdict"] == "infeasible"]
         proven = sum(r["first_plan"]["status"] == "infeasible" for r in inf_)
-        diagnosed = sum(bool(r["first_plan"].get("culprits")) for r in inf_)
-        early = [r for r in feas if (r.get("final") or {}).get("seconds") is not None]
-        n_early = sum(r["final"]["seconds"] < 0.9 * r["limit"] for r in early)
-        print(f"| {g} | {len(rs)} | {len(feas)} | {sum(t < 2 for t in times)} | "
-              f"{sum(t < 10 for t in times)} | {fmt(times[-1]) if times else '-'} | "
-              f"{fmt(times[len(times) // 2]) if times else '-'} | {proven} / {diagnosed} of {len(inf_)} | "
-              f"{n_early} of {len(early)} |")
+        named = sum(bool(r["first_plan"].get("culprits")) for r in inf_)
+        within = sum(max(r["first_plan"]["wall"], (r.get("final") or {}).get("wall") or 0)
+                     <= 1.05 * r["limit"] for r in inf_)
+        unknown = [r["id"] for r in rs if r["verdict"] == "unknown"]
+        # The default run: returned before the limit, or ran to it with a better plan in the last
+        # third of the time or in the last stale_seconds (2 s; so not yet stale by the rule), or
+        # ran to it although stale by the rule (what the rule is to prevent).
+        fin = [dict(r["final"], limit=r["limit"]) for r in feas
+               if (r.get("final") or {}).get("seconds") is not None]
+        early = [f for f in fin if f["seconds"] < 0.95 * f["limit"]]
+        late = [f for f in fin if f["seconds"] >= 0.95 * f["limit"]]
+        improving = sum(f.get("last") is not None and f["last"] > min(f["seconds"] / 1.5, f["seconds"] - 2)
+                        for f in late)
+        med = sorted(f["seconds"] for f in fin)
+        better = worse = none = 0
+        for r in feas:
+            ours_l1, h = (r.get("final") or {}).get("effort"), (r.get("highs") or {}).get("objective")
+            if ours_l1 is None:
+                continue
+            if h is None:
+                none += 1
+            elif ours_l1 <= 1.01 * h + 1e-9:
+                better += 1
+            else:
+                worse += 1
+        print(f"| {g} | {len(rs)} | {len(feas)} | {sum(t < 2 for t in times)} / "
+              f"{sum(t < 10 for t in times)} / {fmt(times[-1]) if times else '-'} | "
+              f"{sum(t < 2 for t in cpus)} / {fmt(cpus[-1]) if cpus else '-'} | "
+              f"{sum(t is not None and t < 2 for t in hf)} / {sum(t is not None for t in hf)} | "
+              f"{cbc_any} | {proven} / {named} / {within} of {len(inf_)} | "
+              f"{', '.join(unknown) if unknown else '-'} | {len(early)} / {improving} / "
+              f"{len(late) - improving}; {fmt(med[len(med) // 2]) if med else '-'} | "
+              f"{better} / {worse} / {none} |")
 
 
 def main():

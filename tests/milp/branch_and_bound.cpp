@@ -168,6 +168,30 @@ BOOST_AUTO_TEST_CASE(stop_when_ends_the_search_with_an_honest_bound) {
   BOOST_CHECK_GE(r.objective, optimum - 1e-6 * std::max(1.0, std::abs(optimum)));
 }
 
+BOOST_AUTO_TEST_CASE(stop_when_is_asked_between_the_root_heuristics) {
+  // From a known plan, a rule that stops the search once the root LP is solved: the search
+  // must not go on into the root's dives and RINS (a RINS sub-MIP of the treasure hunt ran 5 s
+  // past its caller's stop). Against the same root with a node limit of one and no rule.
+  planning_spec s = testing::scene_2d(22, 3);
+  model m = testing::planning_model(s);
+  options o;
+  o.cuts = "";
+  const result full = solve(m, o);
+  BOOST_REQUIRE(full.status == status::optimal);
+  m.set_initial_solution(full.x);
+  options root_only = o;
+  root_only.node_limit = 1;
+  const result ref = solve(m, root_only);
+  o.stop_when = [](const progress& pr) { return pr.lp_iterations > 0; };
+  const result r = solve(m, o);
+  BOOST_TEST_MESSAGE("LP iterations: stopped " << r.lp_iterations << ", the whole root "
+                                               << ref.lp_iterations);
+  BOOST_REQUIRE(r.has_solution());
+  BOOST_CHECK_LE(m.check(r.x).max(), 1e-6);
+  BOOST_CHECK_GT(r.lp_iterations, 0);
+  BOOST_CHECK_LT(r.lp_iterations, ref.lp_iterations);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace milp_branch_and_bound_test
