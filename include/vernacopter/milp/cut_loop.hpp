@@ -16,8 +16,8 @@
 /// round at most max(20, rows/4) cuts, in all at most max(50, rows) cut rows, and the loop's LP
 /// work at most 50 times the first root LP's (plus 5000 iterations), and under a time limit at
 /// most 30 % of the time left. The loop stops when no cut is found, or when twenty rounds in a row
-/// move the bound by less than 1e-4 of what the loop has gained so far (with a plan known: five
-/// rounds in a row by less than 1e-3 of the gap to it).
+/// move the bound by less than 1e-4 of what the loop has gained so far, or, with a plan known,
+/// when ten rounds have closed less than 1 % of the gap to it.
 ///
 /// With probing (family p, probing.hpp) the loop first probes the binaries: its fixings and
 /// hull bounds become the column bounds of the problem the loop and the search run on, and
@@ -314,19 +314,16 @@ inline root_cut_outcome root_cuts(const mip_problem& original, const cut_setting
                   round_added[0], round_added[1], round_added[2], round_added[3], s.sense * z);
     sum.round_lines.emplace_back(buf);
     // A stall: the round moved the bound by less than 1e-4 of what the loop gained
-    // (measured against 1e-6 of the bound's size while the gain is still tiny). With a plan
-    // known, by less than 1e-3 of the gap to it, five times in a row: a bound creeping by 1e-5
-    // against a gap of 7 (an `F A & F B` planning model: 49 rounds, 2.7 s, bound 0 -> 3e-4)
-    // would need thousands of rounds to matter.
+    // (measured against 1e-6 of the bound's size while the gain is still tiny).
     const double moved = z - z_old;
-    if (std::isfinite(s.incumbent)) {
-      stalls = moved < 1e-3 * (s.incumbent - z_old) ? stalls + 1 : 0;
-      if (stalls >= 5) break;
-    } else {
-      const double gained = std::max(z - sum.bound_before, 1e-6 * std::max(1.0, std::abs(z)));
-      stalls = moved < 1e-4 * gained ? stalls + 1 : 0;
-      if (stalls >= 20) break;
-    }
+    const double gained = std::max(z - sum.bound_before, 1e-6 * std::max(1.0, std::abs(z)));
+    stalls = moved < 1e-4 * gained ? stalls + 1 : 0;
+    if (stalls >= 20) break;
+    // With a plan known, ten rounds that closed less than 1 % of the gap to it: an `F A & F B`
+    // planning model's bound crept 0 -> 3e-4 against a plan of 7 in 49 rounds (2.7 s).
+    if (std::isfinite(s.incumbent) && sum.rounds >= 10 &&
+        z - sum.bound_before < 1e-2 * (s.incumbent - sum.bound_before))
+      break;
   }
   sum.lp_iterations = iters;
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
