@@ -284,16 +284,14 @@ BOOST_AUTO_TEST_CASE(proof_phase_stops_at_the_gap_or_once_it_stops_paying) {
   stats.last_improvement_seconds = 1.0;
   auto flat = vp::detail::proof_stop(o, w, stats, 2.0, 10.0);
   BOOST_TEST(!flat(snap(10, before_root)));  // no bound of its own yet: not judged
-  BOOST_TEST(!flat(snap(10, 2.0)));          // the root LP at 8 s: its heuristics get until 10 s
-  w.t0 -= std::chrono::seconds(2);           // 10 s
-  BOOST_TEST(flat(snap(10, 2.0)));           // neither the root bound nor a plan moved: stale
+  BOOST_TEST(flat(snap(10, 2.0)));           // the root bound no better than the lazy one: stale
   BOOST_TEST(stats.stopped_stale);
   stats.stopped_stale = false;
-  auto again = vp::detail::proof_stop(o, w, stats, 2.0, 10.0);  // at 10 s
-  BOOST_TEST(!again(snap(10, 3)));  // 70 % ≤ 0.9 × 80 %: progress at 10 s, stale at 15 s
-  w.t0 -= std::chrono::seconds(3);  // 13 s
-  BOOST_TEST(!again(snap(10, 4)));  // 60 % ≤ 0.9 × 70 %: progress at 13 s, stale at 19.5 s
-  w.t0 -= std::chrono::seconds(2);  // 15 s
+  auto again = vp::detail::proof_stop(o, w, stats, 2.0, 10.0);  // at 8 s
+  BOOST_TEST(!again(snap(10, 3)));  // 70 % ≤ 0.9 × 80 %: progress at 8 s, stale at 12 s
+  w.t0 -= std::chrono::seconds(3);  // 11 s
+  BOOST_TEST(!again(snap(10, 4)));  // 60 % ≤ 0.9 × 70 %: progress at 11 s, stale at 16.5 s
+  w.t0 -= std::chrono::seconds(4);  // 15 s
   BOOST_TEST(!again(snap(9, 4)));   // a better plan: an improvement for the stats too
   BOOST_TEST(stats.last_improvement_seconds == 15.0, boost::test_tools::tolerance(1e-3));
   w.t0 -= std::chrono::seconds(7);  // 22 s: 1.5 × 15 is 22.5

@@ -162,17 +162,16 @@ inline milp::options milp_options(const options& o) {
 /// When a search of the full model (solve_model) stops: at the gap, with `lazy_lower` (the lazy
 /// rounds' bound) counted, or once it has stopped paying (options::stop_when_stale): no better
 /// plan than `start_cost` (the plan it starts from, if any) and no gap shrunk by a tenth in the
-/// last third of the elapsed time, nor for stale_seconds, and stale_seconds since the search's
-/// root LP (its root heuristics' time). The clock runs from the plan's last improvement
-/// (stats), not from the search's start: a root that moves neither the bound nor the plan ends
-/// the search (an `F A & F B` spec's bound stays 0: it ran 10 s for nothing), while the treasure
-/// hunt's probing (bound 0.79 -> 2.9) keeps it going. A better plan counts for the stats too.
+/// last third of the elapsed time, nor for stale_seconds. The clock runs from the plan's last
+/// improvement (stats), not from the search's start, and staleness is judged once the search
+/// has a bound of its own: a root that moves neither the bound nor the plan ends the search
+/// (an `F A & F B` spec's bound stays 0: it ran 10 s for nothing), while the treasure hunt's
+/// probing (bound 0.79 -> 2.9) keeps it going. A better plan counts for the stats too.
 inline std::function<bool(const milp::progress&)> proof_stop(const options& o, const stopwatch& w,
                                                              solver_stats& stats, double lazy_lower,
                                                              double start_cost = milp::inf) {
   struct last_progress {
     double at, gap, cost;
-    double root = milp::inf;  // when the search first had a bound of its own
   };
   const double since = stats.last_improvement_seconds;
   auto last = std::make_shared<last_progress>(last_progress{
@@ -187,15 +186,13 @@ inline std::function<bool(const milp::progress&)> proof_stop(const options& o, c
     if (gap <= o.relative_gap) return true;
     if (pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent))) {
       if (std::isfinite(last->cost)) stats.last_improvement_seconds = now;
-      last->at = now, last->gap = gap, last->cost = pr.incumbent;
+      *last = {now, gap, pr.incumbent};
     } else if (std::isfinite(pr.bound) && gap <= 0.9 * last->gap) {
       last->at = now, last->gap = gap;
     }
     if (!std::isfinite(pr.bound)) return false;  // before the root LP: nothing to judge yet
-    last->root = std::min(last->root, now);
     const bool stale =
-        o.stop_when_stale &&
-        now >= std::max({1.5 * last->at, last->at + o.stale_seconds, last->root + o.stale_seconds});
+        o.stop_when_stale && now >= std::max(1.5 * last->at, last->at + o.stale_seconds);
     stats.stopped_stale = stats.stopped_stale || stale;
     return stale;
   };

@@ -55,7 +55,8 @@ struct options {
   /// Stop improving once the plan has stopped improving: no better plan in the last third of
   /// the elapsed time, and none for `stale_seconds` (the time limit then bounds the worst case
   /// only). Applies to the lazy search's rounds and to every search of the full model
-  /// (planner.hpp, where a gap shrunk by a tenth counts as an improvement too).
+  /// (planner.hpp's proof_stop: a gap shrunk by a tenth counts as an improvement too, and the
+  /// clock runs from the plan's last improvement, so a root that moves nothing ends it).
   bool stop_when_stale = true;
   double stale_seconds = 2.0;
   /// The MILP asks ρ(φ, 0) ≥ margin; see the file comment. Metres, like the robustness.
