@@ -16,8 +16,7 @@
 /// round at most max(20, rows/4) cuts, in all at most max(50, rows) cut rows, and the loop's LP
 /// work at most 50 times the first root LP's (plus 5000 iterations), and under a time limit at
 /// most 30 % of the time left. The loop stops when no cut is found, or when twenty rounds in a row
-/// move the bound by less than 1e-4 of what the loop has gained so far, or, with a plan known,
-/// when ten rounds have closed less than 1 % of the gap to it.
+/// move the bound by less than 1e-4 of what the loop has gained so far.
 ///
 /// With probing (family p, probing.hpp) the loop first probes the binaries: its fixings and
 /// hull bounds become the column bounds of the problem the loop and the search run on, and
@@ -33,7 +32,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -87,8 +85,6 @@ struct cut_settings {
   int max_rounds = 200;          ///< (plan2d_n40_o3_ev's bound still moves after 100)
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   double sense = 1.0;  ///< for the round lines only
-  /// A known plan's objective (minimisation form, offset included), if any: see the stall rule.
-  double incumbent = std::numeric_limits<double>::infinity();
 };
 
 struct root_cut_outcome {
@@ -319,11 +315,6 @@ inline root_cut_outcome root_cuts(const mip_problem& original, const cut_setting
     const double gained = std::max(z - sum.bound_before, 1e-6 * std::max(1.0, std::abs(z)));
     stalls = moved < 1e-4 * gained ? stalls + 1 : 0;
     if (stalls >= 20) break;
-    // With a plan known, ten rounds that closed less than 1 % of the gap to it: an `F A & F B`
-    // planning model's bound crept 0 -> 3e-4 against a plan of 7 in 49 rounds (2.7 s).
-    if (std::isfinite(s.incumbent) && sum.rounds >= 10 &&
-        z - sum.bound_before < 1e-2 * (s.incumbent - sum.bound_before))
-      break;
   }
   sum.lp_iterations = iters;
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

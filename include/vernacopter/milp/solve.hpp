@@ -178,7 +178,6 @@ inline result solve(const model& m, const options& opt = {}) {
     cs.families = opt.feasibility_only ? "" : opt.cuts;
     cs.deadline = s.deadline;
     cs.sense = sense;
-    cs.incumbent = outside_obj;
     const root_cut_outcome cuts = root_cuts(pre.reduced, cs);
     if (opt.verbosity >= 1 && !std::isnan(cuts.summary.bound_before)) {
       std::ostream& log = opt.log ? *opt.log : std::clog;
