@@ -184,9 +184,9 @@ def tables(rows, before=None):
     print()
     print("| family | members | feasible | first plan < 2 s / < 10 s / worst [s] | CPU s < 2 / worst "
           "| HiGHS first plan < 2 s / any | cbc any | infeasible: proven / culprits named / "
-          "returned by 1.05 x limit | unknown | default run: before the limit / at it, still "
-          "improving / at it, stale; median [s] | default run's L1 against HiGHS's: within 1 % "
-          "or better / worse / HiGHS none |")
+          "returned by 1.05 x limit | unknown | default run: before the limit / at it, the plan "
+          "improving / at it, the gap shrinking / at it, stale (a late stop); median [s] | "
+          "default run's L1 against HiGHS's: within 1 % or better / worse / HiGHS none |")
     print("|---|---:|---:|---|---|---|---|---|---|---|---|")
     groups = {}
     for r in rows:
@@ -215,6 +215,10 @@ def tables(rows, before=None):
         late = [f for f in fin if f["seconds"] >= 0.95 * f["limit"]]
         improving = sum(f.get("last") is not None and f["last"] > min(f["seconds"] / 1.5, f["seconds"] - 2)
                         for f in late)
+        # The rest: the rule not met because the gap still shrank by a tenth (stopped_stale
+        # false), or met but its check came late (stopped_stale true at the limit).
+        late_stale = sum(bool(f.get("stale")) for f in late if not (
+            f.get("last") is not None and f["last"] > min(f["seconds"] / 1.5, f["seconds"] - 2)))
         med = sorted(f["seconds"] for f in fin)
         better = worse = none = 0
         for r in feas:
@@ -233,7 +237,8 @@ def tables(rows, before=None):
               f"{sum(t is not None and t < 2 for t in hf)} / {sum(t is not None for t in hf)} | "
               f"{cbc_any} | {proven} / {named} / {within} of {len(inf_)} | "
               f"{', '.join(unknown) if unknown else '-'} | {len(early)} / {improving} / "
-              f"{len(late) - improving}; {fmt(med[len(med) // 2]) if med else '-'} | "
+              f"{len(late) - improving - late_stale} / {late_stale}; "
+              f"{fmt(med[len(med) // 2]) if med else '-'} | "
               f"{better} / {worse} / {none} |")
 
 
