@@ -213,12 +213,12 @@ def tables(rows, before=None):
                if (r.get("final") or {}).get("seconds") is not None]
         early = [f for f in fin if f["seconds"] < 0.95 * f["limit"]]
         late = [f for f in fin if f["seconds"] >= 0.95 * f["limit"]]
-        improving = sum(f.get("last") is not None and f["last"] > min(f["seconds"] / 1.5, f["seconds"] - 2)
-                        for f in late)
+        fresh = lambda f: f.get("last") is not None and f["last"] > min(f["seconds"] / 1.5,
+                                                                       f["seconds"] - 2)
+        improving = sum(fresh(f) for f in late)
         # The rest: the rule not met because the gap still shrank by a tenth (stopped_stale
         # false), or met but its check came late (stopped_stale true at the limit).
-        late_stale = sum(bool(f.get("stale")) for f in late if not (
-            f.get("last") is not None and f["last"] > min(f["seconds"] / 1.5, f["seconds"] - 2)))
+        late_stale = sum(bool(f.get("stale")) for f in late if not fresh(f))
         med = sorted(f["seconds"] for f in fin)
         better = worse = none = 0
         for r in feas:

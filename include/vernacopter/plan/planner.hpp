@@ -184,13 +184,13 @@ inline std::function<bool(const milp::progress&)> proof_stop(const options& o, c
     const double bound = std::min(std::max(pr.bound, lazy_lower), pr.incumbent);
     const double gap = milp::relative_gap(pr.incumbent, bound);
     if (gap <= o.relative_gap) return true;
-    if (pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent))) {
+    const bool better = pr.incumbent < last->cost - 1e-6 * std::max(1.0, std::abs(pr.incumbent));
+    if (better) {
       if (std::isfinite(last->cost)) stats.last_improvement_seconds = now;
       *last = {now, gap, pr.incumbent};
-    } else if (std::isfinite(pr.bound) && gap <= 0.9 * last->gap) {
-      last->at = now, last->gap = gap;
     }
     if (!std::isfinite(pr.bound)) return false;  // before the root LP: nothing to judge yet
+    if (!better && gap <= 0.9 * last->gap) last->at = now, last->gap = gap;
     const bool stale =
         o.stop_when_stale && now >= std::max(1.5 * last->at, last->at + o.stale_seconds);
     stats.stopped_stale = stats.stopped_stale || stale;
