@@ -44,17 +44,17 @@ std::vector<fs::path> set_files() {
 /// not listed must still have no wrong translation. The held-back sets (heldback*.tsv: the
 /// grammar is never tuned on them) are measured in aggregate only, and their rows are never
 /// printed, so that nobody tunes on them from a test log; none may hold a wrong translation.
-/// dev3.tsv and dev4.tsv were the held-back heldback.tsv and heldback2.tsv until 2026-12-24
-/// (117/23/2 and 104/44/4 at retirement), retired into development when their failures were seen.
+/// dev3.tsv, dev4.tsv and dev5.tsv were the held-back heldback.tsv, heldback2.tsv and
+/// heldback3.tsv (117/23/2, 104/44/4 and 104/52/7 at retirement), retired into development
+/// when their failures were seen.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 1.0}, {"dev.tsv", 0.96},     {"dev2.tsv", 0.97},     {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.97},    {"families.tsv", 1.0}, {"heldback3.tsv", 0.63}};
+    {"commands.tsv", 1.0}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},   {"dev3.tsv", 0.97},
+    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.63}, {"families.tsv", 1.0}};
 
-/// Wrong translations a held-back set is known to hold, measured once and never looked at
-/// row by row (issue 26's target of 0 is not met: its figure is reported, and a further
-/// wrong fails): heldback3.tsv 92/65/6 before the round of 2026-12-24 evening, 104/52/7
-/// after it (63.8 %).
-const std::map<std::string, int> held_back_wrong_known = {{"heldback3.tsv", 7}};
+/// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
+/// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong
+/// fails. dev5.tsv held 7 when it was retired (2026-12-25).
+const std::map<std::string, int> wrong_known = {{"dev5.tsv", 7}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
@@ -108,15 +108,21 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
         }
         BOOST_TEST_REQUIRE(t.spec.has_value());
         BOOST_TEST((reparse(t.spec_text, s) == *t.spec));
+        const bool tolerated = wrong_known.count(name) == 1;  // counted below instead
         if (r.refuse()) {
           ++n.wrong;
-          if (!unseen) BOOST_TEST(false, "translated where a refusal was meant: " << t.spec_text);
+          if (!unseen && !tolerated)
+            BOOST_TEST(false, "translated where a refusal was meant: " << t.spec_text);
+          if (tolerated)
+            std::cout << name << ":" << r.line << " wrong (meant REFUSE): " << t.spec_text << "\n";
           continue;
         }
         const stl::formula want = ts::intended(r, s);
         const int bad = ts::sign_disagreements(want, *t.spec, paths.at(r.scenario));
         (bad == 0 ? n.right : n.wrong)++;
-        if (!unseen) BOOST_TEST(bad == 0, "wrong: " << t.spec_text);
+        if (!unseen && !tolerated) BOOST_TEST(bad == 0, "wrong: " << t.spec_text);
+        if (tolerated && bad != 0)
+          std::cout << name << ":" << r.line << " wrong: " << t.spec_text << "\n";
       }
     }
     const double rate = n.meant() > 0 ? double(n.right) / n.meant() : 1.0;
@@ -124,8 +130,8 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
               << ", refused " << n.refused << ", wrong " << n.wrong << " (right " << 100 * rate
               << " %); " << n.refused_as_meant << " refusals meant, refused";
     std::cout << "\n";
-    const auto known = held_back_wrong_known.find(name);
-    BOOST_TEST(n.wrong <= (known != held_back_wrong_known.end() ? known->second : 0), name);
+    const auto known = wrong_known.find(name);
+    BOOST_TEST(n.wrong <= (known != wrong_known.end() ? known->second : 0), name);
     if (auto f = floors.find(name); f != floors.end()) BOOST_TEST(rate >= f->second, name);
   }
 }
