@@ -332,6 +332,18 @@ BOOST_AUTO_TEST_CASE(horizon_beyond_the_plan_is_an_invalid_spec) {
   BOOST_TEST(vp::to_string(r.status) == "invalid_spec");
 }
 
+BOOST_AUTO_TEST_CASE(true_has_no_conjuncts_and_any_path_plans_it) {
+  // `true` (the empty conjunction) has no conjuncts (stl::conjuncts_of): no bounds, no
+  // conflict, no lazy conjunct; any path plans it, with robustness +inf.
+  const auto s = small_scene();
+  const auto f = stl::parse("true", s.scene());
+  BOOST_TEST(vp::conjuncts_of(f).empty());
+  const auto r = vp::solve(s, f, quick());
+  BOOST_TEST((r.status == vp::status::satisfied));
+  check_plan(s, f, r);
+  BOOST_TEST(r.robustness == std::numeric_limits<double>::infinity());
+}
+
 BOOST_AUTO_TEST_CASE(start_outside_a_bounds_conjunct_is_infeasible) {
   // G[0,10] inside(box) becomes column bounds; the fixed start outside them is infeasible.
   const auto s = small_scene();

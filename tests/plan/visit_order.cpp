@@ -147,7 +147,7 @@ BOOST_AUTO_TEST_CASE(the_order_the_door_forbids_is_diagnosed) {
   // The two untils are the culprits: without either the rest plans (checked by planning; a
   // first plan, which returns as soon as it is found: the budget is for a slow sanitizer
   // build on a busy machine, where 5 s ran out before either plan).
-  const auto d = vp::detail::proof_diagnosis(hall(), f, *proof, o, 60.0);
+  const auto d = vp::detail::proof_diagnosis(hall(), vp::normal_form(f), *proof, o, 60.0);
   BOOST_TEST(d.culprits == (std::vector<std::size_t>{0, 3}), boost::test_tools::per_element());
   BOOST_TEST(d.conflict == (std::vector<std::size_t>{0, 3, 4, 5}),
              boost::test_tools::per_element());

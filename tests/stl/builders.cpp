@@ -188,6 +188,24 @@ BOOST_AUTO_TEST_CASE(runtime_operands_flatten_too) {
                  .children.empty());
 }
 
+BOOST_AUTO_TEST_CASE(conjuncts_of_undoes_conjunction) {
+  const formula a = eventually(formula(p), 0, 3), b = always(formula(q), 1, 2);
+  const std::vector<formula> ab = conjuncts_of(conjunction({a, b}));
+  BOOST_TEST(ab.size() == 2u);
+  BOOST_CHECK(ab[0] == a && ab[1] == b);
+  // Not a conjunction: itself, one conjunct (a disjunction included).
+  BOOST_TEST(conjuncts_of(a).size() == 1u);
+  BOOST_CHECK(conjuncts_of(a)[0] == a);
+  BOOST_TEST(conjuncts_of(formula(p | q)).size() == 1u);
+  // The empty conjunction ("true", also the parser's `true`) has no conjuncts, so that
+  // conjunction(conjuncts_of(f)) is f again; planner and simulator read it so alike.
+  BOOST_TEST(conjuncts_of(conjunction({})).empty());
+  BOOST_TEST(conjuncts_of(formula()).empty());
+  BOOST_CHECK(conjunction(conjuncts_of(conjunction({}))) == conjunction({}));
+  BOOST_CHECK(conjunction(conjuncts_of(conjunction({a, b}))) == conjunction({a, b}));
+  BOOST_CHECK(conjunction(conjuncts_of(a)) == a);
+}
+
 BOOST_AUTO_TEST_CASE(builders_check_their_arguments) {
   BOOST_CHECK_THROW(always(p, 2, 1), std::invalid_argument);
   BOOST_CHECK_THROW(eventually(p, -1, 1), std::invalid_argument);

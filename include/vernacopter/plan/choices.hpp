@@ -12,7 +12,7 @@
 ///    outer witness j is confined to [s, t], and then `F[s,t] X ∧ F[t+c, s+d] Y ∧
 ///    G[s+e, t+f] Z` implies it — the witness of X is some j ∈ [s,t], the one of Y lies in
 ///    [t+c, s+d] ⊆ [j+c, j+d], and G covers [j+e, j+f] — when t − s ≤ d − c. t is the grid's
-///    earliest time to X (until_deadlines.hpp's reach_grid), stretched as the untils' deadlines
+///    earliest time to X (reach_grid.hpp), stretched as the untils' deadlines
 ///    are, s = t − (d − c)/2: Y's window keeps half its width.
 ///
 /// Empty when there is no choice to fix.
@@ -27,9 +27,11 @@
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
 #include "conflict.hpp"
+#include "normal_form.hpp"
 #include "problem.hpp"
+#include "reach_grid.hpp"
 #include "scenario.hpp"
-#include "until_deadlines.hpp"
+#include "tuning.hpp"
 
 namespace vernacopter::plan {
 
@@ -39,7 +41,8 @@ namespace detail {
 /// as conjuncts; nullopt if f has not that shape (at least one inner F, some X) or the grid
 /// finds X unreachable. `steps_to(X)`: the grid's earliest step at X, or −1.
 template <class StepsTo>
-std::optional<std::vector<stl::formula>> confine_nested(const stl::formula& f, StepsTo&& steps_to) {
+std::optional<std::vector<stl::formula>> confine_nested(const stl::formula& f, StepsTo&& steps_to,
+                                                        double slack = tuning{}.reach_slack) {
   using F = stl::nodes::eventually<stl::formula>;
   using G = stl::nodes::always<stl::formula>;
   const auto* outer = std::get_if<F>(&f.node().value);
@@ -64,7 +67,7 @@ std::optional<std::vector<stl::formula>> confine_nested(const stl::formula& f, S
   int width = outer->window.b;  // the narrowest inner F's window
   for (const auto& c : inner_f) width = std::min(width, std::get<F>(c.node().value).window.width());
   const int t =
-      std::clamp(static_cast<int>(std::ceil(1.3 * reach)) + 2, outer->window.a, outer->window.b);
+      std::clamp(static_cast<int>(std::ceil(slack * reach)) + 2, outer->window.a, outer->window.b);
   const int s = std::max(outer->window.a, t - width / 2);
   std::vector<stl::formula> out{stl::eventually(x, s, t)};
   for (const auto& c : inner_f) {
@@ -80,11 +83,13 @@ std::optional<std::vector<stl::formula>> confine_nested(const stl::formula& f, S
 
 }  // namespace detail
 
-/// The stronger specs of the file comment, at most `max_alternatives` of them.
-inline std::vector<stl::formula> fixed_choices(const scenario& s, const stl::formula& spec,
+/// The stronger specs of the file comment (of the normal form's parts), at most
+/// `max_alternatives` of them; the grid and the slack from `tune`.
+inline std::vector<stl::formula> fixed_choices(const scenario& s, const normal_form& spec,
+                                               const tuning& tune,
                                                std::size_t max_alternatives = 8) {
   using disj = stl::nodes::disjunction<std::vector<stl::formula>>;
-  const std::vector<stl::formula> parts = conjuncts_of(stl::to_nnf(spec));
+  const std::vector<stl::formula>& parts = spec.parts;
   // The grid's earliest step at a temporal-free goal from the start, through the cells the
   // whole-horizon temporal-free guards allow; −1 if none (or no speed to tell).
   std::optional<detail::reach_grid> grid;
@@ -92,7 +97,7 @@ inline std::vector<stl::formula> fixed_choices(const scenario& s, const stl::for
   auto steps_to = [&](const stl::formula& goal) {
     if (!(s.max_speed > 0) || !(s.dt > 0)) return -1;
     if (!grid) {
-      grid.emplace(s.workspace, 1.5e5);
+      grid.emplace(s.workspace, tune.grid_cells);
       std::vector<char> free(static_cast<std::size_t>(grid->size()), 1);
       for (const auto& f : parts)
         if (const auto* g = std::get_if<stl::nodes::always<stl::formula>>(&f.node().value))
@@ -113,7 +118,7 @@ inline std::vector<stl::formula> fixed_choices(const scenario& s, const stl::for
     bool changed = false;
     std::vector<stl::formula> out;
     for (const auto& f : ps)
-      if (auto c = detail::confine_nested(f, steps_to)) {
+      if (auto c = detail::confine_nested(f, steps_to, tune.reach_slack)) {
         out.insert(out.end(), c->begin(), c->end());
         changed = true;
       } else {
@@ -140,6 +145,12 @@ inline std::vector<stl::formula> fixed_choices(const scenario& s, const stl::for
   std::vector<stl::formula> ps = parts;
   if (confine(ps)) out.push_back(stl::conjunction(ps));
   return out;
+}
+
+/// The same for a formula, at the default tuning.
+inline std::vector<stl::formula> fixed_choices(const scenario& s, const stl::formula& spec,
+                                               std::size_t max_alternatives = 8) {
+  return fixed_choices(s, normal_form(spec), tuning{}, max_alternatives);
 }
 
 }  // namespace vernacopter::plan

@@ -91,15 +91,16 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
   best.steps = s.steps();
   // 1. The margin-0 plan's point.
   solver_stats stats;
-  const auto point = detail::margin_zero_point(s, spec, o, 0.5 * w.remaining(), stats);
+  const normal_form nf(spec);
+  const auto point = detail::margin_zero_point(s, nf, o, 0.5 * w.remaining(), stats);
   std::optional<detail::candidate> cand;
   if (point) {
     options o0 = o;
     o0.margin = target ? o.margin : 0;  // the margin asked, with those choices, first
-    cand = detail::plan_with_choices(s, spec, o0, *point, w, stats);
+    cand = detail::plan_with_choices(s, nf, o0, *point, w, stats);
     if (!cand && target) {
       o0.margin = 0;
-      cand = detail::plan_with_choices(s, spec, o0, *point, w, stats);
+      cand = detail::plan_with_choices(s, nf, o0, *point, w, stats);
     } else if (cand && target) {
       // The margin asked, from the margin-0 plan's choices: a first plan, or the seed of
       // the search at that margin.
@@ -139,7 +140,7 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
     options om = o;
     om.margin = mid;
     ++probes;
-    if (auto c = detail::plan_with_choices(s, spec, om, *point, w, stats)) {
+    if (auto c = detail::plan_with_choices(s, nf, om, *point, w, stats)) {
       lo = std::min(c->checked(), hi);
       cand = std::move(c);
     } else {

@@ -35,6 +35,7 @@
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
+#include "normal_form.hpp"
 
 namespace vernacopter::plan {
 
@@ -99,13 +100,9 @@ inline double alternative_value(const std::vector<stl::predicate>& alt, const Ei
 
 }  // namespace detail
 
-inline lazy_split split_lazy(const stl::formula& spec) {
+inline lazy_split split_lazy(const normal_form& spec) {
   lazy_split out;
-  const stl::formula nnf = stl::to_nnf(spec);
-  std::vector<stl::formula> parts{nnf};
-  if (const auto* c =
-          std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&nnf.node().value))
-    if (!c->children.empty()) parts = c->children;
+  const std::vector<stl::formula>& parts = spec.parts;
   auto take = [&](const stl::formula& body, stl::interval window) {
     lazy_conjunct l;
     if (!detail::convex_alternatives(body, l.alternatives)) return false;
@@ -139,6 +136,11 @@ inline lazy_split split_lazy(const stl::formula& spec) {
       out.rest.push_back(stl::always(stl::conjunction(std::move(kept)), g->window.a, g->window.b));
   }
   return out;
+}
+
+/// The same for a formula (its normal form's parts).
+inline lazy_split split_lazy(const stl::formula& spec) {
+  return split_lazy(normal_form(spec));
 }
 
 /// The specification with each lazy conjunct enforced at its enforced steps only: runs of
@@ -221,11 +223,7 @@ inline int enforce_violations(lazy_split& s, const Eigen::MatrixXd& states, doub
 /// infeasibility proves nothing. The gain: with φ an avoidance, G[0,b] φ is lazy.
 /// nullopt if `spec` has no such until.
 inline std::optional<stl::formula> strengthen_untils(const stl::formula& spec) {
-  const stl::formula nnf = stl::to_nnf(spec);
-  std::vector<stl::formula> parts{nnf};
-  if (const auto* c =
-          std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&nnf.node().value))
-    parts = c->children;
+  std::vector<stl::formula> parts = stl::conjuncts_of(stl::to_nnf(spec));
   bool changed = false;
   for (auto& f : parts)
     if (const auto* u =

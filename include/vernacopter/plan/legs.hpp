@@ -3,7 +3,7 @@
 /// A first plan from legs: a spec that is a conjunction of goals `F[a,b] ψ` and guards
 /// `G[c,d] φ` (ψ, φ temporal-free: what until_deadlines.hpp makes of "X, then Y, then Z") is
 /// planned one goal at a time, in order of the goals' windows' ends. The way to a goal is the
-/// grid's (until_deadlines.hpp's reach_grid: a shortest way through the cells the guards that
+/// grid's (reach_grid.hpp: a shortest way through the cells the guards that
 /// hold until the goal's deadline allow); every ten or so steps of it a small box around a
 /// cell is a waypoint, reached at the earliest step from the grid's time on that works (a
 /// column bound: no choice), then the goal likewise, or anywhere in its window. Each leg
@@ -30,11 +30,13 @@
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
+#include "../stl/robustness.hpp"
 #include "lazy.hpp"
 #include "lazy_search.hpp"
+#include "normal_form.hpp"
 #include "problem.hpp"
+#include "reach_grid.hpp"
 #include "scenario.hpp"
-#include "until_deadlines.hpp"
 
 namespace vernacopter::plan::detail {
 
@@ -51,7 +53,7 @@ inline double l1_effort(const Eigen::MatrixXd& states, double dt) {
 /// `G[0,d] left` (until_deadlines.hpp) hold only until their goal `F[.,d] right` is met: once
 /// it is, at j, the until holds with witness j and the guard ends there.
 inline std::optional<lazy_outcome> legs_first_plan(
-    const lazy_context& c, const stl::formula& spec,
+    const lazy_context& c, const normal_form& spec,
     const std::vector<std::pair<stl::formula, stl::formula>>& untils = {}) {
   using F = stl::nodes::eventually<stl::formula>;
   using G = stl::nodes::always<stl::formula>;
@@ -59,8 +61,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
   const int N = s.steps();
   std::vector<const F*> goals;
   std::vector<const G*> guards;
-  const std::vector<stl::formula> parts = conjuncts_of(stl::to_nnf(spec));
-  for (const auto& f : parts) {
+  for (const auto& f : spec.parts) {
     if (const auto* e = std::get_if<F>(&f.node().value); e && encode::temporal_free(e->child))
       goals.push_back(e);
     else if (const auto* g = std::get_if<G>(&f.node().value); g && encode::temporal_free(g->child))
@@ -81,7 +82,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
           if (goals[k]->child == right && goals[k]->window.b == guards[i]->window.b)
             ended_by[i] = static_cast<int>(k);
   }
-  const reach_grid grid(s.workspace, 1.5e5);
+  const reach_grid grid(s.workspace, c.o.tuning.grid_cells);
   std::vector<char> free(static_cast<std::size_t>(grid.size()), 1);
   for (const G* g : guards)
     if (g->window.a == 0 && g->window.b >= N) {
@@ -126,7 +127,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
     int end = t1 - t0;
     if (target)
       for (int j = lo - t0; j <= t1 - t0; ++j)
-        if (point_value(*target, out.best_states.col(j)) >= asked_margin(c.o) - 1e-9) {
+        if (stl::robustness(*target, out.best_states, j) >= asked_margin(c.o) - 1e-9) {
           end = j;
           break;
         }
@@ -135,7 +136,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
     return true;
   };
   // Steps for `cells` grid moves: the reach time stretched by `slack`, plus `extra` steps.
-  auto steps_for = [&](int cells, double slack = 1.3, int extra = 2) {
+  auto steps_for = [&](int cells, double slack, int extra = 2) {
     return static_cast<int>(std::ceil(slack * cells * grid.h / s.max_speed / s.dt)) + extra;
   };
   // Grid cells per intermediate waypoint: about ten steps of flight.
@@ -148,7 +149,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
     if (c.remaining() <= 0) return std::nullopt;
     const int lo = std::max(goal->window.a, t0);
     if (lo > goal->window.b) return std::nullopt;
-    if (lo == t0 && point_value(goal->child, path.col(t0)) >= asked_margin(c.o))
+    if (lo == t0 && stl::robustness(goal->child, path, t0) >= asked_margin(c.o))
       continue;  // met here
     // The grid's way from here to the goal, through the guards that hold from now until the
     // goal's deadline (one that ends sooner, the door's before the key, may be waited out).
@@ -191,7 +192,8 @@ inline std::optional<lazy_outcome> legs_first_plan(
     // At the grid's time (bounds, no choice), else anywhere in a wider window, else in the
     // goal's own.
     const int exact = std::max(from, t0 + steps_for(rest, 1.0, 1));
-    const int t1 = std::min(goal->window.b, std::max(from, t0 + steps_for(rest)));
+    const int t1 =
+        std::min(goal->window.b, std::max(from, t0 + steps_for(rest, c.o.tuning.reach_slack)));
     bool reached = false;
     for (int t = exact; t <= std::min(exact + 3, goal->window.b) && t > t0 && !reached; ++t)
       reached = leg(&goal->child, t, t);
@@ -208,6 +210,13 @@ inline std::optional<lazy_outcome> legs_first_plan(
   out.best_states = std::move(path);
   out.best_cost = l1_effort(out.best_states, s.dt);
   return out;
+}
+
+/// The same for a formula.
+inline std::optional<lazy_outcome> legs_first_plan(
+    const lazy_context& c, const stl::formula& spec,
+    const std::vector<std::pair<stl::formula, stl::formula>>& untils = {}) {
+  return legs_first_plan(c, normal_form(spec), untils);
 }
 
 }  // namespace vernacopter::plan::detail

@@ -15,14 +15,16 @@
 ///     violates nothing; that path is then completed to a point of the full model. With segment
 ///     safety the rounds first check samples only and repair the segments of their path
 ///     afterwards. An infeasible round proves infeasibility; an optimal round that violates
-///     nothing is the full optimum. The first plan comes, where it can, from a stronger spec:
-///     each top-level `φ U[a,b] ψ` becomes `G[0,d] φ ∧ F[a,d] ψ` with d from the grid's reach
-///     times (until_deadlines.hpp), and a spec of goals and guards only is planned in legs,
-///     goal after goal (legs.hpp), within half the time; else the stronger spec's own lazy
-///     rounds (wider deadlines if those fail, then d = b), within shares of the time left. A
-///     spec with a choice (choices.hpp: a disjunction among its conjuncts, a nested eventually)
-///     goes these routes with the choice fixed first, one alternative after another. Conjuncts
-///     that others imply are dropped first (until_deadlines.hpp's without_implied).
+///     nothing is the full optimum. The first plan comes, where it can, from a stronger spec,
+///     by the routes of first_plan_routes, walked in order within shares of the time left
+///     (options::tuning, tuning.hpp): each top-level `φ U[a,b] ψ` becomes `G[0,d] φ ∧ F[a,d] ψ`
+///     with d from the grid's reach times (until_deadlines.hpp), and a spec of goals and
+///     guards only is planned in legs, goal after goal (legs.hpp); else the stronger spec's
+///     own lazy rounds (wider deadlines if those fail, then d = b). A spec with a choice
+///     (choices.hpp: a disjunction among its conjuncts, a nested eventually) goes these routes
+///     with the choice fixed first, one alternative after another. Conjuncts that others imply
+///     are dropped first (until_deadlines.hpp's without_implied). The spec is put in normal
+///     form once (normal_form.hpp), and every step reads that.
 ///     The rounds of the spec itself then improve that plan, until it stops improving (no
 ///     better plan in the last third of the elapsed time, nor for options::stale_seconds:
 ///     options::stop_when_stale) or the time is up. If time is left and the lazy rounds' bound
@@ -67,10 +69,12 @@
 #include "lazy.hpp"
 #include "lazy_search.hpp"
 #include "legs.hpp"
+#include "normal_form.hpp"
 #include "path.hpp"
 #include "problem.hpp"
 #include "result.hpp"
 #include "scenario.hpp"
+#include "tuning.hpp"
 #include "until_deadlines.hpp"
 #include "visit_order.hpp"
 
@@ -127,9 +131,9 @@ inline candidate evaluate(const problem& p, const stl::formula& spec, std::span<
 
 /// Step 1: the MILP, or nothing when the specification does not fit the scenario (r then
 /// says why, status invalid_spec).
-inline std::optional<problem> build(const scenario& s, const stl::formula& spec, const options& o,
+inline std::optional<problem> build(const scenario& s, const normal_form& spec, const options& o,
                                     result& r) {
-  const int h = stl::horizon(spec);
+  const int h = stl::horizon(spec.spec);
   if (h > r.steps) {
     r.status = status::invalid_spec;
     r.message = "the specification looks " + std::to_string(h) +
@@ -205,12 +209,98 @@ inline std::function<bool(const milp::progress&)> proof_stop(const options& o, c
   };
 }
 
+/// What a first-plan route is given: the spec (or one with a choice fixed) in normal form, its
+/// untils' deadlines at tuning.reach_slack (until_deadlines.hpp, computed once for the legs and
+/// the first deadlines), its untils' sides (NNF), and the searches' context up to a share of
+/// the time left to the routes' end, asked once the route's own spec is ready. A route's plan
+/// is a plan of the stronger spec it searched: a first plan; its failure proves nothing.
+struct route_input {
+  const scenario& s;
+  const options& o;
+  const normal_form& f;
+  bool fixed_choice;
+  const std::optional<stl::formula>& deadlines;
+  const std::vector<std::pair<stl::formula, stl::formula>>& untils;
+  std::function<lazy_context(double share)> until;  ///< share 1: up to the end
+  std::optional<stl::formula>& tried;  ///< the deadlines last searched (not searched again)
+};
+
+/// A stronger spec searched by lazy rounds (lazy.hpp) within `share`; its plan, if any.
+inline std::optional<lazy_outcome> stronger_first(const route_input& in, const stl::formula& strong,
+                                                  double share, const char* what) {
+  const lazy_context c = in.until(share);
+  if (in.o.verbosity > 0) c.log() << "first plan with " << what << "\n";
+  lazy_outcome out = lazy_search(c, split_lazy(strong), nullptr, true);
+  out.lower = -milp::inf;  // a stronger spec's bound and verdict say nothing of the spec
+  out.terminal.reset();
+  if (out.best_states.cols() == 0) return std::nullopt;
+  return out;
+}
+
+/// Goals and guards only (the untils given deadlines first) in legs (legs.hpp); legs start at
+/// the scenario's start state: not for a plan with a fixed past.
+inline std::optional<lazy_outcome> legs_route(const route_input& in, double share) {
+  if (in.o.fixed_past.size() > 0) return std::nullopt;
+  const lazy_context c = in.until(share);
+  std::optional<lazy_outcome> out = in.deadlines
+                                        ? legs_first_plan(c, normal_form(*in.deadlines), in.untils)
+                                        : legs_first_plan(c, in.f, in.untils);
+  if (out) {
+    if (in.o.verbosity > 0) c.log() << "first plan from legs, " << c.elapsed() << " s\n";
+    c.stats.first_plan_seconds = c.stats.last_improvement_seconds = c.elapsed();
+  }
+  return out;
+}
+
+/// The untils with deadlines `strong`, unless they are those searched last.
+inline std::optional<lazy_outcome> deadlines_first(const route_input& in,
+                                                   const std::optional<stl::formula>& strong,
+                                                   double share) {
+  if (!strong || (in.tried && *strong == *in.tried)) return std::nullopt;
+  in.tried = strong;
+  return stronger_first(in, *strong, share, "the untils given deadlines");
+}
+inline std::optional<lazy_outcome> deadlines_route(const route_input& in, double share) {
+  return deadlines_first(in, in.deadlines, share);
+}
+/// Wider deadlines (tuning.wider_slack), if the first leave no plan.
+inline std::optional<lazy_outcome> wider_deadlines_route(const route_input& in, double share) {
+  return deadlines_first(in, until_deadlines(in.s, in.f, in.o.tuning, in.o.tuning.wider_slack),
+                         share);
+}
+/// The untils' left sides over their whole windows (lazy.hpp's strengthen_untils).
+inline std::optional<lazy_outcome> strengthened_route(const route_input& in, double share) {
+  const std::optional<stl::formula> strong = strengthen_untils(in.f.spec);
+  if (!strong) return std::nullopt;
+  return stronger_first(in, *strong, share, "the untils strengthened");
+}
+/// A spec with a choice fixed, by its own lazy rounds (the spec itself follows in solve_model).
+inline std::optional<lazy_outcome> choice_route(const route_input& in, double share) {
+  if (!in.fixed_choice) return std::nullopt;
+  return stronger_first(in, in.f.spec, share, "a choice fixed");
+}
+
+/// One route to a first plan and its share of the time left (null: all of it).
+struct first_plan_route {
+  double tuning::*share;
+  std::optional<lazy_outcome> (*run)(const route_input&, double share);
+};
+
+/// The routes solve_model walks, in order, until one finds a plan.
+inline constexpr first_plan_route first_plan_routes[] = {
+    {&tuning::legs_share, legs_route},
+    {&tuning::deadlines_share, deadlines_route},
+    {&tuning::wider_deadlines_share, wider_deadlines_route},
+    {&tuning::strengthened_share, strengthened_route},
+    {nullptr, choice_route},
+};
+
 /// Step 2: the lazy search (lazy_search.hpp), its best path completed to a point of the full
 /// model; without lazy conjuncts, or if completion fails, the full model solved directly (from
 /// the first plan if there is one).
 /// `seed`: a first plan found otherwise (first_plan_from_margin_zero), which the first-plan
 /// routes then need not look for.
-inline milp::result solve_model(const scenario& s, const stl::formula& spec, const options& o,
+inline milp::result solve_model(const scenario& s, const normal_form& spec, const options& o,
                                 problem& p, milp::options mo, const stopwatch& w,
                                 solver_stats& stats, const Eigen::MatrixXd* seed = nullptr) {
   milp::result mr;
@@ -222,7 +312,7 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   const bool lazy = o.lazy_avoidance && o.robustness_weight == 0;
   // The spec without the conjuncts others imply (until_deadlines.hpp): equivalent, with fewer
   // witnesses to choose in every round.
-  const stl::formula lean = stl::conjunction(without_implied(conjuncts_of(stl::to_nnf(spec))));
+  const normal_form lean = normal_form::of_nnf(stl::conjunction(without_implied(spec.parts)));
   lazy_split split;
   if (lazy) split = split_lazy(lean);
   // Once there is a plan, it has stopped improving (options::stop_when_stale) at 1.5 times
@@ -252,48 +342,34 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
                         [&] { return w.elapsed(); },
                         stats};
   };
-  // A plan of a stronger spec with lazy avoidance is a first plan of this one.
-  auto strong_first = [&](const stl::formula& strong, double until, const char* what) {
-    if (o.verbosity > 0) ctx.log() << "first plan with " << what << "\n";
-    lazy_outcome out = lazy_search(context_until(until), split_lazy(strong), nullptr, true);
-    out.lower = -milp::inf;
-    out.terminal.reset();
-    if (out.best_states.cols() > 0) first = std::move(out);
-  };
-  // The routes for f (the spec, or one with a choice fixed) up to `end`, each within a share
-  // of the time left: goals and guards only (untils given deadlines first) in legs (legs.hpp);
-  // untils with deadlines from the grid's reach times (until_deadlines.hpp), wider ones if
-  // those leave no plan, then the left sides over the whole window (lazy.hpp); a spec with a
-  // choice fixed then by its own lazy rounds (the spec's own follow below).
-  auto first_plan_of = [&](const stl::formula& f, double end, bool fixed_choice) {
-    auto at = [&](double share) { return w.elapsed() + share * std::max(0.0, end - w.elapsed()); };
-    const std::optional<stl::formula> deadlines = until_deadlines(s, f);
+  // The routes for f (the spec, or one with a choice fixed) up to `end`, each within its share
+  // of the time left (first_plan_routes).
+  auto first_plan_of = [&](const normal_form& f, double end, bool fixed_choice) {
+    const std::optional<stl::formula> deadlines =
+        until_deadlines(s, f, o.tuning, o.tuning.reach_slack);
     std::vector<std::pair<stl::formula, stl::formula>> untils;
-    for (const auto& g : conjuncts_of(stl::to_nnf(f)))
+    for (const auto& g : f.parts)
       if (const auto* u =
               std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&g.node().value))
         untils.emplace_back(u->left, u->right);
-    // Legs start at the scenario's start state: not for a plan with a fixed past.
-    if (auto legs = o.fixed_past.size() > 0 ? std::nullopt
-                                            : legs_first_plan(context_until(at(0.5)),
-                                                              deadlines ? *deadlines : f, untils)) {
-      if (o.verbosity > 0) ctx.log() << "first plan from legs, " << w.elapsed() << " s\n";
-      first = std::move(legs);
-      stats.first_plan_seconds = stats.last_improvement_seconds = w.elapsed();
-      return;
-    }
     std::optional<stl::formula> tried;
-    for (const auto& [slack, share] : {std::pair{1.3, 0.6}, std::pair{2.0, 0.5}}) {
-      if (first) return;
-      auto strong = until_deadlines(s, f, slack);
-      if (!strong || (tried && *strong == *tried)) continue;
-      strong_first(*strong, at(share), "the untils given deadlines");
-      tried = strong;
-    }
-    if (!first)
-      if (auto strong = strengthen_untils(f))
-        strong_first(*strong, at(0.5), "the untils strengthened");
-    if (!first && fixed_choice) strong_first(f, end, "a choice fixed");
+    const route_input in{
+        s,
+        o,
+        f,
+        fixed_choice,
+        deadlines,
+        untils,
+        [&](double share) {
+          return context_until(share >= 1 ? end
+                                          : w.elapsed() + share * std::max(0.0, end - w.elapsed()));
+        },
+        tried};
+    for (const first_plan_route& r : first_plan_routes)
+      if (auto out = r.run(in, r.share ? o.tuning.*r.share : 1.0)) {
+        first = std::move(out);
+        return;
+      }
   };
   if (lazy && seed) {
     first.emplace();
@@ -302,10 +378,11 @@ inline milp::result solve_model(const scenario& s, const stl::formula& spec, con
   } else if (lazy) {
     // A choice fixed (choices.hpp): each alternative in turn, in a share of the time left
     // (the later ones a larger share of what the earlier left); then the spec itself.
-    const std::vector<stl::formula> choices = fixed_choices(s, lean);
+    const std::vector<stl::formula> choices = fixed_choices(s, lean, o.tuning);
     for (std::size_t i = 0; i < choices.size() && !first; ++i)
-      first_plan_of(choices[i],
-                    w.elapsed() + 0.6 * w.remaining() / static_cast<double>(choices.size() - i),
+      first_plan_of(normal_form(choices[i]),
+                    w.elapsed() + o.tuning.choices_share * w.remaining() /
+                                      static_cast<double>(choices.size() - i),
                     true);
     if (!first) first_plan_of(lean, w.limit, false);
   }
@@ -480,14 +557,14 @@ inline milp::model polish_model(const problem& p, std::span<const double> x) {
 }
 
 /// Step 3: the MILP's plan, or its QP polish when that verifies at least as well.
-inline candidate polish(const problem& p, const stl::formula& spec, const milp::result& mr,
+inline candidate polish(const problem& p, const normal_form& spec, const milp::result& mr,
                         const options& o, const milp::options& mo, const stopwatch& w,
                         solver_stats& stats) {
   // The independent check reads the segments as the encoding kept them (segment.hpp).
   const std::optional<stl::formula> segments =
-      o.segment_safety ? std::optional(encode::segment_reading(stl::to_nnf(spec))) : std::nullopt;
+      o.segment_safety ? std::optional(encode::segment_reading(spec.nnf)) : std::nullopt;
   const stl::formula* seg = segments ? &*segments : nullptr;
-  candidate best = evaluate(p, spec, mr.x, seg);
+  candidate best = evaluate(p, spec.spec, mr.x, seg);
   if (!o.polish) return best;
   const auto tp = stopwatch::clock::now();
   milp::model q = polish_model(p, mr.x);
@@ -501,7 +578,7 @@ inline candidate polish(const problem& p, const stl::formula& spec, const milp::
   const milp::result pr = milp::solve_qp(q, qo, hint);
   stats.polish_seconds = std::chrono::duration<double>(stopwatch::clock::now() - tp).count();
   if (pr.has_solution()) {
-    candidate c = evaluate(p, spec, pr.x, seg);
+    candidate c = evaluate(p, spec.spec, pr.x, seg);
     // The polished path keeps every constraint, so it verifies unless the QP was inexact.
     if (c.checked() >= 0 || c.checked() >= best.checked()) {
       best = std::move(c);
@@ -536,7 +613,7 @@ inline void verify(candidate best, result& r) {
 }
 
 /// build_problem, or nothing for a specification that does not fit.
-inline std::optional<problem> problem_or_none(const scenario& s, const stl::formula& spec,
+inline std::optional<problem> problem_or_none(const scenario& s, const normal_form& spec,
                                               const options& o) {
   try {
     return build_problem(s, spec, o);
@@ -547,7 +624,7 @@ inline std::optional<problem> problem_or_none(const scenario& s, const stl::form
 
 /// The first plan at margin 0 as a point of the MILP (every route of solve_model), within
 /// `seconds`, for plan_with_choices; nothing if there is none by then.
-inline std::optional<milp::result> margin_zero_point(const scenario& s, const stl::formula& spec,
+inline std::optional<milp::result> margin_zero_point(const scenario& s, const normal_form& spec,
                                                      const options& o, double seconds,
                                                      solver_stats& stats) {
   options o0 = o;
@@ -573,7 +650,7 @@ inline std::optional<milp::result> margin_zero_point(const scenario& s, const st
 /// polished by the QP (polish_model). The models at 0 and at M have the same columns (the
 /// margin moves row constants and column bounds only). Nothing if those choices leave no room
 /// for the margin.
-inline std::optional<candidate> plan_with_choices(const scenario& s, const stl::formula& spec,
+inline std::optional<candidate> plan_with_choices(const scenario& s, const normal_form& spec,
                                                   const options& o, const milp::result& point,
                                                   const stopwatch& w, solver_stats& stats) {
   std::optional<problem> p = problem_or_none(s, spec, o);
@@ -595,10 +672,11 @@ inline std::optional<candidate> plan_with_choices(const scenario& s, const stl::
 /// legs and deadlines the margin makes tighter. Nothing if they leave no room: the caller plans
 /// at M itself.
 inline std::optional<candidate> first_plan_from_margin_zero(const scenario& s,
-                                                            const stl::formula& spec,
+                                                            const normal_form& spec,
                                                             const options& o, const stopwatch& w,
                                                             solver_stats& stats) {
-  const auto point = margin_zero_point(s, spec, o, 0.5 * w.remaining(), stats);
+  const auto point =
+      margin_zero_point(s, spec, o, o.tuning.margin_zero_share * w.remaining(), stats);
   std::optional<candidate> c;
   if (point) c = plan_with_choices(s, spec, o, *point, w, stats);
   if (o.verbosity > 0)
@@ -630,11 +708,11 @@ inline bool has_margin(const options& o) {
 /// without any of them: a deletion filter over the proof itself), and, if o.diagnose, as
 /// culprits those untils and eventuallys of it whose removal alone lets the planner find a
 /// verified plan of the rest (each within a share of `seconds`).
-inline diagnosis proof_diagnosis(const scenario& s, const stl::formula& spec,
+inline diagnosis proof_diagnosis(const scenario& s, const normal_form& spec,
                                  const visit_proof& proof, const options& o, double seconds) {
   const stopwatch w{seconds};
   diagnosis d;
-  const std::vector<stl::formula> parts = conjuncts_of(spec);
+  const std::vector<stl::formula>& parts = spec.conjuncts;
   const stl::scene names = s.scene();
   for (const auto& c : parts) d.conjuncts.push_back(stl::to_string(c, names));
   // A deletion filter over the proof's conjuncts: each one it still holds without goes.
@@ -760,9 +838,11 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
     r.stats.seconds = w.elapsed();
     return r;
   };
-  std::optional<problem> p = detail::build(s, spec, o, r);  // 1.
+  // The spec's normal form, once: every step below reads it (normal_form.hpp).
+  const normal_form nf(spec);
+  std::optional<problem> p = detail::build(s, nf, o, r);  // 1.
   if (!p) return done();
-  if (obvious_conflict(conjuncts_of(stl::to_nnf(spec)))) {  // conflict.hpp: no solver needed
+  if (obvious_conflict(nf.parts)) {  // conflict.hpp: no solver needed
     milp::result none;
     none.status = milp::status::infeasible;
     detail::plan_found(none, s, spec, o, w.remaining(), r);  // 5.
@@ -771,7 +851,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   // visit_order.hpp: the order the untils force cannot be flown, at this margin (from the
   // start state: not for a plan with a fixed past, whose flown samples may have gone faster).
   if (auto proof =
-          o.fixed_past.size() > 0 ? std::nullopt : visit_order_conflict(s, conjuncts_of(spec), o)) {
+          o.fixed_past.size() > 0 ? std::nullopt : visit_order_conflict(s, nf.conjuncts, o)) {
     if (o.margin > 0) {  // no plan keeps this margin (the caller searches a smaller one)
       r.status = status::infeasible;
       r.message = "no plan keeps the margin " + std::to_string(o.margin) + ": " + proof->text;
@@ -779,7 +859,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
     }
     options o0 = o;
     o0.margin = o0.cushion = o0.bound_margin = 0;
-    if (!detail::has_margin(o) || visit_order_conflict(s, conjuncts_of(spec), o0)) {
+    if (!detail::has_margin(o) || visit_order_conflict(s, nf.conjuncts, o0)) {
       milp::result none;  // whatever the margin: diagnosed at zero margin, as the retry does
       none.status = milp::status::infeasible;
       detail::plan_found(none, s, spec, o, w.remaining(), r);  // 5.
@@ -788,7 +868,7 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
     // Only the margin rules the plans out (a sample on a face would do): the retry decides,
     // and if it cannot, this says why no plan keeps the margin.
     if (o.diagnose) {
-      r.diagnosis = detail::proof_diagnosis(s, spec, *proof, o, 0.5 * w.remaining());
+      r.diagnosis = detail::proof_diagnosis(s, nf, *proof, o, 0.5 * w.remaining());
     } else {
       r.diagnosis.emplace();
       r.diagnosis->text = proof->text;
@@ -799,17 +879,17 @@ inline result solve(const scenario& s, const stl::formula& spec, const options& 
   // A margin: the first plan from the margin-0 plan's choices, if they leave room for it.
   std::optional<detail::candidate> seed;
   if (o.margin > 0 && o.robustness_weight == 0 && o.lazy_avoidance && o.margin_from_zero)
-    seed = detail::first_plan_from_margin_zero(s, spec, o, w, r.stats);
+    seed = detail::first_plan_from_margin_zero(s, nf, o, w, r.stats);
   if (seed && o.first_plan_only) {
     detail::verify(std::move(*seed), r);
     return done();
   }
   const milp::result mr =
-      detail::solve_model(s, spec, o, *p, mo, w, r.stats, seed ? &seed->states : nullptr);  // 2.
+      detail::solve_model(s, nf, o, *p, mo, w, r.stats, seed ? &seed->states : nullptr);  // 2.
   if (mr.status == milp::status::infeasible && o.margin == 0 && detail::has_margin(o))
     return detail::retry_without_margin(s, spec, o, r, w.elapsed());         // 5. at zero margin
   if (!detail::plan_found(mr, s, spec, o, w.remaining(), r)) return done();  // 5.
-  detail::verify(detail::polish(*p, spec, mr, o, mo, w, r.stats), r);        // 3., 4.
+  detail::verify(detail::polish(*p, nf, mr, o, mo, w, r.stats), r);          // 3., 4.
   return done();
 }
 

@@ -40,7 +40,9 @@
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
+#include "normal_form.hpp"
 #include "scenario.hpp"
+#include "tuning.hpp"
 
 namespace vernacopter::plan {
 
@@ -116,6 +118,8 @@ struct options {
   /// Set to true by another thread to abandon the solve: plan::solve throws milp::cancelled
   /// within a node of the MILP search (milp/options.hpp). Null: never.
   const std::atomic<bool>* cancel = nullptr;
+  /// The first-plan routes' numbers (tuning.hpp): grid size, slacks, time shares.
+  plan::tuning tuning{};
 };
 
 /// What the MILP asks of the encoded conjuncts and of those that become column bounds.
@@ -136,13 +140,8 @@ struct problem {
   int robustness_column = -1;       ///< r, or −1
 };
 
-/// The top-level conjuncts of f (f itself if it is not a conjunction).
-inline std::vector<stl::formula> conjuncts_of(const stl::formula& f) {
-  if (const auto* c =
-          std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&f.node().value))
-    if (!c->children.empty()) return c->children;
-  return {f};
-}
+/// The top-level conjuncts (stl/builders.hpp), under the name the planner's callers use.
+using stl::conjuncts_of;
 
 namespace detail {
 
@@ -173,12 +172,12 @@ inline std::vector<stl::predicate> box_predicates(const stl::formula& f, stl::in
   return out;
 }
 
-/// Moves box-like top-level `always` conjuncts into column bounds (see the file comment);
-/// returns the conjuncts left for the encoder.
+/// Moves box-like top-level `always` conjuncts (of the spec's normal form) into column bounds
+/// (see the file comment); returns the conjuncts left for the encoder.
 inline stl::formula bound_conjuncts(milp::model& m, const model::trajectory_vars& vars,
-                                    const stl::formula& spec, double margin) {
+                                    const normal_form& spec, double margin) {
   std::vector<stl::formula> rest;
-  for (const auto& c : conjuncts_of(stl::to_nnf(spec))) {
+  for (const auto& c : spec.parts) {
     stl::interval w;
     const auto preds = box_predicates(c, w);
     if (preds.empty() || w.b > vars.steps) {
@@ -229,7 +228,7 @@ inline encode::options encoder_options(const options& o) {
 /// the scenario (its horizon exceeds N, say, or its encoding passes
 /// encode::default_encoding_budget rows and columns: encode/budget.hpp) and scenario_error for
 /// an inconsistent scenario.
-inline problem build_problem(const scenario& s, const stl::formula& spec, const options& o = {}) {
+inline problem build_problem(const scenario& s, const normal_form& spec, const options& o) {
   if (!(o.margin >= 0) || !std::isfinite(o.margin) || !(o.cushion >= 0) ||
       !std::isfinite(o.cushion))
     throw std::invalid_argument("plan::options: margin and cushion must be finite and >= 0");
@@ -243,7 +242,7 @@ inline problem build_problem(const scenario& s, const stl::formula& spec, const 
   p.vars = model::add_dynamics(p.model, p.dynamics);
   const stl::formula encoded =
       o.robustness_weight > 0
-          ? spec
+          ? spec.spec
           : detail::bound_conjuncts(p.model, p.vars, spec, asked_bound_margin(o));
   // Nested windows multiply the encoding: refuse one past the budget before building it.
   encode::check_encoding_budget(encoded, p.vars.steps, encoder_options(o));
@@ -252,6 +251,11 @@ inline problem build_problem(const scenario& s, const stl::formula& spec, const 
   p.robustness_column = p.encoding.robustness_column;
   if (p.robustness_column >= 0) p.model.set_objective(p.robustness_column, -o.robustness_weight);
   return p;
+}
+
+/// The same for a formula.
+inline problem build_problem(const scenario& s, const stl::formula& spec, const options& o = {}) {
+  return build_problem(s, normal_form(spec), o);
 }
 
 }  // namespace vernacopter::plan

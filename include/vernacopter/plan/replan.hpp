@@ -91,7 +91,8 @@ inline std::optional<candidate> plan_with_future_choices(const scenario& s,
                                                          const stl::formula& spec, const options& o,
                                                          const std::vector<double>& point,
                                                          const stopwatch& w, solver_stats& stats) {
-  std::optional<problem> p = problem_or_none(s, spec, o);
+  const normal_form nf(spec);
+  std::optional<problem> p = problem_or_none(s, nf, o);
   if (!p || static_cast<std::size_t>(p->model.num_variables()) != point.size()) return std::nullopt;
   const std::vector<char> past = past_binaries(*p, static_cast<std::size_t>(o.fixed_past.cols()));
   for (int j = 0; j < p->model.num_variables(); ++j) {
@@ -112,7 +113,7 @@ inline std::optional<candidate> plan_with_future_choices(const scenario& s,
   options op = o;
   op.polish = true;
   solver_stats polish_stats;
-  candidate c = polish(*p, spec, mr, op, mo, w, polish_stats);
+  candidate c = polish(*p, nf, mr, op, mo, w, polish_stats);
   stats.polish_seconds += polish_stats.polish_seconds;
   stats.polished = polish_stats.polished;
   if (!(c.checked() >= o.margin)) return std::nullopt;

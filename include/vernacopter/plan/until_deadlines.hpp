@@ -26,139 +26,22 @@
 /// the planner then takes its other routes).
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <optional>
-#include <type_traits>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "../encode/segment.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
-#include "../stl/nnf.hpp"
-#include "problem.hpp"
+#include "normal_form.hpp"
+#include "reach_grid.hpp"
 #include "scenario.hpp"
+#include "tuning.hpp"
 
 namespace vernacopter::plan {
 
 namespace detail {
-
-/// ρ of a temporal-free formula at one state: the robustness evaluator's semantics (a
-/// predicate's value, min, max, minus) without its trace machinery, for the grid's many cells.
-inline double point_value(const stl::formula& f, const Eigen::Matrix<double, 6, 1>& x) {
-  return f.visit([&](const auto& n) -> double {
-    using N = std::decay_t<decltype(n)>;
-    if constexpr (std::is_same_v<N, stl::predicate>) {
-      return n.value([&](int i) { return x(i); });
-    } else if constexpr (std::is_same_v<N, stl::nodes::negation<stl::formula>>) {
-      return -point_value(n.child, x);
-    } else if constexpr (std::is_same_v<N, stl::nodes::conjunction<std::vector<stl::formula>>>) {
-      double v = std::numeric_limits<double>::infinity();
-      for (const auto& c : n.children) v = std::min(v, point_value(c, x));
-      return v;
-    } else if constexpr (std::is_same_v<N, stl::nodes::disjunction<std::vector<stl::formula>>>) {
-      double v = -std::numeric_limits<double>::infinity();
-      for (const auto& c : n.children) v = std::max(v, point_value(c, x));
-      return v;
-    } else {
-      return std::numeric_limits<double>::quiet_NaN();  // temporal: not called for these
-    }
-  });
-}
-
-/// The workspace as cells of side h (cell centres), at most about `max_cells` of them.
-struct reach_grid {
-  stl::box space;
-  double h = 0.1;
-  int nx = 1, ny = 1, nz = 1;
-
-  reach_grid(const stl::box& w, double max_cells) : space(w) {
-    const double vol = std::max(1e-9, (w.xmax - w.xmin) * (w.ymax - w.ymin) * (w.zmax - w.zmin));
-    h = std::max(0.1, std::cbrt(vol / max_cells));
-    nx = std::max(1, static_cast<int>(std::ceil((w.xmax - w.xmin) / h)));
-    ny = std::max(1, static_cast<int>(std::ceil((w.ymax - w.ymin) / h)));
-    nz = std::max(1, static_cast<int>(std::ceil((w.zmax - w.zmin) / h)));
-  }
-  int size() const { return nx * ny * nz; }
-  int index(int i, int j, int k) const { return (k * ny + j) * nx + i; }
-  Eigen::Matrix<double, 6, 1> centre(int c) const {
-    const int i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
-    Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
-    x(0) = std::min(space.xmax, space.xmin + (i + 0.5) * h);
-    x(1) = std::min(space.ymax, space.ymin + (j + 0.5) * h);
-    x(2) = std::min(space.zmax, space.zmin + (k + 0.5) * h);
-    return x;
-  }
-  int cell_of(const std::array<double, 3>& p) const {
-    auto clampi = [](double v, int n) { return std::clamp(static_cast<int>(v), 0, n - 1); };
-    return index(clampi((p[0] - space.xmin) / h, nx), clampi((p[1] - space.ymin) / h, ny),
-                 clampi((p[2] - space.zmin) / h, nz));
-  }
-
-  /// Where the temporal-free f holds (robustness ≥ 0 at the cell's centre, at rest).
-  std::vector<char> where(const stl::formula& f) const {
-    std::vector<char> out(static_cast<std::size_t>(size()));
-    for (int c = 0; c < size(); ++c)
-      out[static_cast<std::size_t>(c)] = point_value(f, centre(c)) >= 0;
-    return out;
-  }
-
-  /// Calls f(neighbour) for each of the up to 26 cells around cell c.
-  template <class F>
-  void around(int c, F&& f) const {
-    const int i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
-    for (int dk = -1; dk <= 1; ++dk)
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          const int a = i + di, b = j + dj, e = k + dk;
-          if ((di || dj || dk) && a >= 0 && b >= 0 && e >= 0 && a < nx && b < ny && e < nz)
-            f(index(a, b, e));
-        }
-  }
-
-  /// A shortest way to `cell` in the distances `d` of distances(): the cells from one after
-  /// the source to `cell`, in order.
-  std::vector<int> way_back(const std::vector<int>& d, int cell) const {
-    std::vector<int> way;
-    while (d[static_cast<std::size_t>(cell)] > 0) {
-      way.push_back(cell);
-      int prev = -1;
-      around(cell, [&](int n) {
-        if (prev < 0 && d[static_cast<std::size_t>(n)] == d[static_cast<std::size_t>(cell)] - 1)
-          prev = n;
-      });
-      cell = prev;
-    }
-    std::reverse(way.begin(), way.end());
-    return way;
-  }
-
-  /// Cell steps from `sources` to every cell through cells with `free` set (sources are
-  /// entered whatever `free` says); −1 where none.
-  std::vector<int> distances(const std::vector<int>& sources, const std::vector<char>& free) const {
-    std::vector<int> d(static_cast<std::size_t>(size()), -1);
-    std::deque<int> q;
-    for (int s : sources)
-      if (d[static_cast<std::size_t>(s)] < 0) {
-        d[static_cast<std::size_t>(s)] = 0;
-        q.push_back(s);
-      }
-    while (!q.empty()) {
-      const int c = q.front();
-      q.pop_front();
-      around(c, [&](int n) {
-        if (d[static_cast<std::size_t>(n)] >= 0 || !free[static_cast<std::size_t>(n)]) return;
-        d[static_cast<std::size_t>(n)] = d[static_cast<std::size_t>(c)] + 1;
-        q.push_back(n);
-      });
-    }
-    return d;
-  }
-};
 
 /// `parts` (conjuncts) without those that others imply, so an equivalent conjunction:
 /// duplicates, `F[a,b] ψ` where an `F[c,d] ψ` with [c,d] ⊆ [a,b] is kept, `G[a,b] φ` where a
@@ -235,12 +118,14 @@ inline stl::formula into_legs(const reach_grid& grid, std::vector<stl::formula> 
 
 }  // namespace detail
 
-/// The untils of `spec` with deadlines (see the file comment); `slack` stretches the grid's
-/// times. nullopt if there is nothing to do or the grid cannot tell.
-inline std::optional<stl::formula> until_deadlines(const scenario& s, const stl::formula& spec,
-                                                   double slack = 1.3) {
+/// The untils of `spec` (its normal form's parts) with deadlines (see the file comment);
+/// `slack` stretches the grid's times (tune.reach_slack, or tune.wider_slack on the second
+/// try), the grid has about tune.grid_cells cells. nullopt if there is nothing to do or the grid
+/// cannot tell.
+inline std::optional<stl::formula> until_deadlines(const scenario& s, const normal_form& spec,
+                                                   const tuning& tune, double slack) {
   using until_node = stl::nodes::until<stl::formula, stl::formula>;
-  std::vector<stl::formula> parts = conjuncts_of(stl::to_nnf(spec));
+  const std::vector<stl::formula>& parts = spec.parts;
   std::vector<std::size_t> untils;
   for (std::size_t i = 0; i < parts.size(); ++i)
     if (const auto* u = std::get_if<until_node>(&parts[i].node().value)) {
@@ -249,7 +134,7 @@ inline std::optional<stl::formula> until_deadlines(const scenario& s, const stl:
     }
   if (untils.empty() || !(s.max_speed > 0) || !(s.dt > 0)) return std::nullopt;
   const int N = s.steps();
-  const detail::reach_grid grid(s.workspace, 1.5e5);
+  const detail::reach_grid grid(s.workspace, tune.grid_cells);
   // The cells every whole-horizon temporal-free `always` allows.
   std::vector<char> free(static_cast<std::size_t>(grid.size()), 1);
   for (const auto& f : parts)
@@ -367,6 +252,12 @@ inline std::optional<stl::formula> until_deadlines(const scenario& s, const stl:
     }
   }
   return detail::into_legs(grid, std::move(out));
+}
+
+/// The same for a formula, at the default tuning's grid; `slack` as above.
+inline std::optional<stl::formula> until_deadlines(const scenario& s, const stl::formula& spec,
+                                                   double slack = tuning{}.reach_slack) {
+  return until_deadlines(s, normal_form(spec), tuning{}, slack);
 }
 
 }  // namespace vernacopter::plan

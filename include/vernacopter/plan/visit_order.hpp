@@ -66,8 +66,8 @@
 #include "../stl/print_scene.hpp"
 #include "conflict.hpp"
 #include "problem.hpp"
+#include "reach_grid.hpp"
 #include "scenario.hpp"
-#include "until_deadlines.hpp"
 
 namespace vernacopter::plan {
 
@@ -335,7 +335,7 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
   const detail::element_grid cells(s.workspace, sets, s.start);
   if (cells.size() > 4'000'000) return std::nullopt;
   const long start = cells.element_of(s.start);
-  const detail::reach_grid grid(s.workspace, 1.5e5);
+  const detail::reach_grid grid(s.workspace, o.tuning.grid_cells);
   const double v_max = std::max({s.max_speed, std::abs(s.start_velocity[0]),
                                  std::abs(s.start_velocity[1]), std::abs(s.start_velocity[2])});
   // A grid cell's index range along `axis` for the closed interval [lo, hi].

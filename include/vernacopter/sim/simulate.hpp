@@ -54,6 +54,7 @@
 #include "../plan/path_analysis.hpp"
 #include "../plan/task_check.hpp"
 #include "../stl/box.hpp"
+#include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/monitor.hpp"
 #include "../stl/print_scene.hpp"
@@ -221,20 +222,12 @@ inline std::string metres(double v) {
   return text::format_fixed(v, 3);
 }
 
-/// The top-level conjuncts of a formula (itself if it is not a conjunction).
-inline std::vector<stl::formula> conjuncts(const stl::formula& f) {
-  if (const auto* c =
-          std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&f.node().value))
-    return c->children;
-  return {f};
-}
-
 /// Broken promises of the spec: conjuncts that hold on the plan and fail on the flight.
 inline void spec_breaks(flight& out, const stl::formula& spec, const Eigen::MatrixXd& planned,
                         const plan::scenario& sc, double slack) {
   const stl::scene scene = sc.scene();
   const int n = static_cast<int>(out.flown_states.cols());
-  for (const stl::formula& c : conjuncts(spec)) {
+  for (const stl::formula& c : stl::conjuncts_of(spec)) {
     if (stl::robustness(c, planned) < 0) continue;  // never promised
     const double rho = stl::robustness(c, out.flown_states);
     if (rho >= -slack) continue;

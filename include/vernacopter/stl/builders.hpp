@@ -127,6 +127,14 @@ inline formula conjunction(const std::vector<formula>& children) {
   return formula(N{std::move(cs)});
 }
 
+/// The top-level conjuncts of f: a conjunction's children (none for the empty conjunction,
+/// "true", so that `conjunction(conjuncts_of(f))` means f for every f), else f itself.
+inline std::vector<formula> conjuncts_of(const formula& f) {
+  if (const auto* c = std::get_if<nodes::conjunction<std::vector<formula>>>(&f.node().value))
+    return c->children;
+  return {f};
+}
+
 /// n-ary disjunction of run-time children, flattened; `disjunction({})` is "false".
 inline formula disjunction(const std::vector<formula>& children) {
   using N = nodes::disjunction<std::vector<formula>>;
