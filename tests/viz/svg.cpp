@@ -117,6 +117,23 @@ BOOST_AUTO_TEST_CASE(scene_only_and_several_paths) {
                     std::invalid_argument);
 }
 
+// The size a nesting picture reads (flight_svg.hpp) is the document's own, to its two decimals.
+BOOST_AUTO_TEST_CASE(scene_svg_reports_the_size_its_root_element_has) {
+  const auto s = small_scene();
+  vz::svg_options opt;
+  opt.pixels_per_meter = 37;  // a scale whose sizes are not whole pixels
+  const vz::svg_document d = vz::scene_svg(s, {}, opt);
+  BOOST_TEST(d.text == vz::render_svg(s, std::vector<vz::labelled_path>{}, opt));
+  std::istringstream in(d.text);
+  pt::ptree doc;
+  BOOST_REQUIRE_NO_THROW(pt::read_xml(in, doc));
+  const auto root = elements(doc, "svg");
+  BOOST_REQUIRE(!root.empty());
+  BOOST_TEST(attr(root[0], "width") == d.width, boost::test_tools::tolerance(0.005 / d.width));
+  BOOST_TEST(attr(root[0], "height") == d.height, boost::test_tools::tolerance(0.005 / d.height));
+  BOOST_TEST(d.width > 37 * 4);  // both views side by side: wider than the workspace's 4 m
+}
+
 // Issue 14: a control character in a scenario title made the SVG invalid XML (XML 1.0 allows
 // none but tab, LF and CR, not even as a character reference).
 BOOST_AUTO_TEST_CASE(control_characters_are_dropped) {

@@ -29,6 +29,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../text/number.hpp"
+#include "../text/table.hpp"
 #include "paper.hpp"
 #include "trial.hpp"
 #include "wilson.hpp"
@@ -135,79 +137,82 @@ inline std::vector<table> aggregate(const std::vector<trial>& trials) {
   return out;
 }
 
-/// The tables as Markdown (see the file comment).
-inline std::string markdown(const std::vector<table>& tables) {
+/// The tables laid out as text: per scenario, the results (under the scenario's name) and
+/// the run statuses; markdown() and report_html() render this one layout.
+inline std::vector<text::table> layout(const std::vector<table>& tables) {
   using detail::ci_text;
   using detail::percent;
-  std::string out;
+  std::vector<text::table> out;
   for (const auto& tb : tables) {
     bool recorded = false, flown = false;
     for (const auto& r : tb.rows) {
       recorded = recorded || r.recorded > 0;
       flown = flown || r.flown > 0;
     }
-    out.append("### ").append(tb.scenario).append("\n\n");
-    out +=
-        "| approach | trials | goal-reaching | 95 % CI | collision-free | 95 % CI | both | "
-        "original's check (samples) |";
-    if (recorded) out += " recorded original |";
-    if (flown) out += " flown goal-reaching | flown collision-free |";
-    out +=
-        " paper: goal-reaching | paper: collision-free |\n|---|---:|---:|---:|---:|---:|---:|---:|";
-    if (recorded) out += "---:|";
-    if (flown) out += "---:|---:|";
-    out += "---:|---:|\n";
-    // Cells are appended piecewise: g++ 12 warns falsely (-Wrestrict) on `" " + std::string`.
-    auto cell = [&out](const std::string& text) { out.append(" ").append(text).append(" |"); };
+    text::table res{tb.scenario,
+                    {"approach", "trials", "goal-reaching", "95 % CI", "collision-free", "95 % CI",
+                     "both", "original's check (samples)"},
+                    {},
+                    {}};
+    if (recorded) res.header.push_back("recorded original");
+    if (flown) {
+      res.header.push_back("flown goal-reaching");
+      res.header.push_back("flown collision-free");
+    }
+    res.header.push_back("paper: goal-reaching");
+    res.header.push_back("paper: collision-free");
+    res.right.assign(res.header.size(), true);
+    res.right[0] = false;
     for (const auto& r : tb.rows) {
-      out.append("|");
-      cell(r.approach);
+      std::vector<std::string> c{r.approach};
+      const std::size_t measured = res.header.size() - 3;  // the columns before the paper's
       if (r.trials == 0) {
-        out += " not run | | | | | | |";
-        if (recorded) out += " |";
-        if (flown) out += " | |";
+        c.push_back("not run");
       } else {
-        cell(std::to_string(r.trials));
-        cell(percent(r.goal_reaching, r.trials));
-        cell(ci_text(r.goal_reaching, r.trials));
-        cell(percent(r.collision_free, r.trials));
-        cell(ci_text(r.collision_free, r.trials));
-        cell(percent(r.success, r.trials));
-        cell(percent(r.original_success, r.trials));
-        if (recorded) cell(percent(r.recorded_success, r.recorded));
+        c.insert(c.end(), {std::to_string(r.trials), percent(r.goal_reaching, r.trials),
+                           ci_text(r.goal_reaching, r.trials), percent(r.collision_free, r.trials),
+                           ci_text(r.collision_free, r.trials), percent(r.success, r.trials),
+                           percent(r.original_success, r.trials)});
+        if (recorded) c.push_back(percent(r.recorded_success, r.recorded));
         if (flown) {
-          cell(percent(r.flown_goal_reaching, r.flown));
-          cell(percent(r.flown_collision_free, r.flown));
+          c.push_back(percent(r.flown_goal_reaching, r.flown));
+          c.push_back(percent(r.flown_collision_free, r.flown));
         }
       }
+      c.resize(measured + 1);
       if (r.paper) {
-        cell(percent(r.paper->goal_reaching, r.paper->trials));
-        cell(percent(r.paper->collision_free, r.paper->trials));
-      } else {
-        out += " | |";
+        c.push_back(percent(r.paper->goal_reaching, r.paper->trials));
+        c.push_back(percent(r.paper->collision_free, r.paper->trials));
       }
-      out += "\n";
+      res.rows.push_back(std::move(c));
     }
-    out +=
-        "\n| approach | satisfied | infeasible | invalid spec | limit | rejected | no spec | "
-        "transcript exhausted | error | relaxed | model calls per trial |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    text::table status{"", {"approach"}, {false}, {}};
+    for (const auto& st : agent::run_status_names) {
+      std::string name(st.name);
+      std::replace(name.begin(), name.end(), '_', ' ');  // "invalid spec", as people read it
+      status.header.push_back(std::move(name));
+    }
+    status.header.push_back("model calls per trial");
+    status.right.resize(status.header.size(), true);
     for (const auto& r : tb.rows) {
       if (r.trials == 0) continue;
-      out.append("|");
-      cell(r.approach);
+      std::vector<std::string> c{r.approach};
       for (const auto& st : agent::run_status_names) {
         auto it = r.status_counts.find(std::string(st.name));
-        cell(std::to_string(it == r.status_counts.end() ? 0 : it->second));
+        c.push_back(std::to_string(it == r.status_counts.end() ? 0 : it->second));
       }
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2f", r.mean_calls());
-      cell(buf);
-      out += "\n";
+      c.push_back(text::format_fixed(r.mean_calls(), 2));
+      status.rows.push_back(std::move(c));
     }
-    out += "\n";
+    out.push_back(std::move(res));
+    out.push_back(std::move(status));
   }
   return out;
+}
+
+/// The tables as Markdown (see the file comment).
+inline std::string markdown(const std::vector<table>& tables) {
+  return text::markdown(layout(tables));
 }
 
 inline nlohmann::json to_json(const std::vector<table>& tables) {

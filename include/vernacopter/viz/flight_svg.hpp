@@ -29,18 +29,6 @@ struct flight_labels {
 
 namespace detail {
 
-/// The value of attribute `name` in the first tag of `doc` that starts with `tag`.
-inline double attribute(std::string_view doc, std::string_view tag, std::string_view name) {
-  const auto t = doc.find(tag);
-  if (t == std::string_view::npos) return 0;
-  const auto close = doc.find('>', t);
-  std::string key = " ";  // appended: g++ 12 warns falsely (-Wrestrict) on `" " + std::string`
-  key.append(name).append("=\"");
-  const auto at = doc.find(key, t);
-  if (at == std::string_view::npos || at > close) return 0;
-  return std::stod(std::string(doc.substr(at + key.size(), 24)));
-}
-
 /// The flown path thinned to about `hz` points per second (the last one kept).
 inline plan::path thinned(const plan::path& p, double hz) {
   plan::path out;
@@ -124,11 +112,11 @@ inline std::string render_flight_svg(const plan::scenario& s, const sim::flight&
   svg_options so;
   so.title = labels.title.empty() ? s.title : labels.title;
   so.sample_markers = false;
-  std::string scene =
-      render_svg(s, {{&f.planned, "plan", "#1f5fbf"}, {&flown, "flight", "#d62728"}}, so);
+  svg_document inner =
+      scene_svg(s, {{&f.planned, "plan", "#1f5fbf"}, {&flown, "flight", "#d62728"}}, so);
+  std::string& scene = inner.text;
   if (scene.rfind("<?xml", 0) == 0) scene.erase(0, scene.find('\n') + 1);
-  const double w = detail::attribute(scene, "<svg", "width");
-  const double h = detail::attribute(scene, "<svg", "height");
+  const double w = inner.width, h = inner.height;
   const double chart_top = h + 40, chart_h = 200, total_h = chart_top + chart_h + 60;
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   detail::emit(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", detail::num(w),

@@ -264,8 +264,15 @@ inline void paths(std::string& out, const view& w, const std::vector<labelled_pa
 
 }  // namespace detail
 
+/// A rendered SVG document and its size in pixels: a picture that nests it reads the size
+/// here, not back out of the text.
+struct svg_document {
+  std::string text;
+  double width = 0, height = 0;
+};
+
 /// The SVG document for a scenario and any number of paths (none draws the scene only).
-inline std::string render_svg(const plan::scenario& s, const std::vector<labelled_path>& ps,
+inline svg_document scene_svg(const plan::scenario& s, const std::vector<labelled_path>& ps,
                               const svg_options& opt = {}) {
   if (!(opt.pixels_per_meter > 0))
     throw std::invalid_argument("render_svg: pixels_per_meter must be positive");
@@ -344,7 +351,13 @@ inline std::string render_svg(const plan::scenario& s, const std::vector<labelle
     y += 22;
   }
   out += "</svg>\n";
-  return out;
+  return {std::move(out), width, height};
+}
+
+/// scene_svg's text.
+inline std::string render_svg(const plan::scenario& s, const std::vector<labelled_path>& ps,
+                              const svg_options& opt = {}) {
+  return scene_svg(s, ps, opt).text;
 }
 
 inline std::string render_svg(const plan::scenario& s, const plan::path& p,
