@@ -593,7 +593,7 @@ int run(std::span<const std::string> argv) {
     return o;
   };
   auto write_line = [&](const nlohmann::json& line) -> std::string {
-    sink << agent::dump(line) << '\n';
+    sink << io::dump(line) << '\n';
     sink.flush();
     return sink ? std::string() : "cannot write " + records_file.string();
   };

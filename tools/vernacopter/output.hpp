@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <vernacopter/io/json.hpp>
 #include <vernacopter/io/redact.hpp>
 
 namespace vernacopter::cli {
@@ -28,15 +29,8 @@ inline std::string number(double v, int significant = 6) {
   return std::string(buf, res.ptr);
 }
 
-/// JSON text, on one line unless `indent` >= 0.
-inline std::string dump(const nlohmann::json& j, int indent = -1) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-/// A JSON number, or null for NaN and infinities (which JSON cannot hold).
-inline nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
+using io::dump;  // JSON text, invalid UTF-8 replaced
+using io::num;   // a JSON number, null for NaN and infinities
 
 /// Writes `j` (indented) to `file`; false, with the reason on stderr, when that fails.
 inline bool write_json_file(std::string_view command, const std::string& file,

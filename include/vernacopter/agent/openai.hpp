@@ -46,6 +46,7 @@
 #include <vernacopter/io/redact.hpp>
 #include <vernacopter/milp/deadline.hpp>
 
+#include "../io/json.hpp"
 #include "backend.hpp"
 
 namespace vernacopter::agent {
@@ -217,8 +218,7 @@ class openai_backend : public backend {
   chat_reply chat(purpose, const conversation& messages, const chat_options& o) override {
     const auto t0 = std::chrono::steady_clock::now();
     const std::string url = cfg_.base_url + "/chat/completions";
-    const std::string body =
-        request_body(messages, o).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    const std::string body = io::dump(request_body(messages, o));
     std::mt19937 rng(std::random_device{}());
     std::uniform_real_distribution<double> jitter(0.5, 1.5);
     std::string last_problem;

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../io/json.hpp"
 #include "../io/redact.hpp"
 #include "run_record.hpp"
 
@@ -25,9 +26,7 @@ namespace vernacopter::agent {
 
 namespace detail {
 
-inline nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
+using io::num;
 
 inline nlohmann::json triple_json(const std::array<double, 3>& p) {
   return {p[0], p[1], p[2]};
@@ -168,10 +167,7 @@ inline nlohmann::json transcript_json(const run_record& r, const std::string& ru
   return j;
 }
 
-/// JSON text; invalid UTF-8 from a model is replaced, never fatal.
-inline std::string dump(const nlohmann::json& j, int indent = -1) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
+using io::dump;
 
 /// Appends one line to a JSON-lines file; std::runtime_error if it cannot be written.
 inline void append_transcript(const std::string& file, const nlohmann::json& line) {

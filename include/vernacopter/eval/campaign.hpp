@@ -42,6 +42,7 @@
 #include "../agent/record.hpp"
 #include "../agent/replay.hpp"
 #include "../io/bounded_read.hpp"
+#include "../io/json.hpp"
 #include "../io/redact.hpp"
 #include "../plan/scenario.hpp"
 #include "content_hash.hpp"
@@ -116,7 +117,7 @@ inline nlohmann::json plan_json(const trial_plan& p) {
 }
 
 inline std::string plan_hash(const nlohmann::json& plan) {
-  return content_hash(agent::dump(plan));
+  return content_hash(io::dump(plan));
 }
 
 /// Shard `index` of `count` (1-based): see the file comment.
@@ -199,8 +200,8 @@ inline std::string config_difference(const nlohmann::json& recorded, const nlohm
   std::string out;
   auto add = [&](const std::string& k, const nlohmann::json* r, const nlohmann::json* n) {
     if (!out.empty()) out += ", ";
-    out += k + " (recorded " + (r ? agent::dump(*r) : std::string("nothing")) + ", now " +
-           (n ? agent::dump(*n) : std::string("nothing")) + ")";
+    out += k + " (recorded " + (r ? io::dump(*r) : std::string("nothing")) + ", now " +
+           (n ? io::dump(*n) : std::string("nothing")) + ")";
   };
   if (!recorded.is_object()) return "the record has no configuration";
   for (const auto& [k, v] : now.items())
@@ -229,8 +230,8 @@ inline std::optional<std::string> not_utf8(const nlohmann::json& config) {
 inline std::string plan_difference(const nlohmann::json& recorded, const nlohmann::json& now) {
   if (recorded.value("trials", nlohmann::json()) != now.value("trials", nlohmann::json()))
     return "the number of trials (recorded " +
-           agent::dump(recorded.value("trials", nlohmann::json())) + ", now " +
-           agent::dump(now.value("trials", nlohmann::json())) + ")";
+           io::dump(recorded.value("trials", nlohmann::json())) + ", now " +
+           io::dump(now.value("trials", nlohmann::json())) + ")";
   const nlohmann::json none = nlohmann::json::array();
   const auto& rg = recorded.contains("groups") ? recorded["groups"] : none;
   const auto& ng = now.contains("groups") ? now["groups"] : none;
@@ -243,8 +244,8 @@ inline std::string plan_difference(const nlohmann::json& recorded, const nlohman
                               ng[i].value("scenario", "") + "/" + ng[i].value("approach", "") + ")";
     for (const char* k : {"scenario", "approach", "first", "last"})
       if (rg[i].value(k, nlohmann::json()) != ng[i].value(k, nlohmann::json()))
-        return which + ": " + k + " (recorded " + agent::dump(rg[i].value(k, nlohmann::json())) +
-               ", now " + agent::dump(ng[i].value(k, nlohmann::json())) + ")";
+        return which + ": " + k + " (recorded " + io::dump(rg[i].value(k, nlohmann::json())) +
+               ", now " + io::dump(ng[i].value(k, nlohmann::json())) + ")";
     return which + ": " +
            config_difference(rg[i].value("config", nlohmann::json()),
                              ng[i].value("config", nlohmann::json()));
@@ -296,7 +297,7 @@ inline void write_shard_file(const std::filesystem::path& dir, const trial_plan&
                              const shard& s) {
   const std::filesystem::path f = dir / "shard.json";
   io::output_file o(f);
-  o << agent::dump(shard_file_json(p, s), 1) << '\n';
+  o << io::dump(shard_file_json(p, s), 1) << '\n';
   if (!o.close()) throw campaign_error("cannot write " + f.string());
 }
 
@@ -364,7 +365,7 @@ inline std::vector<const planned_trial*> resume(const trials_file& recorded, con
     std::string differs = config_difference(r.config, p.groups[t->group].config);
     if (r.seed != nlohmann::json(t->seed))
       differs += (differs.empty() ? "" : ", ") + std::string("the trial's seed (recorded ") +
-                 agent::dump(r.seed) + ", now " + std::to_string(t->seed) + ")";
+                 io::dump(r.seed) + ", now " + std::to_string(t->seed) + ")";
     if (!differs.empty())
       throw campaign_error(file + ":" + std::to_string(r.line) + " holds " + to_string(t->key) +
                            " run with another configuration: " + differs +
@@ -501,7 +502,7 @@ inline report_text write_report(
     if (!o.close()) throw std::runtime_error("cannot write " + f.string());
   };
   write_text(out_dir / "report.md", r.markdown);
-  write_text(out_dir / "report.json", agent::dump(r.aggregates, 1) + "\n");
+  write_text(out_dir / "report.json", io::dump(r.aggregates, 1) + "\n");
   for (const auto& tb : tables) {
     const plan::scenario* sc = scene_named(tb.scenario);
     if (!sc) continue;

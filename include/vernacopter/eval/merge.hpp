@@ -24,6 +24,7 @@
 
 #include "../agent/replay.hpp"
 #include "../io/bounded_read.hpp"
+#include "../io/json.hpp"
 #include "../io/redact.hpp"
 #include "campaign.hpp"
 #include "trial.hpp"
@@ -131,7 +132,7 @@ inline merge_summary merge_shards(const std::vector<std::filesystem::path>& dirs
                                       : nlohmann::json();
       if (r.seed != seed)
         differs += (differs.empty() ? "" : ", ") + std::string("the trial's seed (recorded ") +
-                   agent::dump(r.seed) + ", planned " + agent::dump(seed) + ")";
+                   io::dump(r.seed) + ", planned " + io::dump(seed) + ")";
       if (!differs.empty())
         throw campaign_error(where + " holds " + to_string(r.t.key) +
                              " run with another configuration than its shard's: " + differs);
