@@ -94,8 +94,39 @@ if(VERNACOPTER_UNIT_TESTS)
   endif()
 endif()
 
-# Extra tests that are not one-file suites (install consumer, fuzz runs, tool runs) live here.
-include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake)
+# ---- the tests that are not one-file suites: tests/<area>/tests.cmake -----------------------
+# The tool's end-to-end runs, the fuzz runs, the packaging, browser, docs and Python checks, one
+# file per area (what they test). Names they share are set here.
+# The pages the tool writes, opened in headless Chromium. What the browser sees does not depend
+# on how the tool was compiled, so one build opens them (the gcc and release presets); the sanitize
+# build still writes them, under ASan and UBSan.
+option(VERNACOPTER_BROWSER_TESTS "Open the HTML pages the tool writes in headless Chromium" ON)
+# The install and add_subdirectory consumers check packaging, not behaviour: one build runs them.
+option(VERNACOPTER_PACKAGING_TESTS "Install and add_subdirectory consumer tests" ON)
+find_package(Python3 COMPONENTS Interpreter)
+set(check_cli ${CMAKE_CURRENT_SOURCE_DIR}/stl/check_cli.cmake)  # one tool run, its exit and output
+set(milp_cli_check ${CMAKE_CURRENT_SOURCE_DIR}/milp/cli_check.cmake)  # `vernacopter milp` runs
+set(milp_data ${CMAKE_CURRENT_SOURCE_DIR}/data/milp)
+set(replies ${CMAKE_CURRENT_SOURCE_DIR}/data/replies)
+set(specs ${CMAKE_CURRENT_SOURCE_DIR}/data/specs)
+set(corpus ${VERNACOPTER_SHARE_DIR}/vernacopter/corpus/vernacopter-transcripts.jsonl)
+if(VERNACOPTER_BUILD_TOOLS)
+  set(tool -DTOOL=$<TARGET_FILE:vernacopter_cli>)
+  # Hostile inputs of the hardening tests (issue 14): input is read no further than its bound
+  # plus one byte (a 200 MB reply took 4 GB, and /dev/zero grew forever); directories and
+  # symlink loops say what they are.
+  set(hardening_dir ${CMAKE_CURRENT_BINARY_DIR}/hardening)
+  file(MAKE_DIRECTORY ${hardening_dir}/a_directory.json ${hardening_dir}/a_directory.mps)
+  string(REPEAT "x" 70000 padding)
+  file(WRITE ${hardening_dir}/big_reply.txt "${padding}\n<F[0,35] inside(goal)>\n")
+  string(REPEAT " " 1100000 padding)
+  file(WRITE ${hardening_dir}/big_scenario.json "${padding}{}")
+  file(CREATE_LINK loop.json ${hardening_dir}/loop.json SYMBOLIC)
+endif()
+foreach(area install milp stl plan agent eval exports translate sim fuzz docs python)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/tests.cmake)
+endforeach()
+include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake)  # blocks not yet filed under an area
 
 # ---- every public header compiles on its own (as Boost.Hana's test/ does) ----------------------
 # One generated translation unit per header, holding nothing but its #include: a header that
