@@ -169,6 +169,24 @@ if(VERNACOPTER_HEADER_CHECK)
   set_tests_properties(header_check PROPERTIES LABELS "headers" TIMEOUT 1200 COST 200)
 endif()
 
+# ---- the tool's end-to-end scripts that plan for long: run on the non-ASan tool ---------------
+# Under ASan+UBSan the tool runs 3 to 5 times slower, and these scripts plan, simulate and
+# evaluate for tens of seconds each there. Label "e2e": the gcc preset runs them against its
+# -O2 tool; the sanitize preset leaves them out (CMakePresets.json). What stays under the
+# sanitizers is a smoke set that runs every subcommand at least once: the `cmake -P` runs of
+# check, milp, solve, translate and simulate (stl/, milp/, plan/, translate/, sim/tests.cmake),
+# tool_eval_smoke, and the short scripts of plan (fake server: tool_plan_http,
+# tool_plan_conversation, tool_plan_faults), export (tool_export) and the error and input
+# paths (tool_harden_secrets/json/stdout/messages/diagnosis, tool_errors_*, tool_input_bounds).
+# The Boost suites and the fuzz runs cover the library's code under the sanitizers in full.
+foreach(test tool_eval_http tool_eval_records tool_simulate_bounds_issue25 tool_margin_issue29
+             tool_replan_issue29 tool_harden_values tool_relax_solve tool_relax_plan
+             tool_relax_conversation tool_verdicts_issue25)
+  if(TEST ${test})
+    set_property(TEST ${test} APPEND PROPERTY LABELS e2e)
+  endif()
+endforeach()
+
 # ---- the long tests first ------------------------------------------------------------------
 # A clean build has no timings from earlier runs (CTest's COST), so `ctest -j2` would start
 # the long tests wherever they fall and end on one of them alone. These took 20 s or more in

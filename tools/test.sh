@@ -2,12 +2,15 @@
 # The whole test suite: what CI runs (.ci/run) and what the README's quick start names. Every
 # test runs once, in one of two builds:
 #   sanitize  clang++ 14, ASan+UBSan: every public header compiled on its own (clang parses
-#             them about a sixth faster than g++), the Boost suites, the tool's end-to-end
-#             tests, the libFuzzer runs
+#             them about a sixth faster than g++), the Boost suites, the libFuzzer runs, and a
+#             smoke set of the tool's runs that calls every subcommand (the tool at -O0 there)
 #   gcc       g++ 12, -O2: the examples and the tool built with g++'s warnings (the example
-#             agent loop run), the 67 recorded transcripts (plan and eval replays), the pages
-#             the tool writes and their browser checks, the install and add_subdirectory
-#             consumers (the test presets' label filters; CMakePresets.json)
+#             agent loop run), the tool's long end-to-end scripts (label e2e: under ASan the
+#             tool runs 3 to 5 times slower, and the Boost suites and fuzzers already run its
+#             library code there; tests/CMakeLists.txt lists them), the 67 recorded
+#             transcripts (plan and eval replays), the pages the tool writes and their browser
+#             checks, the install and add_subdirectory consumers (the test presets' label
+#             filters; CMakePresets.json)
 # The two build and run side by side: on 2 cores each one's long compiles and waiting tests
 # fill the other's idle time. Their lines come out prefixed with the preset's name.
 # VERNACOPTER_TEST_PRESETS picks others (release: everything in one g++ -O3 build; clang: a
@@ -47,6 +50,29 @@ for m in re.finditer(r"Test +#\d+: (\S+) \.*\s*\*\*\*(Skipped|Not Run[^0-9]*)", 
 PY
 }
 
+# Every test the presets define runs in exactly one of them: a test whose labels neither
+# preset's filter takes (or both take) fails the suite (read from the configured build dirs).
+every_test_once() {
+  local p
+  for p in "${presets[@]}"; do
+    ctest --test-dir "build/$p" -N >"build/$p/tests-defined.txt" || return 1
+    ctest --preset "$p" -N >"build/$p/tests-run.txt" || return 1
+  done
+  python3 - "${presets[@]}" <<'PY'
+import re, sys
+names = lambda f: set(re.findall(r"Test +#\d+: (\S+)", open(f).read()))
+defined, runs = set(), {}
+for p in sys.argv[1:]:
+    defined |= names(f"build/{p}/tests-defined.txt")
+    runs[p] = names(f"build/{p}/tests-run.txt")
+bad = [f"== not run by any preset: {t}" for t in sorted(defined - set().union(*runs.values()))]
+ps = sys.argv[1:]
+bad += [f"== run by both {a} and {b}: {t}" for i, a in enumerate(ps) for b in ps[i + 1:]
+        for t in sorted(runs[a] & runs[b])]
+print("\n".join(bad) if bad else f"== every one of the {len(defined)} tests runs once")
+sys.exit(1 if bad else 0)
+PY
+}
 pids=()
 for p in "${presets[@]}"; do
   (
@@ -63,5 +89,6 @@ for i in "${!pids[@]}"; do
     status=1
   fi
 done
+every_test_once || status=1
 for p in "${presets[@]}"; do report_skipped "$p"; done
 exit $status

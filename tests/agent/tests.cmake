@@ -60,7 +60,8 @@ endif()
 
 # The conventional baseline judged against the workspace and the limits, and flown; scenario
 # limits beyond the planning model refused (issue 25).
-if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND AND TARGET vernacopter_agent)
+# (It was behind `if(TARGET vernacopter_agent)`, a target that no longer exists: never run.)
+if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
   add_test(NAME tool_verdicts_issue25
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/verdicts_cli.py
                    --tool $<TARGET_FILE:vernacopter_cli>

@@ -17,11 +17,9 @@ if(Python3_FOUND)
   set_tests_properties(layer_check PROPERTIES LABELS "layers")
 endif()
 
-# The API reference builds without a warning (issue 27).
-if(DOXYGEN_FOUND)
-  add_test(NAME api_docs COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/Doxyfile)
-else()
-  add_test(NAME api_docs COMMAND ${CMAKE_COMMAND} -E echo "doxygen is not installed (apt-get install doxygen)")
-  set_tests_properties(api_docs PROPERTIES DISABLED ON)
-endif()
+# The API reference builds without a warning (issue 27); fails where doxygen is missing.
+add_test(NAME api_docs
+         COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${PROJECT_BINARY_DIR}/Doxyfile
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/api_docs_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/api_docs.cmake)
 set_tests_properties(api_docs PROPERTIES LABELS "docs" TIMEOUT 300)

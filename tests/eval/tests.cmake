@@ -53,3 +53,19 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
                          SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "browser;viz;eval")
   endif()
 endif()
+
+# A one-trial offline run: `eval` once under the sanitizers (the scripts above run in the gcc
+# build, tests/CMakeLists.txt says why), from an empty folder each time.
+if(VERNACOPTER_BUILD_TOOLS)
+  set(eval_smoke ${CMAKE_CURRENT_BINARY_DIR}/eval_smoke)
+  add_test(NAME tool_eval_smoke_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${eval_smoke})
+  add_test(NAME tool_eval_smoke
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DARGS=eval|--scenario|reach_avoid|--trials|1|--backend|offline|--first-plan|--time-limit|300|--out|${eval_smoke}"
+                   "-DEXPECT_STDOUT=\\| vernacopter \\| 1 \\| 1/1 \\(100 %\\) \\|.*records: [^\n]*eval_smoke/trials\\.jsonl"
+                   "-DEXPECT_STDERR=1 trials, 0 already recorded, 1 to run"
+                   -P ${check_cli})
+  set_tests_properties(tool_eval_smoke_clean PROPERTIES FIXTURES_SETUP eval_smoke LABELS "tool;eval")
+  set_tests_properties(tool_eval_smoke PROPERTIES FIXTURES_REQUIRED eval_smoke LABELS "tool;eval"
+                       TIMEOUT 600)
+endif()
