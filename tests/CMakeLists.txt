@@ -27,7 +27,7 @@ if(VERNACOPTER_UNIT_TESTS)
   set(vernacopter_suites_seen)
   foreach(dir IN LISTS vernacopter_test_areas)
     get_filename_component(area ${dir} NAME)
-    # Fuzz targets are libFuzzer programs, not Boost.Test suites (see extra_tests.cmake).
+    # Fuzz targets are libFuzzer programs, not Boost.Test suites (see fuzz/tests.cmake).
     if(NOT IS_DIRECTORY ${dir} OR area STREQUAL "fuzz")
       continue()
     endif()

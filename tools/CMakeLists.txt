@@ -6,12 +6,9 @@ add_executable(vernacopter_cli ${vernacopter_tool_sources})
 set_target_properties(vernacopter_cli PROPERTIES OUTPUT_NAME vernacopter UNITY_BUILD ON
                                                  UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(vernacopter_cli PRIVATE vernacopter::json vernacopter_warnings)
-# Under the sanitizers the tool builds at -O0: there it runs only the smoke set of short runs
-# (the long end-to-end scripts use the gcc build's tool; tests/CMakeLists.txt), and ASan's
-# instrumentation at -O1 made its one translation unit the longest compile of the build.
-if(CMAKE_CXX_FLAGS MATCHES "sanitize")
-  target_compile_options(vernacopter_cli PRIVATE -O0)
-endif()
+# Under the sanitizers it stays at the preset's -O1: -O0 builds it in a third of the CPU time
+# (clang 14, ASan+UBSan: 83 s against 251 s), but its planner then ran into the 10 s wall-clock
+# limits of the smoke tests' solves on a loaded machine (status "limit" instead of a plan).
 # Scenario names resolve against the installed share dir, then the source tree's.
 target_compile_definitions(vernacopter_cli PRIVATE
   VERNACOPTER_INSTALL_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vernacopter"

@@ -3,7 +3,7 @@
 # test runs once, in one of two builds:
 #   sanitize  clang++ 14, ASan+UBSan: every public header compiled on its own (clang parses
 #             them about a sixth faster than g++), the Boost suites, the libFuzzer runs, and a
-#             smoke set of the tool's runs that calls every subcommand (the tool at -O0 there)
+#             smoke set of the tool's runs that calls every subcommand
 #   gcc       g++ 12, -O2: the examples and the tool built with g++'s warnings (the example
 #             agent loop run), the tool's long end-to-end scripts (label e2e: under ASan the
 #             tool runs 3 to 5 times slower, and the Boost suites and fuzzers already run its

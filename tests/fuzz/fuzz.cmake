@@ -1,5 +1,5 @@
 # The libFuzzer program behind every fuzz_* test (tests/fuzz/fuzz_main.cpp; the runs are
-# registered in extra_tests.cmake). clang only: it needs libFuzzer (Debian libclang-rt-14-dev),
+# registered in tests/fuzz/tests.cmake). clang only: it needs libFuzzer (Debian libclang-rt-14-dev),
 # and is always built with ASan+UBSan. Included by tests/CMakeLists.txt between the long suites
 # and the short ones, so that its compile starts early instead of ending the build alone.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

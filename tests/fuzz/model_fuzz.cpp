@@ -1,5 +1,5 @@
 // libFuzzer target for the MPS and CPLEX LP readers and, on small models, the solver (built
-// with clang only: -fsanitize=fuzzer,address,undefined; see tests/extra_tests.cmake). Seeds:
+// with clang only: -fsanitize=fuzzer,address,undefined; see tests/fuzz/tests.cmake). Seeds:
 // tests/data/milp.
 //
 // Every input is read as MPS (free, then fixed) and as LP. Beyond "no crash, no hang, no leak,

@@ -1,5 +1,5 @@
 // libFuzzer target for the reply extractor and the specification parser (built with clang only:
-// -fsanitize=fuzzer,address,undefined; see tests/extra_tests.cmake).
+// -fsanitize=fuzzer,address,undefined; see tests/fuzz/tests.cmake).
 //
 // The first input byte picks the options (reply or bare spec, steps or seconds, horizon,
 // require_temporal); the rest is the text. Beyond "no crash, no hang, no leak, no undefined

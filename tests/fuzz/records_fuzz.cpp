@@ -1,6 +1,6 @@
 // libFuzzer target for the eval record reader (eval/trial_file.hpp) and the tables made from
 // what it reads (built with clang only: -fsanitize=fuzzer,address,undefined; see
-// tests/extra_tests.cmake). Seeds: tests/data/records.
+// tests/fuzz/tests.cmake). Seeds: tests/data/records.
 //
 // The input is a trials.jsonl file. Beyond "no crash, no hang, no leak, no undefined
 // behaviour", it traps when a property fails:

@@ -1,5 +1,5 @@
 // libFuzzer target for the scenario reader (built with clang only:
-// -fsanitize=fuzzer,address,undefined; see tests/extra_tests.cmake). Seeds: share/scenarios.
+// -fsanitize=fuzzer,address,undefined; see tests/fuzz/tests.cmake). Seeds: share/scenarios.
 //
 // The input is the JSON text. Beyond "no crash, no hang, no leak, no undefined behaviour",
 // it traps when a property fails:

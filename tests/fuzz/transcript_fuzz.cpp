@@ -1,5 +1,5 @@
 // libFuzzer target for the transcript reader and the replay backend (built with clang only:
-// -fsanitize=fuzzer,address,undefined; see tests/extra_tests.cmake). Seeds:
+// -fsanitize=fuzzer,address,undefined; see tests/fuzz/tests.cmake). Seeds:
 // tests/data/transcripts.
 //
 // The input is a JSON-lines file, read with small bounds (agent::transcript_limits). Beyond

@@ -1,5 +1,5 @@
 // libFuzzer target for the offline translator, include/vernacopter/translate/ (built with clang
-// only: -fsanitize=fuzzer,address,undefined; see tests/extra_tests.cmake).
+// only: -fsanitize=fuzzer,address,undefined; see tests/fuzz/tests.cmake).
 //
 // The first input byte picks the scene (the paper's two and the warehouse, embedded here so
 // the target needs no files); the rest is the command. Beyond "no crash, no hang, no leak, no

@@ -1,5 +1,5 @@
 """Shared fixtures of the Python module's tests (pytest; registered in ctest by
-tests/extra_tests.cmake). The module is imported from PYTHONPATH (the build tree's python/);
+tests/python/tests.cmake). The module is imported from PYTHONPATH (the build tree's python/);
 VERNACOPTER_TOOL is the `vernacopter` program whose answers the module's are checked against."""
 import json
 import os
