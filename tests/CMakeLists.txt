@@ -170,8 +170,9 @@ if(VERNACOPTER_HEADER_CHECK)
 endif()
 
 # ---- the tool's end-to-end scripts that plan for long: run on the non-ASan tool ---------------
-# Under ASan+UBSan the tool runs 3 to 5 times slower, and these scripts plan, simulate and
-# evaluate for tens of seconds each there. Label "e2e": the gcc preset runs them against its
+# They plan, simulate and evaluate for tens of seconds each under ASan+UBSan: the nine took 102
+# CPU s (556 s wall) against the sanitize build's tool and 15 CPU s (127 s) against a g++ -O3
+# one, measured one after the other at a load average of 8 to 12. Label "e2e": the gcc preset runs them against its
 # -O2 tool; the sanitize preset leaves them out (CMakePresets.json). What stays under the
 # sanitizers is a smoke set that runs every subcommand at least once: the `cmake -P` runs of
 # check, milp, solve, translate and simulate (stl/, milp/, plan/, translate/, sim/tests.cmake),

@@ -5,12 +5,12 @@
 #             them about a sixth faster than g++), the Boost suites, the libFuzzer runs, and a
 #             smoke set of the tool's runs that calls every subcommand
 #   gcc       g++ 12, -O2: the examples and the tool built with g++'s warnings (the example
-#             agent loop run), the tool's long end-to-end scripts (label e2e: under ASan the
-#             tool runs 3 to 5 times slower, and the Boost suites and fuzzers already run its
-#             library code there; tests/CMakeLists.txt lists them), the 67 recorded
-#             transcripts (plan and eval replays), the pages the tool writes and their browser
-#             checks, the install and add_subdirectory consumers (the test presets' label
-#             filters; CMakePresets.json)
+#             agent loop run), the tool's long end-to-end scripts (label e2e: against the
+#             ASan tool they took 102 CPU s, against a g++ build 15; the Boost suites and
+#             fuzzers run the library's code under ASan; tests/CMakeLists.txt lists them),
+#             the 67 recorded transcripts (plan and eval replays), the pages the tool writes
+#             and their browser checks, the install and add_subdirectory consumers (the test
+#             presets' label filters; CMakePresets.json)
 # The two build and run side by side: on 2 cores each one's long compiles and waiting tests
 # fill the other's idle time. Their lines come out prefixed with the preset's name.
 # VERNACOPTER_TEST_PRESETS picks others (release: everything in one g++ -O3 build; clang: a
