@@ -123,7 +123,7 @@ if(VERNACOPTER_BUILD_TOOLS)
   file(WRITE ${hardening_dir}/big_scenario.json "${padding}{}")
   file(CREATE_LINK loop.json ${hardening_dir}/loop.json SYMBOLIC)
 endif()
-foreach(area install milp stl plan agent eval exports translate sim fuzz docs python)
+foreach(area install milp stl plan agent eval exports translate sim viz fuzz docs python)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/tests.cmake)
 endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/extra_tests.cmake)  # blocks not yet filed under an area

@@ -87,3 +87,14 @@ if(VERNACOPTER_BUILD_TOOLS)
                        PROPERTIES LABELS "tool;hardening" TIMEOUT 60)
 endif()
 
+
+# Issue 28: the ranked relaxations of a command without a plan (solve, plan one-shot, the
+# conversation with a scripted person).
+if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
+  foreach(group relax_solve relax_plan relax_conversation)
+    add_test(NAME tool_${group}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan/relax_cli.py
+                     --tool $<TARGET_FILE:vernacopter_cli> --group ${group})
+    set_tests_properties(tool_${group} PROPERTIES LABELS "tool;plan" TIMEOUT 300)
+  endforeach()
+endif()
