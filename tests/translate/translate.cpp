@@ -48,8 +48,8 @@ std::vector<fs::path> set_files() {
 /// heldback3.tsv (117/23/2, 104/44/4 and 104/52/7 at retirement), retired into development
 /// when their failures were seen.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 1.0}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},   {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.63}, {"families.tsv", 1.0}};
+    {"commands.tsv", 1.0}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},    {"dev3.tsv", 0.97},
+    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.63}, {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
 /// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong

@@ -365,7 +365,10 @@ inline object_match match_objects(const english::reader& r, const plan::scenario
         p.back() != "numbered" && p.back() != "number" && names_part(all, p.back())) {
       english::reader q(r.t);
       q.pos = r.pos + len;
-      if (q.is_word("numbered") || q.is_word("number") || q.is_word("nos")) ++q.pos;
+      // "obstacle number five", "shelf no 2": a marker makes one number a name's too
+      const bool marked = q.is_word("numbered") || q.is_word("number") || q.is_word("nos") ||
+                          q.is_word("no") || q.is_word("nr") || q.is_word("num");
+      if (marked) ++q.pos;
       std::vector<std::string> numbers;
       std::size_t list_end = q.pos;
       bool joined = false, side_by_side = false;
@@ -432,7 +435,7 @@ inline object_match match_objects(const english::reader& r, const plan::scenario
         if (q.pos == s1 && !(q.at() && q.at()->kind == token_kind::number)) break;
       }
       if (side_by_side && !joined) numbers.clear();  // "pads A-F" is no list of two
-      if (!numbers.empty() && (numbers.size() > 1 || singular_of(p.back()))) {
+      if (!numbers.empty() && (numbers.size() > 1 || singular_of(p.back()) || marked)) {
         std::vector<std::string> stem = p;
         if (auto one = singular_of(stem.back())) stem.back() = *one;
         object_match m;
@@ -492,24 +495,37 @@ struct lifted {
 
 namespace lift_detail {
 
-inline void add_words(std::set<std::string, std::less<>>& out, std::string_view phrase) {
+using word_set = std::set<std::string, std::less<>>;
+
+/// The words of `phrase` into `out`, and (with `pairs`) each two words side by side in it as
+/// "a b": the context that tells a misspelt word which word it is ("keey out" is keep out).
+inline void add_words(word_set& out, std::string_view phrase, word_set* pairs = nullptr) {
   std::size_t b = 0;
+  std::string_view before;
   while (b < phrase.size()) {
     std::size_t e = phrase.find(' ', b);
     if (e == std::string_view::npos) e = phrase.size();
-    out.emplace(phrase.substr(b, e - b));
+    const std::string_view word = phrase.substr(b, e - b);
+    out.emplace(word);
+    if (pairs && !before.empty()) pairs->emplace(std::string(before) + " " + std::string(word));
+    before = word;
     b = e + 1;
   }
 }
 
-/// Every word of the lexicon's tables.
-inline const std::set<std::string, std::less<>>& lexicon_words() {
-  static const auto words = [] {
-    std::set<std::string, std::less<>> w;
+/// The words of the lexicon's tables (and of the numbers, units and ordinals words.hpp
+/// reads), and the pairs of words side by side in its phrases.
+struct vocabulary {
+  word_set words, pairs;
+};
+inline const vocabulary& lexicon_vocabulary() {
+  static const vocabulary v = [] {
+    vocabulary out;
+    word_set& w = out.words;
     for (const auto& f : lexicon::families())
-      for (std::size_t i = 0; i < f.count; ++i) add_words(w, f.words[i]);
+      for (std::size_t i = 0; i < f.count; ++i) add_words(w, f.words[i], &out.pairs);
     auto all = [&](const auto& table) {
-      for (std::string_view p : table) add_words(w, p);
+      for (std::string_view p : table) add_words(w, p, &out.pairs);
     };
     all(lexicon::filler);
     all(lexicon::closing_filler);
@@ -546,6 +562,10 @@ inline const std::set<std::string, std::less<>>& lexicon_words() {
     all(lexicon::sometime_words);
     all(lexicon::passive_goal);
     all(lexicon::opening_filler);
+    all(lexicon::vocatives);
+    all(lexicon::particles);
+    all(lexicon::without_verbs);
+    all(lexicon::on_the_way_end);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :
@@ -572,14 +592,26 @@ inline const std::set<std::string, std::less<>>& lexicon_words() {
           "flying",     "landing",    "takeoff",   "launch",   "upstairs",   "downstairs",
           "anything",   "everything", "current",   "altitude", "alone"})
       w.emplace(x);
-    return w;
+    // The words words.hpp reads: a unit or a number is never a misspelling of another word.
+    for (std::string_view x :
+         {"s",           "sec",    "secs",       "second",      "seconds",     "min",
+          "mins",        "minute", "minutes",    "m",           "meter",       "meters",
+          "metre",       "metres", "cm",         "centimeter",  "centimeters", "centimetre",
+          "centimetres", "mm",     "millimeter", "millimeters", "millimetre",  "millimetres",
+          "hundred",     "half",   "quarter",    "point",       "and",         "a",
+          "an"})
+      w.emplace(x);
+    return out;
   }();
-  return words;
+  return v;
+}
+inline const word_set& lexicon_words() {
+  return lexicon_vocabulary().words;
 }
 
 /// The parts of the names and aliases of `s`, and the role words.
-inline std::set<std::string, std::less<>> scene_words(const plan::scenario& s) {
-  std::set<std::string, std::less<>> w;
+inline word_set scene_words(const plan::scenario& s) {
+  word_set w;
   for (const auto& o : s.objects) {
     for (auto& p : name_parts(o.name)) w.insert(p);
     for (const auto& a : o.aliases)
@@ -591,40 +623,89 @@ inline std::set<std::string, std::less<>> scene_words(const plan::scenario& s) {
   return w;
 }
 
-/// The word `w` misspells, if exactly one known word is strictly nearest within the bound.
-inline std::optional<std::string> spelled(std::string_view w,
-                                          const std::set<std::string, std::less<>>& scene,
-                                          const std::set<std::string, std::less<>>& lex) {
-  if (w.size() < 4) return std::nullopt;
+/// The parts side by side in the names and aliases of `s` ("yellow room"), as "a b".
+inline word_set scene_pairs(const plan::scenario& s) {
+  word_set out;
+  auto add = [&](const std::string& name) {
+    const auto parts = name_parts(name);
+    for (std::size_t k = 1; k < parts.size(); ++k) out.insert(parts[k - 1] + " " + parts[k]);
+  };
+  for (const auto& o : s.objects) {
+    add(o.name);
+    for (const auto& a : o.aliases) add(a);
+  }
+  return out;
+}
+
+/// A misspelt word with the words either side of it (empty at a sentence's edge).
+struct misspelling {
+  std::string_view word, before, after;
+};
+
+/// The word `m.word` misspells, or nullopt. The candidates are the words of the scene's names
+/// and the lexicon's phrases (with words.hpp's units and numbers) nearest to it in edit
+/// distance (a swap of two letters is one edit), within one edit (two for words of eight
+/// letters or more). It is corrected only to a single candidate:
+///
+/// - one nearest candidate (a plural and its singular are one): that one ("obstacel", "frist");
+/// - else the one candidate that makes a pair of words a phrase of the lexicon or a name of
+///   the scene says with a word beside it ("keey out" is keep out, not key; "the yelow room");
+/// - else the one scene word among them ("yelow" alone is yellow, not below);
+/// - else none: the word stays unread and the command is refused, naming it.
+///
+/// A short word is more easily another word: one of three letters is read only as a scene word
+/// with its first letter ("kee" is key, "bed" is not red), and one of four letters as a word
+/// of the lexicon only when a neighbour confirms it ("the hole flight" is the whole flight).
+/// The caller never passes a word it knows: a known word is never turned into another.
+inline std::optional<std::string> spelled(const misspelling& m, const word_set& scene,
+                                          const word_set& scene_pair, const vocabulary& lex) {
+  const std::string_view w = m.word;
+  if (w.size() < 3) return std::nullopt;
   for (char c : w)
     if (!(c >= 'a' && c <= 'z')) return std::nullopt;
   const std::size_t bound = w.size() >= 8 ? 2 : 1;
-  std::size_t best = bound + 1, count = 0;
-  std::string pick, pick_base;
+  auto paired = [&](const std::string& c) {
+    // "the", "a", "an" go before any noun: no evidence.
+    auto generic = [](std::string_view x) { return x == "the" || x == "a" || x == "an"; };
+    auto has = [&](std::string_view a, std::string_view b) {
+      const std::string key = std::string(a) + " " + std::string(b);
+      return lex.pairs.count(key) || scene_pair.count(key);
+    };
+    return (!m.before.empty() && !generic(m.before) && has(m.before, c)) ||
+           (!m.after.empty() && !generic(m.after) && has(c, m.after));
+  };
+  struct candidate {
+    std::string word, base;
+    bool scene = false, paired = false;
+  };
+  std::vector<candidate> best;
+  std::size_t best_d = bound + 1;
   // `base`: the word a candidate is a form of (a plural and its singular are one candidate).
-  auto consider = [&](const std::string& cand, const std::string& base) {
-    if (cand.size() < 4) return;
+  auto consider = [&](const std::string& cand, const std::string& base, bool from_scene) {
+    if (cand.size() < 3) return;
+    if (w.size() == 3 && (!from_scene || cand[0] != w[0])) return;
     const std::size_t lo = cand.size() > w.size() ? cand.size() - w.size() : w.size() - cand.size();
     if (lo > bound) return;
     const std::size_t d = stl::name_distance(w, cand);
-    if (d < best) {
-      best = d;
-      count = 1;
-      pick = cand;
-      pick_base = base;
-    } else if (d == best && cand != pick && base != pick_base) {
-      ++count;
+    if ((d == 0 && cand == base) || d > bound || d > best_d) return;
+    if (d < best_d) {
+      best.clear();
+      best_d = d;
     }
+    for (auto& b : best)
+      if (b.base == base) {
+        b.scene = b.scene || from_scene;
+        return;
+      }
+    best.push_back({cand, base, from_scene, paired(cand)});
   };
   for (const auto& c : scene) {
-    consider(c, c);
-    consider(c + "s", c);
+    consider(c, c, true);
+    consider(c + "s", c, true);
   }
-  // A scene word strictly nearest wins ("yelow" is yellow, not below); else the lexicon's.
-  if (best <= bound && count == 1) return pick;
   // Another form of one scene word ("charger" of charging_pad): the same stem of five
   // letters or more once a suffix is taken off, and no other scene word with it.
-  {
+  if (best.empty()) {
     auto stem = [](std::string_view x) {
       for (std::string_view suf : {"ing", "er", "ed", "es", "s"})
         if (x.size() >= suf.size() + 5 && x.ends_with(suf))
@@ -642,13 +723,23 @@ inline std::optional<std::string> spelled(std::string_view w,
         }
     if (hits == 1) return hit;
   }
-  if (w.size() < 5) return std::nullopt;  // four letters: only a scene word
-  best = bound + 1;
-  count = 0;
-  for (const auto& c : lex) consider(c, c);
-  // A plural of a known word is no misspelling ("shelves" of shelf is read by the grammar).
-  if (best == 0 || best > bound || count != 1) return std::nullopt;
-  return pick;
+  for (const auto& c : lex.words) consider(c, c, false);
+  // Four letters: a word of the lexicon only with a neighbour that confirms it.
+  if (w.size() == 4)
+    best.erase(std::remove_if(best.begin(), best.end(),
+                              [](const candidate& c) { return !c.scene && !c.paired; }),
+               best.end());
+  if (best.size() == 1) return best[0].word;
+  std::optional<std::string> pick;
+  int n = 0;
+  for (const auto& c : best)
+    if (c.paired) pick = c.word, ++n;
+  if (n == 1) return pick;
+  if (n > 1) return std::nullopt;
+  for (const auto& c : best)
+    if (c.scene) pick = c.word, ++n;
+  if (n == 1) return pick;
+  return std::nullopt;
 }
 
 /// Tokens from `i` on that spell one of `phrases` (the longest), or 0.
@@ -868,6 +959,35 @@ inline std::pair<std::vector<std::size_t>, std::size_t> named_by_start(
       if (s.objects[k].role == plan::role::obstacle) out.push_back(k);
     return {out, 1};
   }
+  // "the ground floor", "the top level": the lowest or the highest floor, in a scene whose
+  // floors do not say so themselves (office_building's aliases do)
+  {
+    std::size_t k = i;
+    if (w(k) == "the" || w(k) == "your") ++k;
+    const std::string_view adj = w(k);
+    const int level = (adj == "ground" || adj == "bottom" || adj == "lowest" || adj == "lower") ? -1
+                      : (adj == "top" || adj == "highest" || adj == "uppermost" || adj == "upper")
+                          ? 1
+                          : 0;
+    const std::string_view noun = w(k + 1);
+    if (level != 0 && (noun == "floor" || noun == "level" || noun == "storey")) {
+      const std::vector<std::size_t> floors = floors_of(s);
+      bool named = false;
+      for (auto f : floors) {
+        for (const auto& p : name_parts(s.objects[f].name)) named = named || p == adj;
+        for (const auto& a : s.objects[f].aliases)
+          for (const auto& p : name_parts(a)) named = named || p == adj;
+      }
+      if (!named && floors.size() >= 2) {
+        std::size_t pick = floors[0];
+        for (auto f : floors) {
+          const stl::box &b = s.objects[f].box, &c = s.objects[pick].box;
+          if (level < 0 ? b.zmin < c.zmin : b.zmax > c.zmax) pick = f;
+        }
+        return {{pick}, k + 2 - i};
+      }
+    }
+  }
   // "where you started", "your starting point": the one place besides the bounds (and no
   // obstacle) that the start lies in; none or several is a question
   for (std::string_view phrase :
@@ -929,6 +1049,173 @@ inline std::pair<std::vector<std::size_t>, std::size_t> named_by_start(
 
 }  // namespace lift_detail
 
+namespace lift_detail {
+
+/// Common words for what a scene's names call otherwise: "doorway" for a door, "hallway" for
+/// a corridor. A word is read as one of its synonyms only when the scene does not use the word
+/// itself and exactly one of them is a word of its names.
+inline constexpr std::pair<std::string_view, std::string_view> synonyms[] = {
+    {"doorway", "door"},     {"doorway", "gate"},        {"gateway", "gate"},
+    {"entrance", "door"},    {"entrance", "gate"},       {"hallway", "corridor"},
+    {"hallway", "hall"},     {"hall", "corridor"},       {"corridor", "hallway"},
+    {"corridor", "hall"},    {"passage", "corridor"},    {"passageway", "corridor"},
+    {"stairs", "stairwell"}, {"staircase", "stairwell"}, {"stairway", "stairwell"},
+    {"stairwell", "stairs"}, {"stairwell", "staircase"}, {"lift", "elevator"},
+    {"elevator", "lift"}};
+
+/// The synonym of `w` (or of its singular, then made plural) that the scene's names use
+/// (`named`: their words, not the role words), if exactly one.
+inline std::optional<std::string> synonym_in(const std::string& w, const word_set& scene) {
+  auto one_of = [&](std::string_view x) -> std::optional<std::string> {
+    std::optional<std::string> pick;
+    int n = 0;
+    for (const auto& [from, to] : synonyms)
+      if (from == x && scene.count(to)) pick = std::string(to), ++n;
+    return n == 1 ? pick : std::nullopt;
+  };
+  if (scene.count(w)) return std::nullopt;
+  if (auto hit = one_of(w)) return hit;
+  if (auto one = singular_of(w); one && !scene.count(*one))
+    if (auto hit = one_of(*one)) return *hit + "s";
+  return std::nullopt;
+}
+
+/// The scene's words as people write them: a misspelling corrected (`spelled`), two words of a
+/// name written as one split ("watercooler" → water cooler, "redroom"), a possessive without
+/// its apostrophe ("obstacle7s box" → obstacle7 box) and a synonym of a name's word
+/// ("doorway" → door). Only words that neither the lexicon nor the scene knows change.
+inline std::vector<english::token> scene_spelling(std::vector<english::token> t,
+                                                  const plan::scenario& s, const word_set& scene) {
+  using english::token_kind;
+  const vocabulary& lex = lexicon_vocabulary();
+  const word_set pairs = scene_pairs(s);
+  auto known_word = [&](const std::string& w) {
+    if (scene.count(w) || lex.words.count(w) || english::small_number_word(w)) return true;
+    const auto one = singular_of(w);
+    return one && (scene.count(*one) || lex.words.count(*one));
+  };
+  auto known = [&](const std::string& w) {  // "obstacle7", "shelf_2": known parts
+    if (known_word(w)) return true;
+    const auto parts = name_parts(w);
+    if (parts.size() < 2) return false;
+    for (const auto& p : parts)
+      if (!english::detail::is_digit(p[0]) && (p.size() < 2 || !known_word(p))) return false;
+    return true;
+  };
+  // Names of two or more parts, joined: "watercooler" is water_cooler's.
+  std::vector<std::vector<std::string>> names;
+  word_set named;  // the words of the names and aliases (not the role words)
+  for (const auto& o : s.objects) {
+    names.push_back(name_parts(o.name));
+    for (const auto& a : o.aliases) names.push_back(name_parts(a));
+  }
+  for (const auto& parts : names) named.insert(parts.begin(), parts.end());
+  auto joined = [&](const std::string& w) -> std::vector<std::string> {
+    // words of three letters or more only: "padd" is no "pad d"
+    auto wordy = [](const std::string& p) {
+      return p.size() >= 3 && !english::detail::is_digit(p[0]);
+    };
+    for (const auto& parts : names)
+      for (std::size_t b = 0; b + 1 < parts.size(); ++b) {
+        if (!wordy(parts[b])) continue;
+        std::string cat = parts[b];
+        for (std::size_t e = b + 1; e < parts.size() && wordy(parts[e]); ++e) {
+          cat += parts[e];
+          if (cat.size() > w.size()) break;
+          if (cat == w)
+            return {parts.begin() + static_cast<std::ptrdiff_t>(b),
+                    parts.begin() + static_cast<std::ptrdiff_t>(e) + 1};
+        }
+      }
+    return {};
+  };
+  std::vector<english::token> out;
+  out.reserve(t.size() + 4);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    english::token x = std::move(t[i]);
+    // "obstacle7s": a name that ends in a number, with an "s" glued on, is its possessive.
+    if (x.kind == token_kind::word && x.text.size() >= 3 && x.text.back() == 's' &&
+        english::detail::is_digit(x.text[x.text.size() - 2])) {
+      x.text.pop_back();
+      out.push_back(std::move(x));
+      continue;
+    }
+    if (x.kind != token_kind::word || known(x.text)) {
+      out.push_back(std::move(x));
+      continue;
+    }
+    if (auto parts = joined(x.text); !parts.empty()) {
+      for (auto& p : parts) {
+        english::token y = x;
+        y.text = std::move(p);
+        out.push_back(std::move(y));
+      }
+      continue;
+    }
+    if (auto syn = synonym_in(x.text, named)) {
+      x.text = *syn;
+      out.push_back(std::move(x));
+      continue;
+    }
+    misspelling m{x.text, {}, {}};
+    if (!out.empty() && out.back().kind == token_kind::word && out.back().end <= x.begin)
+      m.before = out.back().text;
+    if (i + 1 < t.size() && t[i + 1].kind == token_kind::word) m.after = t[i + 1].text;
+    if (auto fix = spelled(m, scene, pairs, lex)) x.text = *fix;
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+}  // namespace lift_detail
+
+namespace lift_detail {
+
+/// Words of collision a noun before them makes generic ("no wall collisions").
+inline constexpr std::string_view collision_words[] = {
+    "collision", "collisions", "crash", "crashes", "contact", "hits", "bumps", "strikes"};
+
+/// Whether the words before `i` end in an avoidance: an avoidance verb ("avoid", "stay away
+/// from") or, after a negation in the same clause, a verb of motion or contact ("never hit",
+/// "do not fly into", "without touching").
+inline bool avoided_at(const std::vector<english::token>& t, std::size_t i) {
+  auto ends_at = [&](std::string_view phrase) {
+    std::vector<std::string_view> words;
+    std::size_t b = 0;
+    while (b < phrase.size()) {
+      std::size_t e = phrase.find(' ', b);
+      if (e == std::string_view::npos) e = phrase.size();
+      words.push_back(phrase.substr(b, e - b));
+      b = e + 1;
+    }
+    if (words.size() > i) return false;
+    for (std::size_t k = 0; k < words.size(); ++k) {
+      const english::token& x = t[i - words.size() + k];
+      if (x.kind != english::token_kind::word || x.text != words[k]) return false;
+    }
+    return true;
+  };
+  for (std::string_view v : lexicon::avoid_verbs)
+    if (ends_at(v)) return true;
+  bool verb = false;
+  for (std::string_view v : lexicon::negated_verbs) verb = verb || ends_at(v);
+  for (std::string_view v : lexicon::without_verbs) verb = verb || ends_at(v);
+  if (!verb) return false;
+  for (std::size_t k = i; k-- > 0;) {
+    const english::token& x = t[k];
+    if (x.kind == english::token_kind::punct || x.kind == english::token_kind::placeholder)
+      return false;
+    if (x.kind != english::token_kind::word) continue;
+    if (x.text == "never" || x.text == "not" || x.text == "no" || x.text == "without") return true;
+    for (std::string_view stop : {"and", "then", "but", "until", "till", "before", "after", "while",
+                                  "once", "when", "unless", "or"})
+      if (x.text == stop) return false;
+  }
+  return false;
+}
+
+}  // namespace lift_detail
+
 /// Appends `ref` to `out` and its placeholder token to the lifted words.
 inline void push_placeholder(lifted& out, reference ref) {
   english::token p;
@@ -949,15 +1236,7 @@ inline lifted lift(std::vector<english::token> t, const plan::scenario& s) {
   using namespace lift_detail;
   // Misspellings first, so that names and phrases read the corrected words.
   const auto scene = scene_words(s);
-  {
-    const auto& lex = lexicon_words();
-    for (auto& x : t)
-      if (x.kind == token_kind::word && !scene.count(x.text) && !lex.count(x.text) &&
-          !english::small_number_word(x.text) &&
-          !(singular_of(x.text) &&
-            (scene.count(*singular_of(x.text)) || lex.count(*singular_of(x.text)))))
-        if (auto fix = spelled(x.text, scene, lex)) x.text = *fix;
-  }
+  t = scene_spelling(std::move(t), s, scene);
   // "level one", "the second storey": a floor, in a scene whose floors say "floor"
   if (!scene.count("level") && scene.count("floor"))
     for (auto& x : t)
@@ -1074,6 +1353,39 @@ inline lifted lift(std::vector<english::token> t, const plan::scenario& s) {
         }
       }
     }
+    // "never hit a shelf", "without touching a wall": an indefinite in an avoidance is every
+    // one of them; "no wall collisions": so is a bare noun before a word of collision. In a
+    // goal ("go to a shelf") it stays a question.
+    if (len > 0 && !m.error.empty() && m.objects.size() > 1 && !all && !any) {
+      const bool indefinite = j > i && (t[i].text == "a" || t[i].text == "an") && avoided_at(t, i);
+      const bool adjunct = j == i && j + len < t.size() && t[j + len].kind == token_kind::word &&
+                           std::find(std::begin(collision_words), std::end(collision_words),
+                                     t[j + len].text) != std::end(collision_words);
+      if (indefinite || adjunct) {
+        r.pos = j;
+        object_match every = match_objects(r, s, parts, true);
+        if (every.tokens == len && every.error.empty() && every.objects.size() > 1) {
+          m = every;
+          m.plural = all = true;
+          if (adjunct) {
+            // "no wall collisions" read as "collisions with" the walls, the order the
+            // grammar reads (the "no" goes: "collisions with X" is already an avoidance)
+            english::token c = t[j + len];
+            c.text = "collisions";
+            if (!out.tokens.empty() && out.tokens.back().kind == token_kind::word &&
+                out.tokens.back().text == "no") {
+              c.begin = out.tokens.back().begin;
+              out.tokens.pop_back();
+            }
+            out.tokens.push_back(c);
+            c.text = "with";
+            out.tokens.push_back(std::move(c));
+            t[j + len].kind = token_kind::other;  // taken
+            t[j + len].text.clear();
+          }
+        }
+      }
+    }
     if (len == 0) {
       out.tokens.push_back(x);
       ++i;
@@ -1090,6 +1402,7 @@ inline lifted lift(std::vector<english::token> t, const plan::scenario& s) {
     ref.end = t[j + len - 1].end;
     push_placeholder(out, std::move(ref));
     i = j + len;
+    if (i < t.size() && t[i].kind == token_kind::other && t[i].text.empty()) ++i;
   }
   return out;
 }

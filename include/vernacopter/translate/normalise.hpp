@@ -3,9 +3,11 @@
 /// Normalising the words of a command before the grammar reads them: contractions spelled out
 /// ("don't", "do n't", "dont" → "do not"; "can't", "cannot" → "can not"), filler dropped
 /// ("please", "robot,", "the drone should", "i want you to", "make sure to"), sentence marks
-/// unified ("!" and "?" end a sentence like "."), ordinals written as digits read as words
-/// ("2nd" → "second"), "&" read as "and". Every token keeps the byte span of the words it came
-/// from, so a refusal still points into the command as typed.
+/// unified ("!" and "?" end a sentence like ".", "…" too, a dash "—" joins clauses like ","),
+/// ordinals written as digits read as words ("2nd" → "second"), "&" read as "and", "then"
+/// after a comparative and before an amount read as "than" ("no later then 40 s"), emoji and
+/// stray marks ("#5", "*", curly quotes) dropped. Every token keeps the byte span of the words it
+/// came from, so a refusal still points into the command as typed.
 ///
 ///     normalise(english::tokenize("Please don't enter the kitchen!"))
 ///     // "do" "not" "enter" "the" "kitchen" "."
@@ -72,6 +74,43 @@ inline std::size_t phrase_at(const std::vector<english::token>& t, std::size_t i
   return k;
 }
 
+/// Characters that carry no meaning in a command: emoji and pictographs, curly and stray
+/// quotes, and the marks "#", "*", "~", "^", "|"... dropped. Not "&", "+", "<", ">", "=", "/",
+/// "%", "@": a grammar may read those.
+inline bool is_symbol(std::string_view c) {
+  if (c == "#" || c == "*" || c == "~" || c == "^" || c == "'" || c == "[" || c == "]" ||
+      c == "{" || c == "}" || c == "\\")
+    return true;
+  if (c.size() < 3) return false;
+  const auto b0 = static_cast<unsigned char>(c[0]), b1 = static_cast<unsigned char>(c[1]),
+             b2 = static_cast<unsigned char>(c[2]);
+  if (b0 == 0xF0) return true;  // U+10000 and above: emoji
+  if (b0 == 0xE2 && b1 == 0x80 && (b2 == 0x98 || b2 == 0x99 || b2 == 0x9C || b2 == 0x9D))
+    return true;                                            // ‘ ’ “ ”
+  if (b0 == 0xE2 && b1 >= 0x98 && b1 <= 0x9E) return true;  // U+2600-27BF: ☺ ✓ ✔ ❤
+  if (b0 == 0xEF && b1 == 0xB8 && b2 == 0x8F) return true;  // variation selector
+  return false;
+}
+
+/// Whether the word "then" at `i` is a misspelt "than": after a comparative and before an
+/// amount ("no later then 40 s", "more then 2 m", "less then half a minute"). "then" as a
+/// connective is never followed by a number after a comparative.
+inline bool than_meant(const std::vector<english::token>& in, std::size_t i) {
+  if (i == 0 || i + 1 >= in.size() || in[i - 1].kind != english::token_kind::word) return false;
+  static constexpr std::string_view comparatives[] = {
+      "later",   "earlier", "sooner", "more",    "less",    "fewer",  "longer",
+      "shorter", "higher",  "lower",  "greater", "closer",  "nearer", "further",
+      "farther", "faster",  "slower", "bigger",  "smaller", "taller"};
+  bool comparative = false;
+  for (auto c : comparatives) comparative = comparative || in[i - 1].text == c;
+  if (!comparative) return false;
+  const english::token& n = in[i + 1];
+  return n.kind == english::token_kind::number ||
+         (n.kind == english::token_kind::word &&
+          (english::small_number_word(n.text) || n.text == "a" || n.text == "an" ||
+           n.text == "half"));
+}
+
 }  // namespace normalise_detail
 
 /// The normalised tokens of a tokenized command (see the file comment).
@@ -83,6 +122,10 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
   for (std::size_t i = 0; i < in.size(); ++i) {
     const english::token& x = in[i];
     if (x.kind == token_kind::word) {
+      if (x.text == "then" && than_meant(in, i)) {
+        t.push_back(word_like(x, "than"));
+        continue;
+      }
       if (auto parts = spell_out(x.text); !parts.empty()) {
         for (auto& p : parts)
           if (!p.empty()) t.push_back(word_like(x, std::move(p)));
@@ -106,6 +149,19 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       t.push_back(std::move(p));
     } else if (x.kind == token_kind::punct && (x.text == "(" || x.text == ")" || x.text == ":")) {
       english::token p = x;
+      p.text = ",";
+      t.push_back(std::move(p));
+    } else if (x.kind == token_kind::other && is_symbol(x.text)) {
+      // emoji, stray quotes and marks ("#5", "*", "~"): no meaning, dropped
+    } else if (x.kind == token_kind::other && (x.text == "\xe2\x80\xa6")) {  // "…"
+      english::token p = x;
+      p.kind = token_kind::punct;
+      p.text = ".";
+      t.push_back(std::move(p));
+    } else if (x.kind == token_kind::other &&
+               (x.text == "\xe2\x80\x93" || x.text == "\xe2\x80\x94")) {  // "–", "—"
+      english::token p = x;
+      p.kind = token_kind::punct;
       p.text = ",";
       t.push_back(std::move(p));
     } else if (x.kind == token_kind::other && (x.text == "&" || x.text == "+")) {

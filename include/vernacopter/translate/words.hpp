@@ -202,7 +202,8 @@ struct reader {
   }
 
   /// A number: digits, or words ("seven", "twenty-five", "thirty five", "a hundred and
-  /// twenty", "one and a half", "half"), "a"/"an" before a unit of time ("a minute").
+  /// twenty", "one and a half", "one point five", "half a", "a quarter of a"), "a"/"an"
+  /// before a unit of time ("a minute").
   std::optional<double> number() {
     const std::size_t save = pos;
     if (const token* x = at(); x && x->kind == token_kind::number) {
@@ -217,15 +218,26 @@ struct reader {
         ++pos;
         return 0.5;
       }
-      if (const token* u = at(); u && u->kind == token_kind::word && is_time_unit(u->text))
-        return 0.5;  // "half minute"
+      if (const token* u = at();
+          u && u->kind == token_kind::word && (is_time_unit(u->text) || length_unit(u->text)))
+        return 0.5;  // "half minute", "half metre"
       pos = save;
       return std::nullopt;
     }
+    // "a minute". Not yet "a metre": it would make dev5.tsv:111 ("keep a metre from X while
+    // you go get Y", meant until Y) read as the whole flight, the reading dev4.tsv:158 means
+    // for the same "while" (a conflict of the sets' intents for the grammar to settle).
     if ((is_word("a") || is_word("an")) && at(1) && at(1)->kind == token_kind::word &&
         is_time_unit(at(1)->text)) {
       ++pos;
       return 1.0;
+    }
+    if (phrase("a quarter of a") || phrase("quarter of a")) {  // "a quarter of a minute"
+      if (const token* u = at();
+          u && u->kind == token_kind::word && (is_time_unit(u->text) || length_unit(u->text)))
+        return 0.25;
+      pos = save;
+      return std::nullopt;
     }
     if (phrase("a hundred")) {
       double v = 100;
@@ -251,6 +263,13 @@ struct reader {
         }
       } else {
         pos = s2;
+      }
+    }
+    if (*first <= 9 && is_word("point") && at(1) && at(1)->kind == token_kind::word) {
+      // "one point five": a digit word after "point"
+      if (auto d = small_number_word(at(1)->text); d && *d <= 9) {
+        pos += 2;
+        return v + *d / 10.0;
       }
     }
     if (*first >= 1 && *first <= 9 && is_word("hundred")) {
@@ -336,7 +355,9 @@ struct reader {
     if (const token* x = at(); x && x->kind == token_kind::word) {
       if (auto u = length_unit(x->text)) {
         ++pos;
-        return *v * *u;
+        double metres = *v * *u;
+        if (phrase("and a half")) metres += 0.5 * *u;  // "a metre and a half"
+        return metres;
       }
       if (time_unit(x->text)) {  // "below 3 seconds" is no length
         pos = save;
