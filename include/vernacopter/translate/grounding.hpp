@@ -637,6 +637,26 @@ inline word_set scene_pairs(const plan::scenario& s) {
   return out;
 }
 
+/// The edit distance of `a` and `b` by the slips of typing only: letters dropped, added, or
+/// swapped with the next one (no letter changed for another, which costs two).
+inline std::size_t typing_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= m; ++j) {
+      cur[j] = std::min(prev[j], cur[j - 1]) + 1;
+      if (a[i - 1] == b[j - 1]) cur[j] = std::min(cur[j], prev[j - 1]);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        cur[j] = std::min(cur[j], prev2[j - 2] + 1);
+    }
+    std::swap(prev2, prev);
+    std::swap(prev, cur);
+  }
+  return prev[m];
+}
+
 /// A misspelt word with the words either side of it (empty at a sentence's edge).
 struct misspelling {
   std::string_view word, before, after;
@@ -653,10 +673,14 @@ struct misspelling {
 /// - else the one scene word among them ("yelow" alone is yellow, not below);
 /// - else none: the word stays unread and the command is refused, naming it.
 ///
-/// A short word is more easily another word: one of three letters is read only as a scene word
-/// with its first letter ("kee" is key, "bed" is not red), and one of four letters as a word
-/// of the lexicon only when a neighbour confirms it ("the hole flight" is the whole flight).
-/// The caller never passes a word it knows: a known word is never turned into another.
+/// Without such a neighbour a candidate counts only when the slips of typing make it (a letter
+/// dropped, added or swapped with the next; `typing_distance`) with the first letter kept:
+/// English words differ from each other by a changed letter ("went", "west"), typing slips
+/// rarely do. A short word is more easily another word: one of three letters is read only as
+/// a scene word ("kee" is key, "bed" is not red), one of four as a word of the lexicon only
+/// with a neighbour ("the hole flight" is the whole flight). A word made of known words
+/// ("halfway", "bounded") is no misspelling (`word_of_known`), and the caller never passes a
+/// word it knows: a known word is never turned into another.
 inline std::optional<std::string> spelled(const misspelling& m, const word_set& scene,
                                           const word_set& scene_pair, const vocabulary& lex) {
   const std::string_view w = m.word;
@@ -688,6 +712,12 @@ inline std::optional<std::string> spelled(const misspelling& m, const word_set& 
     if (lo > bound) return;
     const std::size_t d = stl::name_distance(w, cand);
     if ((d == 0 && cand == base) || d > bound || d > best_d) return;
+    // Without a neighbour's word for it, only the slips of typing: a letter dropped, added or
+    // swapped with the next, the first letter kept. A letter changed for another is how real
+    // words differ ("went" and "west", "late" and "gate", "halt" and "hall").
+    const bool pair = paired(cand);
+    const bool first = cand[0] == w[0] || (w.size() > 1 && cand[0] == w[1] && cand[1] == w[0]);
+    if (!pair && (!first || typing_distance(w, cand) > (w.size() >= 10 ? 2u : 1u))) return;
     if (d < best_d) {
       best.clear();
       best_d = d;
@@ -697,7 +727,7 @@ inline std::optional<std::string> spelled(const misspelling& m, const word_set& 
         b.scene = b.scene || from_scene;
         return;
       }
-    best.push_back({cand, base, from_scene, paired(cand)});
+    best.push_back({cand, base, from_scene, pair});
   };
   for (const auto& c : scene) {
     consider(c, c, true);
@@ -1080,6 +1110,26 @@ inline std::optional<std::string> synonym_in(const std::string& w, const word_se
   return std::nullopt;
 }
 
+/// Whether `w` is a word made of known words, so no misspelling: two of them joined
+/// ("halfway", "bedside": half way, bed side) or one with an ending ("bluer", "liked",
+/// "bounded", "stopping" of stop).
+template <class Known>
+bool word_of_known(std::string_view w, const Known& known) {
+  for (std::size_t k = 3; k + 3 <= w.size(); ++k)
+    if (known(std::string(w.substr(0, k))) && known(std::string(w.substr(k)))) return true;
+  for (std::string_view end : {"ing", "ed", "er", "est", "ly", "s", "d", "r"}) {
+    if (w.size() < end.size() + 3 || !w.ends_with(end)) continue;
+    const std::string stem(w.substr(0, w.size() - end.size()));
+    if (end.size() == 1 && end != "s" && stem.back() != 'e') continue;  // "liked", not "padd"
+    if (known(stem) || known(stem + "e")) return true;
+    // a doubled consonant before the ending: "stopped", "stopping"
+    if (stem.size() >= 4 && stem.back() == stem[stem.size() - 2] &&
+        known(stem.substr(0, stem.size() - 1)))
+      return true;
+  }
+  return false;
+}
+
 /// The scene's words as people write them: a misspelling corrected (`spelled`), two words of a
 /// name written as one split ("watercooler" → water cooler, "redroom"), a possessive without
 /// its apostrophe ("obstacle7s box" → obstacle7 box) and a synonym of a name's word
@@ -1154,6 +1204,10 @@ inline std::vector<english::token> scene_spelling(std::vector<english::token> t,
     }
     if (auto syn = synonym_in(x.text, named)) {
       x.text = *syn;
+      out.push_back(std::move(x));
+      continue;
+    }
+    if (word_of_known(x.text, known_word)) {
       out.push_back(std::move(x));
       continue;
     }
