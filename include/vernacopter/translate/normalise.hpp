@@ -6,8 +6,10 @@
 /// unified ("!" and "?" end a sentence like ".", "…" too, a dash "—" joins clauses like ","),
 /// ordinals written as digits read as words ("2nd" → "second"), "&" read as "and", "then"
 /// after a comparative and before an amount read as "than" ("no later then 40 s"), emoji and
-/// stray marks ("#5", "*", curly quotes) dropped. Every token keeps the byte span of the words it
-/// came from, so a refusal still points into the command as typed.
+/// stray marks ("#5", "*", curly quotes) dropped, "make sure you are" read as "be", and the
+/// words after a deadline that only say it is one dropped ("in 10 seconds flat", "20 s tops").
+/// Every token keeps the byte span of the words it came from, so a refusal still points into the
+/// command as typed.
 ///
 ///     normalise(english::tokenize("Please don't enter the kitchen!"))
 ///     // "do" "not" "enter" "the" "kitchen" "."
@@ -111,6 +113,60 @@ inline bool than_meant(const std::vector<english::token>& in, std::size_t i) {
            n.text == "half"));
 }
 
+/// "make sure you are in X", "ensure that the drone is at X": "be in X" (not before a
+/// negation, which is left for the grammar to refuse or read).
+inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
+  static constexpr std::string_view phrases[] = {
+      "make sure that you are",   "make sure you are",     "make sure that the drone is",
+      "make sure the drone is",   "ensure that you are",   "ensure you are",
+      "ensure that the drone is", "ensure the drone is",   "be sure that you are",
+      "be sure you are",          "see to it that you are"};
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  for (std::size_t i = 0; i < t.size();) {
+    std::size_t k = 0;
+    for (auto p : phrases) k = std::max(k, phrase_at(t, i, p));
+    if (k > 0 && i + k < t.size() && !is_word(t, i + k, "not") && !is_word(t, i + k, "never")) {
+      english::token be = word_like(t[i], "be");
+      be.end = t[i + k - 1].end;
+      out.push_back(std::move(be));
+      i += k;
+      continue;
+    }
+    out.push_back(std::move(t[i]));
+    ++i;
+  }
+  return out;
+}
+
+/// Words after a deadline's time that only say it is one: "in under ten seconds flat", "within
+/// 20 s tops", "by 30 seconds at the latest", "in 15 s or less" (dropped). Only after a
+/// deadline word ("in", "within", "under", "by", "before") a few words back: "for 5 s max"
+/// bounds a stay from above, which no dropped word may turn into a minimum.
+inline std::vector<english::token> after_deadline(std::vector<english::token> t) {
+  static constexpr std::string_view tails[] = {
+      "flat",        "tops",          "max",     "maximum",   "at most",
+      "at the most", "at the latest", "or less", "or sooner", "or earlier"};
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i - 1].kind != english::token_kind::word || !english::reader::time_unit(t[i - 1].text))
+      continue;
+    std::size_t k = 0;
+    for (auto p : tails) k = std::max(k, phrase_at(t, i, p));
+    if (k == 0) continue;
+    bool deadline = false;
+    for (std::size_t b = i - 1, n = 0; b-- > 0 && n < 5; ++n) {
+      if (t[b].kind == english::token_kind::punct) break;
+      for (std::string_view d : {"in", "within", "under", "by", "before"})
+        deadline = deadline || is_word(t, b, d);
+      if (is_word(t, b, "for")) break;
+    }
+    if (deadline)
+      t.erase(t.begin() + static_cast<std::ptrdiff_t>(i),
+              t.begin() + static_cast<std::ptrdiff_t>(i + k));
+  }
+  return t;
+}
+
 }  // namespace normalise_detail
 
 /// The normalised tokens of a tokenized command (see the file comment).
@@ -189,6 +245,8 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       t.push_back(x);
     }
   }
+  t = be_phrases(std::move(t));
+  t = after_deadline(std::move(t));
   // A particle after the thing moved goes back to its verb: "pick the key up" → "pick up the
   // key", "drop the box off at X" → "drop off the box at X".
   for (std::size_t i = 0; i + 2 < t.size(); ++i) {
