@@ -22,9 +22,11 @@
 namespace vernacopter::stl {
 
 /// How far apart two names are: the optimal-string-alignment edit distance (insertions,
-/// deletions, substitutions and swaps of neighbours each cost 1), ignoring ASCII case.
-/// O(|a|·|b|) time, O(|b|) memory.
-inline std::size_t name_distance(std::string_view a, std::string_view b) {
+/// deletions, substitutions and swaps of neighbours each cost 1), ignoring ASCII case. With
+/// `substitution` = 2 a changed letter costs as much as dropping one and adding another: the
+/// distance by slips of typing only (translate/grounding.hpp). O(|a|·|b|) time, O(|b|) memory.
+inline std::size_t name_distance(std::string_view a, std::string_view b,
+                                 std::size_t substitution = 1) {
   auto lower = [](char c) {
     return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   };
@@ -36,7 +38,7 @@ inline std::size_t name_distance(std::string_view a, std::string_view b) {
     cur[0] = i;
     for (std::size_t j = 1; j <= m; ++j) {
       const bool same = lower(a[i - 1]) == lower(b[j - 1]);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : substitution)});
       if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
           lower(a[i - 2]) == lower(b[j - 1]))
         cur[j] = std::min(cur[j], prev2[j - 2] + 1);

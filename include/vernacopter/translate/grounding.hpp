@@ -593,13 +593,9 @@ inline const vocabulary& lexicon_vocabulary() {
           "anything",   "everything", "current",   "altitude", "alone"})
       w.emplace(x);
     // The words words.hpp reads: a unit or a number is never a misspelling of another word.
-    for (std::string_view x :
-         {"s",           "sec",    "secs",       "second",      "seconds",     "min",
-          "mins",        "minute", "minutes",    "m",           "meter",       "meters",
-          "metre",       "metres", "cm",         "centimeter",  "centimeters", "centimetre",
-          "centimetres", "mm",     "millimeter", "millimeters", "millimetre",  "millimetres",
-          "hundred",     "half",   "quarter",    "point",       "and",         "a",
-          "an"})
+    for (const auto& u : english::time_units) w.emplace(u.first);
+    for (const auto& u : english::length_units) w.emplace(u.first);
+    for (std::string_view x : {"hundred", "half", "quarter", "point", "and", "a", "an"})
       w.emplace(x);
     return out;
   }();
@@ -637,26 +633,6 @@ inline word_set scene_pairs(const plan::scenario& s) {
   return out;
 }
 
-/// The edit distance of `a` and `b` by the slips of typing only: letters dropped, added, or
-/// swapped with the next one (no letter changed for another, which costs two).
-inline std::size_t typing_distance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
-  for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= n; ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= m; ++j) {
-      cur[j] = std::min(prev[j], cur[j - 1]) + 1;
-      if (a[i - 1] == b[j - 1]) cur[j] = std::min(cur[j], prev[j - 1]);
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        cur[j] = std::min(cur[j], prev2[j - 2] + 1);
-    }
-    std::swap(prev2, prev);
-    std::swap(prev, cur);
-  }
-  return prev[m];
-}
-
 /// A misspelt word with the words either side of it (empty at a sentence's edge).
 struct misspelling {
   std::string_view word, before, after;
@@ -674,10 +650,10 @@ struct misspelling {
 /// - else none: the word stays unread and the command is refused, naming it.
 ///
 /// Without such a neighbour a candidate counts only when the slips of typing make it (a letter
-/// dropped, added or swapped with the next; `typing_distance`) with the first letter kept:
-/// English words differ from each other by a changed letter ("went", "west"), typing slips
-/// rarely do. A short word is more easily another word: one of three letters is read only as
-/// a scene word ("kee" is key, "bed" is not red), one of four as a word of the lexicon only
+/// dropped, added or swapped with the next: the distance with a changed letter costing 2) with the
+/// first letter kept: English words differ from each other by a changed letter ("went", "west"),
+/// typing slips rarely do. A short word is more easily another word: one of three letters is read
+/// only as a scene word ("kee" is key, "bed" is not red), one of four as a word of the lexicon only
 /// with a neighbour ("the hole flight" is the whole flight). A word made of known words
 /// ("halfway", "bounded") is no misspelling (`word_of_known`), and the caller never passes a
 /// word it knows: a known word is never turned into another.
@@ -717,7 +693,7 @@ inline std::optional<std::string> spelled(const misspelling& m, const word_set& 
     // words differ ("went" and "west", "late" and "gate", "halt" and "hall").
     const bool pair = paired(cand);
     const bool first = cand[0] == w[0] || (w.size() > 1 && cand[0] == w[1] && cand[1] == w[0]);
-    if (!pair && (!first || typing_distance(w, cand) > (w.size() >= 10 ? 2u : 1u))) return;
+    if (!pair && (!first || stl::name_distance(w, cand, 2) > (w.size() >= 10 ? 2u : 1u))) return;
     if (d < best_d) {
       best.clear();
       best_d = d;

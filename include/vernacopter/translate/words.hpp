@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace vernacopter::translate::english {
@@ -137,6 +138,26 @@ inline std::vector<token> tokenize(std::string_view s) {
   }
   return out;
 }
+
+/// The words of the units of time and length, with seconds and metres per unit.
+inline constexpr std::pair<std::string_view, double> time_units[] = {
+    {"s", 1.0},    {"sec", 1.0},   {"secs", 1.0},    {"second", 1.0},  {"seconds", 1.0},
+    {"min", 60.0}, {"mins", 60.0}, {"minute", 60.0}, {"minutes", 60.0}};
+inline constexpr std::pair<std::string_view, double> length_units[] = {{"m", 1.0},
+                                                                       {"meter", 1.0},
+                                                                       {"meters", 1.0},
+                                                                       {"metre", 1.0},
+                                                                       {"metres", 1.0},
+                                                                       {"cm", 0.01},
+                                                                       {"centimeter", 0.01},
+                                                                       {"centimeters", 0.01},
+                                                                       {"centimetre", 0.01},
+                                                                       {"centimetres", 0.01},
+                                                                       {"mm", 0.001},
+                                                                       {"millimeter", 0.001},
+                                                                       {"millimeters", 0.001},
+                                                                       {"millimetre", 0.001},
+                                                                       {"millimetres", 0.001}};
 
 /// The value of a number word below a hundred that stands alone ("seven", "twelve", "forty").
 inline std::optional<int> small_number_word(std::string_view w) {
@@ -281,25 +302,17 @@ struct reader {
     return v;
   }
 
-  static bool is_time_unit(std::string_view w) {
-    return w == "s" || w == "sec" || w == "secs" || w == "second" || w == "seconds" || w == "min" ||
-           w == "mins" || w == "minute" || w == "minutes";
-  }
+  static bool is_time_unit(std::string_view w) { return time_unit(w).has_value(); }
   /// Seconds per unit word, or nullopt.
   static std::optional<double> time_unit(std::string_view w) {
-    if (w == "s" || w == "sec" || w == "secs" || w == "second" || w == "seconds") return 1.0;
-    if (w == "min" || w == "mins" || w == "minute" || w == "minutes") return 60.0;
+    for (const auto& [word, seconds] : time_units)
+      if (w == word) return seconds;
     return std::nullopt;
   }
   /// Metres per unit word, or nullopt.
   static std::optional<double> length_unit(std::string_view w) {
-    if (w == "m" || w == "meter" || w == "meters" || w == "metre" || w == "metres") return 1.0;
-    if (w == "cm" || w == "centimeter" || w == "centimeters" || w == "centimetre" ||
-        w == "centimetres")
-      return 0.01;
-    if (w == "mm" || w == "millimeter" || w == "millimeters" || w == "millimetre" ||
-        w == "millimetres")
-      return 0.001;
+    for (const auto& [word, metres] : length_units)
+      if (w == word) return metres;
     return std::nullopt;
   }
 
