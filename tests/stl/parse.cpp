@@ -585,6 +585,11 @@ BOOST_AUTO_TEST_CASE(find_closest_and_errors) {
   BOOST_TEST(stl::name_distance("kitten", "sitting") == 3u);
   BOOST_TEST(stl::name_distance("ab", "ba") == 1u);
   BOOST_TEST(stl::name_distance("", "abc") == 3u);
+  // A changed letter costing 2 (slips of typing only): k→s and e→i 2 each, g added 1.
+  BOOST_TEST(stl::name_distance("kitten", "sitting", 2) == 5u);
+  BOOST_TEST(stl::name_distance("went", "west", 2) == 2u);
+  BOOST_TEST(stl::name_distance("stairwel", "stairwell", 2) == 1u);
+  BOOST_TEST(stl::name_distance("frist", "first", 2) == 1u);
   BOOST_CHECK_THROW(s.at("nothing"), std::out_of_range);
   stl::scene t;
   t.add("a", goal);

@@ -14,9 +14,13 @@
 ///   name ends in that word), also with a number list: "obstacles 1 and 7".
 ///
 /// `lift` also reads an object's aliases (when its name does not match), ordinals ("the first
-/// floor" for floor_1, "the 2nd shelf"), and misspellings: a word the lexicon and the scene do
-/// not know, within one edit (two for words of eight letters or more) of exactly one word that
-/// is strictly nearest, is read as that word ("shelfs", "pikup", "aviod").
+/// floor" for floor_1, "the 2nd shelf", "the ground / top floor" by height), number markers
+/// ("obstacle number five", "no 3"), misspellings (`spelled`: a word the lexicon and the scene
+/// do not know, read as the one nearest word they know: "pikup", "aviod", "keey out"), names
+/// written as one word ("watercooler"), a possessive without its apostrophe ("obstacle7s"),
+/// common synonyms of a name's word ("doorway" for a door, "hallway" for a corridor), and an
+/// indefinite in an avoidance as every one ("never hit a shelf", "no wall collisions"; in a
+/// goal, "go to a shelf" stays a question).
 ///
 /// Longest match first: the words "the west inside wall" are one name, not "the west" and
 /// more. An ambiguous singular ("the wall" when there are five) is an error that lists the
@@ -600,9 +604,6 @@ inline const vocabulary& lexicon_vocabulary() {
     return out;
   }();
   return v;
-}
-inline const word_set& lexicon_words() {
-  return lexicon_vocabulary().words;
 }
 
 /// The parts of the names and aliases of `s`, and the role words.
