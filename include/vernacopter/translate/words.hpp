@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace vernacopter::translate::english {
@@ -138,6 +139,26 @@ inline std::vector<token> tokenize(std::string_view s) {
   return out;
 }
 
+/// The words of the units of time and length, with seconds and metres per unit.
+inline constexpr std::pair<std::string_view, double> time_units[] = {
+    {"s", 1.0},    {"sec", 1.0},   {"secs", 1.0},    {"second", 1.0},  {"seconds", 1.0},
+    {"min", 60.0}, {"mins", 60.0}, {"minute", 60.0}, {"minutes", 60.0}};
+inline constexpr std::pair<std::string_view, double> length_units[] = {{"m", 1.0},
+                                                                       {"meter", 1.0},
+                                                                       {"meters", 1.0},
+                                                                       {"metre", 1.0},
+                                                                       {"metres", 1.0},
+                                                                       {"cm", 0.01},
+                                                                       {"centimeter", 0.01},
+                                                                       {"centimeters", 0.01},
+                                                                       {"centimetre", 0.01},
+                                                                       {"centimetres", 0.01},
+                                                                       {"mm", 0.001},
+                                                                       {"millimeter", 0.001},
+                                                                       {"millimeters", 0.001},
+                                                                       {"millimetre", 0.001},
+                                                                       {"millimetres", 0.001}};
+
 /// The value of a number word below a hundred that stands alone ("seven", "twelve", "forty").
 inline std::optional<int> small_number_word(std::string_view w) {
   static constexpr std::string_view ones[] = {
@@ -202,7 +223,8 @@ struct reader {
   }
 
   /// A number: digits, or words ("seven", "twenty-five", "thirty five", "a hundred and
-  /// twenty", "one and a half", "half"), "a"/"an" before a unit of time ("a minute").
+  /// twenty", "one and a half", "one point five", "half a", "a quarter of a"), "a"/"an"
+  /// before a unit of time ("a minute").
   std::optional<double> number() {
     const std::size_t save = pos;
     if (const token* x = at(); x && x->kind == token_kind::number) {
@@ -217,15 +239,26 @@ struct reader {
         ++pos;
         return 0.5;
       }
-      if (const token* u = at(); u && u->kind == token_kind::word && is_time_unit(u->text))
-        return 0.5;  // "half minute"
+      if (const token* u = at();
+          u && u->kind == token_kind::word && (is_time_unit(u->text) || length_unit(u->text)))
+        return 0.5;  // "half minute", "half metre"
       pos = save;
       return std::nullopt;
     }
+    // "a minute". Not yet "a metre": it would make dev5.tsv:111 ("keep a metre from X while
+    // you go get Y", meant until Y) read as the whole flight, the reading dev4.tsv:158 means
+    // for the same "while" (a conflict of the sets' intents for the grammar to settle).
     if ((is_word("a") || is_word("an")) && at(1) && at(1)->kind == token_kind::word &&
         is_time_unit(at(1)->text)) {
       ++pos;
       return 1.0;
+    }
+    if (phrase("a quarter of a") || phrase("quarter of a")) {  // "a quarter of a minute"
+      if (const token* u = at();
+          u && u->kind == token_kind::word && (is_time_unit(u->text) || length_unit(u->text)))
+        return 0.25;
+      pos = save;
+      return std::nullopt;
     }
     if (phrase("a hundred")) {
       double v = 100;
@@ -253,6 +286,13 @@ struct reader {
         pos = s2;
       }
     }
+    if (*first <= 9 && is_word("point") && at(1) && at(1)->kind == token_kind::word) {
+      // "one point five": a digit word after "point"
+      if (auto d = small_number_word(at(1)->text); d && *d <= 9) {
+        pos += 2;
+        return v + *d / 10.0;
+      }
+    }
     if (*first >= 1 && *first <= 9 && is_word("hundred")) {
       ++pos;
       v *= 100;
@@ -262,25 +302,17 @@ struct reader {
     return v;
   }
 
-  static bool is_time_unit(std::string_view w) {
-    return w == "s" || w == "sec" || w == "secs" || w == "second" || w == "seconds" || w == "min" ||
-           w == "mins" || w == "minute" || w == "minutes";
-  }
+  static bool is_time_unit(std::string_view w) { return time_unit(w).has_value(); }
   /// Seconds per unit word, or nullopt.
   static std::optional<double> time_unit(std::string_view w) {
-    if (w == "s" || w == "sec" || w == "secs" || w == "second" || w == "seconds") return 1.0;
-    if (w == "min" || w == "mins" || w == "minute" || w == "minutes") return 60.0;
+    for (const auto& [word, seconds] : time_units)
+      if (w == word) return seconds;
     return std::nullopt;
   }
   /// Metres per unit word, or nullopt.
   static std::optional<double> length_unit(std::string_view w) {
-    if (w == "m" || w == "meter" || w == "meters" || w == "metre" || w == "metres") return 1.0;
-    if (w == "cm" || w == "centimeter" || w == "centimeters" || w == "centimetre" ||
-        w == "centimetres")
-      return 0.01;
-    if (w == "mm" || w == "millimeter" || w == "millimeters" || w == "millimetre" ||
-        w == "millimetres")
-      return 0.001;
+    for (const auto& [word, metres] : length_units)
+      if (w == word) return metres;
     return std::nullopt;
   }
 
@@ -336,7 +368,9 @@ struct reader {
     if (const token* x = at(); x && x->kind == token_kind::word) {
       if (auto u = length_unit(x->text)) {
         ++pos;
-        return *v * *u;
+        double metres = *v * *u;
+        if (phrase("and a half")) metres += 0.5 * *u;  // "a metre and a half"
+        return metres;
       }
       if (time_unit(x->text)) {  // "below 3 seconds" is no length
         pos = save;
