@@ -10,7 +10,8 @@ Two sets, each run one at a time with the default time limit (10 s):
          `vernacopter plan --backend offline --one-shot TEXT --json --quiet`.
 
 Per member: the status of the task as given, the number of verified offers, the first
-offer's kind and words, whether the search was complete (no offer and complete: a proof that
+offer's kind and words (for a command, also in the command's own words when the offer moves a
+time it said: translate/reword.hpp), whether the search was complete (no offer and complete: a proof that
 none of the kinds exists), the time to the first offer from the start of the command (the
 planner's proof and diagnosis, then the relaxation search up to its first offer) and from the
 start of the search, and the wall time of the process.
@@ -108,6 +109,7 @@ def measure(tool, m, limit):
     return {"set": m["set"], "id": m["id"], "status": d.get("status"), "offers": len(offers),
             "first_kind": offers[0]["kind"] if offers else None,
             "first_offer": offers[0]["description"] if offers else None,
+            "first_words": offers[0].get("words") if offers else None,
             "safety_first": offers[0]["safety"] if offers else None,
             "kinds": sorted({o["kind"] for o in offers}),
             "complete": complete, "first_offer_seconds": first,
@@ -147,7 +149,9 @@ def member_table(rows):
     for r in rows:
         lines.append("| %s | %s | %d | %s | %s | %.1f |" % (
             r["id"] + (" (%s)" % r["via"] if r.get("via") else ""), r["status"], r["offers"],
-            ("%s: %s" % (r["first_kind"], r["first_offer"])) if r["offers"] else
+            ("%s: %s%s" % (r["first_kind"], r["first_offer"],
+                           "; in the command's words: " + r["first_words"].replace("|", "\\|")
+                           if r.get("first_words") else "")) if r["offers"] else
             ("none (%s)" % ("proven" if r["complete"] else "undecided")),
             "%.2f" % r["to_first_offer"] if r["to_first_offer"] is not None else "-", r["wall"]))
     return "\n".join(lines)

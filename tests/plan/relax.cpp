@@ -43,8 +43,9 @@ vp::options patient() {
 /// The relaxation search with patient() time, given the planner's answer to f (or none).
 vp::relaxation_report relaxed(const vp::scenario& s, const stl::formula& f,
                               const vp::result* r = nullptr) {
-  return vp::relaxations(s, f, patient(),
-                         {patient().time_limit, r && r->diagnosis ? &*r->diagnosis : nullptr});
+  return vp::relaxations(
+      s, f, patient(),
+      {.seconds = patient().time_limit, .known = r && r->diagnosis ? &*r->diagnosis : nullptr});
 }
 
 /// Whether the planner (its first verified plan, as the relaxations use it) plans f.
@@ -238,9 +239,88 @@ BOOST_AUTO_TEST_CASE(offers_are_ranked_changes_first_then_least_change) {
 BOOST_AUTO_TEST_CASE(no_time_no_offer_and_not_complete) {
   const stl::formula f = parse("F[0,4] inside(a)");
   const vp::result r = vp::solve(room(), f, patient());
-  const auto rr = vp::relaxations(room(), f, {}, {0.0, r.diagnosis ? &*r.diagnosis : nullptr});
+  const auto rr = vp::relaxations(room(), f, {},
+                                  {.seconds = 0.0, .known = r.diagnosis ? &*r.diagnosis : nullptr});
   BOOST_TEST(rr.offers.empty());
   BOOST_TEST(!rr.complete);
+}
+
+BOOST_AUTO_TEST_CASE(one_deadline_of_an_eventually_and_its_until_moves_both) {
+  // Each alone cannot be met (a is 8 steps away), so the diagnosis names one of them: moving
+  // that one's deadline alone leaves the other's, and two conjuncts dropped is no task left.
+  const std::string text = "F[0,%] inside(a) & !inside(b) U[0,%] inside(a)";
+  std::string given = text;
+  for (int k = 0; k < 2; ++k) given.replace(given.find('%'), 1, "4");
+  const stl::formula f = parse(given);
+  const vp::result r = vp::solve(room(), f, patient());
+  BOOST_REQUIRE((r.status == vp::status::infeasible));
+  const auto rr = relaxed(room(), f, &r);
+  BOOST_TEST_MESSAGE(rr.text);
+  require_verified(rr);
+  BOOST_REQUIRE(!rr.offers.empty());
+  const auto& x = rr.offers.front();
+  BOOST_TEST((x.kind == vp::relaxation_kind::window_end));
+  BOOST_TEST((x.conjuncts == std::vector<std::size_t>{0, 1}));
+  BOOST_TEST(x.description.find("(conjuncts 1 and 2)") != std::string::npos, x.description);
+  // The scan moves both ends alike.
+  int scan = -1;
+  for (int b = 5; b <= room().steps() && scan < 0; ++b) {
+    std::string t = text;
+    for (int k = 0; k < 2; ++k) t.replace(t.find('%'), 1, std::to_string(b));
+    if (plannable(room(), parse(t))) scan = b;
+  }
+  BOOST_REQUIRE(scan > 0);
+  BOOST_TEST(std::abs(x.window - scan) <= 1, "offer " << x.window << ", scan " << scan);
+}
+
+BOOST_AUTO_TEST_CASE(two_deadlines_that_conflict_move_together) {
+  // b lies 4 m beyond a, on the way from a's side: the flight to b passes a. a by step 4 cannot
+  // be met (8 steps away), and b by step 12 cannot either (16 steps): the diagnosis names a's
+  // deadline, and no end of a's alone helps (b's stays too early), nor b's alone. Both later by
+  // the same k steps: k = 4 at the least (b at 16), by a scan of k.
+  const stl::formula f = parse("F[0,4] inside(a) & F[0,12] inside(b)");
+  const vp::result r = vp::solve(room(), f, patient());
+  BOOST_REQUIRE((r.status == vp::status::infeasible));
+  const auto rr = relaxed(room(), f, &r);
+  BOOST_TEST_MESSAGE(rr.text);
+  require_verified(rr);
+  const auto* x = first_of(rr, vp::relaxation_kind::joint_window);
+  BOOST_REQUIRE(x != nullptr);
+  BOOST_TEST((x->conjuncts == std::vector<std::size_t>{0, 1}));
+  int scan = -1;
+  for (int k = 1; k <= 20 && scan < 0; ++k)
+    if (plannable(room(), parse("F[0," + std::to_string(4 + k) + "] inside(a) & F[0," +
+                                std::to_string(12 + k) + "] inside(b)")))
+      scan = k;
+  BOOST_REQUIRE(scan > 0);
+  BOOST_TEST(std::abs(x->change / room().dt - scan) <= 1,
+             "offer " << x->change << " s, scan " << scan);
+  BOOST_TEST(x->description.find("reach a by ") == 0u, x->description);
+  BOOST_TEST(x->description.find(", and b by ") != std::string::npos, x->description);
+  BOOST_TEST((rr.offers.front().kind != vp::relaxation_kind::drop));
+}
+
+BOOST_AUTO_TEST_CASE(an_undecided_task_gets_offers_said_to_be_for_an_undecided_one) {
+  // The planner's `limit` (neither a plan nor a proof): the offers get half the limit after it,
+  // and their text says that the task as given was not proven impossible.
+  vp::options o;
+  o.time_limit = 8;
+  vp::result limit;
+  limit.status = vp::status::limit;
+  limit.stats.seconds = 8;
+  BOOST_TEST(vp::relaxation_budget(o, limit) == 4.0);
+  vp::result infeasible;
+  infeasible.status = vp::status::infeasible;
+  infeasible.stats.seconds = 3;
+  BOOST_TEST(vp::relaxation_budget(o, infeasible) == 5.0);
+  const stl::formula f = parse("F[0,4] inside(a)");
+  const auto rr =
+      vp::relaxations(room(), f, patient(), {.seconds = patient().time_limit, .undecided = true});
+  require_verified(rr);
+  BOOST_REQUIRE(!rr.offers.empty());
+  BOOST_TEST(rr.undecided);
+  BOOST_TEST(rr.text.find("The task as given was not decided within the time limit") == 0u,
+             rr.text);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -14,7 +14,9 @@ usage: relax_cli.py --tool PATH --group NAME
 """
 import argparse
 import json
+import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -30,6 +32,23 @@ DIAGNOSIS = "cannot be met even on its own"
 
 
 run = run_vernacopter
+# The offline translator's clause, and the offer said in it (translate/reword.hpp).
+WORDS = 'in your words: "in the first '
+WAS = 'instead of "in the first 2 seconds"'
+DT = 0.7  # reach_avoid
+
+
+def check_words(offer):
+    """The offer's words name a deadline the parser reads as the offer's own step."""
+    words = offer.get("words", "")
+    m = re.match(r'^"in the first ([0-9.]+) seconds" instead of "in the first 2 seconds"$', words)
+    d = re.match(r"^reach goal by ([0-9.]+) s instead of", offer.get("description", ""))
+    check(m is not None and d is not None, "--json: the first offer's words (%r)" % words)
+    if m and d:
+        said = float(m.group(1))
+        step = round(float(d.group(1)) / DT)
+        check(math.floor(said / DT + 1e-9) == step and math.floor((said - 1) / DT + 1e-9) < step,
+              "--json: %s s is read as the offer's step %d, and a second less is not" % (said, step))
 
 
 def as_json(p):
@@ -79,12 +98,17 @@ def group_plan(tool):
     check(p.stdout.count(HEADER) == 1, "text: the offers once (%d)" % p.stdout.count(HEADER))
     check(p.stdout.count(DIAGNOSIS) == 1,
           "text: the diagnosis once (%d)" % p.stdout.count(DIAGNOSIS))
+    check(WORDS in p.stdout and WAS in p.stdout,
+          "text: the first offer in the command's words")
     p = run(tool, base + ["--quiet"])
     check(p.stdout.count(HEADER) == 1, "--quiet: the offers once (%d)" % p.stdout.count(HEADER))
+    check(p.stdout.count(WORDS) == 1 and WAS in p.stdout,
+          "--quiet: the first offer in the command's words, once")
     p = run(tool, base + ["--json"])
     j = as_json(p)
     offers = j.get("relaxations") or []
     check(j.get("status") == "infeasible" and offers, "--json: infeasible, with offers")
+    check_words(offers[0] if offers else {})
     check(p.stderr.count(HEADER) == 1, "--json: the progress shows the offers once")
     check(j.get("first_offer_seconds") is not None, "--json: the time to the first offer")
     p = run(tool, base + ["--json", "--relax"])
@@ -109,6 +133,7 @@ def group_conversation(tool):
     check("fly offer 1? [y / n / a number" in p.stderr, "y: the person is asked")
     check("offer 1, the path (top view" in p.stderr and "|" in p.stderr, "y: each offer's path is shown, a top view and in words")
     check("flying offer 1:" in p.stderr, "y: the first offer is flown")
+    check(WORDS in p.stderr and WAS in p.stderr, "y: the first offer in the person's words")
     check(j.get("status") == "relaxed", "y: status relaxed (%s)" % j.get("status"))
     segs = j.get("segments") or []
     check(len(segs) == 1 and segs[0].get("accepted") and segs[0].get("relaxation"),

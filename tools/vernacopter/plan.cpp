@@ -116,8 +116,9 @@ transcript_exhausted, error, relaxed: an offered relaxation flown, never a succe
 collision_free, task_problems, llm_calls, syntax_rounds, semantic_rounds, nudges, repairs,
 seconds, llm_seconds, planner_seconds, backend, model, mode, approach, scenario, times,
 semantic_note, commands, path_analysis, dt, waypoints ([t, x, y, z]), velocities, segments,
-attempts, tokens, relaxations (the ranked offers for the last spec without a plan: kind,
-description, formula, change, unit, safety, effort, robustness), relaxations_seconds,
+attempts, tokens, relaxations (the ranked offers for the last spec without a plan, proven or
+not decided in the time: kind, description, formula, change, unit, safety, effort, robustness,
+words: with the offline backend, the times it moves in the command's words), relaxations_seconds,
 first_offer_seconds, output_errors (the files of --transcript-out, --svg, --html and
 --flight-svg that could not be written; the result is printed all the same).
 
@@ -297,10 +298,17 @@ int run(std::span<const std::string> argv) {
     for (const auto& sg : rec.segments)
       if (!sg.relaxation.empty())
         std::cout << "relaxed (segment " << sg.index + 1 << "): " << sg.relaxation << '\n';
-    if (!cfg.log && !rec.relaxations.empty() && rec.status == agent::run_status::infeasible) {
-      std::cout << "The nearest tasks that can be flown:\n";
-      for (std::size_t k = 0; k < rec.relaxations.size(); ++k)
+    const bool undecided = rec.status == agent::run_status::limit;
+    if (!cfg.log && !rec.relaxations.empty() &&
+        (rec.status == agent::run_status::infeasible || undecided)) {
+      std::cout << (undecided ? "The task as given was not decided within the time limit; "
+                                "these nearby tasks can be flown:\n"
+                              : "The nearest tasks that can be flown:\n");
+      for (std::size_t k = 0; k < rec.relaxations.size(); ++k) {
         std::cout << "  " << k + 1 << ". " << rec.relaxations[k].description << '\n';
+        if (!rec.relaxations[k].words.empty())
+          std::cout << "     in your words: " << rec.relaxations[k].words << '\n';
+      }
     }
     if (!std::isnan(rec.robustness)) std::cout << "robustness: " << rec.robustness << '\n';
     if (!rec.path.empty()) {

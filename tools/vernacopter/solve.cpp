@@ -81,8 +81,9 @@ options:
                        qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)
   --export-mps FILE    write the planning MILP as free MPS before solving
   --export-lp FILE     write the planning MILP as CPLEX LP before solving
-  --relax              when no plan exists, fly the first of the offered relaxations: the
-                       result is `relaxed` (never `satisfied`) and the exit status 1
+  --relax              when no plan exists (or none was found in the time), fly the first of
+                       the offered relaxations: the result is `relaxed` (never `satisfied`)
+                       and the exit status 1
   --quiet              no solver progress lines
   --help               this text
 
@@ -93,7 +94,7 @@ stopped_stale (the search ended before the limit: the plan had stopped improving
 effort, quadratic_cost, margin (planned at), margin_asked, margin_bound (a margin no plan
 keeps, when the largest was searched), margin_bound_proved, path_analysis, waypoints ([t, x, y, z] per sample), velocities ([vx, vy, vz]), diagnosis
 (for infeasible: conjuncts, conflict, culprits, window_fixes, text), relaxations (for
-infeasible: the ranked offers, each kind, description, formula, conjuncts, change, unit,
+infeasible or limit: the ranked offers, each kind, description, formula, conjuncts, change, unit,
 safety, effort, robustness of its verified plan), relaxations_complete, first_offer_seconds,
 relaxations_seconds; with --relax and an offer: relaxation (the one flown), original_formula.
 
@@ -177,17 +178,22 @@ int run(std::span<const std::string> argv) {
   plan::result r = plan::solve(sc, f, plan::sharing_with_relaxations(opt));
   // No plan: the nearest tasks that have one (plan/relax.hpp), in the time left.
   std::optional<plan::relaxation_report> offers;
-  if (r.status == plan::status::infeasible) {
+  // Undecided (limit) too: the offers then say that the task as given may have a plan.
+  if (r.status == plan::status::infeasible || r.status == plan::status::limit) {
     plan::options ro = opt;
     ro.verbosity = 0;
-    offers = plan::relaxations(
-        sc, f, ro, {plan::relaxation_budget(opt, r), r.diagnosis ? &*r.diagnosis : nullptr});
+    offers =
+        plan::relaxations(sc, f, ro,
+                          {plan::relaxation_budget(opt, r), r.diagnosis ? &*r.diagnosis : nullptr,
+                           r.status == plan::status::limit});
     out["relaxations"] = cli::to_json(*offers, sc);
     out["relaxations_complete"] = offers->complete;
     out["first_offer_seconds"] = cli::num(offers->first_offer_seconds);
     out["relaxations_seconds"] = offers->seconds;
     if (!json && a.flag("--relax") && !offers->offers.empty())
-      std::cout << "status of the task as given: infeasible\n" << r.message << '\n' << offers->text;
+      std::cout << "status of the task as given: " << plan::to_string(r.status) << '\n'
+                << r.message << '\n'
+                << offers->text;
   }
   const bool relaxed = offers && a.flag("--relax") && !offers->offers.empty();
   if (relaxed) {

@@ -59,6 +59,8 @@
 #include "../stl/caret.hpp"
 #include "../stl/parse.hpp"
 #include "../stl/print_scene.hpp"
+#include "../translate/reword.hpp"
+#include "../translate/translate.hpp"
 #include "backend.hpp"
 #include "extract.hpp"
 #include "prompts.hpp"
@@ -118,8 +120,8 @@ class session {
       o = pursue(s_, std::string(command), *spec, 0);
     else
       o = {run_status::no_spec, no_spec_reason_, std::nullopt};
-    if (o.status == run_status::infeasible) {
-      show_offers();
+    if (o.status == run_status::infeasible || o.status == run_status::limit) {
+      show_offers(nullptr, std::string(command));
       if (c_.take_first_relaxation && !offers_.offers.empty())
         o = relaxed(s_, std::string(command), 0, 0, o.reason);
     }
@@ -158,8 +160,9 @@ class session {
       outcome o = pursue(seg, command, spec, index);
       last = o;
       person_rejected = false;
-      if (o.status == run_status::infeasible && !offers_.offers.empty()) {
-        show_offers(&seg);
+      if ((o.status == run_status::infeasible || o.status == run_status::limit) &&
+          !offers_.offers.empty()) {
+        show_offers(&seg, *words);  // the words the offline translator read
         if (const auto k = p.choose(r_.relaxations)) {
           o = relaxed(seg, command, index, *k, o.reason);
           o.seg->time_offset = offset;
@@ -290,13 +293,21 @@ class session {
   std::string relax(const plan::scenario& seg, const stl::formula& f, const plan::result& pr) {
     offers_ = plan::relaxations(
         seg, f, c_.planner,
-        {plan::relaxation_budget(c_.planner, pr), pr.diagnosis ? &*pr.diagnosis : nullptr});
+        {plan::relaxation_budget(c_.planner, pr), pr.diagnosis ? &*pr.diagnosis : nullptr,
+         pr.status == plan::status::limit});
+    given_ = f;
     r_.relaxations.clear();
     const stl::scene scene = seg.scene();
     for (const auto& x : offers_.offers)
-      r_.relaxations.push_back({std::string(plan::to_string(x.kind)), x.description,
-                                stl::to_string(x.formula, scene), x.change, x.unit, x.safety,
-                                x.plan.effort, x.plan.robustness});
+      r_.relaxations.push_back({std::string(plan::to_string(x.kind)),
+                                x.description,
+                                stl::to_string(x.formula, scene),
+                                x.change,
+                                x.unit,
+                                x.safety,
+                                x.plan.effort,
+                                x.plan.robustness,
+                                {}});
     r_.relaxations_seconds += offers_.seconds;
     r_.first_offer_seconds = offers_.first_offer_seconds;
     r_.relaxations_complete = offers_.complete;
@@ -304,12 +315,21 @@ class session {
   }
 
   /// The offers in words, each with its path (a top view, and the planned flight in words).
-  void show_offers(const plan::scenario* seg = nullptr) const {
+  /// Without a model (the offline translator), each offer that moves a time or a limit the
+  /// person said is also said in their words (translate/reword.hpp), and recorded so.
+  void show_offers(const plan::scenario* seg, const std::string& command) {
     if (offers_.offers.empty()) {
       if (c_.offer_relaxations) show(offers_.text);
       return;
     }
-    show(offers_.text);
+    std::vector<std::string> notes(offers_.offers.size());
+    if (!b_.has_model())
+      for (std::size_t k = 0; k < offers_.offers.size(); ++k)
+        if (auto w = in_words(seg ? *seg : s_, command, given_, offers_.offers[k].formula)) {
+          notes[k] = "in your words: " + *w;
+          r_.relaxations.at(k).words = *w;
+        }
+    show(plan::offers_text(offers_, notes));
     if (!seg) return;
     for (std::size_t k = 0; k < offers_.offers.size(); ++k) {
       const plan::result& pr = offers_.offers[k].plan;
@@ -317,6 +337,19 @@ class session {
            "obstacle, K key, D door):\n" + plan::text_map(*seg, pr.path()) +
            plan::analyze_path(pr.path(), *seg).text());
     }
+  }
+
+  /// The offer `f` said in the command's words, if the offline translator reads the changed
+  /// command as f itself (the fewest decimals that do): what the words say is what is flown.
+  static std::optional<std::string> in_words(const plan::scenario& seg, const std::string& command,
+                                             const stl::formula& given, const stl::formula& f) {
+    for (int digits = 0; digits <= 2; ++digits) {
+      const auto w = translate::reword(command, given, f, seg.dt, digits);
+      if (!w) return std::nullopt;
+      const translate::translation t = translate::translate(w->command, seg);
+      if (!t.refused && t.spec && *t.spec == f) return w->text();
+    }
+    return std::nullopt;
   }
 
   /// Offer k flown instead of the spec without a plan: a segment of status relaxed.
@@ -513,6 +546,9 @@ class session {
             facts = "The planner cannot use it: " + pr.message;
             break;
           case plan::status::limit:
+            // Undecided: the offers too (said to be for a task that may have a plan).
+            offers_ = {};
+            if (c_.offer_relaxations) relax(seg, f, pr);
             return {run_status::limit, pr.message, {}};
           case plan::status::unverified:
           case plan::status::error:
@@ -682,6 +718,7 @@ class session {
   std::chrono::steady_clock::time_point t0_;
   std::string no_spec_reason_;
   plan::relaxation_report offers_;  ///< for the last spec without a plan
+  stl::formula given_;              ///< that spec
   bool any_relaxed_ = false;        ///< a segment flies an offer
 };
 

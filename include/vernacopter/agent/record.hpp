@@ -120,7 +120,7 @@ inline nlohmann::json to_json(const run_record& r) {
   auto& at = j["attempts"] = nlohmann::json::array();
   for (const auto& a : r.attempts) at.push_back(to_json(a));
   auto& rx = j["relaxations"] = nlohmann::json::array();
-  for (const auto& x : r.relaxations)
+  for (const auto& x : r.relaxations) {
     rx.push_back({{"kind", x.kind},
                   {"description", x.description},
                   {"formula", x.formula},
@@ -129,6 +129,8 @@ inline nlohmann::json to_json(const run_record& r) {
                   {"safety", x.safety},
                   {"effort", detail::num(x.effort)},
                   {"robustness", detail::num(x.robustness)}});
+    if (!x.words.empty()) rx.back()["words"] = x.words;
+  }
   j["relaxations_seconds"] = r.relaxations_seconds;
   j["first_offer_seconds"] = detail::num(r.first_offer_seconds);
   j["relaxations_complete"] = r.relaxations_complete;

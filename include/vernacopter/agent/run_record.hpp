@@ -161,6 +161,9 @@ struct offer_record {
   bool safety = false;
   double effort = std::numeric_limits<double>::quiet_NaN();
   double robustness = std::numeric_limits<double>::quiet_NaN();
+  /// Without a model: the times the offer moves in the person's words (translate/reword.hpp),
+  /// `"in the first 17 seconds" instead of "in the first 8 seconds"`; empty when not said.
+  std::string words;
 };
 
 struct segment_record {

@@ -8,10 +8,14 @@
 ///     // "reach door_key by 16.8 s instead of 7.7 s"; rr.offers[0].plan is its plan
 ///
 /// Kinds, each changing one top-level conjunct of the diagnosis's conflict (diagnose.hpp)
-/// by the least amount that a verified plan of the whole relaxed spec allows:
+/// by the least amount that a verified plan of the whole relaxed spec allows (when none of
+/// the conflict's changes helps, the rest holds another conflict: every other conjunct is
+/// tried too, and the joint change is over all of them):
 ///  - window_end: `F[a,b] ψ` / `φ U[a,b] ψ` with a later end b' (the smallest, by bisection:
 ///    a larger end is a weaker spec; the diagnosis's window fix, found on the conflict alone,
-///    is a lower bound when the diagnosis is complete, and is tried first);
+///    is a lower bound when the diagnosis is complete, and is tried first), moved together
+///    with the conjuncts of the same goal and window (`F[0,b] ψ & φ U[0,b] ψ`: one deadline
+///    of the command, which neither meets alone);
 ///  - window_start: `F[a,b] ψ` / `φ U[a,b] ψ` with a > 0 and an earlier start a';
 ///  - dwell: `F[a,b] G[c,d] ψ` with a shorter stay d' < d, or a top-level `G[a,b] ψ` (ψ not a
 ///    safety rule nor a limit) held from a later a';
@@ -19,7 +23,8 @@
 ///    position limit), each face loosened by the same δ metres (bisection to
 ///    limit_resolution);
 ///  - joint_window: when no single window change works and the conflict holds several
-///    windows, all their ends later by the same number of steps;
+///    windows (or the conjuncts do, when the conflict's changes alone help nothing), all
+///    their ends later by the same number of steps;
 ///  - drop: a conjunct whose removal alone leaves a feasible rest (the diagnosis's culprits);
 ///    when no other offer exists, two conjuncts at once (two conflicts, each of its own).
 /// A safety rule (a top-level `G` that avoids an obstacle or keeps inside a bounds object) is
@@ -30,6 +35,10 @@
 /// least change (seconds for windows and dwells, metres for limits); ties by the plan's L1
 /// effort. A plan found for one bound is read for tighter ones with the robustness evaluator
 /// before the next solve (detail::least).
+///
+/// An undecided spec (the planner's status limit: no plan found, none proven impossible) gets
+/// offers too, its budget undecided_share of the limit after the planner's (relaxation_budget),
+/// and their text says that the task as given was not decided (relax_means::undecided).
 ///
 /// Time: one budget (relax_means::seconds, at most options::time_limit), shared with the
 /// diagnosis when none is given (it then gets half). Each plan gets at most what is left; a
@@ -92,19 +101,52 @@ struct relaxation_report {
   int plans = 0;  ///< plans tried
   double seconds = 0;
   double first_offer_seconds = std::numeric_limits<double>::quiet_NaN();
+  /// The task as given was undecided, not proven impossible (relax_means::undecided).
+  bool undecided = false;
   /// The offers in words, one numbered line each (or why there is none), ending in '\n'.
   std::string text;
 };
+
+/// rr's offers in words, one numbered line each (or why there is none), ending in '\n';
+/// `notes[k]`, when there and not empty, is a further line under offer k (the offer in the
+/// command's own words, say).
+inline std::string offers_text(const relaxation_report& rr,
+                               const std::vector<std::string>& notes = {}) {
+  if (rr.offers.empty())
+    return rr.complete ? "No relaxation of the kinds tried (a later deadline, an earlier start, "
+                         "a shorter stay, a looser limit, one or two goals dropped) has a "
+                         "plan.\n"
+                       : "No relaxation found within the time limit.\n";
+  std::string t = rr.undecided ? "The task as given was not decided within the time limit (no "
+                                 "plan was found, and no proof that none exists); these nearby "
+                                 "tasks can be flown:\n"
+                               : "The nearest tasks that can be flown:\n";
+  for (std::size_t k = 0; k < rr.offers.size(); ++k) {
+    t += "  " + std::to_string(k + 1) + ". " + rr.offers[k].description + '\n';
+    if (k < notes.size() && !notes[k].empty()) t += "     " + notes[k] + '\n';
+  }
+  return t;
+}
 
 /// What relaxations() may spend and reuse.
 struct relax_means {
   double seconds = std::numeric_limits<double>::infinity();
   const diagnosis* known = nullptr;  ///< the planner's diagnosis of spec, if it has one
+  /// The planner decided nothing about spec (status limit): the offers' text says so, since
+  /// the task as given may have a plan that was not found in the time.
+  bool undecided = false;
 };
 
+/// The share of the time limit the offers for an undecided spec get (see relaxation_budget).
+inline constexpr double undecided_share = 0.5;
+
 /// What a relaxation search may spend after `r`, the planner's answer to the spec: what r
-/// left of o's time limit (the planner's diagnosis spent its share of it already).
+/// left of o's time limit (the planner's diagnosis spent its share of it already). An
+/// undecided spec (status limit) spent the whole limit searching; its offers get
+/// undecided_share of the limit after it, the share an infeasible spec's diagnosis may take,
+/// rather than the whole search being cut short for every spec that might end undecided.
 inline double relaxation_budget(const options& o, const result& r) {
+  if (r.status == status::limit) return undecided_share * o.time_limit;
   return std::max(0.0, o.time_limit - r.stats.seconds);
 }
 
@@ -331,6 +373,25 @@ inline const stl::nodes::always<stl::formula>* inner_dwell(const stl::formula& f
   return nullptr;
 }
 
+/// The conjuncts (i among them, in order) that are not safety rules and have i's goal and
+/// window: `F[a,b] ψ` and `φ U[a,b] ψ`, one deadline said once, moved together.
+inline std::vector<std::size_t> same_deadline(const std::vector<stl::formula>& parts, std::size_t i,
+                                              const scenario& s) {
+  std::vector<std::size_t> out;
+  const stl::formula* goal = goal_of(parts[i]);
+  for (std::size_t j = 0; j < parts.size(); ++j) {
+    if (j == i) {
+      out.push_back(j);
+      continue;
+    }
+    const stl::formula* g = goal_of(parts[j]);
+    if (g && goal && *g == *goal && window_end(parts[j]) == window_end(parts[i]) &&
+        window_start(parts[j]) == window_start(parts[i]) && !is_safety(parts[j], s))
+      out.push_back(j);
+  }
+  return out;
+}
+
 inline void rank(std::vector<relaxation>& offers) {
   std::stable_sort(offers.begin(), offers.end(), [](const relaxation& a, const relaxation& b) {
     if (a.safety != b.safety) return !a.safety;
@@ -375,32 +436,49 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
       if (f.conjunct == i) return f.end;
     return std::nullopt;
   };
-  auto conj_label = [&](std::size_t i) { return " (conjunct " + std::to_string(i + 1) + ")"; };
+  auto conj_label = [&](const std::vector<std::size_t>& is) {
+    return is.size() == 1 ? " (conjunct " + std::to_string(is[0] + 1) + ")"
+                          : " (conjuncts " + detail::list_indices(is) + ")";
+  };
 
   // Window ends first, the diagnosis's fixes before the rest: the likeliest first offer.
   std::vector<std::size_t> order = members;
   std::stable_partition(order.begin(), order.end(),
                         [&](std::size_t i) { return hint_for(i).has_value(); });
   bool window_offer = false;
-  for (std::size_t i : order) {
+  std::vector<bool> ended(n, false);  // window ends searched (with their group)
+  auto try_changes = [&](std::size_t i) {
     const stl::formula& c = parts[i];
-    if (detail::is_safety(c, s)) continue;
-    // A later deadline.
-    if (const auto end = detail::window_end(c)) {
-      const int reach = N - (stl::horizon(c) - *end);
-      auto make = [&](int b) { return detail::replaced(parts, i, detail::with_window_end(c, b)); };
+    if (detail::is_safety(c, s)) return;
+    // A later deadline, for c and the conjuncts that share its goal and deadline (one phrase
+    // of the command: `F[0,b] ψ & φ U[0,b] ψ`), which no end of c's alone would pass.
+    if (const auto end = detail::window_end(c); end && !ended[i]) {
+      const std::vector<std::size_t> group = detail::same_deadline(parts, i, s);
+      int reach = N;
+      for (std::size_t j : group) reach = std::min(reach, N - (stl::horizon(parts[j]) - *end));
+      auto make = [&](int b) {
+        std::vector<stl::formula> out = parts;
+        for (std::size_t j : group) out[j] = *detail::with_window_end(parts[j], b);
+        return stl::conjunction(out);
+      };
+      for (std::size_t j : group) ended[j] = true;
       std::optional<int> hint = hint_for(i);
       int lo = *end;
-      // Below a complete diagnosis's fix the conflict alone fails, so the whole spec does.
-      if (hint && d.complete && *hint - 1 > lo) lo = *hint - 1;
+      // Below a complete diagnosis's fix the conflict alone fails, so the whole spec does
+      // (the fix was found with the conflict's other windows as given: not a bound when one
+      // of them moves with c).
+      const bool alone = std::none_of(group.begin(), group.end(), [&](std::size_t j) {
+        return j != i && std::find(d.conflict.begin(), d.conflict.end(), j) != d.conflict.end();
+      });
+      if (hint && d.complete && alone && *hint - 1 > lo) lo = *hint - 1;
       if (auto r = detail::least(v, lo, reach, make, hint)) {
         relaxation x;
         x.kind = relaxation_kind::window_end;
         x.description = "reach " + detail::subject(*detail::goal_of(c), s) + " by " +
                         detail::secs(r->first * dt) + " s instead of " + detail::secs(*end * dt) +
-                        " s" + conj_label(i);
+                        " s" + conj_label(group);
         x.formula = make(r->first);
-        x.conjuncts = {i};
+        x.conjuncts = group;
         x.change = (r->first - *end) * dt;
         x.unit = "s";
         x.window = r->first;
@@ -421,7 +499,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
         const int a = *start - r->first;
         x.description = "reach " + detail::subject(*detail::goal_of(c), s) + " from " +
                         detail::secs(a * dt) + " s on instead of " + detail::secs(*start * dt) +
-                        " s" + conj_label(i);
+                        " s" + conj_label({i});
         x.formula = make(r->first);
         x.conjuncts = {i};
         x.change = r->first * dt;
@@ -447,7 +525,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
         x.kind = relaxation_kind::dwell;
         x.description = "stay in " + detail::subject(g->child, s) + " " +
                         detail::secs((d0 - c0 - r->first) * dt) + " s instead of " +
-                        detail::secs((d0 - c0) * dt) + " s" + conj_label(i);
+                        detail::secs((d0 - c0) * dt) + " s" + conj_label({i});
         x.formula = make(r->first);
         x.conjuncts = {i};
         x.change = r->first * dt;
@@ -472,7 +550,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
           x.description = "reach " + detail::subject(g->child, s) + " by " + detail::secs(b * dt) +
                           " s instead of " + detail::secs(b0 * dt) + " s and stay " +
                           detail::secs((d - c0) * dt) + " s instead of " +
-                          detail::secs((d0 - c0) * dt) + " s" + conj_label(i);
+                          detail::secs((d0 - c0) * dt) + " s" + conj_label({i});
           x.formula = make(r->first);
           x.conjuncts = {i};
           x.change = (b - b0 + d0 - d) * dt;
@@ -510,7 +588,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
             now += (now.empty() ? "" : " and ") + detail::limit_words(detail::loosened(p, delta));
           }
           x.description = now + " instead of " + was + " (looser by " + detail::metres(delta) +
-                          " m)" + conj_label(i);
+                          " m)" + conj_label({i});
           x.formula = make(r->first);
           x.conjuncts = {i};
           x.change = delta;
@@ -535,7 +613,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
                           detail::secs((a0 + r->first) * dt) + " s instead of " +
                           detail::secs(a0 * dt) + " s (to " + detail::secs(b0 * dt) +
                           " s: " + detail::secs((b0 - a0 - r->first) * dt) + " s instead of " +
-                          detail::secs((b0 - a0) * dt) + " s)" + conj_label(i);
+                          detail::secs((b0 - a0) * dt) + " s)" + conj_label({i});
           x.formula = make(r->first);
           x.conjuncts = {i};
           x.change = r->first * dt;
@@ -546,12 +624,24 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
         }
       }
     }
-  }
+  };
+  for (std::size_t i : order) try_changes(i);
+  // No change of the conflict's members helps. A conflict proven infeasible stays so whatever
+  // the other conjuncts, but the spec may hold another one (`F[0,b] ψ` alone may be one and
+  // `φ U[0,b] ψ` another; the diagnosis names one): the joint change below is then over every
+  // window. An incomplete diagnosis or an undecided spec may name a set that was not shown to
+  // conflict at all: every other conjunct's own change is tried first.
+  const bool widened = rep.offers.empty() && members.size() < n;
+  if (widened && (!d.complete || m.undecided))
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::find(members.begin(), members.end(), i) == members.end()) try_changes(i);
 
   // Several deadlines at once, when no single window change works.
   std::vector<std::size_t> windowed;
-  for (std::size_t i : members)
-    if (detail::window_end(parts[i]) && !detail::is_safety(parts[i], s)) windowed.push_back(i);
+  for (std::size_t i = 0; i < n; ++i)
+    if ((widened || std::find(members.begin(), members.end(), i) != members.end()) &&
+        detail::window_end(parts[i]) && !detail::is_safety(parts[i], s))
+      windowed.push_back(i);
   if (!window_offer && windowed.size() >= 2) {
     int most = 0;
     for (std::size_t i : windowed) {
@@ -571,11 +661,16 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
       relaxation x;
       x.kind = relaxation_kind::joint_window;
       std::string what;
+      std::vector<std::string> said;
       for (std::size_t i : windowed) {
         const int end = *detail::window_end(parts[i]);
         const int b = std::min(N - (stl::horizon(parts[i]) - end), end + r->first);
-        what += (what.empty() ? "" : ", and ") + detail::subject(*detail::goal_of(parts[i]), s) +
-                " by " + detail::secs(b * dt) + " s instead of " + detail::secs(end * dt) + " s";
+        const std::string one = detail::subject(*detail::goal_of(parts[i]), s) + " by " +
+                                detail::secs(b * dt) + " s instead of " + detail::secs(end * dt) +
+                                " s";
+        if (std::find(said.begin(), said.end(), one) != said.end()) continue;  // one phrase
+        said.push_back(one);
+        what += (what.empty() ? "" : ", and ") + one;
       }
       x.description = "reach " + what + " (conjuncts " + detail::list_indices(windowed) + ")";
       x.formula = make(r->first);
@@ -600,7 +695,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
     x.safety = safety;
     const std::string text = text_of(i);
     x.description = (safety ? "only by breaking a safety rule: fly without `" : "drop `") + text +
-                    "`" + conj_label(i);
+                    "`" + conj_label({i});
     x.formula = f;
     x.conjuncts = {i};
     x.plan = std::move(*r);
@@ -650,16 +745,8 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
   rep.complete = rep.complete && v.complete;
   rep.plans = v.plans;
   rep.seconds = v.elapsed();
-  if (rep.offers.empty()) {
-    rep.text = rep.complete ? "No relaxation of the kinds tried (a later deadline, an earlier "
-                              "start, a shorter stay, a looser limit, one or two goals dropped) "
-                              "has a plan.\n"
-                            : "No relaxation found within the time limit.\n";
-  } else {
-    rep.text = "The nearest tasks that can be flown:\n";
-    for (std::size_t k = 0; k < rep.offers.size(); ++k)
-      rep.text += "  " + std::to_string(k + 1) + ". " + rep.offers[k].description + '\n';
-  }
+  rep.undecided = m.undecided;
+  rep.text = offers_text(rep);
   return rep;
 }
 

@@ -798,11 +798,7 @@ class parser {
              "the time " + std::string(t.text) +
                  " is in seconds, but no time step dt is known to convert it to steps",
              "a time in steps");
-      steps = t.value / opt_.dt;
-      // 7 s at dt = 0.7 is 10 steps although 7 / 0.7 is not exactly 10 in binary.
-      const double r = std::round(steps);
-      if (std::abs(steps - r) <= 1e-9 * std::max(1.0, std::abs(r))) steps = r;
-      steps = is_start ? std::ceil(steps) : std::floor(steps);
+      steps = steps_of_seconds(t.value, opt_.dt, is_start);
     } else if (steps != std::floor(steps)) {
       fail(t,
            "the time " + std::string(t.text) +

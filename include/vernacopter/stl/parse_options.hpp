@@ -4,6 +4,8 @@
 /// Apart from the parser so that a scenario can say how its specs are read
 /// (`plan::scenario::parse_options()`) without pulling the parser in.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "box.hpp"
@@ -35,5 +37,15 @@ struct parse_options {
   std::size_t max_nodes = 100'000;
   int max_time = 1'000'000;
 };
+
+/// A time in seconds as the step the parser reads it as (dt > 0): a window's start rounds up,
+/// its end down; 7 s at dt = 0.7 is 10 steps although 7 / 0.7 is not exactly 10 in binary.
+/// Not range-checked (the parser checks the result against its limits).
+inline double steps_of_seconds(double seconds, double dt, bool is_start) {
+  double steps = seconds / dt;
+  const double r = std::round(steps);
+  if (std::abs(steps - r) <= 1e-9 * std::max(1.0, std::abs(r))) steps = r;
+  return is_start ? std::ceil(steps) : std::floor(steps);
+}
 
 }  // namespace vernacopter::stl
