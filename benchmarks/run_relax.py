@@ -111,6 +111,9 @@ def measure(tool, m, limit):
             "first_offer": offers[0]["description"] if offers else None,
             "first_words": offers[0].get("words") if offers else None,
             "safety_first": offers[0]["safety"] if offers else None,
+            # Issue 28's rule: no offer changes a safety rule while one without exists.
+            "safety_mixed": any(o["safety"] for o in offers) and not all(o["safety"]
+                                                                          for o in offers),
             "kinds": sorted({o["kind"] for o in offers}),
             "complete": complete, "first_offer_seconds": first,
             "to_first_offer": (before + first) if (first is not None and before is not None)
@@ -121,8 +124,10 @@ def measure(tool, m, limit):
 def table(rows):
     lines = ["| set | members | the task as given: infeasible / other | with a verified offer | "
              "none, proven / none, undecided | time to first offer from the command: median / "
-             "worst [s] | from the search's start: median / worst [s] | wall: worst [s] |",
-             "|---|---:|---|---:|---|---|---|---:|"]
+             "worst [s] | from the search's start: median / worst [s] | wall: worst [s] | "
+             "a safety rule changed beside an offer without | first offer in the command's "
+             "words |",
+             "|---|---:|---|---:|---|---|---|---:|---:|---:|"]
     for name in ("specs", "specs_undecided", "words", "all"):
         rs = [r for r in rows if name == "all" or r["set"] == name]
         if not rs:
@@ -137,9 +142,12 @@ def table(rows):
 
         def mw(v):
             return "%.2f / %.2f" % (statistics.median(v), v[-1]) if v else "- / -"
-        lines.append("| %s | %d | %d / %d | %d | %d / %d | %s | %s | %.1f |" % (
+        mixed = sum(bool(r.get("safety_mixed")) for r in rs)
+        worded = sum(bool(r.get("first_words")) for r in offered)
+        lines.append("| %s | %d | %d / %d | %d | %d / %d | %s | %s | %.1f | %d | %s |" % (
             name, len(rs), inf, len(rs) - inf, len(offered), proven, undecided, mw(t), mw(s),
-            max(r["wall"] for r in rs)))
+            max(r["wall"] for r in rs), mixed,
+            "%d of %d" % (worded, len(offered)) if name in ("words", "all") else "-"))
     return "\n".join(lines)
 
 

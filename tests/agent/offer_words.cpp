@@ -97,6 +97,14 @@ BOOST_AUTO_TEST_CASE(a_looser_limit_in_the_unit_written) {
   BOOST_TEST(band->command == "Keep between 1 m and 2.5 m.");
 }
 
+BOOST_AUTO_TEST_CASE(a_translation_is_compared_up_to_rounding) {
+  const stl::formula a = f("F[0,10] x >= 1 & G[0,10] z <= 1.11");
+  BOOST_TEST(tr::same_formula(a, f("F[0,10] x >= 1 & G[0,10] z <= 1.1099999999999999")));
+  BOOST_TEST(!tr::same_formula(a, f("F[0,10] x >= 1 & G[0,10] z <= 1.12")));
+  BOOST_TEST(!tr::same_formula(a, f("F[0,11] x >= 1 & G[0,10] z <= 1.11")));
+  BOOST_TEST(!tr::same_formula(a, f("F[0,10] x >= 1")));
+}
+
 BOOST_AUTO_TEST_CASE(never_a_guess) {
   const double dt = 0.5;
   // The number twice: which one set the deadline is not known.

@@ -347,7 +347,7 @@ class session {
       const auto w = translate::reword(command, given, f, seg.dt, digits);
       if (!w) return std::nullopt;
       const translate::translation t = translate::translate(w->command, seg);
-      if (!t.refused && t.spec && *t.spec == f) return w->text();
+      if (!t.refused && t.spec && translate::same_formula(*t.spec, f)) return w->text();
     }
     return std::nullopt;
   }

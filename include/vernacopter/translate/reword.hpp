@@ -207,6 +207,15 @@ inline bool opens_phrase(const english::token& w) {
 
 }  // namespace reword_detail
 
+/// Whether a and b are one formula, limits equal to 1e-9 of their size (a limit loosened by
+/// 110 × 0.01 m is 4.1 m give or take a rounding): what a translation of the reworded command
+/// is checked against.
+inline bool same_formula(const stl::formula& a, const stl::formula& b) {
+  std::vector<reword_detail::change> changed;
+  std::vector<reword_detail::value> kept;
+  return reword_detail::moved(a, b, changed, kept) && changed.empty();
+}
+
 /// `command` (whose spec is `given`) with the window bounds and limits that `offer` changes
 /// said in its own phrases (see the file comment), or nothing. `dt`: seconds per step;
 /// `digits`: the fewest decimals of a time (0: whole seconds where they say the step).
