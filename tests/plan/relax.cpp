@@ -245,6 +245,25 @@ BOOST_AUTO_TEST_CASE(no_time_no_offer_and_not_complete) {
   BOOST_TEST(!rr.complete);
 }
 
+BOOST_AUTO_TEST_CASE(staying_inside_a_bounds_object_is_a_safety_rule) {
+  // `inside(hall)` prints as one box but is the conjunction of its faces: once read face by
+  // face, which no face's text matched, and the rule was offered as a stay "kept from later".
+  const vp::scenario s = vp::parse_scenario(R"({
+    "name": "hall", "start": [0.5, 0.5, 1.0], "horizon_s": 20.0, "dt": 0.5,
+    "max_speed": 1.0, "max_acceleration": 4.0, "workspace": [0, 10, 0, 6, 0, 3],
+    "objects": [
+      {"name": "a", "role": "goal", "box": [4.5, 5.5, 0.0, 1.0, 0.5, 1.5]},
+      {"name": "hall", "role": "bounds", "box": [0, 10, 0, 6, 0, 3]},
+      {"name": "wall", "role": "obstacle", "box": [2.0, 4.0, 2.0, 4.0, 0.0, 3.0]}
+    ]})");
+  BOOST_TEST(vp::detail::is_safety(stl::parse("G[0,40] inside(hall)", s.scene()), s));
+  BOOST_TEST(vp::detail::is_safety(stl::parse("G[0,40] outside(wall)", s.scene()), s));
+  BOOST_TEST(
+      vp::detail::is_safety(stl::parse("G[0,40] (inside(hall) & outside(wall))", s.scene()), s));
+  BOOST_TEST(!vp::detail::is_safety(stl::parse("G[0,40] inside(a)", s.scene()), s));
+  BOOST_TEST(!vp::detail::is_safety(stl::parse("G[0,40] z <= 2", s.scene()), s));
+}
+
 BOOST_AUTO_TEST_CASE(one_deadline_of_an_eventually_and_its_until_moves_both) {
   // Each alone cannot be met (a is 8 steps away), so the diagnosis names one of them: moving
   // that one's deadline alone leaves the other's, and two conjuncts dropped is no task left.

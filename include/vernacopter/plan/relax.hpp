@@ -182,10 +182,11 @@ inline bool is_safety(const stl::formula& c, const scenario& s) {
   const auto* g = std::get_if<stl::nodes::always<stl::formula>>(&c.node().value);
   if (!g) return false;
   const stl::scene names = s.scene();
+  // The child itself (`inside(hall)` is a conjunction of its faces), or one of its conjuncts.
   std::vector<stl::formula> parts{g->child};
   if (const auto* cj =
           std::get_if<stl::nodes::conjunction<std::vector<stl::formula>>>(&g->child.node().value))
-    parts = cj->children;
+    parts.insert(parts.end(), cj->children.begin(), cj->children.end());
   for (const auto& p : parts) {
     const std::string t = stl::to_string(p, names);
     for (const auto& o : s.objects) {
