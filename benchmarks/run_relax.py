@@ -10,7 +10,8 @@ Two sets, each run one at a time with the default time limit (10 s):
          `vernacopter plan --backend offline --one-shot TEXT --json --quiet`.
 
 Per member: the status of the task as given, the number of verified offers, the first
-offer's kind and words, whether the search was complete (no offer and complete: a proof that
+offer's kind and words (for a command, also in the command's own words when the offer moves a
+time it said: translate/reword.hpp), whether the search was complete (no offer and complete: a proof that
 none of the kinds exists), the time to the first offer from the start of the command (the
 planner's proof and diagnosis, then the relaxation search up to its first offer) and from the
 start of the search, and the wall time of the process.
@@ -108,7 +109,11 @@ def measure(tool, m, limit):
     return {"set": m["set"], "id": m["id"], "status": d.get("status"), "offers": len(offers),
             "first_kind": offers[0]["kind"] if offers else None,
             "first_offer": offers[0]["description"] if offers else None,
+            "first_words": offers[0].get("words") if offers else None,
             "safety_first": offers[0]["safety"] if offers else None,
+            # Issue 28's rule: no offer changes a safety rule while one without exists.
+            "safety_mixed": any(o["safety"] for o in offers) and not all(o["safety"]
+                                                                          for o in offers),
             "kinds": sorted({o["kind"] for o in offers}),
             "complete": complete, "first_offer_seconds": first,
             "to_first_offer": (before + first) if (first is not None and before is not None)
@@ -119,8 +124,10 @@ def measure(tool, m, limit):
 def table(rows):
     lines = ["| set | members | the task as given: infeasible / other | with a verified offer | "
              "none, proven / none, undecided | time to first offer from the command: median / "
-             "worst [s] | from the search's start: median / worst [s] | wall: worst [s] |",
-             "|---|---:|---|---:|---|---|---|---:|"]
+             "worst [s] | from the search's start: median / worst [s] | wall: worst [s] | "
+             "a safety rule changed beside an offer without | first offer in the command's "
+             "words |",
+             "|---|---:|---|---:|---|---|---|---:|---:|---:|"]
     for name in ("specs", "specs_undecided", "words", "all"):
         rs = [r for r in rows if name == "all" or r["set"] == name]
         if not rs:
@@ -135,9 +142,12 @@ def table(rows):
 
         def mw(v):
             return "%.2f / %.2f" % (statistics.median(v), v[-1]) if v else "- / -"
-        lines.append("| %s | %d | %d / %d | %d | %d / %d | %s | %s | %.1f |" % (
+        mixed = sum(bool(r.get("safety_mixed")) for r in rs)
+        worded = sum(bool(r.get("first_words")) for r in offered)
+        lines.append("| %s | %d | %d / %d | %d | %d / %d | %s | %s | %.1f | %d | %s |" % (
             name, len(rs), inf, len(rs) - inf, len(offered), proven, undecided, mw(t), mw(s),
-            max(r["wall"] for r in rs)))
+            max(r["wall"] for r in rs), mixed,
+            "%d of %d" % (worded, len(offered)) if name in ("words", "all") else "-"))
     return "\n".join(lines)
 
 
@@ -147,7 +157,9 @@ def member_table(rows):
     for r in rows:
         lines.append("| %s | %s | %d | %s | %s | %.1f |" % (
             r["id"] + (" (%s)" % r["via"] if r.get("via") else ""), r["status"], r["offers"],
-            ("%s: %s" % (r["first_kind"], r["first_offer"])) if r["offers"] else
+            ("%s: %s%s" % (r["first_kind"], r["first_offer"],
+                           "; in the command's words: " + r["first_words"].replace("|", "\\|")
+                           if r.get("first_words") else "")) if r["offers"] else
             ("none (%s)" % ("proven" if r["complete"] else "undecided")),
             "%.2f" % r["to_first_offer"] if r["to_first_offer"] is not None else "-", r["wall"]))
     return "\n".join(lines)
