@@ -68,6 +68,13 @@ bool skip_held_back() {
   return v && std::string_view(v) == "1";
 }
 
+/// VERNACOPTER_PRINT_REFUSED=1 prints each development row refused where a spec was meant,
+/// with the reason (never a held-back row).
+bool print_refused() {
+  const char* v = std::getenv("VERNACOPTER_PRINT_REFUSED");
+  return v && std::string_view(v) == "1";
+}
+
 struct tally {
   int right = 0, refused = 0, wrong = 0, refused_as_meant = 0;
   int meant() const { return right + refused + wrong; }  // rows with an intended spec
@@ -101,6 +108,9 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
         const tr::translation t = tr::translate(r.command, s);
         if (t.refused) {
           (r.refuse() ? n.refused_as_meant : n.refused)++;
+          if (!unseen && !r.refuse() && print_refused())  // the rows a grammar round reads
+            std::cout << name << ":" << r.line << " refused: " << r.command << "\n   "
+                      << t.reason.substr(0, t.reason.find('\n')) << "\n";
           BOOST_TEST(!t.spec.has_value());
           BOOST_TEST(t.reason.find("Phrasings I understand") != std::string::npos);
           for (const auto& u : t.unread) BOOST_TEST((u.begin < u.end && u.end <= r.command.size()));

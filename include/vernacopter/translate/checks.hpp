@@ -2,7 +2,9 @@
 /// \file
 /// Contradictions a task (clauses.hpp) shows before any formula is built: what cannot be
 /// flown is refused with the reason, never planned to a failure. Checked: a goal that is also
-/// to be avoided, or lies outside the place to stay in or beyond a limit; a start inside what
+/// to be avoided, or lies outside the place to stay in or beyond a limit, while that holds
+/// through the goal's whole window ("stay on the first floor the whole time and go to the
+/// water cooler" upstairs); a start inside what
 /// must be avoided from take-off, outside what must not be left, or beyond a limit; limits
 /// that exclude each other; an order that loops, or whose later goal is due before the earlier
 /// one can be reached; a later goal the drone starts in (it is there before the first); a
@@ -16,6 +18,7 @@
 
 #include "../plan/scenario.hpp"
 #include "../stl/box.hpp"
+#include "../text/number.hpp"
 #include "clauses.hpp"
 
 namespace vernacopter::translate {
@@ -38,6 +41,10 @@ inline bool meet(const stl::box& a, const stl::box& b) {
 inline bool from_takeoff(const when& w) {
   return w.lo <= 0;
 }
+/// Whether window `a` holds through all of window `b`.
+inline bool covers(const when& a, const when& b, double horizon) {
+  return a.lo <= b.lo && a.hi.value_or(horizon) >= b.hi.value_or(horizon);
+}
 inline bool overlap(const when& a, const when& b, double horizon) {
   const double ah = a.hi.value_or(horizon), bh = b.hi.value_or(horizon);
   return a.lo <= bh && b.lo <= ah;
@@ -54,30 +61,33 @@ inline std::optional<std::string> contradiction(const task& t, const plan::scena
   const auto& st = s.start;
   auto name = [&](std::size_t i) { return "'" + o[i].name + "'"; };
   for (const goal& g : t.goals) {
+    // A restriction rules a goal out only where its window holds through the whole of the
+    // goal's: "avoid X for 10 s" leaves X reachable later.
+    const when gw = g.at_end ? when{T, T, true, true} : g.window;
+    std::string why;  // why the first place cannot be reached
     bool reachable = false;
     for (auto p : g.places) {
       const stl::box in = grown(o[p].box, -tolerance);
-      bool ok = !empty(in);
+      std::string no = empty(in) ? "it is smaller than the tolerance" : "";
       for (const auto& a : t.avoid)
-        if (!a.until && overlap(a.window, g.window, T) &&
+        if (no.empty() && !a.until && covers(a.window, gw, T) &&
             within(in, grown(o[a.object].box, a.margin >= 0 ? a.margin : tolerance)))
-          ok = false;
+          no = "it lies inside " + name(a.object) + ", which is to be avoided then";
       for (const auto& c : t.stay)
-        if (!c.until && !c.window.given && !meet(in, grown(o[c.object].box, -tolerance)))
-          ok = false;
+        if (no.empty() && !c.until && covers(c.window, gw, T) &&
+            !meet(in, grown(o[c.object].box, -tolerance)))
+          no = "it lies outside " + name(c.object) + ", where the drone must stay then";
       for (const auto& l : t.limits) {
-        if (l.until || l.window.given) continue;
+        if (!no.empty() || l.until || !covers(l.window, gw, T)) continue;
         const double lo = in.min(l.axis), hi = in.max(l.axis);
-        if (l.upper ? lo > l.value : hi < l.value) ok = false;
+        if (l.upper ? lo > l.value : hi < l.value)
+          no = std::string("it lies ") + (l.upper ? "above" : "below") + " the limit of " +
+               text::format_number(l.value) + " m on " + "xyz"[l.axis] + " the drone must keep";
       }
-      reachable |= ok;
+      reachable |= no.empty();
+      if (why.empty()) why = no;
     }
-    if (!reachable) {
-      std::string what = name(g.places[0]);
-      return what +
-             " is to be reached, but it is to be avoided, outside the place to stay in, "
-             "or beyond a limit";
-    }
+    if (!reachable) return name(g.places[0]) + " is to be reached, but " + why;
   }
   for (const auto& a : t.avoid) {
     if ((a.until || from_takeoff(a.window)) &&

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "../plan/scenario.hpp"
+#include "../text/number.hpp"
 #include "grounding.hpp"
 #include "lexicon.hpp"
 #include "words.hpp"
@@ -58,6 +59,9 @@ struct when {
   std::optional<double> hi;
   bool given = false;  ///< said in words (not the default whole flight)
   bool hold = false;   ///< the whole window, not some time in it ("at 35 s", "from A to B")
+  /// said as "between A and B", which alone does not say "at some moment" or "the whole time"
+  bool between = false;
+  bool whole = false;  ///< "the whole time", "throughout": the whole window
 };
 
 struct goal {
@@ -126,6 +130,14 @@ inline std::string gerund(std::string_view v) {
     return s + s.back() + "ing";
   if (s == "drop" || s == "stop" || s == "travel") return s + s.back() + "ing";
   return s + "ing";
+}
+
+/// "between A and B" with only "be in / be at" before it says neither "at some moment" nor
+/// "the whole time": the question that settles it.
+inline std::string between_question(const when& w) {
+  auto n = [](double v) { return text::format_number(std::round(v * 1e9) / 1e9); };
+  return "at some moment between " + n(w.lo) + " s and " + n(w.hi.value_or(0)) +
+         " s, or the whole time? (say 'at some point between' or 'the whole time between')";
 }
 
 class parser {
@@ -597,6 +609,7 @@ class parser {
     if (any(lexicon::always_words) > 0) {
       // "for the whole flight" and the like: the default window.
       w.given = true;
+      w.whole = true;
       return true;
     }
     if (any_of({"between", "from"})) {
@@ -615,6 +628,7 @@ class parser {
           w.hi = *b;
           w.given = true;
           w.hold = from;
+          w.between = !from;
           return true;
         }
         // "from 18 s until the end"
@@ -1201,6 +1215,10 @@ class parser {
       }
       times(w);
     }
+    // "be at X between A and B": a moment in the window, or all of it?
+    if (t_[save].kind == token_kind::word && t_[save].text == "be" && w.between && !w.whole &&
+        !sometime_ && d == 0)
+      return fail(between_question(w), save, true);
     std::vector<std::size_t> stops;
     if (via) {
       stops = goals_of(*via, via_window, 0);
@@ -1646,6 +1664,10 @@ class parser {
         out_.what.avoid.push_back({o, w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, -1});
       return true;
     } else if (any(lexicon::negations) > 0) {
+      // "make for the goal but not through X": the route to the goal, so until it
+      if (t_[pos_ - 1].text == "not" && (word("through") || word("via") || word("past")) &&
+          prev_goal_)
+        to_goal = true;
       any_of({"ever", "at any time", "at any point"});
       if (any(lexicon::negated_verbs, true) > 0) {
         any_of({"any of", "any part of", "into"});
@@ -1941,6 +1963,8 @@ class parser {
     if (objs.size() != 1) return fail("stay inside several places at once?", at_place, true);
     when w = lead;
     times(w);
+    if (be_verb && w.between && !w.whole && !sometime_)
+      return fail(between_question(w), save, true);
     if (sometime_ || (be_verb && w.given && !w.hold && w.hi && w.lo == 0) ||
         (be_verb && w.hold && w.hi && *w.hi == w.lo)) {
       // "be in the goal sometime after 16 s", "be in the goal by 19 s": a goal, not a stay
@@ -2222,6 +2246,8 @@ class parser {
           if (p && !p->choice) {
             if (punct(",")) ++pos_;
             const std::size_t n0 = out_.what.goals.size();
+            const std::size_t n_avoid0 = out_.what.avoid.size(), n_stay0 = out_.what.stay.size(),
+                              n_limit0 = out_.what.limits.size();
             const auto saved_frontier = frontier_;
             when lead;
             times(lead);
@@ -2229,6 +2255,18 @@ class parser {
               return out_.error.empty() ? fail("words I cannot place", s) : false;
             std::vector<std::size_t> firsts;
             for (std::size_t g = n0; g < out_.what.goals.size(); ++g) firsts.push_back(g);
+            if (firsts.empty()) {
+              // "on your way to Y, steer clear of X", "before getting to Y, avoid X": the
+              // restrictions of the clause hold until Y is reached
+              if (p->items.size() != 1 || p->items[0].size() != 1)
+                return fail("on the way to which place?", s, true);
+              if (!scope_to_event(n_avoid0, n_stay0, n_limit0, p->items[0][0]))
+                return fail("'on the way to' or 'before' before something that is no goal and "
+                            "no restriction without a time of its own",
+                            s);
+              place_goals({add_goal(p->items[0], when{}, 0, p->where)}, false);
+              continue;
+            }
             for (auto& it : p->items) {
               auto later = add_goal(it, when{}, 0, p->where);
               for (auto f : firsts) order(f, later);
@@ -2327,6 +2365,30 @@ class parser {
     return true;
   }
 
+  /// The restrictions added since the counts given end when `e` is reached; false when
+  /// there is none, or one with a window, an event or a distance of its own.
+  bool scope_to_event(std::size_t n_avoid, std::size_t n_stay, std::size_t n_limit,
+                      std::size_t e) {
+    auto& w = out_.what;
+    if (w.avoid.size() + w.stay.size() + w.limits.size() == n_avoid + n_stay + n_limit)
+      return false;
+    for (std::size_t k = n_avoid; k < w.avoid.size(); ++k) {
+      auto& a = w.avoid[k];
+      if (a.until || a.window.given || a.margin >= 0) return false;
+      a.until = e;
+    }
+    for (std::size_t k = n_stay; k < w.stay.size(); ++k) {
+      auto& c = w.stay[k];
+      if (c.until || c.window.given) return false;
+      c.until = e;
+    }
+    for (std::size_t k = n_limit; k < w.limits.size(); ++k) {
+      auto& l = w.limits[k];
+      if (l.until || l.window.given) return false;
+      l.until = e;
+    }
+    return true;
+  }
   bool prev_goal_ = false;    ///< the clause before this one was a goal clause
   bool goal_before_ = false;  ///< the same, kept for the elliptic goal ("and at pad d after 40 s")
   std::optional<std::size_t> until_then_;  ///< "until then, ...": the goal that ends it
