@@ -49,12 +49,13 @@ std::vector<fs::path> set_files() {
 /// when their failures were seen.
 const std::map<std::string, double> floors = {
     {"commands.tsv", 1.0}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},   {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.63}, {"families.tsv", 1.0}};
+    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.73}, {"families.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
 /// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong
-/// fails. dev5.tsv held 7 when it was retired (2026-12-25).
-const std::map<std::string, int> wrong_known = {{"dev5.tsv", 7}};
+/// fails. dev5.tsv held 7 when it was retired (2026-12-25); the round that followed took them
+/// to 0, and none is tolerated now.
+const std::map<std::string, int> wrong_known = {};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

@@ -322,6 +322,14 @@ class parser {
         else
           pos_ = s0;
       }
+      {  // "the goal in the top corner": where the place is, said of it (no other place)
+        const std::size_t s0 = pos_;
+        if (any_of({"in the", "at the", "on the", "over in the"})) {
+          while (any(lexicon::side_words) > 0) {
+          }
+          if (!any_of({"corner", "side", "middle", "centre", "center", "far end"})) pos_ = s0;
+        }
+      }
       if (one_place_) break;  // an event is one place ("till you have the key, then ...")
       const std::size_t save = pos_;
       bool sep_or = false, sep_then = false;
@@ -686,7 +694,14 @@ class parser {
                 "pass",
                 "mark",
                 "point",
-                "mark of the flight"});
+                "mark of the flight",
+                "flat",
+                "tops",
+                "max",
+                "total",
+                "in total",
+                "all told",
+                "altogether"});
         other_bound(w, false);  // "within 20 s and after 10 s"
         return true;
       }
@@ -1397,18 +1412,26 @@ class parser {
     } else {
       pos_ = s1;
     }
-    const bool verb = any(lexicon::finish_verbs, true) > 0;
+    bool verb = any(lexicon::finish_verbs, true) > 0;
+    if (const std::size_t s2 = pos_; !verb) {
+      // "wrap up the mission in X", "end your flight back at X": a verb of ending, what is
+      // ended, and where
+      verb = any(lexicon::finish_heads, true) > 0 && (any(lexicon::flight_words), true) &&
+             (any_of({"back", "up"}), true) && any_of({"at", "in", "inside", "on", "over at"});
+      if (!verb) pos_ = s2;
+    }
     if (!verb) {
       pos_ = save;
       const bool end_first = any(lexicon::at_the_end) > 0;
       if (punct(",")) ++pos_;
+      any(lexicon::still_words);  // "and still be up there when the flight ends"
       if (!(motion_verb() || any_of({"be back at", "be back in", "be back on", "be at", "be in",
                                      "be on", "be inside", "be"}))) {
         pos_ = save;
         return false;
       }
       // "fly to the goal and be there when time runs out"
-      if (const std::size_t s1 = pos_; any(lexicon::there_words) > 0) {
+      if (const std::size_t s1 = pos_; (any(lexicon::still_words), any(lexicon::there_words) > 0)) {
         if (punct(",")) ++pos_;
         if (end_first || any(lexicon::at_the_end) > 0)
           if (auto r = last_goal_at_end(lead, save)) return *r;
@@ -1437,7 +1460,25 @@ class parser {
       pos_ = s1;
     }
     if (!placeholder()) any_of({"on", "in", "at", "to", "inside", "into"});  // "be back on X"
+    const std::size_t at_place = pos_;
     auto p = goal_places();
+    if (p && p->items.size() > 1 && !p->choice && out_.error.empty()) {
+      // "finish in the chest, key first": one place, and the next clause orders another
+      // before it ("end up on pad a and pad b" stays two places to end in: refused)
+      const std::size_t after_list = pos_;
+      pos_ = at_place;
+      one_place_ = true;
+      p = goal_places();
+      one_place_ = false;
+      const std::size_t s3 = pos_;
+      bool first_next = false;
+      if (punct(",") && placeholder(1)) {
+        pos_ += 2;
+        first_next = any(lexicon::first_after) > 0;
+      }
+      pos_ = first_next ? s3 : after_list;
+      if (!first_next) return fail("finish in several places at once?", save, true);
+    }
     if (!p || p->items.size() != 1) {
       if (!out_.error.empty()) return false;
       return fail("finish where?", save, true);
@@ -1445,7 +1486,8 @@ class parser {
     if (any(lexicon::at_the_end) == 0) any(lexicon::by_the_end);
     if (lead.given) return fail("a time for the end of the flight", save);
     auto g = add_goal(p->items[0], when{}, 0, p->where, true);
-    place_goals({g}, false);  // the end comes after every goal: no order of its own
+    place_goals({g}, false);   // the end comes after every goal: no order of its own
+    goal_clause_last_ = true;  // "finish in the chest, key first": a place after it is a goal
     return true;
   }
 
@@ -1595,26 +1637,41 @@ class parser {
   /// The event after "until": "you reach X", "X is reached", "you have X".
   std::optional<std::size_t> event() {
     const std::size_t save = pos_;
-    any_of({"you", "the drone", "it"});
-    any_of({"have", "has", "are", "is", "have finally", "have already", "finally"});
+    // The event in any tense: "you reach X", "you have got X", "you are holding X", "getting to
+    // X", "the drone has X", "you've picked X up": a subject, auxiliaries, then a verb of
+    // reaching or having (its participle, gerund or third person) and its particle.
+    any_of({"you", "the drone", "it", "we"});
+    any_of({"have", "has", "are", "is", "have finally", "have already", "finally", "actually",
+            "safely", "have safely", "do", "did"});
     {
       const std::size_t s0 = pos_;
       const std::size_t a = any(lexicon::participles);
       pos_ = s0;
-      const std::size_t b = any_of({"at", "in", "reach", "visit", "get", "get to", "collect",
-                                    "pick up", "touch", "enter", "arrive at", "go to", "fly to",
-                                    "go through", "pass through", "see", "use", "cross"})
-                                ? pos_ - s0
-                                : 0;
+      const std::size_t b = any(lexicon::event_verbs, true);
       pos_ = s0;
-      if (a >= b)
-        any(lexicon::participles);
-      else
-        pos_ += b;
+      std::size_t c = 0;  // "reaches", "gets to", "has": the third person
+      if (const token* x = at();
+          x && x->kind == token_kind::word && x->text.size() > 2 && x->text.back() == 's') {
+        const std::string_view w = x->text;
+        for (std::string_view v : lexicon::event_verbs) {
+          const std::string_view head = v.substr(0, v.find(' '));
+          const bool third = w == std::string(head) + "s" || w == std::string(head) + "es" ||
+                             (head == "have" && w == "has");
+          if (!third) continue;
+          // the rest of the phrase after its first word
+          const std::size_t k = v.find(' ');
+          ++pos_;
+          if (k == std::string_view::npos || phrase(v.substr(k + 1))) c = std::max(c, pos_ - s0);
+          pos_ = s0;
+        }
+      }
+      pos_ = s0 + std::max({a, b, c});
+      // the particle, also after an until-word that ended in the verb ("before getting to")
+      any_of({"to", "at", "in", "into", "on", "onto", "up to"});
     }
-    if (any_of({"there", "at it", "in it"}) && last_goals_.size() == 1 &&
+    if (any_of({"there", "at it", "in it", "it"}) && last_goals_.size() == 1 &&
         out_.what.goals[last_goals_[0]].places.size() == 1)
-      return out_.what.goals[last_goals_[0]].places[0];  // "till you are there"
+      return out_.what.goals[last_goals_[0]].places[0];  // "till you are there", "have it"
     one_place_ = true;
     auto p = goal_places();
     one_place_ = false;
@@ -1622,7 +1679,8 @@ class parser {
       if (out_.error.empty()) pos_ = save;
       return std::nullopt;
     }
-    any_of({"first", "is reached", "has been reached", "is visited", "has been visited"});
+    any_of({"first", "is reached", "has been reached", "is visited", "has been visited", "up",
+            "in hand", "with you", "on board"});
     return p->items[0][0];
   }
 
@@ -1666,14 +1724,16 @@ class parser {
     } else if (any(lexicon::negations) > 0) {
       // "make for the goal but not through X": the route to the goal, so until it
       if (t_[pos_ - 1].text == "not" && (word("through") || word("via") || word("past")) &&
-          prev_goal_)
+          prev_goal_) {
         to_goal = true;
+        if (word("via")) ++pos_;  // "through" and "past" are negated verbs of their own
+      }
       any_of({"ever", "at any time", "at any point"});
       if (any(lexicon::negated_verbs, true) > 0) {
         any_of({"any of", "any part of", "into"});
         ok = true;
       } else if (placeholder()) {
-        ok = true;  // "visit pad a but not pad c", "never the corridor"
+        ok = true;  // "visit pad a but not pad c", "never the corridor", "not via X"
       }
     } else if (word("without")) {
       ++pos_;
@@ -2090,6 +2150,37 @@ class parser {
   /// "hover in X for T", "wait at X for 5 s", "stay there for T".
   bool dwell_clause(when lead) {
     const std::size_t save = pos_;
+    if (any_of({"spend", "pass"})) {
+      // "spend 5 s in X" (a dwell), "spend the last 4 seconds (of the flight) inside X"
+      when w = lead;
+      double d = 0;
+      if (auto t = duration()) {
+        d = *t;
+      } else {
+        any_of({"the"});
+        if (!any_of({"last", "final"})) return (pos_ = save, false);
+        auto t2 = duration();
+        if (!t2) return (pos_ = save, false);
+        any_of({"of the flight", "of flight", "of the mission"});
+        if (w.given) return fail("'the last T' and a time of its own", save, true);
+        w.lo = s_.steps() * s_.dt - *t2;
+        w.hi.reset();
+        w.given = w.hold = true;
+      }
+      if (!any_of({"in", "at", "inside", "on", "over", "above", "hovering in", "hovering at",
+                   "hovering over"}))
+        return (pos_ = save, false);
+      one_place_ = true;
+      auto p = goal_places();
+      one_place_ = false;
+      if (!p || p->items.size() != 1) return out_.error.empty() ? (pos_ = save, false) : false;
+      times(w);
+      if (d > 0 && w.hold) return fail("a stay with two times", save, true);
+      auto g = add_goal(p->items[0], w, d, p->where);
+      place_goals({g}, and_sequence_);
+      goal_clause_last_ = true;
+      return out_.error.empty();
+    }
     if (any(lexicon::dwell_verbs) == 0) return false;
     if (any(lexicon::there_words) > 0) {
       if (when h; time_words(h) && h.hold && !last_goals_.empty()) {
@@ -2261,9 +2352,10 @@ class parser {
               if (p->items.size() != 1 || p->items[0].size() != 1)
                 return fail("on the way to which place?", s, true);
               if (!scope_to_event(n_avoid0, n_stay0, n_limit0, p->items[0][0]))
-                return fail("'on the way to' or 'before' before something that is no goal and "
-                            "no restriction without a time of its own",
-                            s);
+                return fail(
+                    "'on the way to' or 'before' before something that is no goal and "
+                    "no restriction without a time of its own",
+                    s);
               place_goals({add_goal(p->items[0], when{}, 0, p->where)}, false);
               continue;
             }
@@ -2297,6 +2389,7 @@ class parser {
         }
         pos_ = s;
       }
+      if (remark()) continue;
       const std::size_t words_start = pos_;  // after the connectives: what is unread
       sometime_ = false;
       when lead;
@@ -2367,8 +2460,7 @@ class parser {
 
   /// The restrictions added since the counts given end when `e` is reached; false when
   /// there is none, or one with a window, an event or a distance of its own.
-  bool scope_to_event(std::size_t n_avoid, std::size_t n_stay, std::size_t n_limit,
-                      std::size_t e) {
+  bool scope_to_event(std::size_t n_avoid, std::size_t n_stay, std::size_t n_limit, std::size_t e) {
     auto& w = out_.what;
     if (w.avoid.size() + w.stay.size() + w.limits.size() == n_avoid + n_stay + n_limit)
       return false;
@@ -2387,6 +2479,60 @@ class parser {
       if (l.until || l.window.given) return false;
       l.until = e;
     }
+    return true;
+  }
+  /// A remark about a thing, skipped whole ("its in the corner", "they are close to it", "its
+  /// only a marker today"): a clause that opens with a pronoun and a copula and, up to its
+  /// end, names no place, says no number, and has no word that could ask anything of the
+  /// drone (a verb of the grammar, a negation, a permission, "you", "target"). Anything more
+  /// is read, or refused.
+  bool remark() {
+    const std::size_t save = pos_;
+    if (!any(lexicon::remark_openings)) return false;
+    static const std::set<std::string, std::less<>> asks = [] {
+      std::set<std::string, std::less<>> w;
+      auto words = [&](const auto& table, bool first_only) {
+        for (std::string_view p : table) {
+          std::size_t b = 0;
+          while (b < p.size()) {
+            std::size_t e = p.find(' ', b);
+            if (e == std::string_view::npos) e = p.size();
+            w.emplace(p.substr(b, e - b));
+            if (first_only) break;
+            b = e + 1;
+          }
+        }
+      };
+      words(lexicon::motion_verbs, true);
+      words(lexicon::avoid_verbs, true);
+      words(lexicon::stay_verbs, true);
+      words(lexicon::dwell_verbs, true);
+      words(lexicon::leave_verbs, true);
+      words(lexicon::negated_verbs, true);
+      words(lexicon::remark_asks, false);
+      return w;
+    }();
+    std::size_t k = pos_;
+    for (; k < t_.size(); ++k) {
+      const token& x = t_[k];
+      // "and" goes on with the remark when a word that asks nothing follows ("small and shiny")
+      const bool and_goes_on = x.kind == token_kind::word && x.text == "and" && k + 1 < t_.size() &&
+                               t_[k + 1].kind == token_kind::word &&
+                               asks.count(t_[k + 1].text) == 0;
+      if (x.kind == token_kind::punct ||
+          (x.kind == token_kind::word && !and_goes_on &&
+           (x.text == "and" || x.text == "but" || x.text == "so" || x.text == "then")))
+        break;
+      if (x.kind != token_kind::word || asks.count(x.text) > 0) {
+        pos_ = save;
+        return false;
+      }
+    }
+    if (k == pos_) {
+      pos_ = save;
+      return false;
+    }
+    pos_ = k;
     return true;
   }
   bool prev_goal_ = false;    ///< the clause before this one was a goal clause

@@ -546,6 +546,13 @@ inline const std::set<std::string, std::less<>>& lexicon_words() {
     all(lexicon::sometime_words);
     all(lexicon::passive_goal);
     all(lexicon::opening_filler);
+    all(lexicon::event_verbs);
+    all(lexicon::finish_heads);
+    all(lexicon::flight_words);
+    all(lexicon::still_words);
+    all(lexicon::side_words);
+    all(lexicon::remark_openings);
+    all(lexicon::remark_words);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :
