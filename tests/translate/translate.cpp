@@ -47,9 +47,11 @@ std::vector<fs::path> set_files() {
 /// dev3.tsv, dev4.tsv and dev5.tsv were the held-back heldback.tsv, heldback2.tsv and
 /// heldback3.tsv (117/23/2, 104/44/4 and 104/52/7 at retirement), retired into development
 /// when their failures were seen.
+/// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
+/// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 1.0}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},   {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.73}, {"families.tsv", 1.0}};
+    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},   {"dev3.tsv", 0.97},
+    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.76}, {"families.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
 /// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong

@@ -1494,6 +1494,20 @@ class parser {
   // ---- avoidance, containment, limits -----------------------------------------------------
   /// A length with its unit next ("1 m", "30 cm"), taken.
   std::optional<double> length_with_unit() {
+    {  // "a metre", "half a metre", "a half metre": a unit said with an article
+      const std::size_t s0 = pos_;
+      double f = 1;
+      if (any_of({"half a", "a half", "half of a"}))
+        f = 0.5;
+      else if (!any_of({"a", "one"}))
+        f = 0;
+      if (f > 0 && at() && at()->kind == token_kind::word)
+        if (auto u = english::reader::length_unit(at()->text)) {
+          ++pos_;
+          return f * *u;
+        }
+      pos_ = s0;
+    }
     english::reader r(t_);
     r.pos = pos_;
     auto v = r.number();
@@ -1514,6 +1528,24 @@ class parser {
             "keep a gap of", "keep a safe distance of"});
     any_of({"at least", "a minimum of", "no less than", "a distance of", "a clearance of"});
     auto d = length_with_unit();
+    if (!d && pos_ > save && placeholder()) {
+      // "keep obstacle 1 at least 0.8 m away (from you)": the place before the distance
+      avoiding_ = true;
+      auto objs = object_list();
+      avoiding_ = false;
+      if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
+      any_of({"at least", "a minimum of", "no less than"});
+      auto d2 = length_with_unit();
+      if (!d2 || !any_of({"away", "clear", "off", "away from you", "from you", "from the drone"})) {
+        pos_ = save;
+        return false;
+      }
+      when w = lead;
+      times(w);
+      for (auto o : *objs)
+        out_.what.avoid.push_back({o, w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, *d2});
+      return true;
+    }
     if (!d) {
       pos_ = save;
       return false;
@@ -2079,6 +2111,10 @@ class parser {
   bool limit_clause(when lead) {
     const std::size_t save = pos_;
     bool negated = any(lexicon::negations) > 0;
+    if (!negated && word("without")) {  // "without ever climbing above 4.5 m"
+      ++pos_;
+      negated = true;
+    }
     any_of({"ever"});
     int axis = 2;
     bool verb = false;
@@ -2101,6 +2137,26 @@ class parser {
     if (!verb && !negated && !limit_last_) {
       pos_ = save;
       return false;
+    }
+    if (const std::size_t s1 = pos_; verb && !negated && word("between")) {
+      // "stay between half a metre and 2.5 m (high)": a floor and a ceiling
+      ++pos_;
+      auto lo = length_with_unit();
+      if (lo && word("and")) {
+        ++pos_;
+        if (auto hi = length_with_unit(); hi && *lo < *hi) {
+          any_of({"above the ground", "above ground", "off the ground", "of altitude", "altitude",
+                  "high", "in altitude", "in height", "height", "up"});
+          when w = lead;
+          times(w);
+          const word_span where{t_[save].begin, t_[pos_ - 1].end};
+          out_.what.limits.push_back({axis, false, *lo, w, where, {}});
+          out_.what.limits.push_back({axis, true, *hi, w, where, {}});
+          limit_last_ = true;
+          return true;
+        }
+      }
+      pos_ = s1;
     }
     // "exceed 3 m", "never exceed"
     bool upper;
@@ -2143,6 +2199,30 @@ class parser {
     }
     out_.what.limits.push_back({axis, upper, *v, w, {t_[save].begin, t_[pos_ - 1].end}, until});
     limit_last_ = true;
+    // "never go above 4.6 m or below 0.3 m": the negation spans both, so both are limits
+    if (const std::size_t s3 = pos_; negated && !until && (word("or") || word("nor"))) {
+      ++pos_;
+      std::optional<bool> up2;
+      if (any(lexicon::upper_words) > 0)
+        up2 = false;  // negated: "or below B" keeps above B
+      else if (any(lexicon::lower_words) > 0)
+        up2 = true;
+      std::optional<double> v2;
+      if (up2) {
+        english::reader r2(t_);
+        r2.pos = pos_;
+        v2 = r2.length();
+        if (v2) pos_ = r2.pos;
+      }
+      if (!v2 || *up2 == upper) {
+        pos_ = s3;
+      } else {
+        any_of({"above the ground", "above ground", "off the ground", "high", "altitude"});
+        when w2 = lead;
+        times(w2);
+        out_.what.limits.push_back({axis, *up2, *v2, w2, {t_[save].begin, t_[pos_ - 1].end}, {}});
+      }
+    }
     // "and never exceed 4.9 m": another limit on the same axis
     return true;
   }
@@ -2253,6 +2333,9 @@ class parser {
           word("as") || word("so")) {
         if (word("and")) joined_by_and = true;
         const bool whiles = word("while") || word("whilst") || word("as");
+        // "avoid X while you go to Y": writers mean the whole flight (dev4.tsv) or only on
+        // the way (dev5.tsv); a goal clause after it asks which
+        if (whiles && avoid_last_) avoid_while_ = true;
         separated = true;
         ++pos_;
         if (whiles &&
@@ -2423,6 +2506,14 @@ class parser {
         if (out_.error.empty()) fail("words I cannot place", words_start);
         return false;
       }
+      if (avoid_while_ && out_.what.goals.size() > n_goal)
+        return fail(
+            "avoid it the whole flight, or only until you get there? (say 'avoid X for "
+            "the whole flight' or 'avoid X on the way to Y')",
+            words_start, true);
+      avoid_while_ = false;
+      avoid_last_ = out_.what.avoid.size() > n_avoid && out_.what.goals.size() == n_goal &&
+                    !out_.what.avoid.back().until && !out_.what.avoid.back().window.given;
       if (until_then_) {
         // Only a restriction said with no window or event of its own can end then.
         const std::size_t e = out_.what.goals[*until_then_].places[0];
@@ -2535,6 +2626,8 @@ class parser {
     pos_ = k;
     return true;
   }
+  bool avoid_last_ = false;   ///< the clause before only avoided, for the whole flight
+  bool avoid_while_ = false;  ///< ... and "while" came after it
   bool prev_goal_ = false;    ///< the clause before this one was a goal clause
   bool goal_before_ = false;  ///< the same, kept for the elliptic goal ("and at pad d after 40 s")
   std::optional<std::size_t> until_then_;  ///< "until then, ...": the goal that ends it
