@@ -715,6 +715,16 @@ class parser {
       pos_ = save;
     }
     if (any(lexicon::start_words) > 0) {
+      if (const std::size_t s1 = pos_; word("the")) {
+        // "after the 18 second mark"
+        ++pos_;
+        if (auto d = duration(); d && any_of({"mark", "point"})) {
+          w.lo = *d;
+          w.given = true;
+          return true;
+        }
+        pos_ = s1;
+      }
       if (auto d = duration()) {
         w.lo = *d;
         w.given = true;
@@ -1296,7 +1306,20 @@ class parser {
       } else if (any_of({"second", "after", "next", "afterwards", "third", "later", "after that",
                          "last", "thereafter", "then", "after it"}) &&
                  (sentence_end() || punct(","))) {
-        if (others.empty()) return fail("after what?", s6, true);
+        if (others.empty()) {
+          // "stay out of X for the first 15 s and go to Y after that": after its window
+          if (const auto end = last_window_end(gs.size()); end) {
+            for (auto g : gs) {
+              when& gw = out_.what.goals[g].window;
+              if (gw.given || out_.what.goals[g].at_end) return fail("after what?", s6, true);
+              gw.lo = *end;
+              gw.given = true;
+            }
+            goal_clause_last_ = true;
+            return out_.error.empty();
+          }
+          return fail("after what?", s6, true);
+        }
         for (auto b : others)
           for (auto g : mine) order(b, g);
       } else {
@@ -2452,6 +2475,31 @@ class parser {
         }
         pos_ = s;
       }
+      // "by way of the door, go to the chest": stops first, then the clause's goals
+      {
+        const std::size_t s = pos_;
+        if (first_clause && !after && any(lexicon::via_words) > 0 && placeholder()) {
+          auto via = goal_places();
+          if (via && !via->choice && punct(",")) {
+            ++pos_;
+            const std::size_t n0 = out_.what.goals.size();
+            when lead;
+            times(lead);
+            std::vector<std::size_t> stops = goals_of(*via, when{}, 0);
+            if (!clause(false, lead, std::nullopt))
+              return out_.error.empty() ? fail("words I cannot place", s) : false;
+            std::vector<std::size_t> later;
+            for (std::size_t g = n0; g < out_.what.goals.size(); ++g)
+              if (std::find(stops.begin(), stops.end(), g) == stops.end()) later.push_back(g);
+            if (later.empty()) return fail("through it on the way to where?", s, true);
+            for (auto a : stops)
+              for (auto b : later) order(a, b);
+            continue;
+          }
+          if (!out_.error.empty()) return false;
+        }
+        pos_ = s;
+      }
       // "go to Y. Before that, visit X": the goals of this clause come before the last ones
       {
         const std::size_t s = pos_;
@@ -2473,6 +2521,14 @@ class parser {
         pos_ = s;
       }
       if (remark()) continue;
+      // "take off, go to X": every flight starts so; said alone before a clause, it says nothing
+      if (const std::size_t s0 = pos_;
+          any(lexicon::take_off_words) > 0 && (punct(",") || word("and") || word("then"))) {
+        if (!out_.what.goals.empty()) return fail("take off again?", s0);
+        continue;
+      } else {
+        pos_ = s0;
+      }
       const std::size_t words_start = pos_;  // after the connectives: what is unread
       sometime_ = false;
       when lead;
@@ -2625,6 +2681,22 @@ class parser {
     }
     pos_ = k;
     return true;
+  }
+  /// The end of the window of the one restriction said so far, when it has one from take-off
+  /// ("for the first 15 s") and no goal came before the clause's own; else nothing.
+  std::optional<double> last_window_end(std::size_t goals_of_clause) const {
+    const auto& w = out_.what;
+    std::optional<double> end;
+    int n = 0;
+    auto take = [&](const when& x) {
+      ++n;
+      if (x.given && x.lo <= 0 && x.hi && !x.hold) end = x.hi;
+    };
+    for (const auto& a : w.avoid) take(a.window);
+    for (const auto& c : w.stay) take(c.window);
+    for (const auto& l : w.limits) take(l.window);
+    if (n != 1 || w.goals.size() != goals_of_clause) return std::nullopt;
+    return end;
   }
   bool avoid_last_ = false;   ///< the clause before only avoided, for the whole flight
   bool avoid_while_ = false;  ///< ... and "while" came after it

@@ -553,6 +553,7 @@ inline const std::set<std::string, std::less<>>& lexicon_words() {
     all(lexicon::side_words);
     all(lexicon::remark_openings);
     all(lexicon::remark_words);
+    all(lexicon::take_off_words);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :

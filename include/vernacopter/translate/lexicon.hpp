@@ -821,6 +821,9 @@ inline constexpr sv side_words[] = {
     "opposite",  "other",      "ne",         "nw",         "se",         "sw"};
 /// Words of remarks that are no misspelling of a grammar word ("close" is not "closed").
 inline constexpr sv remark_words[] = {"close", "marker", "corner", "today", "fragile", "shiny"};
+/// Taking off, which every flight does first ("take off, go to X").
+inline constexpr sv take_off_words[] = {"take off", "takeoff",      "lift off", "liftoff",
+                                        "launch",   "get airborne", "power up", "start up"};
 /// Before "be there" at the end ("and still be up there when the flight ends").
 inline constexpr sv still_words[] = {"still", "also", "up", "down", "back", "over"};
 inline constexpr sv at_the_end[] = {"at the end",
