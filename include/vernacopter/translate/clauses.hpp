@@ -1131,6 +1131,11 @@ class parser {
                                                          "on to",
                                                          "all the way to",
                                                          "to get to",
+                                                         "to get up to",
+                                                         "to get down to",
+                                                         "to go up to",
+                                                         "to go down to",
+                                                         "to get over to",
                                                          "to reach",
                                                          "to get into",
                                                          "to go to",
@@ -2039,8 +2044,35 @@ class parser {
       return true;
     }
     pos_ = save;
+    const bool everything =
+        any(lexicon::everything_in) > 0 ||
+        (word("do") && placeholder(1) && refs_[static_cast<std::size_t>(at(1)->value)].all &&
+         (pos_ += 2, true));
+    if (everything && any_of({"on", "in", "inside", "within"}) && placeholder()) {
+      // "do everything on the ground floor: reception, vending machine, statue"
+      const reference& r = refs_[static_cast<std::size_t>(at()->value)];
+      if (!r.error.empty()) return fail_ref(r);
+      if (r.objects.size() != 1) return fail("do everything in which place?", save, true);
+      ++pos_;
+      const word_span where{t_[save].begin, t_[pos_ - 1].end};
+      if (punct(":") || punct(",")) ++pos_;
+      any_of({"visit", "go to", "reach"});
+      auto p = goal_places();
+      if (!p) return out_.error.empty() ? fail("everything: which places?", save, true) : false;
+      when w = lead;
+      times(w);
+      out_.what.stay.push_back({r.objects[0], when{}, where, {}});
+      place_goals(goals_of(*p, w, 0), and_sequence_);
+      goal_clause_last_ = true;
+      return out_.error.empty();
+    }
+    pos_ = save;
     bool ok = false;
-    if (any(lexicon::negations) > 0) {
+    if (restriction_last_ && (word("inside") || word("within")) && placeholder(1)) {
+      // "stay below 3 m and inside the hall": the verb of the restriction before
+      ++pos_;
+      ok = true;
+    } else if (any(lexicon::negations) > 0) {
       if (any(lexicon::leave_verbs, true) > 0) ok = true;
     } else if (word("without")) {
       ++pos_;
@@ -2570,6 +2602,8 @@ class parser {
       avoid_while_ = false;
       avoid_last_ = out_.what.avoid.size() > n_avoid && out_.what.goals.size() == n_goal &&
                     !out_.what.avoid.back().until && !out_.what.avoid.back().window.given;
+      restriction_last_ = out_.what.goals.size() == n_goal && out_.what.avoid.size() == n_avoid &&
+                          (out_.what.stay.size() > n_stay || out_.what.limits.size() > n_limit);
       if (until_then_) {
         // Only a restriction said with no window or event of its own can end then.
         const std::size_t e = out_.what.goals[*until_then_].places[0];
@@ -2698,9 +2732,10 @@ class parser {
     if (n != 1 || w.goals.size() != goals_of_clause) return std::nullopt;
     return end;
   }
-  bool avoid_last_ = false;   ///< the clause before only avoided, for the whole flight
-  bool avoid_while_ = false;  ///< ... and "while" came after it
-  bool prev_goal_ = false;    ///< the clause before this one was a goal clause
+  bool restriction_last_ = false;  ///< the clause before only kept a place or a limit
+  bool avoid_last_ = false;        ///< the clause before only avoided, for the whole flight
+  bool avoid_while_ = false;       ///< ... and "while" came after it
+  bool prev_goal_ = false;         ///< the clause before this one was a goal clause
   bool goal_before_ = false;  ///< the same, kept for the elliptic goal ("and at pad d after 40 s")
   std::optional<std::size_t> until_then_;  ///< "until then, ...": the goal that ends it
   /// `w` joined to the window `o` of a goal said before ("after 5 s" and then "not after 20
@@ -2758,8 +2793,58 @@ class parser {
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return dwell_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
+    if (try_rule([&] { return copula_goal(after, lead); })) return true;
+    if (!out_.error.empty()) return false;
     if (try_rule([&] { return goal_clause(after, lead); })) return true;
     return false;
+  }
+  /// "the chest is your target", "your destination is the red room": a goal said by a
+  /// copula, with its time after it.
+  bool copula_goal(bool after, when lead) {
+    const std::size_t save = pos_;
+    // A role word ("your target", "the destination") is a reference of its own: it must hold
+    // the place named on the other side of "is".
+    auto role_of = [&](std::size_t k) -> const reference* {
+      const token* x = at(k);
+      if (!x || x->kind != token_kind::placeholder) return nullptr;
+      return &refs_[static_cast<std::size_t>(x->value)];
+    };
+    auto holds = [](const reference* role, const std::vector<std::size_t>& place) {
+      return role && !place.empty() && std::all_of(place.begin(), place.end(), [&](std::size_t o) {
+               return std::find(role->objects.begin(), role->objects.end(), o) !=
+                      role->objects.end();
+             });
+    };
+    bool before = any(lexicon::copula_goal_before) > 0;
+    const reference* role = nullptr;
+    if (!before && any_of({"your", "the", "our", "my"}) && role_of(0) && word("is", 1)) {
+      role = role_of(0);  // "your destination is the dropoff zone"
+      pos_ += 2;
+      before = true;
+    } else if (!before) {
+      pos_ = save;
+    }
+    one_place_ = true;
+    auto p = goal_places();
+    one_place_ = false;
+    if (!p || p->items.size() != 1) return out_.error.empty() ? (pos_ = save, false) : false;
+    if (role && !holds(role, p->items[0])) return (pos_ = save, false);
+    if (!before && any(lexicon::copula_goal_after) == 0) {
+      // "the chest is your target"
+      if (word("is") && any_of({"is your", "is the", "is our", "is my"}) && role_of(0) &&
+          holds(role_of(0), p->items[0])) {
+        ++pos_;
+      } else {
+        pos_ = save;
+        return false;
+      }
+    }
+    when w = lead;
+    times(w);
+    auto g = add_goal(p->items[0], w, 0, p->where);
+    place_goals({g}, after || and_sequence_);
+    goal_clause_last_ = true;
+    return out_.error.empty();
   }
   /// "X, then avoid Y": a restriction that starts at an event is not read.
   bool refuse_then_rule(std::size_t) {

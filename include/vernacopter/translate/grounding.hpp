@@ -554,6 +554,9 @@ inline const std::set<std::string, std::less<>>& lexicon_words() {
     all(lexicon::remark_openings);
     all(lexicon::remark_words);
     all(lexicon::take_off_words);
+    all(lexicon::copula_goal_after);
+    all(lexicon::copula_goal_before);
+    all(lexicon::everything_in);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :

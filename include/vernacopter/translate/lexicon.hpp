@@ -142,6 +142,9 @@ inline constexpr sv motion_verbs[] = {"reach",
                                       "touch",
                                       "tag",
                                       "drop off",
+                                      "drop at",
+                                      "drop it at",
+                                      "drop it off at",
                                       "proceed on",
                                       "take",
                                       "use",
@@ -824,6 +827,31 @@ inline constexpr sv remark_words[] = {"close", "marker", "corner", "today", "fra
 /// Taking off, which every flight does first ("take off, go to X").
 inline constexpr sv take_off_words[] = {"take off", "takeoff",      "lift off", "liftoff",
                                         "launch",   "get airborne", "power up", "start up"};
+/// A place named as the goal by a copula: "the chest is your target", "your target is the
+/// chest" (before and after the place).
+inline constexpr sv copula_goal_after[] = {"is your target",
+                                           "is the target",
+                                           "is your goal",
+                                           "is the goal",
+                                           "is your destination",
+                                           "is the destination",
+                                           "is your objective",
+                                           "is where you go",
+                                           "is where you are going",
+                                           "is where you need to go",
+                                           "is where you should go",
+                                           "is where i want you",
+                                           "is the place to go",
+                                           "is your stop",
+                                           "is the aim"};
+inline constexpr sv copula_goal_before[] = {
+    "your target is",    "the target is",      "your destination is", "the destination is",
+    "your objective is", "the objective is",   "where you go is",     "where you need to go is",
+    "your goal is",      "the place to go is", "your stop is"};
+/// "do everything on the ground floor: A, B, C": a place every goal after it lies in.
+inline constexpr sv everything_in[] = {"do everything",  "do it all",       "do all of it",
+                                       "do all of this", "do all that",     "do all this",
+                                       "do this all",    "keep everything", "do the whole thing"};
 /// Before "be there" at the end ("and still be up there when the flight ends").
 inline constexpr sv still_words[] = {"still", "also", "up", "down", "back", "over"};
 inline constexpr sv at_the_end[] = {"at the end",
