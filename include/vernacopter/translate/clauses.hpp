@@ -560,6 +560,16 @@ class parser {
     pos_ += 2;
     return t_[pos_ - 1].value;
   }
+  /// "the 20 second mark" (taken), or nothing with pos unchanged.
+  std::optional<double> the_mark() {
+    const std::size_t save = pos_;
+    if (word("the")) {
+      ++pos_;
+      if (auto d = duration(); d && any_of({"mark", "point"})) return d;
+    }
+    pos_ = save;
+    return std::nullopt;
+  }
   bool time_words(when& w) {
     {  // "21 seconds in", "21 s into the flight": that moment
       const std::size_t s0 = pos_;
@@ -661,8 +671,7 @@ class parser {
     if (any(lexicon::deadline_words) > 0) {
       if (word("the") && !word("first", 1)) {
         // "by the 20 second mark"
-        ++pos_;
-        if (auto d = duration(); d && any_of({"mark", "point"})) {
+        if (auto d = the_mark()) {
           w.hi = *d;
           w.given = true;
           return true;
@@ -715,15 +724,10 @@ class parser {
       pos_ = save;
     }
     if (any(lexicon::start_words) > 0) {
-      if (const std::size_t s1 = pos_; word("the")) {
-        // "after the 18 second mark"
-        ++pos_;
-        if (auto d = duration(); d && any_of({"mark", "point"})) {
-          w.lo = *d;
-          w.given = true;
-          return true;
-        }
-        pos_ = s1;
+      if (auto d = the_mark()) {  // "after the 18 second mark"
+        w.lo = *d;
+        w.given = true;
+        return true;
       }
       if (auto d = duration()) {
         w.lo = *d;
