@@ -1448,8 +1448,34 @@ class parser {
     if (const std::size_t s2 = pos_; !verb) {
       // "wrap up the mission in X", "end your flight back at X": a verb of ending, what is
       // ended, and where
-      verb = any(lexicon::finish_heads, true) > 0 && (any(lexicon::flight_words), true) &&
-             (any_of({"back", "up"}), true) && any_of({"at", "in", "inside", "on", "over at"});
+      const bool head = any(lexicon::finish_heads, true) > 0 &&
+                        (any(lexicon::flight_words), true) && (any_of({"back", "up"}), true);
+      verb = head && any_of({"at", "in", "inside", "on", "over at"});
+      if (const std::size_t s3 = pos_; head && !verb && word("within")) {
+        // "end the mission within half a metre of the goal": near it at the last sample
+        ++pos_;
+        auto d = length_with_unit();
+        if (d && any_of({"of", "from"})) {
+          one_place_ = true;
+          auto p = goal_places();
+          one_place_ = false;
+          if (p && p->items.size() == 1 && p->items[0].size() == 1) {
+            any(lexicon::at_the_end);
+            if (lead.given) return fail("a time for the end of the flight", save);
+            goal g;
+            g.places = p->items[0];
+            g.at_end = true;
+            g.near = *d;
+            g.where = p->where;
+            out_.what.goals.push_back(std::move(g));
+            place_goals({out_.what.goals.size() - 1}, false);
+            goal_clause_last_ = true;
+            return true;
+          }
+          if (!out_.error.empty()) return false;
+        }
+        pos_ = s3;
+      }
       if (!verb) pos_ = s2;
     }
     if (!verb) {
@@ -1661,7 +1687,7 @@ class parser {
   /// "come within 1 m of X", "get within 0.5 m of X": a goal near X, with the distance.
   bool near_goal_clause(bool after, when lead) {
     const std::size_t save = pos_;
-    motion_verb();
+    if (!motion_verb()) any(lexicon::dwell_verbs);  // "hover within 1 m of X for 5 s"
     any_of({"to"});
     if (!word("within")) {
       pos_ = save;
@@ -1682,10 +1708,14 @@ class parser {
   /// The goal "within `d` m of" the one place `p`, with the time words next.
   bool near_goal(const places& p, double d, when lead, bool after) {
     times(lead);
+    const std::size_t s0 = pos_;
+    const double stay = dwell();  // "... for 5 s", "... and stay there for 5 s"
+    if (stay < 0) return fail("'stay there': until the end?", s0, true);
     goal g;
     g.places = p.items[0];
     g.window = lead;
     g.near = d;
+    g.dwell = stay;
     g.where = p.where;
     out_.what.goals.push_back(std::move(g));
     place_goals({out_.what.goals.size() - 1}, after || and_sequence_);

@@ -130,8 +130,10 @@ inline emitted emit(const task& t, const plan::scenario& s,
   for (std::size_t i = 0; i < t.goals.size(); ++i) {
     const goal& g = t.goals[i];
     if (g.at_end) {
-      parts.push_back(stl::always(in(g.places), N, N));
-      e.sentences.push_back("Finish at " + names(g.places) + ".");
+      parts.push_back(stl::always(in(g.places, g.near), N, N));
+      e.sentences.push_back(g.near >= 0
+                                ? "Finish within " + secs(g.near) + " m of " + names(g.places) + "."
+                                : "Finish at " + names(g.places) + ".");
       continue;
     }
     if (g.window.hold) {  // the whole window
