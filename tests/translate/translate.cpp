@@ -47,14 +47,17 @@ std::vector<fs::path> set_files() {
 /// dev3.tsv, dev4.tsv and dev5.tsv were the held-back heldback.tsv, heldback2.tsv and
 /// heldback3.tsv (117/23/2, 104/44/4 and 104/52/7 at retirement), retired into development
 /// when their failures were seen.
+/// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
+/// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 1.0}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},    {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.97},    {"dev5.tsv", 0.63}, {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
+    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},    {"dev3.tsv", 0.97},
+    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.83}, {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
 /// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong
-/// fails. dev5.tsv held 7 when it was retired (2026-12-25).
-const std::map<std::string, int> wrong_known = {{"dev5.tsv", 7}};
+/// fails. dev5.tsv held 7 when it was retired (2026-12-25); the round that followed took them
+/// to 0, and none is tolerated now.
+const std::map<std::string, int> wrong_known = {};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
@@ -65,6 +68,13 @@ bool held_back(const fs::path& file) {
 /// sets out of the run, so that not even their aggregate figure feeds back into the work.
 bool skip_held_back() {
   const char* v = std::getenv("VERNACOPTER_SKIP_HELD_BACK");
+  return v && std::string_view(v) == "1";
+}
+
+/// VERNACOPTER_PRINT_REFUSED=1 prints each development row refused where a spec was meant,
+/// with the reason (never a held-back row).
+bool print_refused() {
+  const char* v = std::getenv("VERNACOPTER_PRINT_REFUSED");
   return v && std::string_view(v) == "1";
 }
 
@@ -101,6 +111,9 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
         const tr::translation t = tr::translate(r.command, s);
         if (t.refused) {
           (r.refuse() ? n.refused_as_meant : n.refused)++;
+          if (!unseen && !r.refuse() && print_refused())  // the rows a grammar round reads
+            std::cout << name << ":" << r.line << " refused: " << r.command << "\n   "
+                      << t.reason.substr(0, t.reason.find('\n')) << "\n";
           BOOST_TEST(!t.spec.has_value());
           BOOST_TEST(t.reason.find("Phrasings I understand") != std::string::npos);
           for (const auto& u : t.unread) BOOST_TEST((u.begin < u.end && u.end <= r.command.size()));

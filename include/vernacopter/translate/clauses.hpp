@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "../plan/scenario.hpp"
+#include "../text/number.hpp"
 #include "grounding.hpp"
 #include "lexicon.hpp"
 #include "words.hpp"
@@ -58,6 +59,9 @@ struct when {
   std::optional<double> hi;
   bool given = false;  ///< said in words (not the default whole flight)
   bool hold = false;   ///< the whole window, not some time in it ("at 35 s", "from A to B")
+  /// said as "between A and B", which alone does not say "at some moment" or "the whole time"
+  bool between = false;
+  bool whole = false;  ///< "the whole time", "throughout": the whole window
 };
 
 struct goal {
@@ -126,6 +130,14 @@ inline std::string gerund(std::string_view v) {
     return s + s.back() + "ing";
   if (s == "drop" || s == "stop" || s == "travel") return s + s.back() + "ing";
   return s + "ing";
+}
+
+/// "between A and B" with only "be in / be at" before it says neither "at some moment" nor
+/// "the whole time": the question that settles it.
+inline std::string between_question(const when& w) {
+  auto n = [](double v) { return text::format_number(std::round(v * 1e9) / 1e9); };
+  return "at some moment between " + n(w.lo) + " s and " + n(w.hi.value_or(0)) +
+         " s, or the whole time? (say 'at some point between' or 'the whole time between')";
 }
 
 class parser {
@@ -309,6 +321,14 @@ class parser {
           ++pos_;
         else
           pos_ = s0;
+      }
+      {  // "the goal in the top corner": where the place is, said of it (no other place)
+        const std::size_t s0 = pos_;
+        if (any_of({"in the", "at the", "on the", "over in the"})) {
+          while (any(lexicon::side_words) > 0) {
+          }
+          if (!any_of({"corner", "side", "middle", "centre", "center", "far end"})) pos_ = s0;
+        }
       }
       if (one_place_) break;  // an event is one place ("till you have the key, then ...")
       const std::size_t save = pos_;
@@ -540,6 +560,16 @@ class parser {
     pos_ += 2;
     return t_[pos_ - 1].value;
   }
+  /// "the 20 second mark" (taken), or nothing with pos unchanged.
+  std::optional<double> the_mark() {
+    const std::size_t save = pos_;
+    if (word("the")) {
+      ++pos_;
+      if (auto d = duration(); d && any_of({"mark", "point"})) return d;
+    }
+    pos_ = save;
+    return std::nullopt;
+  }
   bool time_words(when& w) {
     {  // "21 seconds in", "21 s into the flight": that moment
       const std::size_t s0 = pos_;
@@ -597,6 +627,7 @@ class parser {
     if (any(lexicon::always_words) > 0) {
       // "for the whole flight" and the like: the default window.
       w.given = true;
+      w.whole = true;
       return true;
     }
     if (any_of({"between", "from"})) {
@@ -615,6 +646,7 @@ class parser {
           w.hi = *b;
           w.given = true;
           w.hold = from;
+          w.between = !from;
           return true;
         }
         // "from 18 s until the end"
@@ -639,8 +671,7 @@ class parser {
     if (any(lexicon::deadline_words) > 0) {
       if (word("the") && !word("first", 1)) {
         // "by the 20 second mark"
-        ++pos_;
-        if (auto d = duration(); d && any_of({"mark", "point"})) {
+        if (auto d = the_mark()) {
           w.hi = *d;
           w.given = true;
           return true;
@@ -672,7 +703,14 @@ class parser {
                 "pass",
                 "mark",
                 "point",
-                "mark of the flight"});
+                "mark of the flight",
+                "flat",
+                "tops",
+                "max",
+                "total",
+                "in total",
+                "all told",
+                "altogether"});
         other_bound(w, false);  // "within 20 s and after 10 s"
         return true;
       }
@@ -686,6 +724,11 @@ class parser {
       pos_ = save;
     }
     if (any(lexicon::start_words) > 0) {
+      if (auto d = the_mark()) {  // "after the 18 second mark"
+        w.lo = *d;
+        w.given = true;
+        return true;
+      }
       if (auto d = duration()) {
         w.lo = *d;
         w.given = true;
@@ -1092,6 +1135,11 @@ class parser {
                                                          "on to",
                                                          "all the way to",
                                                          "to get to",
+                                                         "to get up to",
+                                                         "to get down to",
+                                                         "to go up to",
+                                                         "to go down to",
+                                                         "to get over to",
                                                          "to reach",
                                                          "to get into",
                                                          "to go to",
@@ -1201,6 +1249,10 @@ class parser {
       }
       times(w);
     }
+    // "be at X between A and B": a moment in the window, or all of it?
+    if (t_[save].kind == token_kind::word && t_[save].text == "be" && w.between && !w.whole &&
+        !sometime_ && d == 0)
+      return fail(between_question(w), save, true);
     std::vector<std::size_t> stops;
     if (via) {
       stops = goals_of(*via, via_window, 0);
@@ -1263,7 +1315,20 @@ class parser {
       } else if (any_of({"second", "after", "next", "afterwards", "third", "later", "after that",
                          "last", "thereafter", "then", "after it"}) &&
                  (sentence_end() || punct(","))) {
-        if (others.empty()) return fail("after what?", s6, true);
+        if (others.empty()) {
+          // "stay out of X for the first 15 s and go to Y after that": after its window
+          if (const auto end = last_window_end(gs.size()); end) {
+            for (auto g : gs) {
+              when& gw = out_.what.goals[g].window;
+              if (gw.given || out_.what.goals[g].at_end) return fail("after what?", s6, true);
+              gw.lo = *end;
+              gw.given = true;
+            }
+            goal_clause_last_ = true;
+            return out_.error.empty();
+          }
+          return fail("after what?", s6, true);
+        }
         for (auto b : others)
           for (auto g : mine) order(b, g);
       } else {
@@ -1379,18 +1444,52 @@ class parser {
     } else {
       pos_ = s1;
     }
-    const bool verb = any(lexicon::finish_verbs, true) > 0;
+    bool verb = any(lexicon::finish_verbs, true) > 0;
+    if (const std::size_t s2 = pos_; !verb) {
+      // "wrap up the mission in X", "end your flight back at X": a verb of ending, what is
+      // ended, and where
+      const bool head = any(lexicon::finish_heads, true) > 0 &&
+                        (any(lexicon::flight_words), true) && (any_of({"back", "up"}), true);
+      verb = head && any_of({"at", "in", "inside", "on", "over at"});
+      if (const std::size_t s3 = pos_; head && !verb && word("within")) {
+        // "end the mission within half a metre of the goal": near it at the last sample
+        ++pos_;
+        auto d = length_with_unit();
+        if (d && any_of({"of", "from"})) {
+          one_place_ = true;
+          auto p = goal_places();
+          one_place_ = false;
+          if (p && p->items.size() == 1 && p->items[0].size() == 1) {
+            any(lexicon::at_the_end);
+            if (lead.given) return fail("a time for the end of the flight", save);
+            goal g;
+            g.places = p->items[0];
+            g.at_end = true;
+            g.near = *d;
+            g.where = p->where;
+            out_.what.goals.push_back(std::move(g));
+            place_goals({out_.what.goals.size() - 1}, false);
+            goal_clause_last_ = true;
+            return true;
+          }
+          if (!out_.error.empty()) return false;
+        }
+        pos_ = s3;
+      }
+      if (!verb) pos_ = s2;
+    }
     if (!verb) {
       pos_ = save;
       const bool end_first = any(lexicon::at_the_end) > 0;
       if (punct(",")) ++pos_;
+      any(lexicon::still_words);  // "and still be up there when the flight ends"
       if (!(motion_verb() || any_of({"be back at", "be back in", "be back on", "be at", "be in",
                                      "be on", "be inside", "be"}))) {
         pos_ = save;
         return false;
       }
       // "fly to the goal and be there when time runs out"
-      if (const std::size_t s1 = pos_; any(lexicon::there_words) > 0) {
+      if (const std::size_t s1 = pos_; (any(lexicon::still_words), any(lexicon::there_words) > 0)) {
         if (punct(",")) ++pos_;
         if (end_first || any(lexicon::at_the_end) > 0)
           if (auto r = last_goal_at_end(lead, save)) return *r;
@@ -1419,7 +1518,25 @@ class parser {
       pos_ = s1;
     }
     if (!placeholder()) any_of({"on", "in", "at", "to", "inside", "into"});  // "be back on X"
+    const std::size_t at_place = pos_;
     auto p = goal_places();
+    if (p && p->items.size() > 1 && !p->choice && out_.error.empty()) {
+      // "finish in the chest, key first": one place, and the next clause orders another
+      // before it ("end up on pad a and pad b" stays two places to end in: refused)
+      const std::size_t after_list = pos_;
+      pos_ = at_place;
+      one_place_ = true;
+      p = goal_places();
+      one_place_ = false;
+      const std::size_t s3 = pos_;
+      bool first_next = false;
+      if (punct(",") && placeholder(1)) {
+        pos_ += 2;
+        first_next = any(lexicon::first_after) > 0;
+      }
+      pos_ = first_next ? s3 : after_list;
+      if (!first_next) return fail("finish in several places at once?", save, true);
+    }
     if (!p || p->items.size() != 1) {
       if (!out_.error.empty()) return false;
       return fail("finish where?", save, true);
@@ -1427,13 +1544,28 @@ class parser {
     if (any(lexicon::at_the_end) == 0) any(lexicon::by_the_end);
     if (lead.given) return fail("a time for the end of the flight", save);
     auto g = add_goal(p->items[0], when{}, 0, p->where, true);
-    place_goals({g}, false);  // the end comes after every goal: no order of its own
+    place_goals({g}, false);   // the end comes after every goal: no order of its own
+    goal_clause_last_ = true;  // "finish in the chest, key first": a place after it is a goal
     return true;
   }
 
   // ---- avoidance, containment, limits -----------------------------------------------------
   /// A length with its unit next ("1 m", "30 cm"), taken.
   std::optional<double> length_with_unit() {
+    {  // "a metre", "half a metre", "a half metre": a unit said with an article
+      const std::size_t s0 = pos_;
+      double f = 1;
+      if (any_of({"half a", "a half", "half of a"}))
+        f = 0.5;
+      else if (!any_of({"a", "one"}))
+        f = 0;
+      if (f > 0 && at() && at()->kind == token_kind::word)
+        if (auto u = english::reader::length_unit(at()->text)) {
+          ++pos_;
+          return f * *u;
+        }
+      pos_ = s0;
+    }
     english::reader r(t_);
     r.pos = pos_;
     auto v = r.number();
@@ -1454,6 +1586,24 @@ class parser {
             "keep a gap of", "keep a safe distance of"});
     any_of({"at least", "a minimum of", "no less than", "a distance of", "a clearance of"});
     auto d = length_with_unit();
+    if (!d && pos_ > save && placeholder()) {
+      // "keep obstacle 1 at least 0.8 m away (from you)": the place before the distance
+      avoiding_ = true;
+      auto objs = object_list();
+      avoiding_ = false;
+      if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
+      any_of({"at least", "a minimum of", "no less than"});
+      auto d2 = length_with_unit();
+      if (!d2 || !any_of({"away", "clear", "off", "away from you", "from you", "from the drone"})) {
+        pos_ = save;
+        return false;
+      }
+      when w = lead;
+      times(w);
+      for (auto o : *objs)
+        out_.what.avoid.push_back({o, w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, *d2});
+      return true;
+    }
     if (!d) {
       pos_ = save;
       return false;
@@ -1537,7 +1687,7 @@ class parser {
   /// "come within 1 m of X", "get within 0.5 m of X": a goal near X, with the distance.
   bool near_goal_clause(bool after, when lead) {
     const std::size_t save = pos_;
-    motion_verb();
+    if (!motion_verb()) any(lexicon::dwell_verbs);  // "hover within 1 m of X for 5 s"
     any_of({"to"});
     if (!word("within")) {
       pos_ = save;
@@ -1558,10 +1708,14 @@ class parser {
   /// The goal "within `d` m of" the one place `p`, with the time words next.
   bool near_goal(const places& p, double d, when lead, bool after) {
     times(lead);
+    const std::size_t s0 = pos_;
+    const double stay = dwell();  // "... for 5 s", "... and stay there for 5 s"
+    if (stay < 0) return fail("'stay there': until the end?", s0, true);
     goal g;
     g.places = p.items[0];
     g.window = lead;
     g.near = d;
+    g.dwell = stay;
     g.where = p.where;
     out_.what.goals.push_back(std::move(g));
     place_goals({out_.what.goals.size() - 1}, after || and_sequence_);
@@ -1577,26 +1731,41 @@ class parser {
   /// The event after "until": "you reach X", "X is reached", "you have X".
   std::optional<std::size_t> event() {
     const std::size_t save = pos_;
-    any_of({"you", "the drone", "it"});
-    any_of({"have", "has", "are", "is", "have finally", "have already", "finally"});
+    // The event in any tense: "you reach X", "you have got X", "you are holding X", "getting to
+    // X", "the drone has X", "you've picked X up": a subject, auxiliaries, then a verb of
+    // reaching or having (its participle, gerund or third person) and its particle.
+    any_of({"you", "the drone", "it", "we"});
+    any_of({"have", "has", "are", "is", "have finally", "have already", "finally", "actually",
+            "safely", "have safely", "do", "did"});
     {
       const std::size_t s0 = pos_;
       const std::size_t a = any(lexicon::participles);
       pos_ = s0;
-      const std::size_t b = any_of({"at", "in", "reach", "visit", "get", "get to", "collect",
-                                    "pick up", "touch", "enter", "arrive at", "go to", "fly to",
-                                    "go through", "pass through", "see", "use", "cross"})
-                                ? pos_ - s0
-                                : 0;
+      const std::size_t b = any(lexicon::event_verbs, true);
       pos_ = s0;
-      if (a >= b)
-        any(lexicon::participles);
-      else
-        pos_ += b;
+      std::size_t c = 0;  // "reaches", "gets to", "has": the third person
+      if (const token* x = at();
+          x && x->kind == token_kind::word && x->text.size() > 2 && x->text.back() == 's') {
+        const std::string_view w = x->text;
+        for (std::string_view v : lexicon::event_verbs) {
+          const std::string_view head = v.substr(0, v.find(' '));
+          const bool third = w == std::string(head) + "s" || w == std::string(head) + "es" ||
+                             (head == "have" && w == "has");
+          if (!third) continue;
+          // the rest of the phrase after its first word
+          const std::size_t k = v.find(' ');
+          ++pos_;
+          if (k == std::string_view::npos || phrase(v.substr(k + 1))) c = std::max(c, pos_ - s0);
+          pos_ = s0;
+        }
+      }
+      pos_ = s0 + std::max({a, b, c});
+      // the particle, also after an until-word that ended in the verb ("before getting to")
+      any_of({"to", "at", "in", "into", "on", "onto", "up to"});
     }
-    if (any_of({"there", "at it", "in it"}) && last_goals_.size() == 1 &&
+    if (any_of({"there", "at it", "in it", "it"}) && last_goals_.size() == 1 &&
         out_.what.goals[last_goals_[0]].places.size() == 1)
-      return out_.what.goals[last_goals_[0]].places[0];  // "till you are there"
+      return out_.what.goals[last_goals_[0]].places[0];  // "till you are there", "have it"
     one_place_ = true;
     auto p = goal_places();
     one_place_ = false;
@@ -1604,7 +1773,8 @@ class parser {
       if (out_.error.empty()) pos_ = save;
       return std::nullopt;
     }
-    any_of({"first", "is reached", "has been reached", "is visited", "has been visited"});
+    any_of({"first", "is reached", "has been reached", "is visited", "has been visited", "up",
+            "in hand", "with you", "on board"});
     return p->items[0][0];
   }
 
@@ -1646,12 +1816,18 @@ class parser {
         out_.what.avoid.push_back({o, w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, -1});
       return true;
     } else if (any(lexicon::negations) > 0) {
+      // "make for the goal but not through X": the route to the goal, so until it
+      if (t_[pos_ - 1].text == "not" && (word("through") || word("via") || word("past")) &&
+          prev_goal_) {
+        to_goal = true;
+        if (word("via")) ++pos_;  // "through" and "past" are negated verbs of their own
+      }
       any_of({"ever", "at any time", "at any point"});
       if (any(lexicon::negated_verbs, true) > 0) {
         any_of({"any of", "any part of", "into"});
         ok = true;
       } else if (placeholder()) {
-        ok = true;  // "visit pad a but not pad c", "never the corridor"
+        ok = true;  // "visit pad a but not pad c", "never the corridor", "not via X"
       }
     } else if (word("without")) {
       ++pos_;
@@ -1902,8 +2078,35 @@ class parser {
       return true;
     }
     pos_ = save;
+    const bool everything =
+        any(lexicon::everything_in) > 0 ||
+        (word("do") && placeholder(1) && refs_[static_cast<std::size_t>(at(1)->value)].all &&
+         (pos_ += 2, true));
+    if (everything && any_of({"on", "in", "inside", "within"}) && placeholder()) {
+      // "do everything on the ground floor: reception, vending machine, statue"
+      const reference& r = refs_[static_cast<std::size_t>(at()->value)];
+      if (!r.error.empty()) return fail_ref(r);
+      if (r.objects.size() != 1) return fail("do everything in which place?", save, true);
+      ++pos_;
+      const word_span where{t_[save].begin, t_[pos_ - 1].end};
+      if (punct(":") || punct(",")) ++pos_;
+      any_of({"visit", "go to", "reach"});
+      auto p = goal_places();
+      if (!p) return out_.error.empty() ? fail("everything: which places?", save, true) : false;
+      when w = lead;
+      times(w);
+      out_.what.stay.push_back({r.objects[0], when{}, where, {}});
+      place_goals(goals_of(*p, w, 0), and_sequence_);
+      goal_clause_last_ = true;
+      return out_.error.empty();
+    }
+    pos_ = save;
     bool ok = false;
-    if (any(lexicon::negations) > 0) {
+    if (restriction_last_ && (word("inside") || word("within")) && placeholder(1)) {
+      // "stay below 3 m and inside the hall": the verb of the restriction before
+      ++pos_;
+      ok = true;
+    } else if (any(lexicon::negations) > 0) {
       if (any(lexicon::leave_verbs, true) > 0) ok = true;
     } else if (word("without")) {
       ++pos_;
@@ -1941,6 +2144,8 @@ class parser {
     if (objs.size() != 1) return fail("stay inside several places at once?", at_place, true);
     when w = lead;
     times(w);
+    if (be_verb && w.between && !w.whole && !sometime_)
+      return fail(between_question(w), save, true);
     if (sometime_ || (be_verb && w.given && !w.hold && w.hi && w.lo == 0) ||
         (be_verb && w.hold && w.hi && *w.hi == w.lo)) {
       // "be in the goal sometime after 16 s", "be in the goal by 19 s": a goal, not a stay
@@ -1995,6 +2200,10 @@ class parser {
   bool limit_clause(when lead) {
     const std::size_t save = pos_;
     bool negated = any(lexicon::negations) > 0;
+    if (!negated && word("without")) {  // "without ever climbing above 4.5 m"
+      ++pos_;
+      negated = true;
+    }
     any_of({"ever"});
     int axis = 2;
     bool verb = false;
@@ -2017,6 +2226,26 @@ class parser {
     if (!verb && !negated && !limit_last_) {
       pos_ = save;
       return false;
+    }
+    if (const std::size_t s1 = pos_; verb && !negated && word("between")) {
+      // "stay between half a metre and 2.5 m (high)": a floor and a ceiling
+      ++pos_;
+      auto lo = length_with_unit();
+      if (lo && word("and")) {
+        ++pos_;
+        if (auto hi = length_with_unit(); hi && *lo < *hi) {
+          any_of({"above the ground", "above ground", "off the ground", "of altitude", "altitude",
+                  "high", "in altitude", "in height", "height", "up"});
+          when w = lead;
+          times(w);
+          const word_span where{t_[save].begin, t_[pos_ - 1].end};
+          out_.what.limits.push_back({axis, false, *lo, w, where, {}});
+          out_.what.limits.push_back({axis, true, *hi, w, where, {}});
+          limit_last_ = true;
+          return true;
+        }
+      }
+      pos_ = s1;
     }
     // "exceed 3 m", "never exceed"
     bool upper;
@@ -2059,6 +2288,30 @@ class parser {
     }
     out_.what.limits.push_back({axis, upper, *v, w, {t_[save].begin, t_[pos_ - 1].end}, until});
     limit_last_ = true;
+    // "never go above 4.6 m or below 0.3 m": the negation spans both, so both are limits
+    if (const std::size_t s3 = pos_; negated && !until && (word("or") || word("nor"))) {
+      ++pos_;
+      std::optional<bool> up2;
+      if (any(lexicon::upper_words) > 0)
+        up2 = false;  // negated: "or below B" keeps above B
+      else if (any(lexicon::lower_words) > 0)
+        up2 = true;
+      std::optional<double> v2;
+      if (up2) {
+        english::reader r2(t_);
+        r2.pos = pos_;
+        v2 = r2.length();
+        if (v2) pos_ = r2.pos;
+      }
+      if (!v2 || *up2 == upper) {
+        pos_ = s3;
+      } else {
+        any_of({"above the ground", "above ground", "off the ground", "high", "altitude"});
+        when w2 = lead;
+        times(w2);
+        out_.what.limits.push_back({axis, *up2, *v2, w2, {t_[save].begin, t_[pos_ - 1].end}, {}});
+      }
+    }
     // "and never exceed 4.9 m": another limit on the same axis
     return true;
   }
@@ -2066,6 +2319,37 @@ class parser {
   /// "hover in X for T", "wait at X for 5 s", "stay there for T".
   bool dwell_clause(when lead) {
     const std::size_t save = pos_;
+    if (any_of({"spend", "pass"})) {
+      // "spend 5 s in X" (a dwell), "spend the last 4 seconds (of the flight) inside X"
+      when w = lead;
+      double d = 0;
+      if (auto t = duration()) {
+        d = *t;
+      } else {
+        any_of({"the"});
+        if (!any_of({"last", "final"})) return (pos_ = save, false);
+        auto t2 = duration();
+        if (!t2) return (pos_ = save, false);
+        any_of({"of the flight", "of flight", "of the mission"});
+        if (w.given) return fail("'the last T' and a time of its own", save, true);
+        w.lo = s_.steps() * s_.dt - *t2;
+        w.hi.reset();
+        w.given = w.hold = true;
+      }
+      if (!any_of({"in", "at", "inside", "on", "over", "above", "hovering in", "hovering at",
+                   "hovering over"}))
+        return (pos_ = save, false);
+      one_place_ = true;
+      auto p = goal_places();
+      one_place_ = false;
+      if (!p || p->items.size() != 1) return out_.error.empty() ? (pos_ = save, false) : false;
+      times(w);
+      if (d > 0 && w.hold) return fail("a stay with two times", save, true);
+      auto g = add_goal(p->items[0], w, d, p->where);
+      place_goals({g}, and_sequence_);
+      goal_clause_last_ = true;
+      return out_.error.empty();
+    }
     if (any(lexicon::dwell_verbs) == 0) return false;
     if (any(lexicon::there_words) > 0) {
       if (when h; time_words(h) && h.hold && !last_goals_.empty()) {
@@ -2138,6 +2422,9 @@ class parser {
           word("as") || word("so")) {
         if (word("and")) joined_by_and = true;
         const bool whiles = word("while") || word("whilst") || word("as");
+        // "avoid X while you go to Y": writers mean the whole flight (dev4.tsv) or only on
+        // the way (dev5.tsv); a goal clause after it asks which
+        if (whiles && avoid_last_) avoid_while_ = true;
         separated = true;
         ++pos_;
         if (whiles &&
@@ -2222,6 +2509,8 @@ class parser {
           if (p && !p->choice) {
             if (punct(",")) ++pos_;
             const std::size_t n0 = out_.what.goals.size();
+            const std::size_t n_avoid0 = out_.what.avoid.size(), n_stay0 = out_.what.stay.size(),
+                              n_limit0 = out_.what.limits.size();
             const auto saved_frontier = frontier_;
             when lead;
             times(lead);
@@ -2229,10 +2518,48 @@ class parser {
               return out_.error.empty() ? fail("words I cannot place", s) : false;
             std::vector<std::size_t> firsts;
             for (std::size_t g = n0; g < out_.what.goals.size(); ++g) firsts.push_back(g);
+            if (firsts.empty()) {
+              // "on your way to Y, steer clear of X", "before getting to Y, avoid X": the
+              // restrictions of the clause hold until Y is reached
+              if (p->items.size() != 1 || p->items[0].size() != 1)
+                return fail("on the way to which place?", s, true);
+              if (!scope_to_event(n_avoid0, n_stay0, n_limit0, p->items[0][0]))
+                return fail(
+                    "'on the way to' or 'before' before something that is no goal and "
+                    "no restriction without a time of its own",
+                    s);
+              place_goals({add_goal(p->items[0], when{}, 0, p->where)}, false);
+              continue;
+            }
             for (auto& it : p->items) {
               auto later = add_goal(it, when{}, 0, p->where);
               for (auto f : firsts) order(f, later);
             }
+            continue;
+          }
+          if (!out_.error.empty()) return false;
+        }
+        pos_ = s;
+      }
+      // "by way of the door, go to the chest": stops first, then the clause's goals
+      {
+        const std::size_t s = pos_;
+        if (first_clause && !after && any(lexicon::via_words) > 0 && placeholder()) {
+          auto via = goal_places();
+          if (via && !via->choice && punct(",")) {
+            ++pos_;
+            const std::size_t n0 = out_.what.goals.size();
+            when lead;
+            times(lead);
+            std::vector<std::size_t> stops = goals_of(*via, when{}, 0);
+            if (!clause(false, lead, std::nullopt))
+              return out_.error.empty() ? fail("words I cannot place", s) : false;
+            std::vector<std::size_t> later;
+            for (std::size_t g = n0; g < out_.what.goals.size(); ++g)
+              if (std::find(stops.begin(), stops.end(), g) == stops.end()) later.push_back(g);
+            if (later.empty()) return fail("through it on the way to where?", s, true);
+            for (auto a : stops)
+              for (auto b : later) order(a, b);
             continue;
           }
           if (!out_.error.empty()) return false;
@@ -2258,6 +2585,15 @@ class parser {
           continue;
         }
         pos_ = s;
+      }
+      if (remark()) continue;
+      // "take off, go to X": every flight starts so; said alone before a clause, it says nothing
+      if (const std::size_t s0 = pos_;
+          any(lexicon::take_off_words) > 0 && (punct(",") || word("and") || word("then"))) {
+        if (!out_.what.goals.empty()) return fail("take off again?", s0);
+        continue;
+      } else {
+        pos_ = s0;
       }
       const std::size_t words_start = pos_;  // after the connectives: what is unread
       sometime_ = false;
@@ -2292,6 +2628,16 @@ class parser {
         if (out_.error.empty()) fail("words I cannot place", words_start);
         return false;
       }
+      if (avoid_while_ && out_.what.goals.size() > n_goal)
+        return fail(
+            "avoid it the whole flight, or only until you get there? (say 'avoid X for "
+            "the whole flight' or 'avoid X on the way to Y')",
+            words_start, true);
+      avoid_while_ = false;
+      avoid_last_ = out_.what.avoid.size() > n_avoid && out_.what.goals.size() == n_goal &&
+                    !out_.what.avoid.back().until && !out_.what.avoid.back().window.given;
+      restriction_last_ = out_.what.goals.size() == n_goal && out_.what.avoid.size() == n_avoid &&
+                          (out_.what.stay.size() > n_stay || out_.what.limits.size() > n_limit);
       if (until_then_) {
         // Only a restriction said with no window or event of its own can end then.
         const std::size_t e = out_.what.goals[*until_then_].places[0];
@@ -2327,7 +2673,103 @@ class parser {
     return true;
   }
 
-  bool prev_goal_ = false;    ///< the clause before this one was a goal clause
+  /// The restrictions added since the counts given end when `e` is reached; false when
+  /// there is none, or one with a window, an event or a distance of its own.
+  bool scope_to_event(std::size_t n_avoid, std::size_t n_stay, std::size_t n_limit, std::size_t e) {
+    auto& w = out_.what;
+    if (w.avoid.size() + w.stay.size() + w.limits.size() == n_avoid + n_stay + n_limit)
+      return false;
+    for (std::size_t k = n_avoid; k < w.avoid.size(); ++k) {
+      auto& a = w.avoid[k];
+      if (a.until || a.window.given || a.margin >= 0) return false;
+      a.until = e;
+    }
+    for (std::size_t k = n_stay; k < w.stay.size(); ++k) {
+      auto& c = w.stay[k];
+      if (c.until || c.window.given) return false;
+      c.until = e;
+    }
+    for (std::size_t k = n_limit; k < w.limits.size(); ++k) {
+      auto& l = w.limits[k];
+      if (l.until || l.window.given) return false;
+      l.until = e;
+    }
+    return true;
+  }
+  /// A remark about a thing, skipped whole ("its in the corner", "they are close to it", "its
+  /// only a marker today"): a clause that opens with a pronoun and a copula and, up to its
+  /// end, names no place, says no number, and has no word that could ask anything of the
+  /// drone (a verb of the grammar, a negation, a permission, "you", "target"). Anything more
+  /// is read, or refused.
+  bool remark() {
+    const std::size_t save = pos_;
+    if (!any(lexicon::remark_openings)) return false;
+    static const std::set<std::string, std::less<>> asks = [] {
+      std::set<std::string, std::less<>> w;
+      auto words = [&](const auto& table, bool first_only) {
+        for (std::string_view p : table) {
+          std::size_t b = 0;
+          while (b < p.size()) {
+            std::size_t e = p.find(' ', b);
+            if (e == std::string_view::npos) e = p.size();
+            w.emplace(p.substr(b, e - b));
+            if (first_only) break;
+            b = e + 1;
+          }
+        }
+      };
+      words(lexicon::motion_verbs, true);
+      words(lexicon::avoid_verbs, true);
+      words(lexicon::stay_verbs, true);
+      words(lexicon::dwell_verbs, true);
+      words(lexicon::leave_verbs, true);
+      words(lexicon::negated_verbs, true);
+      words(lexicon::remark_asks, false);
+      return w;
+    }();
+    std::size_t k = pos_;
+    for (; k < t_.size(); ++k) {
+      const token& x = t_[k];
+      // "and" goes on with the remark when a word that asks nothing follows ("small and shiny")
+      const bool and_goes_on = x.kind == token_kind::word && x.text == "and" && k + 1 < t_.size() &&
+                               t_[k + 1].kind == token_kind::word &&
+                               asks.count(t_[k + 1].text) == 0;
+      if (x.kind == token_kind::punct ||
+          (x.kind == token_kind::word && !and_goes_on &&
+           (x.text == "and" || x.text == "but" || x.text == "so" || x.text == "then")))
+        break;
+      if (x.kind != token_kind::word || asks.count(x.text) > 0) {
+        pos_ = save;
+        return false;
+      }
+    }
+    if (k == pos_) {
+      pos_ = save;
+      return false;
+    }
+    pos_ = k;
+    return true;
+  }
+  /// The end of the window of the one restriction said so far, when it has one from take-off
+  /// ("for the first 15 s") and no goal came before the clause's own; else nothing.
+  std::optional<double> last_window_end(std::size_t goals_of_clause) const {
+    const auto& w = out_.what;
+    std::optional<double> end;
+    int n = 0;
+    auto take = [&](const when& x) {
+      ++n;
+      if (x.given && x.lo <= 0 && x.hi && !x.hold) end = x.hi;
+    };
+    for (const auto& a : w.avoid) take(a.window);
+    for (const auto& c : w.stay) take(c.window);
+    for (const auto& l : w.limits) take(l.window);
+    if (n != 1 || w.goals.size() != goals_of_clause) return std::nullopt;
+    return end;
+  }
+  bool restriction_last_ = false;  ///< the clause before only kept a place or a limit
+  bool avoid_last_ = false;        ///< the clause before only avoided, for the whole flight
+  bool avoid_while_ = false;       ///< ... and "while" came after it
+  bool prev_goal_ = false;         ///< the clause before this one was a goal clause
   bool goal_before_ = false;  ///< the same, kept for the elliptic goal ("and at pad d after 40 s")
   std::optional<std::size_t> until_then_;  ///< "until then, ...": the goal that ends it
   /// `w` joined to the window `o` of a goal said before ("after 5 s" and then "not after 20
@@ -2385,8 +2827,58 @@ class parser {
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return dwell_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
+    if (try_rule([&] { return copula_goal(after, lead); })) return true;
+    if (!out_.error.empty()) return false;
     if (try_rule([&] { return goal_clause(after, lead); })) return true;
     return false;
+  }
+  /// "the chest is your target", "your destination is the red room": a goal said by a
+  /// copula, with its time after it.
+  bool copula_goal(bool after, when lead) {
+    const std::size_t save = pos_;
+    // A role word ("your target", "the destination") is a reference of its own: it must hold
+    // the place named on the other side of "is".
+    auto role_of = [&](std::size_t k) -> const reference* {
+      const token* x = at(k);
+      if (!x || x->kind != token_kind::placeholder) return nullptr;
+      return &refs_[static_cast<std::size_t>(x->value)];
+    };
+    auto holds = [](const reference* role, const std::vector<std::size_t>& place) {
+      return role && !place.empty() && std::all_of(place.begin(), place.end(), [&](std::size_t o) {
+               return std::find(role->objects.begin(), role->objects.end(), o) !=
+                      role->objects.end();
+             });
+    };
+    bool before = any(lexicon::copula_goal_before) > 0;
+    const reference* role = nullptr;
+    if (!before && any_of({"your", "the", "our", "my"}) && role_of(0) && word("is", 1)) {
+      role = role_of(0);  // "your destination is the dropoff zone"
+      pos_ += 2;
+      before = true;
+    } else if (!before) {
+      pos_ = save;
+    }
+    one_place_ = true;
+    auto p = goal_places();
+    one_place_ = false;
+    if (!p || p->items.size() != 1) return out_.error.empty() ? (pos_ = save, false) : false;
+    if (role && !holds(role, p->items[0])) return (pos_ = save, false);
+    if (!before && any(lexicon::copula_goal_after) == 0) {
+      // "the chest is your target"
+      if (word("is") && any_of({"is your", "is the", "is our", "is my"}) && role_of(0) &&
+          holds(role_of(0), p->items[0])) {
+        ++pos_;
+      } else {
+        pos_ = save;
+        return false;
+      }
+    }
+    when w = lead;
+    times(w);
+    auto g = add_goal(p->items[0], w, 0, p->where);
+    place_goals({g}, after || and_sequence_);
+    goal_clause_last_ = true;
+    return out_.error.empty();
   }
   /// "X, then avoid Y": a restriction that starts at an event is not read.
   bool refuse_then_rule(std::size_t) {

@@ -570,6 +570,17 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::particles);
     all(lexicon::without_verbs);
     all(lexicon::on_the_way_end);
+    all(lexicon::event_verbs);
+    all(lexicon::finish_heads);
+    all(lexicon::flight_words);
+    all(lexicon::still_words);
+    all(lexicon::side_words);
+    all(lexicon::remark_openings);
+    all(lexicon::remark_words);
+    all(lexicon::take_off_words);
+    all(lexicon::copula_goal_after);
+    all(lexicon::copula_goal_before);
+    all(lexicon::everything_in);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :
