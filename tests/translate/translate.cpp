@@ -51,7 +51,7 @@ std::vector<fs::path> set_files() {
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
     {"commands.tsv", 0.99}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},    {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.83}, {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
+    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94}, {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
 /// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong

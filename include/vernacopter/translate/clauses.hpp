@@ -59,7 +59,7 @@ struct when {
   std::optional<double> hi;
   bool given = false;  ///< said in words (not the default whole flight)
   bool hold = false;   ///< the whole window, not some time in it ("at 35 s", "from A to B")
-  /// said as "between A and B", which alone does not say "at some moment" or "the whole time"
+  /// said as "between A and B": with "be in / be at", a moment in it (unless "the whole time")
   bool between = false;
   bool whole = false;  ///< "the whole time", "throughout": the whole window
 };
@@ -130,14 +130,6 @@ inline std::string gerund(std::string_view v) {
     return s + s.back() + "ing";
   if (s == "drop" || s == "stop" || s == "travel") return s + s.back() + "ing";
   return s + "ing";
-}
-
-/// "between A and B" with only "be in / be at" before it says neither "at some moment" nor
-/// "the whole time": the question that settles it.
-inline std::string between_question(const when& w) {
-  auto n = [](double v) { return text::format_number(std::round(v * 1e9) / 1e9); };
-  return "at some moment between " + n(w.lo) + " s and " + n(w.hi.value_or(0)) +
-         " s, or the whole time? (say 'at some point between' or 'the whole time between')";
 }
 
 class parser {
@@ -1249,10 +1241,8 @@ class parser {
       }
       times(w);
     }
-    // "be at X between A and B": a moment in the window, or all of it?
-    if (t_[save].kind == token_kind::word && t_[save].text == "be" && w.between && !w.whole &&
-        !sometime_ && d == 0)
-      return fail(between_question(w), save, true);
+    // "be at X between A and B" is a moment in the window: every writer of the sets meant that
+    // (seven rows over three sets); "the whole time between" says the other.
     std::vector<std::size_t> stops;
     if (via) {
       stops = goals_of(*via, via_window, 0);
@@ -2144,9 +2134,9 @@ class parser {
     if (objs.size() != 1) return fail("stay inside several places at once?", at_place, true);
     when w = lead;
     times(w);
-    if (be_verb && w.between && !w.whole && !sometime_)
-      return fail(between_question(w), save, true);
-    if (sometime_ || (be_verb && w.given && !w.hold && w.hi && w.lo == 0) ||
+    // "be in X between A and B": a moment in the window, as "be at X between" (see goals)
+    if (sometime_ || (be_verb && w.between && !w.whole) ||
+        (be_verb && w.given && !w.hold && w.hi && w.lo == 0) ||
         (be_verb && w.hold && w.hi && *w.hi == w.lo)) {
       // "be in the goal sometime after 16 s", "be in the goal by 19 s": a goal, not a stay
       if (!be_verb) return fail("staying somewhere 'sometime'?", save, true);
