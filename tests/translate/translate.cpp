@@ -44,14 +44,15 @@ std::vector<fs::path> set_files() {
 /// not listed must still have no wrong translation. The held-back sets (heldback*.tsv: the
 /// grammar is never tuned on them) are measured in aggregate only, and their rows are never
 /// printed, so that nobody tunes on them from a test log; none may hold a wrong translation.
-/// dev3.tsv, dev4.tsv and dev5.tsv were the held-back heldback.tsv, heldback2.tsv and
-/// heldback3.tsv (117/23/2, 104/44/4 and 104/52/7 at retirement), retired into development
-/// when their failures were seen.
+/// dev3.tsv to dev6.tsv were the held-back heldback.tsv to heldback4.tsv (117/23/2, 104/44/4,
+/// 104/52/7 and 152/22/1 at retirement), retired into development when their failures were
+/// seen.
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},  {"dev2.tsv", 0.97},    {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94}, {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
+    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},     {"dev2.tsv", 0.97},
+    {"dev3.tsv", 0.97},     {"dev4.tsv", 0.96},    {"dev5.tsv", 0.94},
+    {"dev6.tsv", 0.86},     {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
 /// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong

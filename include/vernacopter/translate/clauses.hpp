@@ -140,10 +140,54 @@ class parser {
     while (!done()) {
       if (!sentence()) break;
     }
+    if (out_.error.empty()) unordered_pass();
     return std::move(out_);
   }
 
  private:
+  /// "go to Y, but make sure you pass through X": a place said with a verb of passing is a
+  /// stop on the way to something. Where no order ties it to the other goals, two unordered
+  /// goals would be a wrong spec; the question is asked instead.
+  void unordered_pass() {
+    const auto& gs = out_.what.goals;
+    for (std::size_t g = 0; g < gs.size(); ++g) {
+      bool ordered = false;
+      for (const auto& [a, b] : out_.what.order) ordered = ordered || a == g || b == g;
+      bool other = false;  // a goal said elsewhere ("go through all four doors" is one list)
+      for (const auto& h : gs) other = other || h.where.begin != gs[g].where.begin;
+      if (ordered || !other) continue;
+      std::size_t i = 0;
+      while (i < t_.size() && t_[i].begin != gs[g].where.begin) ++i;
+      if (i == t_.size() || !passed_before(i)) continue;
+      const std::string name = s_.objects[gs[g].places.at(0)].name;
+      fail("pass through '" + name + "' on the way to the other goal" + (gs.size() > 2 ? "s" : "") +
+               ", or after? (say 'go to Y via " + name + "' or '" + name + ", then Y')",
+           i, true);
+      return;
+    }
+  }
+  /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`.
+  bool passed_before(std::size_t i) const {
+    for (std::string_view p : lexicon::pass_verbs) {
+      std::vector<std::string_view> ws;
+      for (std::size_t b = 0; b < p.size();) {
+        std::size_t e = p.find(' ', b);
+        if (e == std::string_view::npos) e = p.size();
+        ws.push_back(p.substr(b, e - b));
+        b = e + 1;
+      }
+      if (ws.size() > i) continue;
+      bool same = true;
+      for (std::size_t k = 0; k < ws.size() && same; ++k) {
+        const token& x = t_[i - ws.size() + k];
+        same =
+            x.kind == token_kind::word && (x.text == ws[k] || (k == 0 && x.text == gerund(ws[k])));
+      }
+      if (same) return true;
+    }
+    return false;
+  }
+
   const std::vector<token>& t_;
   const std::vector<reference>& refs_;
   const plan::scenario& s_;
