@@ -7,8 +7,8 @@
 //   bench_plan --benchmark_filter=encoding      sizes only (fast)
 //   bench_plan                                  sizes, first plan, default 10 s plan
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 #include <benchmark/benchmark.h>
@@ -19,6 +19,7 @@
 #include <string>
 
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 namespace fs = std::filesystem;
 
@@ -28,7 +29,7 @@ namespace {
 const fs::path source_dir = fs::path(__FILE__).parent_path().parent_path();
 
 struct instance {
-  plan::scenario scenario;
+  mission::scenario scenario;
   stl::formula spec;
 };
 
@@ -37,7 +38,7 @@ struct instance {
 instance load(const std::string& name) {
   instance i;
   const std::string scene = name.substr(0, name.rfind('_'));
-  i.scenario = plan::load_scenario(source_dir / "share" / "scenarios" / (scene + ".json"));
+  i.scenario = mission::load_scenario(source_dir / "share" / "scenarios" / (scene + ".json"));
   std::ifstream in(source_dir / "tests" / "data" / "specs" / (name + ".txt"));
   std::stringstream text;
   text << in.rdbuf();
@@ -84,7 +85,7 @@ void planning(benchmark::State& state, const std::string& name, bool first_plan_
     benchmark::DoNotOptimize(r.states.data());  // a pointer: DoNotOptimize on a double lvalue
                                                 // garbles it with some benchmark versions
   }
-  const auto t = r.has_plan() ? plan::check_tasks(r.path(), in.scenario) : plan::task_report{};
+  const auto t = r.has_plan() ? mission::check_tasks(r.path(), in.scenario) : mission::task_report{};
   state.counters["satisfied"] = r.status == plan::status::satisfied;
   state.counters["first_plan_s"] = r.stats.first_plan_seconds;
   state.counters["total_s"] = r.stats.seconds;

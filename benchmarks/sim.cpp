@@ -11,7 +11,7 @@
 //   bench_sim                                   all
 //   bench_sim --benchmark_filter=treasure_hunt/ff
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 
@@ -24,6 +24,7 @@
 #include <string>
 
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace sim = vernacopter::sim;
 namespace stl = vernacopter::stl;
 namespace fs = std::filesystem;
@@ -33,7 +34,7 @@ namespace {
 const fs::path source_dir = fs::path(__FILE__).parent_path().parent_path();
 
 struct planned {
-  plan::scenario sc;
+  mission::scenario sc;
   stl::formula spec;
   plan::result r;
 };
@@ -42,7 +43,7 @@ const planned& scene(const std::string& name) {
   static std::map<std::string, planned> cache;
   if (auto it = cache.find(name); it != cache.end()) return it->second;
   planned p;
-  p.sc = plan::load_scenario(source_dir / "share" / "scenarios" / (name + ".json"));
+  p.sc = mission::load_scenario(source_dir / "share" / "scenarios" / (name + ".json"));
   std::ifstream in(source_dir / "tests" / "data" / "specs" / (name + "_gpt4o.txt"));
   std::stringstream text;
   text << in.rdbuf();

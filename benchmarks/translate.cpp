@@ -17,12 +17,12 @@
 namespace {
 
 namespace tr = vernacopter::translate;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace ts = translate_set;
 
 const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path();
 
-const std::map<std::string, plan::scenario>& scenes() {
+const std::map<std::string, mission::scenario>& scenes() {
   static const auto s = ts::scenarios(root / "share/scenarios");
   return s;
 }
@@ -53,7 +53,7 @@ void refusal(benchmark::State& state) {
 
 void test_set(benchmark::State& state) {
   const auto rows = ts::load(root / "tests/data/translate/commands.tsv");
-  std::vector<std::pair<const plan::scenario*, std::string>> cases;
+  std::vector<std::pair<const mission::scenario*, std::string>> cases;
   for (const auto& r : rows) cases.emplace_back(&scenes().at(r.scenario), r.command);
   for (auto _ : state)
     for (const auto& [s, c] : cases) {
@@ -68,7 +68,7 @@ void test_set(benchmark::State& state) {
 /// The median over all rows of one translation (each row timed as the best of 5 runs, so that
 /// a scheduling hiccup of the shared machine does not count), in microseconds.
 void median_per_command(benchmark::State& state) {
-  std::vector<std::pair<const plan::scenario*, std::string>> cases;
+  std::vector<std::pair<const mission::scenario*, std::string>> cases;
   for (const char* f :
        {"commands.tsv", "dev.tsv", "dev2.tsv", "dev3.tsv", "dev4.tsv", "families.tsv"})
     for (const auto& r : ts::load(root / "tests/data/translate" / f))

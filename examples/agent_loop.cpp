@@ -18,10 +18,10 @@
 #include <vernacopter/agent/loop.hpp>
 #include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/openai.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 
 namespace agent = vernacopter::agent;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 
 namespace {
 
@@ -35,8 +35,8 @@ std::filesystem::path share_dir() {
 
 int main(int argc, char** argv) try {
   const std::vector<std::filesystem::path> dirs{share_dir() / "scenarios"};
-  const plan::scenario s =
-      plan::load_scenario(plan::find_scenario(argc > 1 ? argv[1] : "reach_avoid", dirs));
+  const mission::scenario s =
+      mission::load_scenario(mission::find_scenario(argc > 1 ? argv[1] : "reach_avoid", dirs));
   const std::string command = argc > 2 ? argv[2] : s.command;
 
   // The backend: a chat server if the environment names one, else the offline translator.

@@ -9,10 +9,10 @@
 // treasure_hunt_flight.svg (planned and flown paths, tracking error) and treasure_hunt.html
 // (a 3-D viewer, open it in a browser). Exit status 0 when the plan is verified and meets the
 // task and the flight keeps its promises, 1 otherwise, 2 for bad arguments or files.
-#include <vernacopter/plan/path_analysis.hpp>
+#include <vernacopter/mission/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/sim/margin_calibration.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
@@ -28,6 +28,7 @@
 #include <vector>
 
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 namespace viz = vernacopter::viz;
 namespace fs = std::filesystem;
@@ -60,15 +61,15 @@ int main(int argc, char** argv) {
     }
   }
 
-  plan::scenario scenario;
+  mission::scenario scenario;
   try {
     const fs::path exe_dir = fs::absolute(argv[0]).parent_path();
     const std::vector<fs::path> dirs{"share/scenarios",
                                      exe_dir / "../../../share/scenarios",         // build tree
                                      exe_dir / "../share/vernacopter/scenarios"};  // installed
-    scenario = plan::load_scenario(
-        scenario_file.empty() ? plan::find_scenario("treasure_hunt", dirs) : scenario_file);
-  } catch (const plan::scenario_error& e) {
+    scenario = mission::load_scenario(
+        scenario_file.empty() ? mission::find_scenario("treasure_hunt", dirs) : scenario_file);
+  } catch (const mission::scenario_error& e) {
     std::cerr << e.what() << '\n';
     return 2;
   }
@@ -103,9 +104,9 @@ int main(int argc, char** argv) {
             << " rows in the full model\n"
             << "cost: sum of |a_k|^2 = " << r.quadratic_cost << "\n\n";
 
-  const plan::path path = r.path();
-  std::cout << plan::analyze_path(path, scenario).text() << '\n';
-  const plan::task_report tasks = plan::check_tasks(path, scenario);
+  const mission::path path = r.path();
+  std::cout << mission::analyze_path(path, scenario).text() << '\n';
+  const mission::task_report tasks = mission::check_tasks(path, scenario);
   std::cout << tasks.text();
 
   try {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>
 
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bench_python_robustness SCENARIO.json SPEC STATES.bin ROWS COLS REPS\n";
     return 2;
   }
-  const auto sc = vernacopter::plan::load_scenario(argv[1]);
+  const auto sc = vernacopter::mission::load_scenario(argv[1]);
   const stl::formula f = stl::parse(argv[2], sc.scene(), sc.parse_options());
   const Eigen::Index rows = std::stol(argv[4]), cols = std::stol(argv[5]);
   const int reps = std::stoi(argv[6]);

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include <vernacopter/milp/options.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/stl/formula.hpp>
 #include <vernacopter/stl/print_scene.hpp>
 #include <vernacopter/stl/scene.hpp>
@@ -33,7 +33,7 @@ namespace py = pybind11;
 
 /// A scenario as Python holds it: shared, so that formulas and results can keep theirs alive.
 struct scenario_object {
-  plan::scenario s;
+  mission::scenario s;
   std::string file;  ///< where it was read from ("" if built otherwise)
 };
 using scenario_ptr = std::shared_ptr<const scenario_object>;

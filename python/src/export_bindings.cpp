@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <vernacopter/plan/path.hpp>
+#include <vernacopter/mission/path.hpp>
 
 #include "common.hpp"
 #include "export_options.hpp"  // tools/vernacopter/: the formats as the CLI writes them
@@ -43,7 +43,7 @@ void bind_export(py::module_& m) {
         } else if (format == "qgc-plan") {
           throw py::value_error("qgc-plan needs origin=(lat, lon, alt), where (0, 0, 0) is");
         }
-        plan::path p;
+        mission::path p;
         const auto t = times.unchecked<1>();
         const auto x = positions.unchecked<2>();
         for (py::ssize_t k = 0; k < times.shape(0); ++k)

@@ -13,9 +13,9 @@
 #include <vernacopter/agent/offline_backend.hpp>
 #include <vernacopter/agent/prompts.hpp>
 #include <vernacopter/agent/record.hpp>
-#include <vernacopter/plan/path_analysis.hpp>
+#include <vernacopter/mission/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/translate/translate.hpp>
@@ -37,7 +37,7 @@ namespace {
 struct plan_object {
   plan::result r;
   formula_object f;
-  plan::task_report tasks;
+  mission::task_report tasks;
   std::string analysis;
 };
 
@@ -84,9 +84,9 @@ plan_object plan_call(const scenario_ptr& sc, const formula_object& f, double ti
     o.cancel = cancel;
     plan_object out{plan::solve(sc->s, f.f, o), f, {}, {}};
     if (out.r.has_plan()) {
-      const plan::path p = out.r.path();
-      out.tasks = plan::check_tasks(p, sc->s);
-      out.analysis = plan::analyze_path(p, sc->s).text();
+      const mission::path p = out.r.path();
+      out.tasks = mission::check_tasks(p, sc->s);
+      out.analysis = mission::analyze_path(p, sc->s).text();
     }
     return out;
   });

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <vernacopter/agent/extract.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/caret.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/monitor.hpp>
@@ -29,12 +29,12 @@ scenario_ptr load(const std::string& name_or_path, const std::vector<std::string
   const std::vector<std::filesystem::path> own(extra_dirs.begin(), extra_dirs.end());
   const std::vector<std::filesystem::path> dirs = cli::scenario_dirs(own);
   try {
-    const std::filesystem::path file = plan::find_scenario(name_or_path, dirs);
+    const std::filesystem::path file = mission::find_scenario(name_or_path, dirs);
     auto out = std::make_shared<scenario_object>();
-    out->s = plan::load_scenario(file);
+    out->s = mission::load_scenario(file);
     out->file = file.string();
     return out;
-  } catch (const plan::scenario_error& e) {
+  } catch (const mission::scenario_error& e) {
     PyErr_SetString(errors().scenario_error.ptr(), e.what());
     throw py::error_already_set();
   }
@@ -141,7 +141,7 @@ roles, the start, the vehicle limits and the time grid (dt, steps).)")
             py::dict out;
             for (const auto& o : s.s.objects)
               out[py::str(o.name)] =
-                  py::make_tuple(std::string(plan::to_string(o.role)), box_tuple(o.box));
+                  py::make_tuple(std::string(mission::to_string(o.role)), box_tuple(o.box));
             return out;
           },
           "The objects in file order: name -> (role, (xmin, xmax, ymin, ymax, zmin, zmax)).")

@@ -7,7 +7,7 @@
 #include <vernacopter/agent/record.hpp>
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 
 #include <boost/test/unit_test.hpp>
 #include <deque>
@@ -18,14 +18,14 @@
 namespace agent_loop_test {
 
 namespace agent = vernacopter::agent;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 using agent::purpose;
 using agent::run_status;
 
 namespace {
 
 // A small room: the goal lies behind a full-height pillar, 3.1 m away at 1 m/s.
-const plan::scenario room = plan::parse_scenario(R"({
+const mission::scenario room = mission::parse_scenario(R"({
   "name": "room", "start": [0, 0, 1], "horizon_s": 10, "dt": 0.5,
   "max_speed": 1, "max_acceleration": 2, "workspace": [-5, 5, -5, 5, 0, 3],
   "objects": [
@@ -399,7 +399,7 @@ BOOST_AUTO_TEST_CASE(waypoints_out_of_the_workspace_and_the_limits_are_not_satis
   fast.replies[purpose::planner] = {"<[[0, 1.75, 3.5, 3.5], [0, 1.6, 0, 0], [1, 1, 1, 1]]>"};
   agent::run_config quick = c;
   quick.chat.model = "m";
-  plan::scenario short_room = room;
+  mission::scenario short_room = room;
   short_room.horizon_seconds = 1.5;  // three legs of 0.5 s: 3.5 m/s along x
   const agent::run_record f = agent::run(quick, fast, short_room, "goal");
   BOOST_TEST(agent::to_string(f.status) == "infeasible");
@@ -639,8 +639,8 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(offline)
 
 BOOST_AUTO_TEST_CASE(the_translator_plans_without_a_model_and_the_record_says_so) {
-  const plan::scenario ra =
-      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  const mission::scenario ra =
+      mission::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
   agent::offline_backend b(ra);
   const agent::run_record r =
       agent::run(config(true, true), b, ra, "Reach the goal while avoiding all obstacles.");
@@ -666,8 +666,8 @@ BOOST_AUTO_TEST_CASE(the_translator_plans_without_a_model_and_the_record_says_so
 }
 
 BOOST_AUTO_TEST_CASE(a_refusal_ends_at_once) {
-  const plan::scenario ra =
-      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  const mission::scenario ra =
+      mission::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
   agent::offline_backend b(ra);
   const agent::run_record r = agent::run(config(), b, ra, "Dance a jig over the moon.");
   BOOST_TEST(agent::to_string(r.status) == "no_spec");
@@ -678,8 +678,8 @@ BOOST_AUTO_TEST_CASE(a_refusal_ends_at_once) {
 }
 
 BOOST_AUTO_TEST_CASE(a_conversation_after_a_refusal) {
-  const plan::scenario ra =
-      plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
+  const mission::scenario ra =
+      mission::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/reach_avoid.json");
   agent::offline_backend b(ra);
   std::istringstream in("sing to me\nfly to the goal\ny\nquit\n");
   std::ostringstream out;

@@ -8,7 +8,7 @@
 #include <vernacopter/milp/result.hpp>
 #include <vernacopter/plan/relax.hpp>
 #include <vernacopter/plan/result.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/mission/scenario.hpp>
 
 #include <boost/test/unit_test.hpp>
 
@@ -20,6 +20,7 @@ namespace agent_names_test {
 
 namespace agent = vernacopter::agent;
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace milp = vernacopter::milp;
 namespace text = vernacopter::text;
 
@@ -76,9 +77,9 @@ BOOST_AUTO_TEST_CASE(planner_and_solver_tables) {
                  (list{"window_end", "window_start", "dwell", "limit", "joint_window", "drop"}),
              boost::test_tools::per_element());
   BOOST_TEST(
-      names(plan::role_names) == (list{"goal", "obstacle", "key", "door", "bounds", "region"}),
+      names(mission::role_names) == (list{"goal", "obstacle", "key", "door", "bounds", "region"}),
       boost::test_tools::per_element());
-  BOOST_TEST(text::joined_names(plan::role_names) == "goal, obstacle, key, door, bounds, region");
+  BOOST_TEST(text::joined_names(mission::role_names) == "goal, obstacle, key, door, bounds, region");
 }
 
 BOOST_AUTO_TEST_CASE(report_order_follows_the_tables) {

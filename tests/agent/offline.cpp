@@ -9,7 +9,7 @@
 #include <string>
 #include <vernacopter/agent/extract.hpp>
 #include <vernacopter/agent/offline_backend.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/translate/translate.hpp>
 
 #include "translate_set.hpp"
@@ -18,6 +18,7 @@ namespace agent_offline_test {
 
 namespace agent = vernacopter::agent;
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 namespace tr = vernacopter::translate;
 namespace ts = translate_set;
@@ -30,7 +31,7 @@ const std::vector<ts::row>& rows() {
   static const auto r = ts::load(fs::path(VERNACOPTER_TEST_DATA_DIR) / "translate/commands.tsv");
   return r;
 }
-const plan::scenario& scene(const std::string& n) {
+const mission::scenario& scene(const std::string& n) {
   return scenes().at(n);
 }
 
@@ -86,7 +87,7 @@ BOOST_AUTO_TEST_CASE(the_paper_commands_plan_to_successful_paths) {
       o.time_limit = 120;
       const plan::result r = plan::solve(s, *t.spec, o);
       BOOST_TEST_REQUIRE((r.status == plan::status::satisfied), plan::to_string(r.status));
-      const plan::task_report tasks = plan::check_tasks(r.path(), s);
+      const mission::task_report tasks = mission::check_tasks(r.path(), s);
       BOOST_TEST(tasks.goal_reaching, tasks.text());
       BOOST_TEST(tasks.collision_free, tasks.text());
     }
@@ -139,7 +140,7 @@ BOOST_AUTO_TEST_CASE(unread_words_are_named) {
 BOOST_AUTO_TEST_CASE(refusals_say_why) {
   const auto& ra = scene("reach_avoid");
   const auto& th = scene("treasure_hunt");
-  auto why = [](const std::string& c, const plan::scenario& s) {
+  auto why = [](const std::string& c, const mission::scenario& s) {
     const auto t = tr::translate(c, s);
     BOOST_TEST(t.refused, c);
     return t.reason;
@@ -166,7 +167,7 @@ BOOST_AUTO_TEST_CASE(refusals_say_why) {
 BOOST_AUTO_TEST_CASE(numbers_units_and_names) {
   const auto& th = scene("treasure_hunt");
   const auto& wh = scene("warehouse");
-  auto spec = [](const std::string& c, const plan::scenario& s) {
+  auto spec = [](const std::string& c, const mission::scenario& s) {
     const auto t = tr::translate(c, s);
     BOOST_TEST(!t.refused, c << ": " << t.reason);
     return t.spec_text;

@@ -7,7 +7,7 @@
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/verdict.hpp>
 #include <vernacopter/agent/waypoints.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 
 #include <sys/stat.h>
 
@@ -20,13 +20,13 @@
 namespace agent_parts_test {
 
 namespace agent = vernacopter::agent;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 
 namespace {
 
-plan::scenario scenario(const char* name) {
-  return plan::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/" + name + ".json");
+mission::scenario scenario(const char* name) {
+  return mission::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/" + name + ".json");
 }
 
 const std::string corpus =
@@ -37,7 +37,7 @@ bool contains(const std::string& s, const std::string& part) {
 }
 
 /// The repair of the first parse error of `text`, if any.
-std::optional<agent::spec_repair> repair(const std::string& text, const plan::scenario& s,
+std::optional<agent::spec_repair> repair(const std::string& text, const mission::scenario& s,
                                          bool seconds = false) {
   const stl::parse_options po = s.parse_options(seconds);
   try {
@@ -98,25 +98,25 @@ BOOST_AUTO_TEST_CASE(extraction) {
 }
 
 BOOST_AUTO_TEST_CASE(path_from_the_start_with_equal_legs) {
-  const plan::scenario s = scenario("reach_avoid");  // 35 steps of 0.7 s, start (-3.5, -3.5, 0.5)
-  const plan::path p = agent::waypoint_path({{4.5, 4.5, 4.5}}, s);
+  const mission::scenario s = scenario("reach_avoid");  // 35 steps of 0.7 s, start (-3.5, -3.5, 0.5)
+  const mission::path p = agent::waypoint_path({{4.5, 4.5, 4.5}}, s);
   BOOST_TEST(p.front().p == s.start);  // prepended
   BOOST_TEST(p.size() == 36u);
   BOOST_TEST(p.back().t == 24.5, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(p.back().p[0] == 4.5);
   BOOST_TEST(p[1].p[0] == -3.5 + 8.0 / 35, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(agent::max_axis_speed(p) == 8.0 / 24.5, boost::test_tools::tolerance(1e-9));
-  const plan::path two = agent::waypoint_path({s.start, {0, 0, 1}, {4.5, 4.5, 4.5}}, s);
+  const mission::path two = agent::waypoint_path({s.start, {0, 0, 1}, {4.5, 4.5, 4.5}}, s);
   bool corner = false;  // the middle waypoint is kept exactly
   for (const auto& w : two) corner |= w.p == std::array<double, 3>{0, 0, 1};
   BOOST_TEST(corner);
-  plan::check_path(two);
+  mission::check_path(two);
 }
 
 // Issue 25: the baseline's paths are judged against the workspace and the limits too.
 BOOST_AUTO_TEST_CASE(judged_against_the_workspace_and_the_limits) {
-  plan::scenario s = scenario("reach_avoid");  // 0.5 m/s, 10 m/s², dt 0.7 s, z in [0, 5]
-  const plan::path p = agent::waypoint_path({{4.5, 4.5, 4.5}}, s);
+  mission::scenario s = scenario("reach_avoid");  // 0.5 m/s, 10 m/s², dt 0.7 s, z in [0, 5]
+  const mission::path p = agent::waypoint_path({{4.5, 4.5, 4.5}}, s);
   // 8 m along each axis in 24.5 s: 0.327 m/s, from rest in one step of 0.7 s: 0.466 m/s².
   BOOST_TEST(agent::judge_waypoint_path(p, s).flyable());
   s.max_acceleration = 0.4;
@@ -139,7 +139,7 @@ BOOST_AUTO_TEST_CASE(judged_against_the_workspace_and_the_limits) {
   BOOST_REQUIRE(j.outside.size() == 1u);
   BOOST_TEST(j.outside[0] ==
              "the path leaves the workspace: at 22.4 s it is at (3.81, 3.81, 5.07)");
-  plan::task_report r;
+  mission::task_report r;
   r.goal_reaching = r.collision_free = true;
   j.apply(r);
   BOOST_TEST(!r.goal_reaching);
@@ -170,7 +170,7 @@ BOOST_AUTO_TEST_CASE(the_installed_prompts_fill_from_each_scenario) {
   BOOST_TEST(contains(one, "with an s suffix"));
   BOOST_TEST(contains(one, "<F[0s, 35s] inside(chest) & G[0s, 70s] outside(NE_inside_wall)>"));
   // The worked example parses in our syntax, in seconds.
-  const plan::scenario ra = scenario("reach_avoid");
+  const mission::scenario ra = scenario("reach_avoid");
   BOOST_CHECK_NO_THROW(
       stl::parse(agent::prompt_values(ra).at("example_spec"), ra.scene(), ra.parse_options(true)));
   BOOST_CHECK_NO_THROW(agent::parse_waypoints(agent::prompt_values(ra).at("example_waypoints")));
@@ -196,7 +196,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(repairs)
 
 BOOST_AUTO_TEST_CASE(names_within_two_edits_and_strictly_nearest_to_one_object) {
-  const plan::scenario s = scenario("treasure_hunt");
+  const mission::scenario s = scenario("treasure_hunt");
   auto r = repair(R"(STL_formulas.inside_cuboid(objects["door_kye"]).eventually(0, 30))", s);
   BOOST_REQUIRE(r);
   BOOST_TEST(r->text == R"(STL_formulas.inside_cuboid(objects["door_key"]).eventually(0, 30))");
@@ -204,7 +204,7 @@ BOOST_AUTO_TEST_CASE(names_within_two_edits_and_strictly_nearest_to_one_object) 
   BOOST_TEST(repair("F[0,10] inside(Chest)", s)->text == "F[0,10] inside(chest)");
   BOOST_TEST(!repair("F[0,10] inside(arena_bounds)", s));  // far from room_bounds
   BOOST_TEST(!repair("F[0,10] inside(walls)", s));         // close to none
-  const plan::scenario ra = scenario("reach_avoid");
+  const mission::scenario ra = scenario("reach_avoid");
   BOOST_TEST(!repair("G[0,10] outside(obstacle)", ra));  // one edit from seven names: a tie
   // Within 2 of all seven, but 0 (case aside) from obstacle7 and 1 from the rest.
   BOOST_TEST(repair("G[0,10] outside(Obstacle7)", ra)->text == "G[0,10] outside(obstacle7)");
@@ -223,7 +223,7 @@ BOOST_AUTO_TEST_CASE(names_within_two_edits_and_strictly_nearest_to_one_object) 
 }
 
 BOOST_AUTO_TEST_CASE(window_ends_only) {
-  const plan::scenario s = scenario("reach_avoid");  // N = 35
+  const mission::scenario s = scenario("reach_avoid");  // N = 35
   BOOST_TEST(repair("F[0,35] inside(goal) & G[0, 40] outside(obstacle1)", s)->text ==
              "F[0,35] inside(goal) & G[0, 35] outside(obstacle1)");
   BOOST_TEST(repair("inside(goal).eventually(0, 36)", s)->text == "inside(goal).eventually(0, 35)");

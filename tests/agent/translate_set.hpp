@@ -14,8 +14,8 @@
 #include <vector>
 
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>
 #include <vernacopter/translate/translate.hpp>
@@ -36,7 +36,7 @@ struct cross_result {
   }
 };
 
-inline cross_result cross_check(const plan::scenario& s, const stl::formula& intended_f,
+inline cross_result cross_check(const mission::scenario& s, const stl::formula& intended_f,
                                 const stl::formula& translated, const plan::options& o) {
   cross_result c;
   const plan::result a = plan::solve(s, intended_f, o);

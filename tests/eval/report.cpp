@@ -8,7 +8,7 @@
 #include <vernacopter/eval/report.hpp>
 #include <vernacopter/eval/report_html.hpp>
 #include <vernacopter/eval/trial.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 
 #include <boost/test/unit_test.hpp>
 #include <string>

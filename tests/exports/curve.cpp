@@ -18,12 +18,12 @@
 namespace exports_curve_test {
 
 namespace ex = vernacopter::exports;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 
 namespace {
 
 // (0,0,0) at 0 s, (1,0,0) at 1 s, (1,1,0) at 2 s: v = (1,0,0) then (0,1,0).
-plan::path right_angle() {
+mission::path right_angle() {
   return {{0.0, {0, 0, 0}}, {1.0, {1, 0, 0}}, {2.0, {1, 1, 0}}};
 }
 
@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(a_right_angle_is_one_cubic_a_step_through_the_samples) {
 BOOST_AUTO_TEST_CASE(given_velocities_are_the_curves_at_the_samples) {
   // A stop-to-stop metre along x in 1 s: x = 3t^2 - 2t^3, v = 6t - 6t^2 (1.5 at 0.5 s), a = 6
   // - 12t.
-  const plan::path p = {{0.0, {0, 0, 1}}, {1.0, {1, 0, 1}}};
+  const mission::path p = {{0.0, {0, 0, 1}}, {1.0, {1, 0, 1}}};
   const std::vector<ex::vec3> v = {{0, 0, 0}, {0, 0, 0}};
   const ex::curve c = ex::flight_curve(p, v);
   close(c(0.5).p, {0.5, 0, 1});
@@ -84,7 +84,7 @@ BOOST_AUTO_TEST_CASE(given_velocities_are_the_curves_at_the_samples) {
 
 BOOST_AUTO_TEST_CASE(unequal_steps_are_one_piece_each) {
   // Steps of 1 s and 3 s: the second is straight at (0,1,0) (its Euler velocity, repeated).
-  const plan::path p = {{0.0, {0, 0, 0}}, {1.0, {1, 0, 0}}, {4.0, {1, 3, 0}}};
+  const mission::path p = {{0.0, {0, 0, 0}}, {1.0, {1, 0, 0}}, {4.0, {1, 3, 0}}};
   const ex::curve c = ex::flight_curve(p);
   BOOST_TEST(c.pieces.size() == 2u);
   BOOST_TEST(c.pieces.back().duration == 3.0);
@@ -155,7 +155,7 @@ BOOST_AUTO_TEST_CASE(the_flat_earth_mapping) {
 
 BOOST_AUTO_TEST_CASE(a_mission_has_its_corners_and_holds) {
   // Along x, a 2 s stop at (2,0,0), then up: corners at the start, (2,0,0) and the end.
-  const plan::path p = {{0, {0, 0, 1}}, {1, {1, 0, 1}}, {2, {2, 0, 1}},
+  const mission::path p = {{0, {0, 0, 1}}, {1, {1, 0, 1}}, {2, {2, 0, 1}},
                         {3, {2, 0, 1}}, {4, {2, 0, 1}}, {5, {2, 0, 2}}};
   const auto m = ex::qgc_plan(p, {47, 8, 400});
   BOOST_TEST(m.corners.size() == 3u);

@@ -12,10 +12,10 @@
 #include <string>
 #include <string_view>
 #include <vector>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/viz/svg.hpp>
 
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 
 namespace fuzz_scenario {
 
@@ -25,14 +25,14 @@ void check(bool ok) {
 
 int one_input(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  plan::scenario s;
+  mission::scenario s;
   try {
-    s = plan::parse_scenario(text, "fuzz.json");
-  } catch (const plan::scenario_error& e) {
+    s = mission::parse_scenario(text, "fuzz.json");
+  } catch (const mission::scenario_error& e) {
     check(std::string_view(e.what()).rfind("fuzz.json", 0) == 0);
     return 0;
   }
-  check(s.steps() >= 1 && s.steps() <= plan::max_steps);
+  check(s.steps() >= 1 && s.steps() <= mission::max_steps);
   check(s.workspace.contains(s.start[0], s.start[1], s.start[2]));
   std::set<std::string> names;
   for (const auto& o : s.objects) check(names.insert(o.name).second);

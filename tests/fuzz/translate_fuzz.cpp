@@ -13,19 +13,19 @@
 #include <string>
 #include <string_view>
 #include <vernacopter/agent/extract.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/translate/translate.hpp>
 
 namespace agent = vernacopter::agent;
 namespace tr = vernacopter::translate;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 
 namespace fuzz_translate {
 
-const plan::scenario& scene(int which) {
-  static const plan::scenario ra = plan::parse_scenario(R"({
+const mission::scenario& scene(int which) {
+  static const mission::scenario ra = mission::parse_scenario(R"({
     "name": "reach_avoid", "start": [-3.5, -3.5, 0.5], "horizon_s": 25.0, "dt": 0.7,
     "max_speed": 0.5, "max_acceleration": 10.0, "workspace": [-5, 5, -5, 5, 0, 5],
     "objects": [
@@ -37,7 +37,7 @@ const plan::scenario& scene(int which) {
       {"name": "obstacle5", "role": "obstacle", "box": [4.0, 5.0, 0.0, 1.0, 2.0, 3.5]},
       {"name": "obstacle6", "role": "obstacle", "box": [2.0, 3.5, 1.5, 2.5, 3.75, 5.0]},
       {"name": "obstacle7", "role": "obstacle", "box": [-2.0, -1.0, -2.0, -1.0, 1.0, 2.0]}]})");
-  static const plan::scenario th = plan::parse_scenario(R"({
+  static const mission::scenario th = mission::parse_scenario(R"({
     "name": "treasure_hunt", "start": [3.0, -4.0, 0.5], "horizon_s": 70.0, "dt": 0.7,
     "max_speed": 0.5, "max_acceleration": 10.0, "workspace": [-5, 5, -5, 5, 0, 5],
     "objects": [
@@ -50,7 +50,7 @@ const plan::scenario& scene(int which) {
       {"name": "north_mid_inside_wall", "role": "obstacle", "box": [0.0, 0.5, -1.0, 5.0, 0.0, 3.0]},
       {"name": "west_inside_wall", "role": "obstacle", "box": [-2.25, -1.75, -5.0, 3.5, 0.0, 3.0]},
       {"name": "above_door_wall", "role": "obstacle", "box": [0.0, 0.5, -2.5, -1.0, 2.5, 3.0]}]})");
-  static const plan::scenario wh = plan::parse_scenario(R"({
+  static const mission::scenario wh = mission::parse_scenario(R"({
     "name": "warehouse", "start": [1.0, 1.0, 0.5], "horizon_s": 40.0, "dt": 0.8,
     "max_speed": 1.0, "max_acceleration": 5.0, "workspace": [0, 16, 0, 10, 0, 4],
     "objects": [
@@ -74,7 +74,7 @@ void check(bool ok) {
 
 int one_input(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const plan::scenario& s = scene(data[0] % 3);
+  const mission::scenario& s = scene(data[0] % 3);
   const std::string_view command(reinterpret_cast<const char*>(data + 1), size - 1);
   const tr::translation t = tr::translate(command, s);
   if (t.refused) {

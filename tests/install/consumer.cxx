@@ -99,7 +99,8 @@ int main() {
 
   // The planner: from the origin into a box 2 m away within 10 steps, around nothing.
   namespace plan = vernacopter::plan;
-  plan::scenario sc;
+  namespace mission = vernacopter::mission;
+  mission::scenario sc;
   sc.name = "consumer";
   sc.start = {0.0, 0.0, 1.0};
   sc.horizon_seconds = 7.0;
@@ -107,7 +108,7 @@ int main() {
   sc.max_speed = 1.0;
   sc.max_acceleration = 2.0;
   sc.workspace = box{-5, 5, -5, 5, 0, 5};
-  sc.objects.push_back({"target", plan::role::goal, box{1.5, 2.5, -0.5, 0.5, 0.5, 1.5}});
+  sc.objects.push_back({"target", mission::role::goal, box{1.5, 2.5, -0.5, 0.5, 0.5, 1.5}});
   const plan::result pr = plan::solve(sc, eventually(inside(sc.box("target")), 0, 10));
   expect("planner status satisfied", pr.status == plan::status::satisfied, 1.0);
   expect("planner robustness >= 0", pr.robustness >= 0, 1.0);

@@ -3,18 +3,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <vector>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl.hpp>
 
 int main(int argc, char** argv) {
-  namespace plan = vernacopter::plan;
+  namespace mission = vernacopter::mission;
   namespace stl = vernacopter::stl;
   if (argc != 2) {
     std::fprintf(stderr, "usage: consumer_json SCENARIO_DIR\n");
     return 2;
   }
   const std::vector<std::filesystem::path> dirs{argv[1]};
-  const plan::scenario s = plan::load_scenario(plan::find_scenario("reach_avoid", dirs));
+  const mission::scenario s = mission::load_scenario(mission::find_scenario("reach_avoid", dirs));
   const stl::formula f = stl::parse("F[0,35] inside(goal) & G[0,35] outside(obstacle1)", s.scene());
   std::printf("%s: N = %d, %s, horizon %d\n", s.name.c_str(), s.steps(),
               stl::to_string(f, s.scene()).c_str(), stl::horizon(f));

@@ -49,7 +49,7 @@ step("run the JSON consumer" "${WORK_DIR}/consumer/consumer_json" "${prefix}/sha
 file(GLOB_RECURSE installed_headers RELATIVE "${prefix}/include" "${prefix}/include/vernacopter/*.hpp")
 foreach(header IN LISTS installed_headers)
   set(allowed "Eigen|boost")
-  if(header MATCHES "^vernacopter/(plan/scenario_json\\.hpp|io/json\\.hpp|exports/)")
+  if(header MATCHES "^vernacopter/(mission/scenario_json\\.hpp|io/json\\.hpp|exports/)")
     set(allowed "Eigen|boost|nlohmann")
   elseif(header MATCHES "^vernacopter/(agent|eval)/")
     set(allowed "Eigen|boost|nlohmann|curl")

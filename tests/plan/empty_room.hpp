@@ -5,13 +5,13 @@
 
 #include <string>
 
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 namespace vernacopter::test::empty_room {
 
-inline const plan::scenario& room() {
-  static const plan::scenario s = plan::parse_scenario(R"({
+inline const mission::scenario& room() {
+  static const mission::scenario s = mission::parse_scenario(R"({
     "name": "room", "start": [0.5, 0.5, 1.0], "horizon_s": 20.0, "dt": 0.5,
     "max_speed": 1.0, "max_acceleration": 4.0, "workspace": [0, 10, 0, 6, 0, 3],
     "objects": [

@@ -4,7 +4,7 @@
 // largest one it does and said so; the largest margin agrees with a brute-force scan and with
 // the hand-computed width of a goal.
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 #include <boost/test/unit_test.hpp>

@@ -8,22 +8,22 @@
 #include <initializer_list>
 #include <vector>
 
-#include <vernacopter/plan/path.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/mission/path.hpp>
+#include <vernacopter/mission/scenario.hpp>
 
 namespace vernacopter::test::small_hunt {
 
-inline const std::vector<plan::object> scene{
-    {"key", plan::role::key, {3, 4, 0, 1, 0, 1}},
-    {"chest", plan::role::goal, {0, 1, 4, 5, 0, 1}},
-    {"door", plan::role::door, {-1, 2, 2, 2.5, 0, 1}},
-    {"room", plan::role::bounds, {-2, 5, -2, 6, 0, 2}},
-    {"pillar", plan::role::obstacle, {1.5, 2, -1, 1.5, 0, 2}},
+inline const std::vector<mission::object> scene{
+    {"key", mission::role::key, {3, 4, 0, 1, 0, 1}},
+    {"chest", mission::role::goal, {0, 1, 4, 5, 0, 1}},
+    {"door", mission::role::door, {-1, 2, 2, 2.5, 0, 1}},
+    {"room", mission::role::bounds, {-2, 5, -2, 6, 0, 2}},
+    {"pillar", mission::role::obstacle, {1.5, 2, -1, 1.5, 0, 2}},
 };
 
 /// A path through the points (x, y) at z = 0.5, one every 0.7 s.
-inline plan::path through(std::initializer_list<std::array<double, 2>> xy) {
-  plan::path p;
+inline mission::path through(std::initializer_list<std::array<double, 2>> xy) {
+  mission::path p;
   double t = 0;
   for (auto [x, y] : xy) p.push_back({t, {x, y, 0.5}}), t += 0.7;
   return p;

@@ -1,4 +1,4 @@
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/plan/until_deadlines.hpp>
 #include <vernacopter/stl/parse.hpp>
 

@@ -3,7 +3,7 @@
 // at the calibrated margin flown under those disturbances (seeds the calibration never saw)
 // keeps the spec's robustness >= 0, where the margin-0 plan does not.
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/sim/margin_calibration.hpp>
 #include <vernacopter/stl/parse.hpp>
 

@@ -5,17 +5,17 @@
 #include <fstream>
 #include <sstream>
 
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 namespace vernacopter::test::paper_reach_avoid {
 
-inline plan::scenario scene() {
-  return plan::load_scenario(std::filesystem::path(VERNACOPTER_SHARE_DIR) / "scenarios" /
+inline mission::scenario scene() {
+  return mission::load_scenario(std::filesystem::path(VERNACOPTER_SHARE_DIR) / "scenarios" /
                              "reach_avoid.json");
 }
 
-inline stl::formula gpt4o_spec(const plan::scenario& sc) {
+inline stl::formula gpt4o_spec(const mission::scenario& sc) {
   std::ifstream in(std::filesystem::path(VERNACOPTER_TEST_DATA_DIR) / "specs" /
                    "reach_avoid_gpt4o.txt");
   std::stringstream text;

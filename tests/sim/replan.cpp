@@ -4,7 +4,7 @@
 // robustness over past and future is at least the margin, one that cannot is told so; a gusty
 // flight that breaks its spec open loop at margin 0 satisfies it when it replans.
 #include <vernacopter/plan/replan.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/sim/replan.hpp>
 #include <vernacopter/stl/parse.hpp>
 

@@ -3,7 +3,7 @@
 // tolerance; feed-forward matters; a gust the margin cannot absorb is a broken promise, a small
 // one is not; a conventional (waypoint) path flies too.
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/viz/flight_svg.hpp>

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 #include <vernacopter/agent/extract.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
 
@@ -21,7 +21,7 @@ namespace stl_parse_corpus_test {
 namespace fs = std::filesystem;
 namespace stl = vernacopter::stl;
 namespace agent = vernacopter::agent;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 
 namespace {
 
@@ -36,8 +36,8 @@ const scenario_context& context(const std::string& name) {
   static std::map<std::string, scenario_context> cache;
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
-  const plan::scenario s =
-      plan::load_scenario(fs::path(VERNACOPTER_SHARE_DIR) / "scenarios" / (name + ".json"));
+  const mission::scenario s =
+      mission::load_scenario(fs::path(VERNACOPTER_SHARE_DIR) / "scenarios" / (name + ".json"));
   scenario_context c{s.scene(), s.parse_options()};
   return cache.emplace(name, std::move(c)).first->second;
 }

@@ -16,14 +16,14 @@
 #include <string>
 #include <vector>
 
-#include <vernacopter/plan/scenario.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>
 
 namespace translate_set {
 
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 
 struct row {
@@ -50,11 +50,11 @@ inline std::vector<row> load(const std::filesystem::path& file) {
 }
 
 /// Every scenario of `dir` (share/scenarios), by name.
-inline std::map<std::string, plan::scenario> scenarios(const std::filesystem::path& dir) {
-  std::map<std::string, plan::scenario> out;
+inline std::map<std::string, mission::scenario> scenarios(const std::filesystem::path& dir) {
+  std::map<std::string, mission::scenario> out;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") {
-      plan::scenario s = plan::load_scenario(e.path());
+      mission::scenario s = mission::load_scenario(e.path());
       out.emplace(s.name, std::move(s));
     }
   return out;
@@ -63,14 +63,14 @@ inline std::map<std::string, plan::scenario> scenarios(const std::filesystem::pa
 #ifdef VERNACOPTER_SHARE_DIR
 /// Every scenario of the source tree's share/scenarios, loaded once (the tests' build defines
 /// VERNACOPTER_SHARE_DIR; the benchmarks pass their own folder to `scenarios`).
-inline const std::map<std::string, plan::scenario>& scenes() {
+inline const std::map<std::string, mission::scenario>& scenes() {
   static const auto s = scenarios(std::filesystem::path(VERNACOPTER_SHARE_DIR) / "scenarios");
   return s;
 }
 #endif
 
 /// The intended specification, parsed in steps.
-inline stl::formula intended(const row& r, const plan::scenario& s) {
+inline stl::formula intended(const row& r, const mission::scenario& s) {
   return stl::parse(r.intended, s.scene(), s.parse_options());
 }
 
@@ -78,7 +78,7 @@ inline stl::formula intended(const row& r, const plan::scenario& s) {
 /// 1 to 4 points (each inside a random object, mostly, or anywhere in the workspace), with
 /// random travel times and pauses, plus a little noise. Such paths reach goals in every order
 /// and at every time, so specs that differ in meaning disagree on some of them.
-inline std::vector<Eigen::MatrixXd> random_paths(const plan::scenario& s, int count,
+inline std::vector<Eigen::MatrixXd> random_paths(const mission::scenario& s, int count,
                                                  unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);

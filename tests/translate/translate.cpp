@@ -23,7 +23,7 @@ namespace translate_translate_test {
 
 namespace tr = vernacopter::translate;
 namespace agent = vernacopter::agent;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace stl = vernacopter::stl;
 namespace ts = translate_set;
 namespace fs = std::filesystem;
@@ -84,7 +84,7 @@ struct tally {
   int meant() const { return right + refused + wrong; }  // rows with an intended spec
 };
 
-stl::formula reparse(const std::string& text, const plan::scenario& s) {
+stl::formula reparse(const std::string& text, const mission::scenario& s) {
   return stl::parse(text, s.scene(), s.parse_options());
 }
 

@@ -1,4 +1,4 @@
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/viz/svg.hpp>
 
 #include <boost/property_tree/ptree.hpp>

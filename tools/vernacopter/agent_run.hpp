@@ -21,7 +21,7 @@
 #include <vernacopter/agent/prompts.hpp>
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 #ifdef VERNACOPTER_AGENT_HTTP
@@ -138,7 +138,7 @@ inline std::optional<std::string> read_loop_options(const args& a, const std::st
 
 /// Loads the prompts into `cfg` and fills every one for `sc` once; a prompt_error says what is
 /// wrong.
-inline void load_prompts_for(const args& a, const plan::scenario& sc, agent::run_config& cfg) {
+inline void load_prompts_for(const args& a, const mission::scenario& sc, agent::run_config& cfg) {
   cfg.prompts = agent::load_prompts(prompt_dir(a.value("--prompts")));
   const auto values = agent::prompt_values(sc);
   for (const std::string* p :
@@ -171,7 +171,7 @@ inline std::optional<std::string> read_http_options(const args& a, http_options&
 /// The backend a run talks to; backend_error (with what to check) when it cannot be made.
 /// `recording` is needed for replay.
 inline std::unique_ptr<agent::backend> make_backend(const std::string& name,
-                                                    const plan::scenario& sc,
+                                                    const mission::scenario& sc,
                                                     const agent::run_config& cfg,
                                                     const http_options& http,
                                                     const agent::transcript* recording) {
@@ -209,7 +209,7 @@ inline std::optional<std::string> recorded_command(const agent::transcript& t) {
 /// A run without a person at the terminal: one-shot from `command`, or else the recorded
 /// conversation of a replay backend; nothing when neither applies (the caller talks).
 inline std::optional<agent::run_record> run_unattended(const agent::run_config& cfg,
-                                                       agent::backend& b, const plan::scenario& sc,
+                                                       agent::backend& b, const mission::scenario& sc,
                                                        const std::optional<std::string>& command) {
   if (command) return agent::run(cfg, b, sc, *command);
   if (auto* replay = dynamic_cast<agent::replay_backend*>(&b)) {
@@ -221,7 +221,7 @@ inline std::optional<agent::run_record> run_unattended(const agent::run_config& 
 
 /// The final path of a run, flown. One segment is judged against its spec too; the segments of
 /// a conversation, which have a spec each, by the task checks only.
-inline sim::flight fly(const plan::scenario& sc, const agent::run_record& rec) {
+inline sim::flight fly(const mission::scenario& sc, const agent::run_record& rec) {
   if (rec.segments.size() <= 1 && !rec.formula.empty()) {
     return sim::simulate(sc, rec, stl::parse(rec.formula, sc.scene(), sc.parse_options()));
   }
@@ -230,7 +230,7 @@ inline sim::flight fly(const plan::scenario& sc, const agent::run_record& rec) {
 
 /// --margin auto (or `fallback` without --margin) for the loop's planner in `sc`: the margin
 /// the calm-air flight of `fly` needs (margin_auto.hpp). Returns the line to report, if any.
-inline std::optional<auto_margin> resolve_loop_margin(const args& a, const plan::scenario& sc,
+inline std::optional<auto_margin> resolve_loop_margin(const args& a, const mission::scenario& sc,
                                                       agent::run_config& cfg,
                                                       margin_choice fallback = {}) {
   margin_choice m;

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
@@ -26,7 +26,7 @@ namespace check_command {
 
 namespace cli = vernacopter::cli;
 namespace stl = vernacopter::stl;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 
 constexpr const char* help_text =
     R"(usage: vernacopter check --scenario NAME_OR_FILE [--seconds] [--json] (SPEC | --reply FILE | -)
@@ -75,7 +75,7 @@ int run(std::span<const std::string> argv) {
   }
   const auto in = cli::read_command_input("check", a);
   if (!in) return cli::exit_usage;
-  const plan::scenario& sc = in->scenario;
+  const mission::scenario& sc = in->scenario;
   const bool reply = in->is_reply;
 
   const bool json = a.flag("--json");

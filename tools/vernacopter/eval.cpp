@@ -42,7 +42,7 @@
 namespace eval_command {
 
 namespace cli = vernacopter::cli;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace agent = vernacopter::agent;
 namespace ev = vernacopter::eval;
 namespace io = vernacopter::io;
@@ -129,7 +129,7 @@ std::vector<std::string> split_list(const std::string& s) {
 /// the aggregates); exit 0, or 2 when a file cannot be read or written.
 int print_report(const std::string& command, const fs::path& out_dir, const fs::path& records_file,
                  const std::string& backend_name, bool json,
-                 const std::function<const plan::scenario*(const std::string&)>& scene_named) {
+                 const std::function<const mission::scenario*(const std::string&)>& scene_named) {
   ev::report_text r;
   try {
     r = ev::write_report(out_dir, records_file, scene_named, backend_name);
@@ -202,7 +202,7 @@ int merge(std::span<const std::string> argv) {
     if (fs::equivalent(d, out_dir, ec))
       return usage("--out " + out_dir.string() + " is one of the shards: merge into another");
   }
-  std::vector<plan::scenario> given;
+  std::vector<mission::scenario> given;
   if (auto s = a.value("--scenario"))
     for (const auto& n : split_list(*s)) {
       if (n.empty()) return usage("--scenario has an empty name");
@@ -245,9 +245,9 @@ int merge(std::span<const std::string> argv) {
                 << " not counted (the first: " << m.first_duplicate << ")";
     std::cerr << '\n';
   }
-  std::deque<plan::scenario> loaded;  // pointers into it stay valid
+  std::deque<mission::scenario> loaded;  // pointers into it stay valid
   const int rc = print_report("eval merge", out_dir, records_file, m.backend, a.flag("--json"),
-                              [&](const std::string& name) -> const plan::scenario* {
+                              [&](const std::string& name) -> const mission::scenario* {
                                 for (const auto& s : given)
                                   if (s.name == name) return &s;
                                 for (const auto& s : loaded)
@@ -346,7 +346,7 @@ int run(std::span<const std::string> argv) {
 
   // The scenes, loaded once each (by name or file, as given or as recorded), with their
   // files' hashes for --resume.
-  std::vector<plan::scenario> scenes;
+  std::vector<mission::scenario> scenes;
   std::vector<std::string> scene_hash;
   std::map<std::string, std::size_t> scene_index;
   auto scene_of = [&](const std::string& arg) -> std::optional<std::size_t> {
@@ -557,7 +557,7 @@ int run(std::span<const std::string> argv) {
   if (!sink) return cli::report_error("eval", "cannot write " + records_file.string());
   auto run_one = [&](const ev::planned_trial& p) {
     const ev::trial_group& g = plan_list.groups[p.group];
-    const plan::scenario& sc = scenes[g.scene];
+    const mission::scenario& sc = scenes[g.scene];
     ev::trial_outcome o;
     agent::run_config cfg = g.cfg;
     cfg.prompts = scene_prompts.at(g.scene);
@@ -607,7 +607,7 @@ int run(std::span<const std::string> argv) {
 
   // The report, from the file alone.
   return print_report("eval", out_dir, records_file, backend_name, json,
-                      [&](const std::string& name) -> const plan::scenario* {
+                      [&](const std::string& name) -> const mission::scenario* {
                         for (const auto& s : scenes)
                           if (s.name == name) return &s;
                         if (auto i = scene_of(name)) return &scenes[*i];

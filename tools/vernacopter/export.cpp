@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <vernacopter/io/bounded_read.hpp>
-#include <vernacopter/plan/path.hpp>
+#include <vernacopter/mission/path.hpp>
 
 #include "args.hpp"
 #include "command.hpp"
@@ -18,7 +18,7 @@
 namespace export_command {
 
 namespace cli = vernacopter::cli;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace io = vernacopter::io;
 
 constexpr const char* help_text =
@@ -60,14 +60,14 @@ without a path.
 )";
 
 /// The path of a result JSON: its "waypoints" [[t, x, y, z], ...].
-plan::path path_of(const nlohmann::json& j, const std::string& name) {
+mission::path path_of(const nlohmann::json& j, const std::string& name) {
   if (!j.is_object() || !j.contains("waypoints") || !j["waypoints"].is_array())
     throw std::invalid_argument(name + " has no \"waypoints\": not the JSON of solve or plan");
-  plan::path p;
+  mission::path p;
   for (const auto& w : j["waypoints"]) {
     if (!w.is_array() || w.size() != 4)
       throw std::invalid_argument(name + ": a waypoint is not [t, x, y, z]");
-    plan::waypoint q;
+    mission::waypoint q;
     q.t = w[0].get<double>();
     for (std::size_t i = 0; i < 3; ++i) q.p[i] = w[i + 1].get<double>();
     p.push_back(q);
@@ -75,7 +75,7 @@ plan::path path_of(const nlohmann::json& j, const std::string& name) {
   if (p.size() < 2)
     throw std::invalid_argument(name + " holds no planned path (status " +
                                 j.value("status", std::string("unknown")) + ")");
-  plan::check_path(p);
+  mission::check_path(p);
   return p;
 }
 
@@ -127,7 +127,7 @@ int run(std::span<const std::string> argv) {
     }
     nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_discarded()) throw std::invalid_argument(from + " is not JSON");
-    const plan::path p = path_of(j, from);
+    const mission::path p = path_of(j, from);
     const std::string note = cli::write_export(r, p, velocities_of(j, from, p.size()));
     std::cerr << "vernacopter export: " << note
               << (r.file == "-" ? std::string() : "; written to " + r.file) << '\n';

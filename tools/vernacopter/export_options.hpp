@@ -17,7 +17,7 @@
 #include <vernacopter/exports/qgc_plan.hpp>
 #include <vernacopter/exports/setpoints.hpp>
 #include <vernacopter/io/redact.hpp>
-#include <vernacopter/plan/path.hpp>
+#include <vernacopter/mission/path.hpp>
 
 #include "args.hpp"
 #include "output.hpp"
@@ -119,7 +119,7 @@ inline std::vector<exports::vec3> state_velocities(const Eigen::MatrixXd& states
 
 /// `path` (with the velocity of each waypoint, or none: see exports/curve.hpp) in the format of
 /// `r`; std::invalid_argument when it cannot be exported.
-inline export_text export_path(const export_request& r, const plan::path& path,
+inline export_text export_path(const export_request& r, const mission::path& path,
                                std::span<const exports::vec3> velocities = {}) {
   export_text out;
   if (r.format == "qgc-plan") {
@@ -151,7 +151,7 @@ inline export_text export_path(const export_request& r, const plan::path& path,
 
 /// Writes `path` as `r` asks (FILE "-": standard output); returns the note for a person;
 /// std::runtime_error or std::invalid_argument when it cannot.
-inline std::string write_export(const export_request& r, const plan::path& path,
+inline std::string write_export(const export_request& r, const mission::path& path,
                                 std::span<const exports::vec3> velocities = {}) {
   const export_text t = export_path(r, path, velocities);
   if (r.file == "-") {

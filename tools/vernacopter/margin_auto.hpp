@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/sim/margin_calibration.hpp>
 
 namespace vernacopter::cli {
@@ -56,7 +56,7 @@ inline std::string default_margin_cache() {
 }
 
 /// What the calibration depends on, as the cache's key.
-inline std::string calibration_key(const plan::scenario& sc, const sim::options& o,
+inline std::string calibration_key(const mission::scenario& sc, const sim::options& o,
                                    const sim::calibration_options& c) {
   std::ostringstream k;
   k.precision(17);
@@ -77,7 +77,7 @@ inline std::string calibration_key(const plan::scenario& sc, const sim::options&
 }
 
 /// The auto margin for flights of `sc` under `o`, from the cache or calibrated (and cached).
-inline auto_margin resolve_auto_margin(const plan::scenario& sc, const sim::options& o,
+inline auto_margin resolve_auto_margin(const mission::scenario& sc, const sim::options& o,
                                        std::optional<std::string> cache_file) {
   const sim::calibration_options c;
   auto_margin m;

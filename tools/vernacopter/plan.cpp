@@ -37,7 +37,7 @@
 namespace plan_command {
 
 namespace cli = vernacopter::cli;
-namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace agent = vernacopter::agent;
 namespace viz = vernacopter::viz;
 namespace sim = vernacopter::sim;
@@ -185,7 +185,7 @@ int run(std::span<const std::string> argv) {
     return usage("--scenario is required");
   const auto loaded = cli::load_scenario_arg("plan", scenario_arg);
   if (!loaded) return cli::exit_usage;
-  const plan::scenario& sc = *loaded;
+  const mission::scenario& sc = *loaded;
 
   // The loop's configuration, the prompts and the backend, as `eval` runs each trial.
   agent::run_config cfg;

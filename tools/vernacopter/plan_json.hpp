@@ -8,17 +8,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/plan/path_analysis.hpp>
+#include <vernacopter/mission/path_analysis.hpp>
 #include <vernacopter/plan/result.hpp>
-#include <vernacopter/plan/scenario.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/scenario.hpp>
+#include <vernacopter/mission/task_check.hpp>
 
 #include "output.hpp"
 
 namespace vernacopter::cli {
 
 /// The fields of a run that has not planned yet (status error until it does).
-inline nlohmann::json empty_plan_json(const plan::scenario& sc) {
+inline nlohmann::json empty_plan_json(const mission::scenario& sc) {
   return {{"scenario", sc.name},    {"status", "error"},
           {"message", ""},          {"robustness", nullptr},
           {"goal_reaching", false}, {"collision_free", false},
@@ -45,15 +45,15 @@ inline nlohmann::json to_json(const plan::diagnosis& d) {
 
 /// A plan's path with its analysis and task checks, computed once for the JSON and the text.
 struct plan_report {
-  plan::path path;
-  plan::path_analysis analysis;
-  plan::task_report tasks;
+  mission::path path;
+  mission::path_analysis analysis;
+  mission::task_report tasks;
 };
 
 /// Adds what `r` says to `out`: status, figures, and with a plan the task checks, the path in
 /// words and the waypoints (returned too); without one the diagnosis, if there is one.
 inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan::result& r,
-                                                const plan::scenario& sc) {
+                                                const mission::scenario& sc) {
   const auto& st = r.stats;
   out["status"] = std::string(plan::to_string(r.status));
   out["message"] = r.message;
@@ -75,8 +75,8 @@ inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan:
     return std::nullopt;
   }
   plan_report rep{r.path(), {}, {}};
-  rep.analysis = plan::analyze_path(rep.path, sc);
-  rep.tasks = plan::check_tasks(rep.path, sc);
+  rep.analysis = mission::analyze_path(rep.path, sc);
+  rep.tasks = mission::check_tasks(rep.path, sc);
   out["goal_reaching"] = rep.tasks.goal_reaching;
   out["collision_free"] = rep.tasks.collision_free;
   out["task_problems"] = rep.tasks.problems;

@@ -11,7 +11,7 @@
 
 namespace vernacopter::cli {
 
-inline nlohmann::json to_json(const plan::relaxation_report& rr, const plan::scenario& sc) {
+inline nlohmann::json to_json(const plan::relaxation_report& rr, const mission::scenario& sc) {
   nlohmann::json out = nlohmann::json::array();
   const stl::scene scene = sc.scene();
   for (const auto& x : rr.offers)

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/viz/flight_html.hpp>
 #include <vernacopter/viz/flight_svg.hpp>
@@ -34,6 +34,7 @@ namespace simulate_command {
 namespace cli = vernacopter::cli;
 namespace stl = vernacopter::stl;
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace sim = vernacopter::sim;
 namespace viz = vernacopter::viz;
 
@@ -246,7 +247,7 @@ int run(std::span<const std::string> argv) {
   // plan_json.hpp), then flown.
   const auto in = cli::read_command_input("simulate", a);
   if (!in) return cli::exit_usage;
-  const plan::scenario& sc = in->scenario;
+  const mission::scenario& sc = in->scenario;
   try {  // the flight's size and gusts are bounded: refused before planning, not after
     sim::check_flight_size(sc.steps() * sc.dt, so);
   } catch (const std::invalid_argument& e) {

@@ -11,10 +11,10 @@
 
 #include <vernacopter/milp/model_file.hpp>
 #include <vernacopter/milp/ranges.hpp>
-#include <vernacopter/plan/path_analysis.hpp>
+#include <vernacopter/mission/path_analysis.hpp>
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
@@ -36,6 +36,7 @@ namespace solve_command {
 namespace cli = vernacopter::cli;
 namespace stl = vernacopter::stl;
 namespace plan = vernacopter::plan;
+namespace mission = vernacopter::mission;
 namespace milp = vernacopter::milp;
 namespace viz = vernacopter::viz;
 
@@ -126,7 +127,7 @@ int run(std::span<const std::string> argv) {
 
   const auto in = cli::read_command_input("solve", a);
   if (!in) return cli::exit_usage;
-  const plan::scenario& sc = in->scenario;
+  const mission::scenario& sc = in->scenario;
 
   nlohmann::json out = cli::empty_plan_json(sc);
   auto emit_json = [&]() -> bool {
@@ -214,7 +215,7 @@ int run(std::span<const std::string> argv) {
   if (relaxed) out["status"] = "relaxed";  // never `satisfied`: the task as given has no plan
   const std::string status_word = relaxed ? "relaxed" : std::string(plan::to_string(r.status));
   if (rep) {
-    const plan::path& p = rep->path;
+    const mission::path& p = rep->path;
     if (auto svg = a.value("--svg")) {
       try {
         viz::svg_options so;

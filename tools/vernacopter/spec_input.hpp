@@ -18,7 +18,7 @@
 
 #include <vernacopter/agent/extract.hpp>
 #include <vernacopter/io/bounded_read.hpp>
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/caret.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
@@ -33,12 +33,12 @@ namespace vernacopter::cli {
 
 /// The scenario `name_or_file` (a name in scenario_dirs() or a file); the file's text goes to
 /// `contents` when given.
-inline std::optional<plan::scenario> load_scenario_arg(std::string_view command,
+inline std::optional<mission::scenario> load_scenario_arg(std::string_view command,
                                                        const std::string& name_or_file,
                                                        std::string* contents = nullptr) {
   try {
-    return plan::load_scenario(plan::find_scenario(name_or_file, scenario_dirs()), contents);
-  } catch (const plan::scenario_error& e) {
+    return mission::load_scenario(mission::find_scenario(name_or_file, scenario_dirs()), contents);
+  } catch (const mission::scenario_error& e) {
     cli::report_error(command, e.what());
     return std::nullopt;
   }
@@ -115,7 +115,7 @@ struct spec_reading {
 
 /// Extracts the spec from `input` when it is a chat reply, then parses it against `sc` (times
 /// in steps unless suffixed with s, or all in seconds with `seconds`).
-inline spec_reading read_spec(const std::string& input, bool is_reply, const plan::scenario& sc,
+inline spec_reading read_spec(const std::string& input, bool is_reply, const mission::scenario& sc,
                               bool seconds) {
   spec_reading r;
   r.spec = input;
@@ -146,7 +146,7 @@ inline int usage_error(std::string_view command, const std::string& why) {
 /// What a spec-taking command was given: the scenario and the input text, a spec or (with
 /// --reply) a chat reply.
 struct command_input {
-  plan::scenario scenario;
+  mission::scenario scenario;
   std::string text;
   bool is_reply = false;
 };
@@ -189,7 +189,7 @@ struct planned_spec {
 
 inline planned_spec take_spec(std::string_view command, const command_input& in, bool seconds,
                               bool json, nlohmann::json& out) {
-  const plan::scenario& sc = in.scenario;
+  const mission::scenario& sc = in.scenario;
   const spec_reading spec = read_spec(in.text, in.is_reply, sc, seconds);
   if (in.is_reply && (spec.formula || spec.error->line > 0)) out["spec"] = spec.spec;
   planned_spec r;

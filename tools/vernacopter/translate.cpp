@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <vernacopter/io/bounded_read.hpp>
-#include <vernacopter/plan/scenario.hpp>
+#include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/translate/translate.hpp>
 
 #include "args.hpp"
@@ -18,7 +18,6 @@
 namespace translate_command {
 
 namespace cli = vernacopter::cli;
-namespace plan = vernacopter::plan;
 namespace io = vernacopter::io;
 namespace tr = vernacopter::translate;
 

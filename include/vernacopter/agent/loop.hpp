@@ -10,7 +10,7 @@
 ///     then sent to the model with the precise facts (line, column, caret and message; the
 ///     planner's diagnosis of conflicting conjuncts and of the window end that would work),
 ///     at most `syntax_rounds` model rounds;
-///  3. semantic checker: the planned path in words (plan::analyze_path), the spec and the
+///  3. semantic checker: the planned path in words (mission::analyze_path), the spec and the
 ///     command go to the model; its verdict is read strictly (verdict.hpp) and a rejection
 ///     goes back to the planning assistant, at most `semantic_rounds` rounds, then the run
 ///     ends `rejected`.
@@ -50,12 +50,12 @@
 #include <string_view>
 #include <vector>
 
-#include "../plan/path_analysis.hpp"
+#include "../mission/path_analysis.hpp"
 #include "../plan/planner.hpp"
 #include "../plan/relax.hpp"
-#include "../plan/scenario.hpp"
-#include "../plan/task_check.hpp"
-#include "../plan/text_map.hpp"
+#include "../mission/scenario.hpp"
+#include "../mission/task_check.hpp"
+#include "../mission/text_map.hpp"
 #include "../stl/caret.hpp"
 #include "../stl/parse.hpp"
 #include "../stl/print_scene.hpp"
@@ -86,7 +86,7 @@ inline std::string point(const Eigen::MatrixXd& st, Eigen::Index row0, Eigen::In
 /// One run of the loops: the state that run() and converse() share.
 class session {
  public:
-  session(const run_config& c, backend& b, const plan::scenario& s, std::string mode)
+  session(const run_config& c, backend& b, const mission::scenario& s, std::string mode)
       : c_(c), b_(b), s_(s), t0_(std::chrono::steady_clock::now()) {
     r_.backend = b.name();
     r_.model = b.has_model() ? c.chat.model : "";
@@ -135,7 +135,7 @@ class session {
         system_message(fill(c_.approach == approach::conventional ? c_.prompts.conventional
                                                                   : c_.prompts.planner_conversation,
                             prompt_values(s_))));
-    plan::scenario seg = s_;
+    mission::scenario seg = s_;
     std::string command;  // the person's words since the last accepted segment
     std::optional<outcome> last;
     bool person_rejected = false;
@@ -264,7 +264,7 @@ class session {
   }
 
   /// An accepted segment kept: the next one starts where it ends, velocity included.
-  void accept_segment(plan::scenario& seg, const segment_record& done, int index, double& offset) {
+  void accept_segment(mission::scenario& seg, const segment_record& done, int index, double& offset) {
     offset += seg.steps() * seg.dt;
     const auto& st = done.states;
     if (st.cols() > 0) {
@@ -290,7 +290,7 @@ class session {
 
   /// The ranked relaxations of a spec without a plan (plan/relax.hpp), in the time its
   /// planning left of the limit; recorded, and returned as text for the syntax checker.
-  std::string relax(const plan::scenario& seg, const stl::formula& f, const plan::result& pr) {
+  std::string relax(const mission::scenario& seg, const stl::formula& f, const plan::result& pr) {
     offers_ = plan::relaxations(
         seg, f, c_.planner,
         {plan::relaxation_budget(c_.planner, pr), pr.diagnosis ? &*pr.diagnosis : nullptr,
@@ -317,7 +317,7 @@ class session {
   /// The offers in words, each with its path (a top view, and the planned flight in words).
   /// Without a model (the offline translator), each offer that moves a time or a limit the
   /// person said is also said in their words (translate/reword.hpp), and recorded so.
-  void show_offers(const plan::scenario* seg, const std::string& command) {
+  void show_offers(const mission::scenario* seg, const std::string& command) {
     if (offers_.offers.empty()) {
       if (c_.offer_relaxations) show(offers_.text);
       return;
@@ -334,14 +334,14 @@ class session {
     for (std::size_t k = 0; k < offers_.offers.size(); ++k) {
       const plan::result& pr = offers_.offers[k].plan;
       show("offer " + std::to_string(k + 1) + ", the path (top view: S start, E end, G goal, # " +
-           "obstacle, K key, D door):\n" + plan::text_map(*seg, pr.path()) +
-           plan::analyze_path(pr.path(), *seg).text());
+           "obstacle, K key, D door):\n" + mission::text_map(*seg, pr.path()) +
+           mission::analyze_path(pr.path(), *seg).text());
     }
   }
 
   /// The offer `f` said in the command's words, if the offline translator reads the changed
   /// command as f itself (the fewest decimals that do): what the words say is what is flown.
-  static std::optional<std::string> in_words(const plan::scenario& seg, const std::string& command,
+  static std::optional<std::string> in_words(const mission::scenario& seg, const std::string& command,
                                              const stl::formula& given, const stl::formula& f) {
     for (int digits = 0; digits <= 2; ++digits) {
       const auto w = translate::reword(command, given, f, seg.dt, digits);
@@ -353,7 +353,7 @@ class session {
   }
 
   /// Offer k flown instead of the spec without a plan: a segment of status relaxed.
-  outcome relaxed(const plan::scenario& seg, const std::string& command, int index, std::size_t k,
+  outcome relaxed(const mission::scenario& seg, const std::string& command, int index, std::size_t k,
                   const std::string& why) {
     const plan::relaxation& x = offers_.offers.at(k);
     segment_record s;
@@ -403,7 +403,7 @@ class session {
     }
   }
 
-  stl::parse_options parse_options(const plan::scenario& seg) const {
+  stl::parse_options parse_options(const mission::scenario& seg) const {
     return seg.parse_options(c_.times == time_unit::seconds);
   }
 
@@ -415,7 +415,7 @@ class session {
   };
 
   /// Loop 2 for one spec: parse, repair, plan; the syntax checker's rounds.
-  realized realize(const plan::scenario& seg, const std::string& command, std::string text,
+  realized realize(const mission::scenario& seg, const std::string& command, std::string text,
                    int index) {
     const bool model_rounds = c_.syntax_checker && b_.has_model();
     offers_ = {};
@@ -579,15 +579,15 @@ class session {
   }
 
   /// Fills in the analysis and the task checks of a planned segment.
-  void describe(segment_record& s, const plan::scenario& seg) const {
-    s.analysis = plan::analyze_path(s.path, seg).text();
-    s.tasks = plan::check_tasks(s.path, seg);
+  void describe(segment_record& s, const mission::scenario& seg) const {
+    s.analysis = mission::analyze_path(s.path, seg).text();
+    s.tasks = mission::check_tasks(s.path, seg);
     if (c_.approach == approach::conventional) judge_waypoint_path(s.path, seg).apply(s.tasks);
   }
 
   /// Loops 2 and 3 from a reply's spec: realize it, judge it, and on a rejection ask the
   /// planning assistant again.
-  outcome pursue(const plan::scenario& seg, const std::string& command, std::string spec,
+  outcome pursue(const mission::scenario& seg, const std::string& command, std::string spec,
                  int index) {
     int rounds = 0;
     std::optional<segment_record> last_planned;
@@ -676,7 +676,7 @@ class session {
 
   /// The final path, states, spec and checks from segments end to end.
   void adopt(const std::vector<segment_record>& segs) {
-    plan::path all;
+    mission::path all;
     Eigen::MatrixXd states;
     double rho = std::numeric_limits<double>::infinity();
     std::string spec, formula;
@@ -702,18 +702,18 @@ class session {
     r_.spec = spec;
     r_.formula = formula;
     if (!r_.path.empty()) {
-      plan::task_report t = plan::check_tasks(r_.path, s_);
+      mission::task_report t = mission::check_tasks(r_.path, s_);
       if (c_.approach == approach::conventional) judge_waypoint_path(r_.path, s_).apply(t);
       r_.goal_reaching = t.goal_reaching;
       r_.collision_free = t.collision_free;
       r_.task_problems = t.problems;
-      r_.path_analysis = plan::analyze_path(r_.path, s_).text();
+      r_.path_analysis = mission::analyze_path(r_.path, s_).text();
     }
   }
 
   const run_config& c_;
   backend& b_;
-  const plan::scenario& s_;
+  const mission::scenario& s_;
   run_record r_;
   std::chrono::steady_clock::time_point t0_;
   std::string no_spec_reason_;
@@ -744,14 +744,14 @@ run_record guarded(session& s, Body&& body) {
 /// One-shot: plans `command` in scenario `s` through the loops (see the file comment).
 /// Never throws for what a backend, a model or the planner does: the record's status and
 /// reason say what happened.
-inline run_record run(const run_config& c, backend& b, const plan::scenario& s,
+inline run_record run(const run_config& c, backend& b, const mission::scenario& s,
                       std::string_view command) {
   detail::session ses(c, b, s, "one_shot");
   return detail::guarded(ses, [&] { ses.one_shot(command); });
 }
 
 /// Conversation mode with `p` (see the file comment).
-inline run_record converse(const run_config& c, backend& b, const plan::scenario& s, person& p) {
+inline run_record converse(const run_config& c, backend& b, const mission::scenario& s, person& p) {
   detail::session ses(c, b, s, "conversation");
   return detail::guarded(ses, [&] { ses.talk(p); });
 }

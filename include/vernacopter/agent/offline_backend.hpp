@@ -16,7 +16,7 @@
 
 #include <string>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/print_scene.hpp"
 #include "../translate/translate.hpp"
 #include "backend.hpp"
@@ -26,7 +26,7 @@ namespace vernacopter::agent {
 
 class offline_backend : public backend {
  public:
-  explicit offline_backend(plan::scenario s) : s_(std::move(s)), scene_(s_.scene()) {}
+  explicit offline_backend(mission::scenario s) : s_(std::move(s)), scene_(s_.scene()) {}
 
   std::string name() const override { return "offline"; }
   bool has_model() const override { return false; }
@@ -65,7 +65,7 @@ class offline_backend : public backend {
   }
 
  private:
-  plan::scenario s_;
+  mission::scenario s_;
   stl::scene scene_;
 };
 

@@ -30,7 +30,7 @@
 #include <string_view>
 
 #include "../io/bounded_read.hpp"
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 
 namespace vernacopter::agent {
 
@@ -104,12 +104,12 @@ inline std::string triple(const std::array<double, 3>& p) {
 using prompt_values_map = std::map<std::string, std::string, std::less<>>;
 
 /// The placeholder values for scenario `s` (see the file comment).
-inline prompt_values_map prompt_values(const plan::scenario& s) {
+inline prompt_values_map prompt_values(const mission::scenario& s) {
   prompt_values_map v;
   v["scenario"] = s.title.empty() ? s.name : s.title;
   std::string objects;
   for (const auto& o : s.objects)
-    objects += "- " + o.name + " (" + std::string(plan::to_string(o.role)) +
+    objects += "- " + o.name + " (" + std::string(mission::to_string(o.role)) +
                "): " + detail::ranges(o.box) + "\n";
   if (!objects.empty()) objects.pop_back();
   v["objects"] = objects.empty() ? "(no objects)" : objects;
@@ -124,13 +124,13 @@ inline prompt_values_map prompt_values(const plan::scenario& s) {
   v["workspace"] = detail::ranges(s.workspace);
 
   // A worked example from the scene's own names: reach something, avoid something else.
-  const plan::object* target = nullptr;
-  for (plan::role r : {plan::role::goal, plan::role::key, plan::role::door})
+  const mission::object* target = nullptr;
+  for (mission::role r : {mission::role::goal, mission::role::key, mission::role::door})
     if (!target)
       if (auto w = s.with_role(r); !w.empty()) target = w.front();
   if (!target && !s.objects.empty()) target = &s.objects.front();
-  const plan::object* avoid = nullptr;
-  if (auto w = s.with_role(plan::role::obstacle); !w.empty()) avoid = w.front();
+  const mission::object* avoid = nullptr;
+  if (auto w = s.with_role(mission::role::obstacle); !w.empty()) avoid = w.front();
   const std::string t = detail::prompt_number(T),
                     half = detail::prompt_number(s.steps() / 2 * s.dt);
   if (target) {

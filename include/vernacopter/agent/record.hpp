@@ -32,7 +32,7 @@ inline nlohmann::json triple_json(const std::array<double, 3>& p) {
   return {p[0], p[1], p[2]};
 }
 
-inline nlohmann::json path_json(const plan::path& p) {
+inline nlohmann::json path_json(const mission::path& p) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& w : p) out.push_back({w.t, w.p[0], w.p[1], w.p[2]});
   return out;

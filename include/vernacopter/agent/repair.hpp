@@ -19,7 +19,7 @@
 #include <string>
 #include <string_view>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/parse.hpp"
 #include "../stl/scene.hpp"
 #include "extract.hpp"
@@ -32,7 +32,7 @@ struct spec_repair {
 };
 
 inline std::optional<spec_repair> repair_spec(std::string_view text, const stl::parse_error& e,
-                                              const plan::scenario& s,
+                                              const mission::scenario& s,
                                               const stl::parse_options& po) {
   const std::string& found = e.found();
   const std::size_t at = e.offset();
@@ -57,7 +57,7 @@ inline std::optional<spec_repair> repair_spec(std::string_view text, const stl::
     }
     // The nearest object, if it is strictly nearer than every other: `obstacel1` is one
     // swap from obstacle1 and two edits from obstacle2..7, so it means obstacle1.
-    const plan::object* only = nullptr;
+    const mission::object* only = nullptr;
     std::size_t best = std::string::npos, ties = 0;
     for (const auto& o : s.objects) {
       const std::size_t d = stl::name_distance(name, o.name);

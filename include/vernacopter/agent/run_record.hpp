@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "../io/bounded_read.hpp"
-#include "../plan/path.hpp"
+#include "../mission/path.hpp"
 #include "../plan/problem.hpp"
-#include "../plan/task_check.hpp"
+#include "../mission/task_check.hpp"
 #include "../text/names.hpp"
 #include "backend.hpp"
 #include "extract.hpp"
@@ -173,9 +173,9 @@ struct segment_record {
   std::array<double, 3> start{}, start_velocity{};
   double time_offset = 0;  ///< seconds from the start of the run
   Eigen::MatrixXd states;  ///< 6 × (N+1), segment-local; empty for the conventional baseline
-  plan::path path;         ///< segment-local times
+  mission::path path;         ///< segment-local times
   double robustness = std::numeric_limits<double>::quiet_NaN();
-  plan::task_report tasks;
+  mission::task_report tasks;
   std::string analysis;
   std::string verdict;
   bool accepted = false;
@@ -198,7 +198,7 @@ struct run_record {
   std::string spec, formula;
   double dt = 0;
   Eigen::MatrixXd states;  ///< 6 × samples, all segments; empty for the conventional baseline
-  plan::path path;
+  mission::path path;
   double robustness = std::numeric_limits<double>::quiet_NaN();  ///< the least over segments
   bool goal_reaching = false, collision_free = false;
   std::vector<std::string> task_problems;

@@ -6,7 +6,7 @@
 ///
 ///     std::string text = agent::extract_waypoints(reply);   // <[[...]]> or the last [[...]]
 ///     auto points = agent::parse_waypoints(text);           // waypoint_error with the byte
-///     plan::path p = agent::waypoint_path(points, scenario);
+///     mission::path p = agent::waypoint_path(points, scenario);
 ///     auto j = agent::judge_waypoint_path(p, scenario);   // the workspace, the limits
 ///
 /// The path starts at the scenario's start (prepended when the first waypoint is elsewhere),
@@ -24,10 +24,10 @@
 #include <string_view>
 #include <vector>
 
-#include "../plan/path.hpp"
-#include "../plan/path_analysis.hpp"
-#include "../plan/scenario.hpp"
-#include "../plan/task_check.hpp"
+#include "../mission/path.hpp"
+#include "../mission/path_analysis.hpp"
+#include "../mission/scenario.hpp"
+#include "../mission/task_check.hpp"
 #include "../text/number.hpp"
 #include "extract.hpp"
 
@@ -117,8 +117,8 @@ inline std::vector<std::array<double, 3>> parse_waypoints(std::string_view text)
 }
 
 /// The timed path through `points` from the scenario's start (see the file comment).
-inline plan::path waypoint_path(std::vector<std::array<double, 3>> points,
-                                const plan::scenario& s) {
+inline mission::path waypoint_path(std::vector<std::array<double, 3>> points,
+                                const mission::scenario& s) {
   auto same = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) < 1e-9;
   };
@@ -126,7 +126,7 @@ inline plan::path waypoint_path(std::vector<std::array<double, 3>> points,
   if (points.size() == 1) points.push_back(points.front());  // hover
   const double T = s.steps() * s.dt;
   const double leg = T / static_cast<double>(points.size() - 1);
-  plan::path p;
+  mission::path p;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const double t0 = static_cast<double>(i) * leg;
     p.push_back({t0, points[i]});
@@ -150,7 +150,7 @@ struct fastest_leg {
   double speed = 0;
   std::size_t from = 0;
 };
-inline fastest_leg find_fastest_leg(const plan::path& p) {
+inline fastest_leg find_fastest_leg(const mission::path& p) {
   fastest_leg f;
   for (std::size_t i = 1; i < p.size(); ++i)
     for (std::size_t a = 0; a < 3; ++a)
@@ -162,7 +162,7 @@ inline fastest_leg find_fastest_leg(const plan::path& p) {
 }
 
 /// The largest speed along one axis that the path asks for (m/s), to compare with max_speed.
-inline double max_axis_speed(const plan::path& p) {
+inline double max_axis_speed(const mission::path& p) {
   return find_fastest_leg(p).speed;
 }
 
@@ -179,7 +179,7 @@ struct waypoint_judgement {
   bool flyable() const { return outside.empty() && limits.empty(); }
   /// The path's task report with these: leaving the workspace is neither collision-free nor
   /// goal-reaching; a path beyond the limits is not goal-reaching (it cannot be flown there).
-  void apply(plan::task_report& r) const {
+  void apply(mission::task_report& r) const {
     if (!outside.empty()) r.collision_free = false;
     if (!flyable()) r.goal_reaching = false;
     r.problems.insert(r.problems.end(), outside.begin(), outside.end());
@@ -193,10 +193,10 @@ struct waypoint_judgement {
   }
 };
 
-inline waypoint_judgement judge_waypoint_path(const plan::path& p, const plan::scenario& s) {
+inline waypoint_judgement judge_waypoint_path(const mission::path& p, const mission::scenario& s) {
   using text::format_point;
   using text::format_seconds;
-  plan::check_path(p);
+  mission::check_path(p);
   auto g = [](double v) {  // three digits: 0.503 m/s against 0.5 must not read "0.5"
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", v);
@@ -204,7 +204,7 @@ inline waypoint_judgement judge_waypoint_path(const plan::path& p, const plan::s
   };
   waypoint_judgement j;
   for (std::size_t k = 0; k < p.size(); ++k)
-    if (!plan::detail::contains(s.workspace, p[k].p)) {
+    if (!mission::detail::contains(s.workspace, p[k].p)) {
       j.outside.push_back("the path leaves the workspace: at " + format_seconds(p[k].t) +
                           " s it is at " + format_point(p[k].p));
       break;

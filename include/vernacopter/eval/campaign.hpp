@@ -44,7 +44,7 @@
 #include "../io/bounded_read.hpp"
 #include "../io/json.hpp"
 #include "../io/redact.hpp"
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "content_hash.hpp"
 #include "figures.hpp"
 #include "report.hpp"
@@ -477,7 +477,7 @@ struct report_text {
 /// or std::runtime_error when a file cannot be read or written.
 inline report_text write_report(
     const std::filesystem::path& out_dir, const std::filesystem::path& records_file,
-    const std::function<const plan::scenario*(const std::string&)>& scene_named,
+    const std::function<const mission::scenario*(const std::string&)>& scene_named,
     const std::string& backend_name) {
   std::vector<trial> trials;
   std::size_t duplicates = 0;
@@ -504,7 +504,7 @@ inline report_text write_report(
   write_text(out_dir / "report.md", r.markdown);
   write_text(out_dir / "report.json", io::dump(r.aggregates, 1) + "\n");
   for (const auto& tb : tables) {
-    const plan::scenario* sc = scene_named(tb.scenario);
+    const mission::scenario* sc = scene_named(tb.scenario);
     if (!sc) continue;
     svgs.push_back(paths_svg(*sc, trials));
     write_text(out_dir / ("paths-" + tb.scenario + ".svg"), svgs.back());

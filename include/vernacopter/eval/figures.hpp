@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../viz/trials_svg.hpp"
 #include "report.hpp"
 
 namespace vernacopter::eval {
 
 /// The trials of `s` (by scenario name), one panel per approach in the tables' order.
-inline std::string paths_svg(const plan::scenario& s, const std::vector<trial>& trials) {
+inline std::string paths_svg(const mission::scenario& s, const std::vector<trial>& trials) {
   std::map<int, std::map<std::string, std::vector<const trial*>>> by;  // rank, approach
   for (const auto& t : trials)
     if (t.key.scenario == s.name)

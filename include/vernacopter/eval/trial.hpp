@@ -10,7 +10,7 @@
 ///   seed           the sampling seed sent to the model (null when none was sent)
 ///   config         what was run (backend, model, mode, checkers, limits), compared on --resume
 ///   original_check the original VernaCopter's own check on our path's samples
-///                  (plan/sample_check.hpp): {goal_reaching, collision_free, success}, null
+///                  (mission/sample_check.hpp): {goal_reaching, collision_free, success}, null
 ///                  without a path
 ///   recorded_original  a replayed recording's own flag (`original_task_accomplished`)
 ///   flown          with --simulate: the flight's judgement (null when there was nothing to fly)
@@ -30,8 +30,8 @@
 #include <nlohmann/json.hpp>
 
 #include "../agent/record.hpp"
-#include "../plan/sample_check.hpp"
-#include "../plan/scenario.hpp"
+#include "../mission/sample_check.hpp"
+#include "../mission/scenario.hpp"
 
 namespace vernacopter::eval {
 
@@ -49,7 +49,7 @@ struct trial_meta {
   std::optional<bool> recorded_original;
 };
 
-inline nlohmann::json trial_json(const agent::run_record& r, const plan::scenario& s,
+inline nlohmann::json trial_json(const agent::run_record& r, const mission::scenario& s,
                                  const trial_meta& m) {
   nlohmann::json j = agent::transcript_json(r, std::to_string(m.number));
   j["source"] = "vernacopter eval";
@@ -59,7 +59,7 @@ inline nlohmann::json trial_json(const agent::run_record& r, const plan::scenari
   if (r.path.empty()) {
     j["original_check"] = nullptr;
   } else {
-    const plan::sample_report o = plan::check_samples(r.path, s);
+    const mission::sample_report o = mission::check_samples(r.path, s);
     j["original_check"] = {{"goal_reaching", o.goal_reaching},
                            {"collision_free", o.collision_free},
                            {"success", o.success()}};
@@ -85,12 +85,12 @@ struct trial {
   trial_key key;
   std::string mode, backend, model, status;
   bool goal_reaching = false, collision_free = false;
-  std::optional<plan::sample_report> original_check;
+  std::optional<mission::sample_report> original_check;
   std::optional<bool> recorded_original;
   int llm_calls = 0;
   std::optional<long> prompt_tokens, completion_tokens;
   double seconds = 0;
-  plan::path path;
+  mission::path path;
   std::optional<bool> flown_goal_reaching, flown_collision_free;
 
   bool success() const { return status == "satisfied" && goal_reaching && collision_free; }
@@ -136,7 +136,7 @@ inline trial read_trial(const nlohmann::json& j) {
     t.goal_reaching = need(r, "goal_reaching").get<bool>();
     t.collision_free = need(r, "collision_free").get<bool>();
     if (const auto& o = need(j, "original_check"); o.is_object())
-      t.original_check = plan::sample_report{need(o, "goal_reaching").get<bool>(),
+      t.original_check = mission::sample_report{need(o, "goal_reaching").get<bool>(),
                                              need(o, "collision_free").get<bool>()};
     t.recorded_original = opt_bool(j, "recorded_original");
     t.llm_calls = static_cast<int>(whole(r, "llm_calls", 0, int_max));

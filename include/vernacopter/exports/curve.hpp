@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The flyable curve of a plan: its samples (plan/path.hpp's timed waypoints, with the plan's
+/// The flyable curve of a plan: its samples (mission/path.hpp's timed waypoints, with the plan's
 /// velocity states) as a C¹ piecewise cubic, the motion that the Crazyswarm2 and setpoint
 /// exports (crazyswarm.hpp, setpoints.hpp) hand to a flight stack.
 ///
@@ -34,7 +34,7 @@
 #include <string>
 #include <vector>
 
-#include "../plan/path.hpp"
+#include "../mission/path.hpp"
 
 namespace vernacopter::exports {
 
@@ -120,8 +120,8 @@ inline void add_peaks(curve& c, const piece& q) {
 /// forward-Euler velocities of the path); std::invalid_argument for a path of fewer than two
 /// waypoints, one that check_path refuses, or velocities that are not one finite triple per
 /// waypoint.
-inline curve flight_curve(const plan::path& path, std::span<const vec3> velocities = {}) {
-  plan::check_path(path);
+inline curve flight_curve(const mission::path& path, std::span<const vec3> velocities = {}) {
+  mission::check_path(path);
   if (path.size() < 2)
     throw std::invalid_argument("a path of fewer than two waypoints has no motion to export");
   const std::size_t n = path.size() - 1;  // steps

@@ -44,7 +44,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../plan/path.hpp"
+#include "../mission/path.hpp"
 
 namespace vernacopter::exports {
 
@@ -90,8 +90,8 @@ inline std::string origin_problem(const geo_origin& o) {
 namespace detail {
 
 /// The distance from `q` to the segment a → b.
-inline double to_segment(const plan::waypoint& a, const plan::waypoint& b,
-                         const plan::waypoint& q) {
+inline double to_segment(const mission::waypoint& a, const mission::waypoint& b,
+                         const mission::waypoint& q) {
   double ab[3], aq[3], len2 = 0, dot = 0;
   for (int i = 0; i < 3; ++i) {
     ab[i] = b.p[i] - a.p[i];
@@ -105,14 +105,14 @@ inline double to_segment(const plan::waypoint& a, const plan::waypoint& b,
   return std::sqrt(d2);
 }
 
-inline double distance(const plan::waypoint& a, const plan::waypoint& b) {
+inline double distance(const mission::waypoint& a, const mission::waypoint& b) {
   return std::hypot(a.p[0] - b.p[0], a.p[1] - b.p[1], a.p[2] - b.p[2]);
 }
 
 }  // namespace detail
 
 /// The corners of `path` (see the file comment).
-inline std::vector<qgc_corner> corners(const plan::path& path, double tolerance) {
+inline std::vector<qgc_corner> corners(const mission::path& path, double tolerance) {
   std::vector<qgc_corner> out;
   if (path.empty()) return out;
   auto hold_from = [&](std::size_t k) {  // the last waypoint still at path[k]
@@ -149,8 +149,8 @@ inline std::vector<qgc_corner> corners(const plan::path& path, double tolerance)
 }
 
 /// The mission of `path` from origin `o`; std::invalid_argument for a bad origin or path.
-inline qgc_mission qgc_plan(const plan::path& path, const geo_origin& o, double tolerance = 0.01) {
-  plan::check_path(path);
+inline qgc_mission qgc_plan(const mission::path& path, const geo_origin& o, double tolerance = 0.01) {
+  mission::check_path(path);
   if (path.empty()) throw std::invalid_argument("an empty path has no mission");
   if (auto why = origin_problem(o); !why.empty()) throw std::invalid_argument(why);
   qgc_mission m;
@@ -165,7 +165,7 @@ inline qgc_mission qgc_plan(const plan::path& path, const geo_origin& o, double 
   double fastest = 0;
   for (std::size_t i = 0; i < m.corners.size(); ++i) {
     const qgc_corner& c = m.corners[i];
-    const plan::waypoint& w = path[c.arrive];
+    const mission::waypoint& w = path[c.arrive];
     if (i > 0) {
       items.push_back(item(178, 2, {1, c.speed, -1, 0, 0, 0, 0}));
       fastest = std::max(fastest, c.speed);

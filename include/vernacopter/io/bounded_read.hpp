@@ -7,7 +7,7 @@
 ///
 /// The limits in use: specifications and chat replies (`check`/`solve` SPEC, `-`, `--reply`)
 /// 64 KiB, the parser's parse_options::max_length; scenario files 1 MiB
-/// (plan::max_scenario_bytes); prompt files 1 MiB (agent::max_prompt_bytes); model files for
+/// (mission::max_scenario_bytes); prompt files 1 MiB (agent::max_prompt_bytes); model files for
 /// `vernacopter milp` 128 MiB (milp::max_model_file_bytes); lines of transcripts and trial
 /// records 32 MiB (agent::transcript_limits), of a conversation 64 KiB.
 ///

@@ -30,10 +30,12 @@
 #include "normal_form.hpp"
 #include "problem.hpp"
 #include "reach_grid.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 
 namespace vernacopter::plan {
+
+using namespace mission;  // the scenes, paths and checks the planner works on
 
 namespace detail {
 

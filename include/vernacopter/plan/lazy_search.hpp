@@ -21,7 +21,7 @@
 #include "lazy.hpp"
 #include "problem.hpp"
 #include "result.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 
 namespace vernacopter::plan::detail {
 

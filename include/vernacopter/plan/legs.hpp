@@ -36,7 +36,7 @@
 #include "normal_form.hpp"
 #include "problem.hpp"
 #include "reach_grid.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 
 namespace vernacopter::plan::detail {
 

@@ -70,15 +70,17 @@
 #include "lazy_search.hpp"
 #include "legs.hpp"
 #include "normal_form.hpp"
-#include "path.hpp"
+#include "../mission/path.hpp"
 #include "problem.hpp"
 #include "result.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 #include "until_deadlines.hpp"
 #include "visit_order.hpp"
 
 namespace vernacopter::plan {
+
+using namespace mission;  // the scenes, paths and checks the planner works on
 
 inline result solve(const scenario& s, const stl::formula& spec, const options& o = {});
 /// The plan at the largest margin the scene allows (largest_margin.hpp).

@@ -41,10 +41,12 @@
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
 #include "normal_form.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 
 namespace vernacopter::plan {
+
+using namespace mission;  // the scenes, paths and checks the planner works on
 
 /// What the planner is asked. Defaults give a verified plan quickly and then improve it within
 /// the time limit.

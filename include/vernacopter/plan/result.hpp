@@ -14,9 +14,11 @@
 #include "../milp/result.hpp"
 #include "../text/names.hpp"
 #include "diagnosis.hpp"
-#include "path.hpp"
+#include "../mission/path.hpp"
 
 namespace vernacopter::plan {
+
+using namespace mission;  // the scenes, paths and checks the planner works on
 
 /// satisfied: a plan whose independently evaluated robustness is ≥ 0. infeasible: the solver
 /// proved that no plan exists (see result::diagnosis). limit: the time limit passed before any
@@ -94,7 +96,7 @@ struct result {
   auto positions() const { return states.topRows(3); }
   auto velocities() const { return states.bottomRows(3); }
   /// The plan as timed waypoints (sample k at k·dt).
-  plan::path path() const { return path_from_states(states, dt); }
+  mission::path path() const { return path_from_states(states, dt); }
 };
 
 }  // namespace vernacopter::plan

@@ -36,10 +36,12 @@
 #include "../stl/formula.hpp"
 #include "normal_form.hpp"
 #include "reach_grid.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 
 namespace vernacopter::plan {
+
+using namespace mission;  // the scenes, paths and checks the planner works on
 
 namespace detail {
 

@@ -67,9 +67,11 @@
 #include "conflict.hpp"
 #include "problem.hpp"
 #include "reach_grid.hpp"
-#include "scenario.hpp"
+#include "../mission/scenario.hpp"
 
 namespace vernacopter::plan {
+
+using namespace mission;  // the scenes, paths and checks the planner works on
 
 /// A proof (see the file comment): the top-level conjuncts it uses and why, in words.
 struct visit_proof {

@@ -26,7 +26,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "simulate.hpp"
 
 namespace vernacopter::sim {
@@ -45,7 +45,7 @@ struct margin_calibration {
 };
 
 /// The calibration manoeuvre of `sc` (see the file comment): 6 × (N+1) states, dt = sc.dt.
-inline Eigen::MatrixXd calibration_manoeuvre(const plan::scenario& sc, int reversal_steps) {
+inline Eigen::MatrixXd calibration_manoeuvre(const mission::scenario& sc, int reversal_steps) {
   if (reversal_steps < 1) throw std::invalid_argument("calibration: reversal_steps must be >= 1");
   const int n = sc.steps();
   Eigen::MatrixXd st = Eigen::MatrixXd::Zero(6, n + 1);
@@ -68,7 +68,7 @@ inline Eigen::MatrixXd calibration_manoeuvre(const plan::scenario& sc, int rever
 }
 
 /// Flies the manoeuvre under `o` (its disturbances, reseeded per flight) and measures the error.
-inline margin_calibration calibrate_margin(const plan::scenario& sc, const options& o,
+inline margin_calibration calibrate_margin(const mission::scenario& sc, const options& o,
                                            const calibration_options& c = {}) {
   if (c.flights < 1 || !(c.safety > 0))
     throw std::invalid_argument("calibration: flights >= 1 and safety > 0 needed");

@@ -9,7 +9,7 @@
 /// p_{k+1} = p_k + dt·v_k, v_{k+1} = v_k + dt·a_k. Its exact motion between samples is the
 /// straight segment p_k → p_{k+1} flown at the constant velocity v_k = (p_{k+1} − p_k)/dt, the
 /// velocity stepping by dt·a_k at each sample — the same straight segments the task checks
-/// verify (plan/path.hpp). That is the reference: `exact(t)` gives it, and tracking error is
+/// verify (mission/path.hpp). That is the reference: `exact(t)` gives it, and tracking error is
 /// measured against it. After the last sample the reference hovers at the last position.
 ///
 /// A quadrotor cannot change velocity instantly, and the acceleration of that motion is a

@@ -60,7 +60,7 @@ struct replan_options {
 
 /// Flies `plan` (a satisfied plan::result of `spec` in `sc`) with replanning (see the file
 /// comment). Throws like simulate().
-inline flight simulate_replanning(const plan::scenario& sc, const plan::result& plan,
+inline flight simulate_replanning(const mission::scenario& sc, const plan::result& plan,
                                   const stl::formula& spec, const options& o,
                                   const replan_options& ro) {
   if (!plan.has_plan()) throw std::invalid_argument("simulate: the plan has no samples");

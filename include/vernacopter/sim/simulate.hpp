@@ -16,7 +16,7 @@
 ///   reference), at every physics step: max, RMS, and per axis;
 /// - flown robustness: ρ(spec, 0) on the flown states (position, velocity) sampled at the
 ///   plan's times (linear interpolation between physics steps);
-/// - task checks (plan/task_check.hpp) on the flown path densified at the physics rate.
+/// - task checks (mission/task_check.hpp) on the flown path densified at the physics rate.
 /// The verdict is one: the flown robustness, and whether the flight satisfies the spec (ρ ≥ 0 on
 /// the flown samples, no tolerance). The spec's boxes are the scene's shrunk or grown by the
 /// parser's tolerance (0.1 m); a flight that eats into it is reported against that named
@@ -50,9 +50,9 @@
 #include <variant>
 #include <vector>
 
-#include "../plan/path.hpp"
-#include "../plan/path_analysis.hpp"
-#include "../plan/task_check.hpp"
+#include "../mission/path.hpp"
+#include "../mission/path_analysis.hpp"
+#include "../mission/task_check.hpp"
 #include "../stl/box.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
@@ -145,13 +145,13 @@ struct flight {
   double arm = 0;           ///< m, the airframe's (for drawing)
   std::vector<gust> gusts;  ///< every gust that blew (given and random)
   tracking_error error;
-  plan::path planned;              ///< the plan's samples, at flight times
-  plan::path flown;                ///< the flown path, every physics step
+  mission::path planned;              ///< the plan's samples, at flight times
+  mission::path flown;                ///< the flown path, every physics step
   std::vector<double> plan_times;  ///< the flight times of the plan's samples
   Eigen::MatrixXd flown_states;    ///< 6 × samples: x y z vx vy vz at plan_times
   double planned_robustness = std::numeric_limits<double>::quiet_NaN();  ///< NaN without spec
   double flown_robustness = std::numeric_limits<double>::quiet_NaN();
-  plan::task_report planned_tasks, flown_tasks;
+  mission::task_report planned_tasks, flown_tasks;
   std::vector<broken_promise> broken;
   /// When the flight diverged (see the file comment) and stopped; NaN if it did not.
   double diverged_at = std::numeric_limits<double>::quiet_NaN();
@@ -224,7 +224,7 @@ inline std::string metres(double v) {
 
 /// Broken promises of the spec: conjuncts that hold on the plan and fail on the flight.
 inline void spec_breaks(flight& out, const stl::formula& spec, const Eigen::MatrixXd& planned,
-                        const plan::scenario& sc, double slack) {
+                        const mission::scenario& sc, double slack) {
   const stl::scene scene = sc.scene();
   const int n = static_cast<int>(out.flown_states.cols());
   for (const stl::formula& c : stl::conjuncts_of(spec)) {
@@ -259,20 +259,20 @@ inline void spec_breaks(flight& out, const stl::formula& spec, const Eigen::Matr
 }
 
 /// Broken promises of the task checks: conditions that hold on the plan and not on the flight.
-inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
+inline void task_breaks(flight& out, const mission::scenario& sc, double h) {
   const auto& P = out.planned;
   const auto& F = out.flown;
   auto at = [&](double t) { return arr(position_at(out.samples, t, h)); };
   // Where a span of the flown path starts: its first sample inside (so the point is in the
   // box, not a rounding error outside its face), else the point between samples.
-  auto entry = [&](const plan::span& sp) {
+  auto entry = [&](const mission::span& sp) {
     return sp.has_samples() ? F[static_cast<std::size_t>(sp.first_sample)].p : at(sp.begin);
   };
-  for (const plan::object& o : sc.objects) {
-    const auto planned = plan::inside_spans(P, o.box);
-    const auto flown = plan::inside_spans(F, o.box);
+  for (const mission::object& o : sc.objects) {
+    const auto planned = mission::inside_spans(P, o.box);
+    const auto flown = mission::inside_spans(F, o.box);
     switch (o.role) {
-      case plan::role::obstacle:
+      case mission::role::obstacle:
         if (planned.empty() && !flown.empty()) {
           double deepest = 0;
           for (const auto& w : F) deepest = std::max(deepest, depth(o.box, w.p));
@@ -287,22 +287,22 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
           out.broken.push_back(std::move(b));
         }
         break;
-      case plan::role::goal:
-      case plan::role::key:
+      case mission::role::goal:
+      case mission::role::key:
         if (!planned.empty() && flown.empty()) {
           std::size_t best = 0;
           double d = std::numeric_limits<double>::infinity();
           for (std::size_t i = 0; i < F.size(); ++i)
             if (double di = distance(o.box, F[i].p); di < d) d = di, best = i;
-          out.broken.push_back({std::string(plan::to_string(o.role)) + " '" + o.name +
+          out.broken.push_back({std::string(mission::to_string(o.role)) + " '" + o.name +
                                     "' is never reached; closest " + metres(d) + " m away at " +
                                     format_seconds(F[best].t) + " s",
                                 F[best].t, F[best].p});
         }
         break;
-      case plan::role::bounds: {
-        const auto outside = [&](const plan::path& p) {
-          return std::find_if(p.begin(), p.end(), [&](const plan::waypoint& w) {
+      case mission::role::bounds: {
+        const auto outside = [&](const mission::path& p) {
+          return std::find_if(p.begin(), p.end(), [&](const mission::waypoint& w) {
             return !o.box.contains(w.p[0], w.p[1], w.p[2]);
           });
         };
@@ -313,9 +313,9 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
                                 it->t, it->p});
         break;
       }
-      case plan::role::door:
+      case mission::role::door:
         break;  // the order of key and door: below, from the task report
-      case plan::role::region:
+      case mission::role::region:
         break;  // named places are judged by the spec only
     }
   }
@@ -325,9 +325,9 @@ inline void task_breaks(flight& out, const plan::scenario& sc, double h) {
       if (why.find("before the key") != std::string::npos) {
         // When: the first entry into the door or goal the sentence names.
         broken_promise b{"the flight breaks the order of the task: " + why, 0, at(0)};
-        for (const plan::object& o : sc.objects)
+        for (const mission::object& o : sc.objects)
           if (why.find("'" + o.name + "'") != std::string::npos)
-            if (auto s = plan::inside_spans(F, o.box); !s.empty())
+            if (auto s = mission::inside_spans(F, o.box); !s.empty())
               b.t = s.front().begin, b.where = entry(s.front());
         out.broken.push_back(std::move(b));
       }
@@ -370,7 +370,7 @@ using sample_hook = std::function<std::optional<Eigen::MatrixXd>(int, const Eige
 /// flight (see the file comment); `spec` may be null (no robustness, task checks only). Throws
 /// std::invalid_argument for inconsistent options, std::out_of_range if the spec's horizon
 /// exceeds the plan.
-inline flight fly(const plan::scenario& sc, const std::vector<double>& times,
+inline flight fly(const mission::scenario& sc, const std::vector<double>& times,
                   const Eigen::MatrixXd& first_plan, const stl::formula* spec, const options& o,
                   const sample_hook& hook = {}) {
   Eigen::MatrixXd planned = first_plan;  // the plan flown: replaced when the hook replans
@@ -469,8 +469,8 @@ inline flight fly(const plan::scenario& sc, const std::vector<double>& times,
   out.flown.reserve(out.samples.size());
   for (const sample& x : out.samples) out.flown.push_back({x.t, detail::arr(x.p)});
 
-  out.planned_tasks = plan::check_tasks(out.planned, sc);
-  out.flown_tasks = plan::check_tasks(out.flown, sc);
+  out.planned_tasks = mission::check_tasks(out.planned, sc);
+  out.flown_tasks = mission::check_tasks(out.flown, sc);
   if (!std::isnan(out.diverged_at)) {
     // What the flight did before is no evidence of what it does after.
     const sample& last = out.samples.back();
@@ -502,7 +502,7 @@ requires requires(const Plan& r) {
   r.states;
   r.dt;
 }
-flight simulate(const plan::scenario& sc, const Plan& r, const stl::formula& spec,
+flight simulate(const mission::scenario& sc, const Plan& r, const stl::formula& spec,
                 const options& o = {}) {
   if (r.states.cols() == 0) throw std::invalid_argument("simulate: the plan has no samples");
   const Eigen::Index n = r.states.cols();
@@ -516,9 +516,9 @@ flight simulate(const plan::scenario& sc, const Plan& r, const stl::formula& spe
 
 /// Flies a timed path (waypoints joined by straight segments, as a conventional planner gives);
 /// without a spec only the task checks judge it. The spec's samples are the waypoints.
-inline flight simulate(const plan::scenario& sc, const plan::path& p, const stl::formula* spec,
+inline flight simulate(const mission::scenario& sc, const mission::path& p, const stl::formula* spec,
                        const options& o = {}) {
-  plan::check_path(p);
+  mission::check_path(p);
   if (p.empty()) throw std::invalid_argument("simulate: the path has no waypoints");
   std::vector<double> times;
   const auto n = static_cast<Eigen::Index>(p.size());

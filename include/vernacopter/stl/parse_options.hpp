@@ -2,7 +2,7 @@
 /// \file
 /// `parse_options`: what the spec parser (parse.hpp) is told about the scenario and its limits.
 /// Apart from the parser so that a scenario can say how its specs are read
-/// (`plan::scenario::parse_options()`) without pulling the parser in.
+/// (`mission::scenario::parse_options()`) without pulling the parser in.
 
 #include <algorithm>
 #include <cmath>

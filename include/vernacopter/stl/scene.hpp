@@ -104,7 +104,7 @@ class scene {
   explicit scene(const std::vector<object>& objects) {
     for (const auto& o : objects) add(o.name, o.bounds, o.aliases);
   }
-  /// From (name, box) pairs, e.g. `plan::scenario::boxes()`.
+  /// From (name, box) pairs, e.g. `mission::scenario::boxes()`.
   explicit scene(const std::vector<std::pair<std::string, box>>& objects) {
     for (const auto& [name, bounds] : objects) add(name, bounds);
   }

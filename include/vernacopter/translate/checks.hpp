@@ -16,7 +16,7 @@
 #include <optional>
 #include <string>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/box.hpp"
 #include "../text/number.hpp"
 #include "clauses.hpp"
@@ -53,7 +53,7 @@ inline bool overlap(const when& a, const when& b, double horizon) {
 }  // namespace checks_detail
 
 /// The first contradiction of `t` in scenario `s`, or nothing.
-inline std::optional<std::string> contradiction(const task& t, const plan::scenario& s,
+inline std::optional<std::string> contradiction(const task& t, const mission::scenario& s,
                                                 double tolerance = stl::default_tolerance) {
   using namespace checks_detail;
   const auto& o = s.objects;

@@ -33,7 +33,7 @@
 #include <string_view>
 #include <vector>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../text/number.hpp"
 #include "grounding.hpp"
 #include "lexicon.hpp"
@@ -134,7 +134,7 @@ inline std::string gerund(std::string_view v) {
 
 class parser {
  public:
-  parser(const lifted& l, const plan::scenario& s) : t_(l.tokens), refs_(l.refs), s_(s) {}
+  parser(const lifted& l, const mission::scenario& s) : t_(l.tokens), refs_(l.refs), s_(s) {}
 
   reading run() {
     while (!done()) {
@@ -190,7 +190,7 @@ class parser {
 
   const std::vector<token>& t_;
   const std::vector<reference>& refs_;
-  const plan::scenario& s_;
+  const mission::scenario& s_;
   std::size_t pos_ = 0;
   reading out_;
   std::vector<std::size_t> frontier_;    ///< goals with nothing ordered after them yet
@@ -968,7 +968,7 @@ class parser {
     bool yes = false;
     if (placeholder())
       for (auto o : refs_[static_cast<std::size_t>(at()->value)].objects)
-        yes = yes || s_.objects[o].role == plan::role::obstacle;
+        yes = yes || s_.objects[o].role == mission::role::obstacle;
     pos_ = save;
     return yes;
   }
@@ -985,7 +985,7 @@ class parser {
     if (!placeholder()) return false;
     const reference& r = refs_[static_cast<std::size_t>(at()->value)];
     for (auto o : r.objects)
-      if (s_.objects[o].role == plan::role::obstacle) return false;
+      if (s_.objects[o].role == mission::role::obstacle) return false;
     const std::size_t save = pos_;
     const reading before = out_;
     ++pos_;
@@ -2923,7 +2923,7 @@ class parser {
 }  // namespace clauses_detail
 
 /// The task a lifted command asks for, or the refusal (see the file comment).
-inline reading read_clauses(const lifted& l, const plan::scenario& s) {
+inline reading read_clauses(const lifted& l, const mission::scenario& s) {
   clauses_detail::parser p(l, s);
   return p.run();
 }

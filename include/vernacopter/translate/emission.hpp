@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../text/number.hpp"
@@ -69,7 +69,7 @@ inline std::string window_words(const when& w) {
 }  // namespace emission_detail
 
 /// The formula and sentences of `t` over `s` (see the file comment).
-inline emitted emit(const task& t, const plan::scenario& s,
+inline emitted emit(const task& t, const mission::scenario& s,
                     double tolerance = stl::default_tolerance) {
   using namespace emission_detail;
   const int N = s.steps();
@@ -172,7 +172,7 @@ inline emitted emit(const task& t, const plan::scenario& s,
     stl::formula f = body(gi, a, b);
     std::vector<stl::formula> not_yet;
     for (auto p : gj.places)
-      not_yet.push_back(obj[p].role == plan::role::door
+      not_yet.push_back(obj[p].role == mission::role::door
                             ? stl::formula(stl::outside(obj[p].box, tolerance))
                             : stl::formula(!stl::formula(stl::inside(obj[p].box, tolerance))));
     parts.push_back(stl::until(stl::conjunction(not_yet), f, a, b));

@@ -34,7 +34,7 @@
 #include <string_view>
 #include <vector>
 
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/scene.hpp"
 #include "lexicon.hpp"
 #include "words.hpp"
@@ -75,7 +75,7 @@ inline std::vector<std::string> name_parts(std::string_view name) {
 
 /// name_parts of every object of a scenario, in scene order (computed once per command).
 using object_parts_t = std::vector<std::vector<std::string>>;
-inline object_parts_t object_parts(const plan::scenario& s) {
+inline object_parts_t object_parts(const mission::scenario& s) {
   object_parts_t out;
   out.reserve(s.objects.size());
   for (const auto& o : s.objects) out.push_back(name_parts(o.name));
@@ -94,13 +94,13 @@ inline std::optional<std::string> singular_of(std::string_view w) {
 }
 
 /// The role a word stands for ("goal", "target", "room", ...), if any.
-inline std::optional<plan::role> role_word(std::string_view w) {
-  if (w == "goal" || w == "target" || w == "destination") return plan::role::goal;
-  if (w == "obstacle") return plan::role::obstacle;
-  if (w == "key") return plan::role::key;
-  if (w == "door") return plan::role::door;
+inline std::optional<mission::role> role_word(std::string_view w) {
+  if (w == "goal" || w == "target" || w == "destination") return mission::role::goal;
+  if (w == "obstacle") return mission::role::obstacle;
+  if (w == "key") return mission::role::key;
+  if (w == "door") return mission::role::door;
   if (w == "room" || w == "bounds" || w == "boundary" || w == "boundaries" || w == "arena")
-    return plan::role::bounds;
+    return mission::role::bounds;
   return std::nullopt;
 }
 
@@ -139,7 +139,7 @@ inline bool is_subsequence(const std::vector<std::string>& small,
   return j == small.size();
 }
 
-inline std::string join_names(const plan::scenario& s, const std::vector<std::size_t>& idx) {
+inline std::string join_names(const mission::scenario& s, const std::vector<std::size_t>& idx) {
   std::string out;
   for (std::size_t i = 0; i < idx.size(); ++i) {
     if (i) out += i + 1 == idx.size() ? " or " : ", ";
@@ -185,7 +185,7 @@ inline std::vector<std::size_t> parts_of_one(const std::vector<std::string>& p,
 }
 
 /// Objects whose name parts contain `p` in order and end with p's last word.
-inline object_match resolve_parts_tail(const std::vector<std::string>& p, const plan::scenario& s,
+inline object_match resolve_parts_tail(const std::vector<std::string>& p, const mission::scenario& s,
                                        const object_parts_t& all) {
   object_match m;
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
@@ -202,7 +202,7 @@ inline object_match resolve_parts_tail(const std::vector<std::string>& p, const 
 }
 
 /// Objects for the parts `p` (one reference), singular or plural.
-inline object_match resolve_parts(const std::vector<std::string>& p, const plan::scenario& s,
+inline object_match resolve_parts(const std::vector<std::string>& p, const mission::scenario& s,
                                   const object_parts_t& all, bool quantified) {
   object_match m;
   if (p.empty()) return m;
@@ -336,7 +336,7 @@ inline bool names_part(const object_parts_t& all, const std::string& w) {
 /// lets a singular mean every object it fits. With a number list after a noun
 /// ("obstacles 1, 2 and 7", "shelf 2 and 3") each number names one object. Does not move
 /// `r`; the answer says how many tokens the reference spans.
-inline object_match match_objects(const english::reader& r, const plan::scenario& s,
+inline object_match match_objects(const english::reader& r, const mission::scenario& s,
                                   const object_parts_t& all, bool quantified = false) {
   using english::token_kind;
   std::size_t n = 0;
@@ -474,7 +474,7 @@ inline object_match match_objects(const english::reader& r, const plan::scenario
 }
 
 /// The same, computing the objects' name parts on the way.
-inline object_match match_objects(const english::reader& r, const plan::scenario& s,
+inline object_match match_objects(const english::reader& r, const mission::scenario& s,
                                   bool quantified = false) {
   return match_objects(r, s, object_parts(s), quantified);
 }
@@ -618,7 +618,7 @@ inline const vocabulary& lexicon_vocabulary() {
 }
 
 /// The parts of the names and aliases of `s`, and the role words.
-inline word_set scene_words(const plan::scenario& s) {
+inline word_set scene_words(const mission::scenario& s) {
   word_set w;
   for (const auto& o : s.objects) {
     for (auto& p : name_parts(o.name)) w.insert(p);
@@ -632,7 +632,7 @@ inline word_set scene_words(const plan::scenario& s) {
 }
 
 /// The parts side by side in the names and aliases of `s` ("yellow room"), as "a b".
-inline word_set scene_pairs(const plan::scenario& s) {
+inline word_set scene_pairs(const mission::scenario& s) {
   word_set out;
   auto add = [&](const std::string& name) {
     const auto parts = name_parts(name);
@@ -784,11 +784,11 @@ std::size_t longest(const std::vector<english::token>& t, std::size_t i, const T
 }
 
 /// The scenario with one object per alias (mapped back through `owner`).
-inline plan::scenario alias_scene(const plan::scenario& s, std::vector<std::size_t>& owner) {
-  plan::scenario a;
+inline mission::scenario alias_scene(const mission::scenario& s, std::vector<std::size_t>& owner) {
+  mission::scenario a;
   for (std::size_t i = 0; i < s.objects.size(); ++i)
     for (const auto& n : s.objects[i].aliases) {
-      plan::object o = s.objects[i];
+      mission::object o = s.objects[i];
       o.name = n;
       o.aliases.clear();
       a.objects.push_back(std::move(o));
@@ -805,7 +805,7 @@ namespace lift_detail {
 /// written once for several names. Each word before it gets a copy of the noun (with the
 /// word's span) when it and the noun name exactly one object.
 inline std::vector<english::token> distribute(std::vector<english::token> t,
-                                              const plan::scenario& s, const object_parts_t& all) {
+                                              const mission::scenario& s, const object_parts_t& all) {
   using english::token_kind;
   auto is_word = [&](std::size_t k) { return k < t.size() && t[k].kind == token_kind::word; };
   auto sep = [&](std::size_t k) {
@@ -851,7 +851,7 @@ inline std::vector<english::token> distribute(std::vector<english::token> t,
 }  // namespace lift_detail
 
 /// The floors of a scene: objects with "floor", "level" or "storey" in the name or an alias.
-inline std::vector<std::size_t> floors_of(const plan::scenario& s) {
+inline std::vector<std::size_t> floors_of(const mission::scenario& s) {
   std::vector<std::size_t> floors;
   for (std::size_t k = 0; k < s.objects.size(); ++k) {
     bool is_floor = false;
@@ -867,7 +867,7 @@ inline std::vector<std::size_t> floors_of(const plan::scenario& s) {
 }
 
 /// The floor the drone starts on, if one holds the start.
-inline std::optional<std::size_t> start_floor(const plan::scenario& s) {
+inline std::optional<std::size_t> start_floor(const mission::scenario& s) {
   const auto& st = s.start;
   std::optional<std::size_t> here;
   for (auto k : floors_of(s))
@@ -942,7 +942,7 @@ inline std::vector<english::token> ordinal_lists(std::vector<english::token> t,
 /// "the red one", "the yellow one": "one" stands for the noun said before it ("any room
 /// except the red one") when the word before it and that noun name exactly one object.
 inline std::vector<english::token> pronoun_one(std::vector<english::token> t,
-                                               const plan::scenario& s, const object_parts_t& all) {
+                                               const mission::scenario& s, const object_parts_t& all) {
   using english::token_kind;
   for (std::size_t k = 2; k < t.size(); ++k) {
     if (t[k].kind != token_kind::word || t[k].text != "one" || t[k - 1].kind != token_kind::word ||
@@ -966,7 +966,7 @@ inline std::vector<english::token> pronoun_one(std::vector<english::token> t,
 /// is an object with "floor", "level" or "storey" in its name or an alias. Returns the objects
 /// and how many tokens the words span (0: none of these).
 inline std::pair<std::vector<std::size_t>, std::size_t> named_by_start(
-    const std::vector<english::token>& t, std::size_t i, const plan::scenario& s) {
+    const std::vector<english::token>& t, std::size_t i, const mission::scenario& s) {
   auto w = [&](std::size_t k) -> std::string_view {
     return k < t.size() && t[k].kind == english::token_kind::word ? std::string_view(t[k].text)
                                                                   : std::string_view();
@@ -974,7 +974,7 @@ inline std::pair<std::vector<std::size_t>, std::size_t> named_by_start(
   std::vector<std::size_t> out;
   if (w(i) == "anything" || w(i) == "everything") {
     for (std::size_t k = 0; k < s.objects.size(); ++k)
-      if (s.objects[k].role == plan::role::obstacle) out.push_back(k);
+      if (s.objects[k].role == mission::role::obstacle) out.push_back(k);
     return {out, 1};
   }
   // "the ground floor", "the top level": the lowest or the highest floor, in a scene whose
@@ -1025,7 +1025,7 @@ inline std::pair<std::vector<std::size_t>, std::size_t> named_by_start(
     }
     if (!ok) continue;
     for (std::size_t o = 0; o < s.objects.size(); ++o)
-      if (s.objects[o].role != plan::role::bounds && s.objects[o].role != plan::role::obstacle &&
+      if (s.objects[o].role != mission::role::bounds && s.objects[o].role != mission::role::obstacle &&
           s.objects[o].box.contains(s.start[0], s.start[1], s.start[2]))
         out.push_back(o);
     if (out.size() != 1) out.clear();
@@ -1123,7 +1123,7 @@ bool word_of_known(std::string_view w, const Known& known) {
 /// its apostrophe ("obstacle7s box" → obstacle7 box) and a synonym of a name's word
 /// ("doorway" → door). Only words that neither the lexicon nor the scene knows change.
 inline std::vector<english::token> scene_spelling(std::vector<english::token> t,
-                                                  const plan::scenario& s, const word_set& scene) {
+                                                  const mission::scenario& s, const word_set& scene) {
   using english::token_kind;
   const vocabulary& lex = lexicon_vocabulary();
   const word_set pairs = scene_pairs(s);
@@ -1273,7 +1273,7 @@ inline void push_placeholder(lifted& out, reference ref) {
 /// The command's normalised tokens with every expression that names scene objects replaced by
 /// a placeholder. Quantifiers and determiners before a name are part of it; a bare number is
 /// never a name (it is a time, a length or a list after a noun).
-inline lifted lift(std::vector<english::token> t, const plan::scenario& s) {
+inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
   using english::token_kind;
   using namespace lift_detail;
   // Misspellings first, so that names and phrases read the corrected words.
@@ -1298,7 +1298,7 @@ inline lifted lift(std::vector<english::token> t, const plan::scenario& s) {
   t = distribute(std::move(compounds(std::move(t), scene)), s, parts);
   t = pronoun_one(std::move(t), s, parts);
   std::vector<std::size_t> owner;
-  const plan::scenario aliases = alias_scene(s, owner);
+  const mission::scenario aliases = alias_scene(s, owner);
   const object_parts_t alias_parts = object_parts(aliases);
   english::reader r(t);
   std::size_t i = 0;

@@ -11,7 +11,7 @@
 ///     checks.hpp     contradictions in the task
 ///     emission.hpp   the task as a formula built with the stl builders, and as sentences
 ///
-///     plan::scenario s = ...;  // warehouse
+///     mission::scenario s = ...;  // warehouse
 ///     translate::translation t = translate::translate("fly to the pickup via the gate", s);
 ///     // t.spec_text == "(outside(loading_gate) U[0s,40s] inside(loading_gate)) & ..."
 ///
@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "../io/bounded_read.hpp"
-#include "../plan/scenario.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/parse.hpp"
 #include "../stl/print_scene.hpp"
@@ -90,7 +90,7 @@ inline std::string inert(std::string_view text) {
 inline constexpr std::size_t max_command_bytes = 64 * 1024;
 
 /// Translates `command` over the objects of `s` (see the file comment).
-inline translation translate(std::string_view command, const plan::scenario& s) {
+inline translation translate(std::string_view command, const mission::scenario& s) {
   translation out;
   auto refuse = [&](std::string why, std::vector<word_span> unread, bool question) {
     out.refused = true;

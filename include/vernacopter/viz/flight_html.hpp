@@ -63,7 +63,7 @@ inline std::string fixed(double v, int digits) {
 }  // namespace detail
 
 /// The HTML document of a flight (see the file comment).
-inline std::string render_flight_html(const plan::scenario& s, const sim::flight& f,
+inline std::string render_flight_html(const mission::scenario& s, const sim::flight& f,
                                       const flight_labels& labels = {}) {
   if (f.samples.empty()) throw std::invalid_argument("render_flight_html: the flight is empty");
   const std::string title = labels.title.empty() ? s.title : labels.title;
@@ -79,7 +79,7 @@ inline std::string render_flight_html(const plan::scenario& s, const sim::flight
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const auto& o = s.objects[i];
     emit(data, i ? ",{" : "{", "\"name\":", detail::js_string(o.name),
-         ",\"role\":", detail::js_string(plan::to_string(o.role)), ",\"box\":[");
+         ",\"role\":", detail::js_string(mission::to_string(o.role)), ",\"box\":[");
     for (int k = 0; k < 6; ++k)
       emit(data, k ? "," : "", fixed(k % 2 ? o.box.max(k / 2) : o.box.min(k / 2), 4));
     data += "]}";
@@ -141,7 +141,7 @@ inline std::string render_flight_html(const plan::scenario& s, const sim::flight
 }
 
 /// Writes render_flight_html(...) to `file`; throws std::runtime_error if it cannot.
-inline void write_flight_html(const std::filesystem::path& file, const plan::scenario& s,
+inline void write_flight_html(const std::filesystem::path& file, const mission::scenario& s,
                               const sim::flight& f, const flight_labels& labels = {}) {
   const std::string doc = render_flight_html(s, f, labels);  // first: a failure leaves no file
   io::output_file out(file);

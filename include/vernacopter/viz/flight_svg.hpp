@@ -30,8 +30,8 @@ struct flight_labels {
 namespace detail {
 
 /// The flown path thinned to about `hz` points per second (the last one kept).
-inline plan::path thinned(const plan::path& p, double hz) {
-  plan::path out;
+inline mission::path thinned(const mission::path& p, double hz) {
+  mission::path out;
   double next = -1;
   for (const auto& w : p)
     if (w.t >= next) out.push_back(w), next = w.t + 1 / hz;
@@ -106,9 +106,9 @@ inline void error_chart(std::string& out, const sim::flight& f, double left, dou
 }  // namespace detail
 
 /// The SVG document of a flight (see the file comment).
-inline std::string render_flight_svg(const plan::scenario& s, const sim::flight& f,
+inline std::string render_flight_svg(const mission::scenario& s, const sim::flight& f,
                                      const flight_labels& labels = {}) {
-  const plan::path flown = detail::thinned(f.flown, 20);
+  const mission::path flown = detail::thinned(f.flown, 20);
   svg_options so;
   so.title = labels.title.empty() ? s.title : labels.title;
   so.sample_markers = false;
@@ -135,7 +135,7 @@ inline std::string render_flight_svg(const plan::scenario& s, const sim::flight&
 }
 
 /// Writes render_flight_svg(...) to `file`; throws std::runtime_error if it cannot.
-inline void write_flight_svg(const std::filesystem::path& file, const plan::scenario& s,
+inline void write_flight_svg(const std::filesystem::path& file, const mission::scenario& s,
                              const sim::flight& f, const flight_labels& labels = {}) {
   const std::string doc = render_flight_svg(s, f, labels);  // first: a failure leaves no file
   io::output_file out(file);

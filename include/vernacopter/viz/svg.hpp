@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "../io/redact.hpp"
-#include "../plan/path.hpp"
-#include "../plan/scenario.hpp"
+#include "../mission/path.hpp"
+#include "../mission/scenario.hpp"
 #include "../text/number.hpp"
 #include "../text/xml.hpp"
 
@@ -32,7 +32,7 @@ namespace vernacopter::viz {
 
 /// A path to draw, with its legend label and stroke colour (any SVG colour).
 struct labelled_path {
-  const plan::path* path = nullptr;
+  const mission::path* path = nullptr;
   std::string label = "path";
   std::string color = "#1f5fbf";
 };
@@ -86,19 +86,19 @@ struct role_style {
   const char* label;
 };
 
-inline role_style style_of(plan::role r) {
+inline role_style style_of(mission::role r) {
   switch (r) {
-    case plan::role::goal:
+    case mission::role::goal:
       return {"#2ca02c", "#1b6e1b", 0.45, "goal"};
-    case plan::role::obstacle:
+    case mission::role::obstacle:
       return {"#8f8f8f", "#8b2f2f", 0.55, "obstacle"};
-    case plan::role::key:
+    case mission::role::key:
       return {"#e6b800", "#9c7c00", 0.6, "key"};
-    case plan::role::door:
+    case mission::role::door:
       return {"#a0522d", "#5a2a12", 0.75, "door"};
-    case plan::role::bounds:
+    case mission::role::bounds:
       return {"none", "#333333", 1.0, "bounds"};
-    case plan::role::region:
+    case mission::role::region:
       return {"#6baed6", "#2b6f9e", 0.18, "region"};
   }
   return {"#888888", "#444444", 0.5, "object"};
@@ -166,9 +166,9 @@ inline void axes(std::string& out, const view& w, const char* ulabel, const char
                xml_escape(caption), "</text>\n");
 }
 
-inline void boxes(std::string& out, const view& w, const plan::scenario& s, bool labels) {
+inline void boxes(std::string& out, const view& w, const mission::scenario& s, bool labels) {
   // Clip drawing to the plot area so boxes reaching past the workspace stay inside the frame.
-  auto draw = [&](const plan::object& o) {
+  auto draw = [&](const mission::object& o) {
     const role_style st = style_of(o.role);
     const double u0 = std::max(o.box.min(w.u), w.umin), u1 = std::min(o.box.max(w.u), w.umax);
     const double v0 = std::max(o.box.min(w.v), w.vmin), v1 = std::min(o.box.max(w.v), w.vmax);
@@ -176,16 +176,16 @@ inline void boxes(std::string& out, const view& w, const plan::scenario& s, bool
     emit(out, "<rect x=\"", num(w.px(u0)), "\" y=\"", num(w.py(v1)), "\" width=\"",
          num((u1 - u0) * w.scale), "\" height=\"", num((v1 - v0) * w.scale), "\" fill=\"", st.fill,
          "\" fill-opacity=\"", num(st.opacity), "\" stroke=\"", st.stroke, "\"");
-    if (o.role == plan::role::bounds)
+    if (o.role == mission::role::bounds)
       out += " stroke-width=\"2\" stroke-dasharray=\"8 4\"";
     else
       out += " stroke-width=\"1\"";
-    emit(out, "><title>", xml_escape(o.name), " (", std::string(plan::to_string(o.role)),
+    emit(out, "><title>", xml_escape(o.name), " (", std::string(mission::to_string(o.role)),
          ")</title></rect>\n");
   };
   // Bounds, then obstacles, then what the task is about, so walls never hide a target.
-  for (plan::role r : {plan::role::bounds, plan::role::region, plan::role::obstacle,
-                       plan::role::door, plan::role::key, plan::role::goal})
+  for (mission::role r : {mission::role::bounds, mission::role::region, mission::role::obstacle,
+                       mission::role::door, mission::role::key, mission::role::goal})
     for (const auto& o : s.objects)
       if (o.role == r) draw(o);
   if (!labels) return;
@@ -194,14 +194,14 @@ inline void boxes(std::string& out, const view& w, const plan::scenario& s, bool
   std::vector<bool> done(s.objects.size(), false);
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const auto& o = s.objects[i];
-    if (o.role == plan::role::bounds || done[i]) continue;
+    if (o.role == mission::role::bounds || done[i]) continue;
     const double u0 = std::max(o.box.min(w.u), w.umin), u1 = std::min(o.box.max(w.u), w.umax);
     const double v0 = std::max(o.box.min(w.v), w.vmin), v1 = std::min(o.box.max(w.v), w.vmax);
     if (u0 > u1 || v0 > v1) continue;
     std::vector<std::string> names{o.name};
     for (std::size_t j = i + 1; j < s.objects.size(); ++j) {
       const auto& q = s.objects[j];
-      if (q.role != plan::role::bounds && q.box.min(w.u) == o.box.min(w.u) &&
+      if (q.role != mission::role::bounds && q.box.min(w.u) == o.box.min(w.u) &&
           q.box.max(w.u) == o.box.max(w.u) && q.box.min(w.v) == o.box.min(w.v) &&
           q.box.max(w.v) == o.box.max(w.v)) {
         names.push_back(q.name);
@@ -272,7 +272,7 @@ struct svg_document {
 };
 
 /// The SVG document for a scenario and any number of paths (none draws the scene only).
-inline svg_document scene_svg(const plan::scenario& s, const std::vector<labelled_path>& ps,
+inline svg_document scene_svg(const mission::scenario& s, const std::vector<labelled_path>& ps,
                               const svg_options& opt = {}) {
   if (!(opt.pixels_per_meter > 0))
     throw std::invalid_argument("render_svg: pixels_per_meter must be positive");
@@ -292,12 +292,12 @@ inline svg_document scene_svg(const plan::scenario& s, const std::vector<labelle
     double opacity = 1.0;
   };
   std::vector<entry> legend;
-  for (plan::role r : {plan::role::goal, plan::role::key, plan::role::door, plan::role::obstacle,
-                       plan::role::region, plan::role::bounds}) {
+  for (mission::role r : {mission::role::goal, mission::role::key, mission::role::door, mission::role::obstacle,
+                       mission::role::region, mission::role::bounds}) {
     if (s.with_role(r).empty()) continue;
     const auto st = detail::style_of(r);
-    legend.push_back({r == plan::role::bounds ? "bounds" : "box",
-                      r == plan::role::bounds ? st.stroke : st.fill, st.label, st.opacity});
+    legend.push_back({r == mission::role::bounds ? "bounds" : "box",
+                      r == mission::role::bounds ? st.stroke : st.fill, st.label, st.opacity});
   }
   for (const auto& lp : ps)
     if (lp.path && !lp.path->empty()) legend.push_back({"path", lp.color, lp.label});
@@ -355,18 +355,18 @@ inline svg_document scene_svg(const plan::scenario& s, const std::vector<labelle
 }
 
 /// scene_svg's text.
-inline std::string render_svg(const plan::scenario& s, const std::vector<labelled_path>& ps,
+inline std::string render_svg(const mission::scenario& s, const std::vector<labelled_path>& ps,
                               const svg_options& opt = {}) {
   return scene_svg(s, ps, opt).text;
 }
 
-inline std::string render_svg(const plan::scenario& s, const plan::path& p,
+inline std::string render_svg(const mission::scenario& s, const mission::path& p,
                               const svg_options& opt = {}) {
   return render_svg(s, std::vector<labelled_path>{{&p, "plan", "#1f5fbf"}}, opt);
 }
 
 /// Writes render_svg(...) to `file`; throws std::runtime_error if it cannot.
-inline void write_svg(const std::filesystem::path& file, const plan::scenario& s,
+inline void write_svg(const std::filesystem::path& file, const mission::scenario& s,
                       const std::vector<labelled_path>& ps, const svg_options& opt = {}) {
   io::output_file out(file);
   if (!out) throw std::runtime_error(file.string() + ": cannot write the SVG file");

@@ -20,14 +20,14 @@
 #include <utility>
 #include <vector>
 
-#include "../plan/path.hpp"
-#include "../plan/scenario.hpp"
+#include "../mission/path.hpp"
+#include "../mission/scenario.hpp"
 #include "svg.hpp"
 
 namespace vernacopter::viz {
 
 struct trial_path {
-  const plan::path* path = nullptr;
+  const mission::path* path = nullptr;
   bool passed = true;  ///< goal-reaching and collision-free
 };
 
@@ -36,7 +36,7 @@ struct trial_panel {
   std::vector<trial_path> trials;
 };
 
-inline std::string render_trials_svg(const plan::scenario& s, const std::vector<trial_panel>& ps,
+inline std::string render_trials_svg(const mission::scenario& s, const std::vector<trial_panel>& ps,
                                      const std::string& title, double pixels_per_meter = 40.0) {
   if (!(pixels_per_meter > 0))
     throw std::invalid_argument("render_trials_svg: pixels_per_meter must be positive");

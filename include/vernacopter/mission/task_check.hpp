@@ -12,7 +12,7 @@
 /// waypoints (see path.hpp): that is the limit of densifying it, so a segment cutting an
 /// obstacle's corner between two samples outside it fails the check.
 ///
-///     plan::task_report r = plan::check_tasks(p, scenario);
+///     mission::task_report r = mission::check_tasks(p, scenario);
 ///     if (!r.collision_free) for (auto& why : r.problems) std::cout << why << '\n';
 ///
 /// A scene without goals is vacuously goal-reaching; `region` boxes (rooms, floors, landmarks)
@@ -27,7 +27,7 @@
 #include "path_analysis.hpp"
 #include "scenario.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 struct task_report {
   bool goal_reaching = false;
@@ -125,4 +125,4 @@ inline task_report check_tasks(const path& p, const scenario& s) {
   return check_tasks(p, s.objects);
 }
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission

@@ -6,7 +6,7 @@
 /// as `S`, the end as `E`. What the conversation shows with an offer (agent/loop.hpp). Plain text,
 /// no plotting library: the layer of the path analyzer.
 ///
-///     std::cout << plan::text_map(scenario, result.path());
+///     std::cout << mission::text_map(scenario, result.path());
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@
 #include "path.hpp"
 #include "scenario.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 inline std::string text_map(const scenario& s, const path& p, int columns = 48, int rows = 20) {
   columns = std::clamp(columns, 8, 200);
@@ -74,4 +74,4 @@ inline std::string text_map(const scenario& s, const path& p, int columns = 48, 
   return out;
 }
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission

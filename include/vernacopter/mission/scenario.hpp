@@ -4,7 +4,7 @@
 /// vehicle limits of one planning problem. Reading them from JSON files is scenario_json.hpp's
 /// (the only header of the planner that needs nlohmann/json).
 ///
-///     plan::scenario s = plan::load_scenario(plan::find_scenario("treasure_hunt", dirs));
+///     mission::scenario s = mission::load_scenario(mission::find_scenario("treasure_hunt", dirs));
 ///     int N = s.steps();                        // floor(T / dt): 100 for 70 s at 0.7 s
 ///     const stl::box& key = s.box("door_key");
 ///     stl::formula f = stl::parse(text, s.scene());   // names resolve against the objects
@@ -66,7 +66,7 @@
 #include "../stl/scene.hpp"
 #include "../text/names.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 /// A scenario file that cannot be read or does not describe a valid scenario.
 class scenario_error : public std::runtime_error {
@@ -106,7 +106,7 @@ constexpr std::optional<role> parse_role(std::string_view name) {
 
 struct object {
   std::string name;
-  plan::role role = role::obstacle;
+  mission::role role = role::obstacle;
   stl::box box;
   std::vector<std::string> aliases{};  ///< other names a spec may use (see the file comment)
   /// Whether `n` is its name or one of its aliases.
@@ -189,4 +189,4 @@ struct scenario {
   friend bool operator==(const scenario&, const scenario&) = default;
 };
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission

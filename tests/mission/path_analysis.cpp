@@ -1,11 +1,11 @@
-#include <vernacopter/plan/path_analysis.hpp>
+#include <vernacopter/mission/path_analysis.hpp>
 
 #include <boost/test/unit_test.hpp>
 #include <random>
 
-namespace plan_path_analysis_test {
+namespace mission_path_analysis_test {
 
-namespace vp = vernacopter::plan;
+namespace vp = vernacopter::mission;
 using vernacopter::stl::box;
 
 namespace {
@@ -165,4 +165,4 @@ BOOST_AUTO_TEST_CASE(path_from_states_uses_dt) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-}  // namespace plan_path_analysis_test
+}  // namespace mission_path_analysis_test

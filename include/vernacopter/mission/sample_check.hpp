@@ -15,7 +15,7 @@
 /// that cuts an obstacle between two samples, a path that leaves the room, a chest reached
 /// before the key or a key never reached pass here and fail there.
 ///
-///     plan::sample_report r = plan::check_samples(path, scenario);
+///     mission::sample_report r = mission::check_samples(path, scenario);
 ///     bool original_says_yes = r.success();
 
 #include <algorithm>
@@ -25,7 +25,7 @@
 #include "path.hpp"
 #include "scenario.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 struct sample_report {
   bool goal_reaching = false;
@@ -76,4 +76,4 @@ inline sample_report check_samples(const path& p, const scenario& s) {
   return check_samples(p, s.objects);
 }
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission

@@ -1,4 +1,4 @@
-#include <vernacopter/plan/scenario_json.hpp>
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
 
@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace plan_scenario_test {
+namespace mission_scenario_test {
 
-namespace vp = vernacopter::plan;
+namespace vp = vernacopter::mission;
 namespace fs = std::filesystem;
 
 namespace {
@@ -307,4 +307,4 @@ BOOST_AUTO_TEST_CASE(load_prefixes_file_name) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-}  // namespace plan_scenario_test
+}  // namespace mission_scenario_test

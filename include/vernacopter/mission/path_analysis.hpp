@@ -3,7 +3,7 @@
 /// The path analyzer: a plain-text account of where a path goes, for people and for the
 /// semantic checker (which compares it with the task in words).
 ///
-///     std::cout << plan::analyze_path(p, scenario).text();
+///     std::cout << mission::analyze_path(p, scenario).text();
 ///
 ///     Path: 36 waypoints from 0 s to 24.5 s, from (-3.5, -3.5, 0.5) to (4.5, 4.5, 4.5).
 ///     goal (goal): inside from 16.8 s to 24.5 s (steps 24 to 35)
@@ -24,13 +24,13 @@
 #include "path.hpp"
 #include "scenario.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 /// Where the path is relative to one object.
 struct object_presence {
   enum class kind { never, always, during };
   std::string name;
-  plan::role role = role::obstacle;
+  mission::role role = role::obstacle;
   kind presence = kind::never;
   std::vector<span> spans;  ///< empty for never; one covering the path for always
 };
@@ -125,4 +125,4 @@ inline path_analysis analyze_path(const path& p, const scenario& s) {
   return analyze_path(p, s.objects);
 }
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission

@@ -1,17 +1,17 @@
-// plan/sample_check.hpp: the original VernaCopter's success check at the samples, against
+// mission/sample_check.hpp: the original VernaCopter's success check at the samples, against
 // hand-placed paths whose verdict is known: the cases it shares with task_check.hpp, and the
 // cases where it differs (a corner cut between samples, leaving the room, a key never reached,
 // the chest before the key), each checked against task_check too.
-#include <vernacopter/plan/sample_check.hpp>
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/sample_check.hpp>
+#include <vernacopter/mission/task_check.hpp>
 
 #include <boost/test/unit_test.hpp>
 
-#include "small_hunt.hpp"
+#include "../plan/small_hunt.hpp"
 
-namespace plan_sample_check_test {
+namespace mission_sample_check_test {
 
-namespace vp = vernacopter::plan;
+namespace vp = vernacopter::mission;
 
 namespace {
 
@@ -84,4 +84,4 @@ BOOST_AUTO_TEST_CASE(an_empty_path_reaches_nothing) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-}  // namespace plan_sample_check_test
+}  // namespace mission_sample_check_test

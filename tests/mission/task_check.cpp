@@ -1,14 +1,14 @@
-#include <vernacopter/plan/task_check.hpp>
+#include <vernacopter/mission/task_check.hpp>
 
 #include <boost/test/unit_test.hpp>
 
 #include <string>
 
-#include "small_hunt.hpp"
+#include "../plan/small_hunt.hpp"
 
-namespace plan_task_check_test {
+namespace mission_task_check_test {
 
-namespace vp = vernacopter::plan;
+namespace vp = vernacopter::mission;
 using vernacopter::stl::box;
 
 namespace {
@@ -108,4 +108,4 @@ BOOST_AUTO_TEST_CASE(scene_without_keys_needs_goals_only) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-}  // namespace plan_task_check_test
+}  // namespace mission_task_check_test

@@ -23,7 +23,7 @@
 #include "../text/number.hpp"
 #include "scenario.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 namespace detail {
 
@@ -332,4 +332,4 @@ inline std::filesystem::path find_scenario(std::string_view name_or_file,
   throw scenario_error(msg);
 }
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission

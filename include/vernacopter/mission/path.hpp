@@ -3,8 +3,8 @@
 /// A path as the planners hand it over: timed waypoints joined by straight segments, and
 /// when it is inside a box.
 ///
-///     plan::path p = plan::path_from_states(states, dt);   // 6 x (N+1) or 3 x (N+1)
-///     for (const plan::span& s : plan::inside_spans(p, box)) ...
+///     mission::path p = mission::path_from_states(states, dt);   // 6 x (N+1) or 3 x (N+1)
+///     for (const mission::span& s : mission::inside_spans(p, box)) ...
 ///
 /// Both the MILP planner and the conventional planner (an LLM listing waypoints with times)
 /// produce this, so the path analyzer and the task checks treat them alike.
@@ -24,7 +24,7 @@
 
 #include "../stl/box.hpp"
 
-namespace vernacopter::plan {
+namespace vernacopter::mission {
 
 struct waypoint {
   double t = 0.0;  ///< seconds
@@ -142,4 +142,4 @@ inline std::vector<span> inside_spans(const path& p, const stl::box& box) {
   return out;
 }
 
-}  // namespace vernacopter::plan
+}  // namespace vernacopter::mission
