@@ -710,3 +710,15 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
     set_tests_properties(tool_${group} PROPERTIES LABELS "tool;plan" TIMEOUT 300)
   endforeach()
 endif()
+
+# ---- h31a (issue 29): the flight viewer shows the replans --------------------------------------
+# replan_viewer_cli.py: simulate --replan --html, the page's replans against the command's JSON,
+# then the page in headless Chromium (browser_check.py --expect-replans; skipped without it).
+if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND AND VERNACOPTER_BROWSER_TESTS)
+  add_test(NAME browser_replan_viewer
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viz/replan_viewer_cli.py
+                   --tool $<TARGET_FILE:vernacopter_cli>
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/replan_viewer)
+  set_tests_properties(browser_replan_viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200
+                       LABELS "browser;viz;sim;tool")
+endif()

@@ -2,7 +2,8 @@
 // the past exactly and the double integrator from the flown state on; a pushed drone that can
 // still reach its goal by the deadline (hand-computed in the empty room) gets a plan whose
 // robustness over past and future is at least the margin, one that cannot is told so; a gusty
-// flight that breaks its spec open loop at margin 0 satisfies it when it replans.
+// flight that breaks its spec open loop at margin 0 satisfies it when it replans; a past that
+// caps the formula's robustness leaves the future's margin alone (hand-computed boxes).
 #include <vernacopter/plan/replan.hpp>
 #include <vernacopter/plan/scenario_json.hpp>
 #include <vernacopter/sim/replan.hpp>
@@ -185,6 +186,43 @@ BOOST_AUTO_TEST_CASE(a_gusty_flight_keeps_its_spec_when_it_replans) {
                boost::test_tools::tolerance(1e-12));
     for (const auto& e : closed.replans) BOOST_TEST(!e.late);
   }
+}
+
+BOOST_AUTO_TEST_CASE(the_future_keeps_the_margin_the_past_no_longer_allows) {
+  // A gust lifted sample 2 to z = 1.45 under a ceiling at 1.5: the whole formula can keep no
+  // more than 0.05 m from now on. The future samples still keep the 0.3 m asked: every one
+  // at z <= 1.2, and a's box entered 0.3 m deep (x in [4.8, 5.2], y in [0.3, 0.7], z in
+  // [0.8, 1.2]: a = [4.5, 5.5] x [0, 1] x [0.5, 1.5] shrunk by 0.3), at a sample of 20..30.
+  const vp::scenario& sc = room::room();
+  const stl::formula f = room::parse("F[20,30] inside(a) & G[0,40] z <= 1.5");
+  const vp::result first = first_plan(sc, f);
+  Eigen::MatrixXd past = first.states.leftCols(4);
+  past(2, 2) = 1.45;
+  const vp::replan_result rr = vp::replan(sc, f, past, first, at_margin(0.3));
+  BOOST_TEST_MESSAGE("route " << rr.route << ", " << rr.plan.message);
+  BOOST_REQUIRE((rr.plan.status == vp::status::satisfied));
+  BOOST_TEST(rr.route == "choices");
+  BOOST_TEST(rr.future_margin == 0.3);
+  BOOST_TEST(rr.plan.margin <= 0.05);
+  for (Eigen::Index k = 0; k < past.cols(); ++k)
+    for (int i = 0; i < 6; ++i) BOOST_TEST(rr.plan.states(i, k) == past(i, k));
+  check_dynamics(sc, rr.plan, 3);
+  const double rho = stl::robustness(f, rr.plan.states);
+  BOOST_TEST(rho >= rr.plan.margin);
+  BOOST_TEST(rho <= 0.05 + 1e-12);  // sample 2 caps it
+  for (Eigen::Index k = 4; k < rr.plan.states.cols(); ++k)
+    BOOST_TEST(rr.plan.states(2, k) <= 1.2 + 1e-6);
+  bool deep = false;
+  for (Eigen::Index k = 20; k <= 30; ++k) {
+    const auto& x = rr.plan.states.col(k);
+    deep = deep || (x(0) >= 4.8 - 1e-6 && x(0) <= 5.2 + 1e-6 && x(1) >= 0.3 - 1e-6 &&
+                    x(1) <= 0.7 + 1e-6 && x(2) >= 0.8 - 1e-6 && x(2) <= 1.2 + 1e-6);
+  }
+  BOOST_TEST(deep);
+  // Asked no more than the past allows, the future keeps only that.
+  const vp::replan_result capped = vp::replan(sc, f, past, first, at_margin(0.04));
+  BOOST_REQUIRE((capped.plan.status == vp::status::satisfied));
+  BOOST_TEST(capped.future_margin == capped.plan.margin);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

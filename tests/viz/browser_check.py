@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Opens a flight viewer (viz/flight_html.hpp) in headless Chromium and checks that it works.
 
-    browser_check.py [--chromium PATH] [--self-test] FILE.html
+    browser_check.py [--chromium PATH] [--self-test] [--expect-replans N] FILE.html
 
 Fails (exit 1) on any console message (errors, uncaught exceptions), on script errors the page
 counted, on a blank canvas (a screenshot with almost no drawn pixels) and if the animation
 time does not advance between two runs with different virtual time budgets. --self-test also
 checks that the checker catches a page with a script error and a page whose viewer never runs.
+--expect-replans N: the page says it drew N replans (data-replans) and, for N > 0, the
+screenshot shows the replans' orange (a taken replan's path or marker).
 Exit 77 (CTest's SKIP_RETURN_CODE) only if no Chromium is installed. Standard library only:
 the screenshot PNG is decoded here with zlib.
 """
@@ -89,7 +91,13 @@ def png_pixels(path):
     return width, height, rows
 
 
-def check(chromium, html, workdir):
+def replan_orange(px):
+    """The replans' colour (#ff7f0e) over the canvas, anti-aliased or half transparent."""
+    r, g, b = px
+    return r >= 235 and 110 <= g <= 190 and b <= 110 and r - g >= 60
+
+
+def check(chromium, html, workdir, replans=None):
     """The list of problems found (empty: the viewer works)."""
     problems = []
     url = "file://" + os.path.abspath(html)
@@ -106,6 +114,8 @@ def check(chromium, html, workdir):
             problems.append("the viewer did not start (budget %d ms)" % budget)
         if d.get("errors", "0") != "0":
             problems.append("the page caught %s script errors" % d.get("errors"))
+        if replans is not None and d.get("replans") != str(replans):
+            problems.append("the page drew %s replans, not %d" % (d.get("replans"), replans))
         states.append((float(d.get("time", "nan")), int(d.get("frames", "0"))))
     (t1, f1), (t2, f2) = states
     if not (t2 > t1 + 1.0 and f2 > f1):  # 3 s more of virtual time: the clock must move
@@ -127,6 +137,11 @@ def check(chromium, html, workdir):
     if drawn < 0.03 or colours < 30:
         problems.append("blank canvas: %.1f %% of the pixels drawn, %d colours" %
                         (100 * drawn, colours))
+    if replans:
+        orange = sum(1 for row in rows for px in row if replan_orange(px))
+        if orange < 20:
+            problems.append("no replan drawn: %d orange pixels" % orange)
+        print("browser_check: %d replan-orange pixels" % orange)
     print("browser_check: %s: time %.2f s -> %.2f s, %d -> %d frames, %.1f %% drawn, %d colours"
           % (os.path.basename(html), t1, t2, f1, f2, 100 * drawn, colours))
     return problems
@@ -136,6 +151,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--chromium")
     ap.add_argument("--self-test", action="store_true")
+    ap.add_argument("--expect-replans", type=int)
     ap.add_argument("html")
     a = ap.parse_args()
     chromium = find_chromium(a.chromium)
@@ -143,7 +159,7 @@ def main():
         print("browser_check: no chromium found; skipped")
         return SKIP
     with tempfile.TemporaryDirectory() as work:
-        problems = check(chromium, a.html, work)
+        problems = check(chromium, a.html, work, a.expect_replans)
         for p in problems:
             print("browser_check: FAIL: " + p)
         if a.self_test:

@@ -30,8 +30,8 @@ inline sim::replan_options replan_options_of(const plan::options& first, double 
 }
 
 /// replans ([{sample, t, why, seconds, deadline, taken, late, status, route, margin,
-/// robustness, predicted}]), replans_taken, replans_late, replan_seconds_median, replan_seconds_max
-/// and monitor ([[lower, upper]] per plan sample; null for an infinite bound).
+/// future_margin, robustness, predicted}]), replans_taken, replans_late, replan_seconds_median,
+/// replan_seconds_max and monitor ([[lower, upper]] per plan sample; null for an infinite bound).
 inline void add_replan_json(nlohmann::json& out, const sim::flight& f) {
   out["replans"] = nlohmann::json::array();
   int taken = 0, late = 0;
@@ -47,6 +47,7 @@ inline void add_replan_json(nlohmann::json& out, const sim::flight& f) {
                               {"status", e.status},
                               {"route", e.route},
                               {"margin", e.margin},
+                              {"future_margin", e.future_margin},
                               {"robustness", num(e.robustness)},
                               {"predicted", num(e.predicted)}});
     taken += e.taken;

@@ -62,6 +62,8 @@ class model_sink {
 
   stats st;
   required_robustness r;
+  int extra_from = 1 << 30;  ///< options::extra_from, extra
+  double extra = 0.0;
 
   int binary(const char* tag) {
     ++st.binaries;
@@ -82,8 +84,10 @@ class model_sink {
     std::string label = name("stl_k", k);
     label += '_';
     label += std::to_string(m_.num_rows());
+    required_robustness rk = r;
+    if (k >= extra_from && rk.column < 0) rk.lo += extra, rk.hi += extra;
     const double M = add_predicate_row(m_, std::move(label), p, k,
-                                       vars_.state[static_cast<std::size_t>(k)], act, r);
+                                       vars_.state[static_cast<std::size_t>(k)], act, rk);
     st.largest_big_m = std::max(st.largest_big_m, M);
     ++st.rows;
   }
@@ -121,6 +125,7 @@ stats encode(milp::model& m, const F& phi, const model::trajectory_vars& vars,
                                 " samples for " + std::to_string(vars.steps) + " steps");
   detail::model_sink sink(m, vars);
   sink.r = {-1, opt.rho_min, opt.rho_min};
+  if (opt.extra > 0) sink.extra_from = opt.extra_from, sink.extra = opt.extra;
   if (opt.robustness_variable) {
     // ρ(φ, 0) is at most its interval bound, and cannot usefully exceed every predicate's
     // bound (only a constant "true" would); the tighter this is, the smaller every M.

@@ -28,6 +28,11 @@ struct options {
   /// Add a continuous column r with ρ(φ, 0) ≥ r ≥ rho_min (maximise it for the most robust
   /// plan). Its upper bound is the interval bound of ρ(φ, 0) over the column bounds.
   bool robustness_variable = false;
+  /// Predicates required at steps ≥ extra_from ask rho_min + extra (extra ≥ 0): a replan's
+  /// future keeps more margin than its fixed past leaves the whole formula (plan/replan.hpp).
+  /// Not with the robustness column (its r is the formula's, past included).
+  int extra_from = 1 << 30;
+  double extra = 0.0;
 };
 
 /// What an encoding added to the model. encoding_size gives the same counts without a model.

@@ -94,6 +94,10 @@ struct options {
   /// planner's routes that reason from the start state (legs, the visit-order proofs) are
   /// skipped. Empty: the scenario's start state only.
   Eigen::MatrixXd fixed_past{};
+  /// > margin, with a fixed past: the predicates at the samples after it keep this margin
+  /// (plus the cushion) instead. The flown past caps what the whole formula can keep, not
+  /// what its future can (plan/replan.hpp: a gust-pushed past, a future kept clear of it).
+  double future_margin = 0;
   /// Encoder choices (encode/options.hpp).
   bool segment_safety = true;
   encode::disjunction_encoding disjunctions = encode::disjunction_encoding::standard;
@@ -176,7 +180,8 @@ inline std::vector<stl::predicate> box_predicates(const stl::formula& f, stl::in
 /// Moves box-like top-level `always` conjuncts into column bounds (see the file comment);
 /// returns the conjuncts left for the encoder.
 inline stl::formula bound_conjuncts(milp::model& m, const model::trajectory_vars& vars,
-                                    const stl::formula& spec, double margin) {
+                                    const stl::formula& spec, double margin,
+                                    int extra_from = 1 << 30, double extra = 0) {
   std::vector<stl::formula> rest;
   for (const auto& c : conjuncts_of(stl::to_nnf(spec))) {
     stl::interval w;
@@ -191,7 +196,8 @@ inline stl::formula bound_conjuncts(milp::model& m, const model::trajectory_vars
           const double a = p.coefficient(i);
           if (a == 0.0) continue;
           auto& v = m.var(vars.state[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
-          const double bound = (p.offset() + margin) / a;  // a·x − b ≥ margin
+          const double mk = k >= extra_from ? margin + extra : margin;
+          const double bound = (p.offset() + mk) / a;  // a·x − b ≥ margin
           if (a > 0)
             v.lower = std::max(v.lower, bound);
           else
@@ -219,6 +225,8 @@ inline model::double_integrator dynamics_of(const scenario& s) {
 inline encode::options encoder_options(const options& o) {
   encode::options e;
   e.rho_min = asked_margin(o);
+  if (o.fixed_past.cols() > 0 && o.future_margin > o.margin && o.robustness_weight <= 0)
+    e.extra_from = static_cast<int>(o.fixed_past.cols()), e.extra = o.future_margin - o.margin;
   e.segment_safety = o.segment_safety;
   e.disjunctions = o.disjunctions;
   e.robustness_variable = o.robustness_weight > 0;
@@ -233,6 +241,8 @@ inline problem build_problem(const scenario& s, const stl::formula& spec, const 
   if (!(o.margin >= 0) || !std::isfinite(o.margin) || !(o.cushion >= 0) ||
       !std::isfinite(o.cushion))
     throw std::invalid_argument("plan::options: margin and cushion must be finite and >= 0");
+  if (!(o.future_margin >= 0) || !std::isfinite(o.future_margin))
+    throw std::invalid_argument("plan::options: future_margin must be finite and >= 0");
   // The weight is an objective coefficient: milp/ranges.hpp bounds it.
   if (!(o.robustness_weight >= 0) || !(o.robustness_weight <= milp::max_coefficient))
     throw std::invalid_argument("plan::options: robustness_weight must be between 0 and 1e15");
@@ -241,13 +251,15 @@ inline problem build_problem(const scenario& s, const stl::formula& spec, const 
   p.dynamics = dynamics_of(s);
   p.dynamics.past = o.fixed_past;
   p.vars = model::add_dynamics(p.model, p.dynamics);
+  const encode::options eo = encoder_options(o);
   const stl::formula encoded =
       o.robustness_weight > 0
           ? spec
-          : detail::bound_conjuncts(p.model, p.vars, spec, asked_bound_margin(o));
+          : detail::bound_conjuncts(p.model, p.vars, spec, asked_bound_margin(o), eo.extra_from,
+                                    eo.extra);
   // Nested windows multiply the encoding: refuse one past the budget before building it.
-  encode::check_encoding_budget(encoded, p.vars.steps, encoder_options(o));
-  p.encoding = encode::encode(p.model, encoded, p.vars, encoder_options(o));
+  encode::check_encoding_budget(encoded, p.vars.steps, eo);
+  p.encoding = encode::encode(p.model, encoded, p.vars, eo);
   p.effort_columns = model::add_l1_acceleration_cost(p.model, p.vars);
   p.robustness_column = p.encoding.robustness_column;
   if (p.robustness_column >= 0) p.model.set_objective(p.robustness_column, -o.robustness_weight);

@@ -22,8 +22,13 @@
 ///     row with a state of the fixed past are left to the solver (the flown sample may have
 ///     crossed to another face's side), which settles them by propagation from the fixed
 ///     columns; then the QP polish (planner.hpp) finds the smoothest future with those choices.
-///     Tried at the margin, at the previous plan's margin, at half the margin and at zero
-///     (milliseconds each on the paper scenes);
+///     Tried first with the margin asked for the future samples alone (options::future_margin,
+///     then halfway down to the capped margin): a gust-pushed past caps what the whole formula
+///     can keep, but the future can still keep clear of the faces by the margin the gusts need
+///     (on the treasure hunt, once the key is behind, the rest of the flight keeps 0.285 m where
+///     the key's deadline allowed the whole plan 0.07 m); then at the capped margin, at the
+///     previous plan's margin, at half the margin and at zero (milliseconds each on the paper
+///     scenes);
 ///  2. the planner itself with the past fixed (plan::solve, first plan only, no diagnosis, no
 ///     largest-margin search), within what is left of options::time_limit; at zero margin if
 ///     the margin leaves no plan.
@@ -38,6 +43,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../stl/monitor.hpp"
@@ -52,9 +58,14 @@ struct replan_result {
   /// The most any continuation of the flown past can reach (the monitor's upper bound).
   double past_bound = std::numeric_limits<double>::quiet_NaN();
   int choice_tries = 0;  ///< route 1's margins tried
+  /// The margin the plan's future samples keep (≥ plan.margin: see route 1).
+  double future_margin = 0;
 };
 
 namespace detail {
+
+/// The least the future's margin must exceed the whole formula's to be asked apart (m).
+constexpr double future_step = 5e-3;
 
 /// Bounds of the state over the whole flight for the monitor: the workspace and the speed
 /// limit, widened to whatever the flown samples reached (a gust may push past either).
@@ -165,25 +176,35 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
   const double cap = std::max(0.0, out.past_bound - 2 * o.cushion);
   const double margin = std::min(o.margin, cap);
 
-  // Route 1: the previous plan's choices, down a short ladder of margins.
+  // Route 1: the previous plan's choices, down a short ladder of margins: first the margin
+  // asked for the future samples alone (the past caps only the whole formula's), then the
+  // whole plan's.
   if (!previous.point.empty()) {
-    std::vector<double> ladder{margin, 0.5 * margin, 0.0};
-    if (previous.margin < margin) ladder.push_back(previous.margin);
-    std::sort(ladder.begin(), ladder.end(), std::greater<>());
-    double last = -1;
-    for (double m : ladder) {
-      if (m == last || w.remaining() <= 0) continue;
-      last = m;
+    std::vector<std::pair<double, double>> ladder;  // (the formula's margin, the future's)
+    if (o.margin > margin + detail::future_step) {
+      ladder.emplace_back(margin, o.margin);
+      ladder.emplace_back(margin, 0.5 * (o.margin + margin));
+    }
+    std::vector<double> plain{margin, 0.5 * margin, 0.0};
+    if (previous.margin < margin) plain.push_back(previous.margin);
+    std::sort(plain.begin(), plain.end(), std::greater<>());
+    plain.erase(std::unique(plain.begin(), plain.end()), plain.end());
+    for (double m : plain) ladder.emplace_back(m, m);
+    for (const auto& [m, fm] : ladder) {
+      if (w.remaining() <= 0) break;
       options om = base;
       om.margin = m;
+      om.future_margin = fm;
       ++out.choice_tries;
       if (auto c =
               detail::plan_with_future_choices(s, spec, om, previous.point, w, out.plan.stats)) {
         out.route = "choices";
         out.plan.margin = m;
+        out.future_margin = fm;
         detail::verify(std::move(*c), out.plan);
         out.plan.message = "replanned from sample " + std::to_string(flown.cols() - 1) +
-                           " with the previous plan's choices at margin " + std::to_string(m);
+                           " with the previous plan's choices at margin " + std::to_string(m) +
+                           (fm > m ? " (" + std::to_string(fm) + " for the future samples)" : "");
         return done();
       }
     }
@@ -200,6 +221,7 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
     r.stats.seconds = w.elapsed();
     r.margin = m;
     r.margin_asked = o.margin;
+    out.future_margin = m;
     out.plan = std::move(r);
     if (ok || m == 0.0) break;
   }

@@ -12,20 +12,25 @@
 /// velocity, interpolated between physics steps) is pushed into an stl::monitor; its robust
 /// satisfaction interval is kept per sample (flight::monitor). Nothing is done once the
 /// interval decides the spec (lower bound ≥ the threshold: satisfied whatever follows; upper
-/// bound < 0: violated whatever follows), and when the flown past alone caps the robustness at
-/// the prediction (the interval's upper bound within 1 mm of it: no new future can do better).
-/// Otherwise the flight replans when
+/// bound < 0: violated whatever follows). Otherwise the flight replans when
 /// - the predicted robustness, ρ(spec) over the flown samples 0..k followed by the plan's
 ///   k+1..N (a value inside the monitor's interval: the future the plan promises), falls below
 ///   the threshold (replan_options::threshold; by default half the current plan's own
-///   robustness: the plan has lost half its margin), or
-/// - the tracking error at k (‖flown − planned position‖∞) exceeds the current plan's
-///   robustness (its margin: beyond it, a box face the plan grazes at that margin is crossed).
-/// The replan (plan::replan: the flown past fixed, the previous plan's choices first) is timed
-/// in wall clock. The simulated flight waits for it (the physics does not advance while the
-/// planner runs), and the answer is taken only if it came within the deadline (by default the
-/// plan's sample period in flight time, dt / time_scale: the new plan is needed before the next
-/// sample), is verified, and predicts a robustness at least the old plan's prediction;
+///   robustness: the plan has lost half its margin), unless the flown past alone caps the
+///   robustness at the prediction (the interval's upper bound within 1 mm of it: no new
+///   future can do better), or
+/// - the tracking error at k (‖flown − planned position‖∞) exceeds the margin the current
+///   plan's future keeps (its robustness, or the larger future margin of the replan it came
+///   from: beyond it, a box face the plan keeps that far from is crossed) — also when the past
+///   caps the prediction: a future further from the faces is then still worth having.
+/// The replan (plan::replan: the flown past fixed, the previous plan's choices first, the
+/// future at the margin asked where the past caps the whole formula's) is timed in wall clock.
+/// The simulated flight waits for it (the physics does not advance while the planner runs; its
+/// search is given three quarters of the deadline), and the answer is taken only if it came
+/// within the deadline (by default the plan's sample period in flight time, dt / time_scale:
+/// the new plan is needed before the next sample), is verified (ρ ≥ 0), and predicts a
+/// robustness at least the old plan's prediction — or one within 1 mm of it (the cushions
+/// under the past's cap) with a future that keeps a larger margin than the current one;
 /// otherwise the old plan is kept, and a late answer is counted (replan_event::late).
 
 #include <Eigen/Core>
@@ -72,6 +77,7 @@ inline flight simulate_replanning(const plan::scenario& sc, const plan::result& 
   std::vector<double> times;
   for (Eigen::Index k = 0; k < n; ++k) times.push_back(static_cast<double>(k) * plan.dt);
   plan::result current = plan;
+  double future_margin = plan.robustness;  // what the current plan's future samples keep
   stl::monitor mon(spec);  // unbounded future: the interval never assumes what a gust may break
   std::vector<replan_event> events;
   std::vector<stl::robustness_interval> intervals;
@@ -92,26 +98,30 @@ inline flight simulate_replanning(const plan::scenario& sc, const plan::result& 
     Eigen::MatrixXd predicted_path = current.states;
     predicted_path.leftCols(k + 1) = flown;
     const double predicted = stl::robustness(spec, predicted_path);
-    // The past alone holds the prediction down (within a millimetre): no future can lift it.
-    if (!(iv.upper - predicted > past_limited)) return std::nullopt;
     const double error =
         (flown.col(k).head<3>() - current.states.col(k).head<3>()).cwiseAbs().maxCoeff();
+    // The past alone holds the prediction down (within a millimetre): no future can lift it,
+    // but one can still keep clear of what the gusts do next (the tracking-error trigger).
+    const bool past_bound = !(iv.upper - predicted > past_limited);
     replan_event e;
     e.predicted = predicted;
     e.sample = k;
+    e.where = {flown(0, k), flown(1, k), flown(2, k)};
     e.t = times[static_cast<std::size_t>(k)] / o.time_scale;
     e.deadline = deadline;
-    if (predicted < threshold)
+    if (predicted < threshold && !past_bound)
       e.why = "predicted robustness " + metres(predicted) + " m below the threshold " +
               metres(threshold) + " m";
-    else if (error > own)
-      e.why =
-          "tracking error " + metres(error) + " m above the plan's margin " + metres(own) + " m";
+    else if (error > std::max(own, future_margin))
+      e.why = "tracking error " + metres(error) + " m above the plan's margin " +
+              metres(std::max(own, future_margin)) + " m";
     else
       return std::nullopt;
     plan::options po = ro.planner;
     po.margin = ro.margin;
-    po.time_limit = std::min(po.time_limit, deadline);
+    // The search gets three quarters of the deadline: the model build and the verification
+    // after it need the rest, so a search cut at its limit still answers in time.
+    po.time_limit = std::min(po.time_limit, 0.75 * deadline);
     const auto t0 = clock::now();
     plan::replan_result rr = plan::replan(sc, spec, flown, current, po);
     e.seconds = std::chrono::duration<double>(clock::now() - t0).count();
@@ -119,11 +129,26 @@ inline flight simulate_replanning(const plan::scenario& sc, const plan::result& 
     e.route = rr.route;
     e.margin = rr.plan.margin;
     e.robustness = rr.plan.robustness;
+    e.future_margin = rr.future_margin;
     e.late = e.seconds > deadline;
+    // Better: a higher prediction, or (within the cushions the margin asked leaves under the
+    // past's cap) the same with a future kept further from the faces than the current one. Off
+    // the plan (the tracking error past its margin), the old prediction assumes a drone that is
+    // not where the plan is; a replan with the old plan's choices is that plan from where the
+    // drone is, and is taken whenever it is verified.
+    const bool off_track = error > std::max(own, future_margin);
+    const bool better = rr.plan.robustness >= predicted ||
+                        (rr.plan.robustness >= predicted - past_limited &&
+                         rr.future_margin > future_margin + plan::detail::future_step) ||
+                        (off_track && rr.route == "choices");
     e.taken = !e.late && rr.plan.status == plan::status::satisfied && rr.plan.states.cols() == n &&
-              rr.plan.robustness >= predicted;
+              rr.plan.robustness >= 0 && better;
     events.push_back(e);
     if (!e.taken) return std::nullopt;
+    future_margin = rr.future_margin;
+    for (Eigen::Index j = k; j < n; ++j)
+      events.back().path.push_back(
+          {rr.plan.states(0, j), rr.plan.states(1, j), rr.plan.states(2, j)});
     current = std::move(rr.plan);
     return current.states;
   };

@@ -120,19 +120,23 @@ struct broken_promise {
 /// planner took (wall clock), whether the controller took the new plan or it came too late.
 struct replan_event {
   int sample = 0;
-  double t = 0;         ///< s, flight time of the sample
-  std::string why;      ///< "predicted robustness ... below ..." or "tracking error ..."
-  double seconds = 0;   ///< wall-clock planner time
-  double deadline = 0;  ///< s, wall clock
-  bool taken = false;   ///< the new plan is flown from this sample on
-  bool late = false;    ///< it took longer than the deadline: the old plan kept
-  std::string status;   ///< the replan's plan::status
-  std::string route;    ///< plan/replan.hpp's route
-  double margin = 0;    ///< the margin the new plan keeps
+  double t = 0;              ///< s, flight time of the sample
+  std::string why;           ///< "predicted robustness ... below ..." or "tracking error ..."
+  double seconds = 0;        ///< wall-clock planner time
+  double deadline = 0;       ///< s, wall clock
+  bool taken = false;        ///< the new plan is flown from this sample on
+  bool late = false;         ///< it took longer than the deadline: the old plan kept
+  std::string status;        ///< the replan's plan::status
+  std::string route;         ///< plan/replan.hpp's route
+  double margin = 0;         ///< the margin the new plan keeps
+  double future_margin = 0;  ///< the margin its future samples keep (≥ margin)
   double robustness = std::numeric_limits<double>::quiet_NaN();  ///< the new plan's, past included
   /// What the old plan promised then: ρ over the flown past and its future. A new plan is taken
   /// only if its robustness is at least this.
   double predicted = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 3> where{};  ///< the flown position at the sample
+  /// Taken: the new plan's positions from the sample on (what the flight is steered along).
+  std::vector<std::array<double, 3>> path;
 };
 
 struct flight {

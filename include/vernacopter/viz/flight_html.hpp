@@ -11,11 +11,14 @@
 /// up to the current time), and the drone — its four arms turned by the flown attitude — moving
 /// along the flight. Controls: play/pause (space), speed, a time slider; drag to orbit, wheel to
 /// zoom, double-click to reset the view. It shows the time and names the object the drone is in.
+/// A replanned flight (sim/replan.hpp) also shows each taken replan's new plan from its sample
+/// on (orange, dashed), a marker where each replan was asked (orange disc taken, grey ring
+/// dropped, purple cross too late) and, in the bar, the last replan so far and why.
 /// `flight.html#t=20` opens it at 20 s, `#t=20&paused` paused there.
 ///
 /// The flight is embedded at 30 frames per second. For tests the page keeps its state on
 /// `<body>`: data-time (flight seconds shown), data-frames (frames drawn), data-errors (script
-/// errors caught), data-ready.
+/// errors caught), data-ready, data-replans (the replans drawn).
 
 #include <algorithm>
 #include <cmath>
@@ -136,6 +139,32 @@ inline const char* viewer_script() {
     pts.forEach((p, i) => { const s = project(p); if (i) ctx.lineTo(s[0], s[1]); else ctx.moveTo(s[0], s[1]); });
     ctx.strokeStyle = style; ctx.lineWidth = width; ctx.setLineDash(dash || []); ctx.stroke(); ctx.setLineDash([]);
   }
+  // Replans (sim/replan.hpp): each taken replan's new plan from its sample on (orange, dashed)
+  // and a marker where each replan was asked (orange disc taken, grey ring dropped, purple
+  // cross too late); the bar says the last one so far.
+  function drawReplans(k, time) {
+    const rs = D.replans || [];
+    rs.forEach(r => {
+      if (r.taken && r.path.length > 1) line(r.path, "rgba(255,127,14,0.85)", 1.8 * k, [3 * k, 3 * k]);
+      const s = project(r.at), m = 5 * k;
+      ctx.beginPath();
+      if (r.late) {
+        ctx.moveTo(s[0] - m, s[1] - m); ctx.lineTo(s[0] + m, s[1] + m);
+        ctx.moveTo(s[0] - m, s[1] + m); ctx.lineTo(s[0] + m, s[1] - m);
+        ctx.strokeStyle = "#7b3fa0"; ctx.lineWidth = 2 * k; ctx.stroke();
+        return;
+      }
+      ctx.arc(s[0], s[1], m, 0, 2 * Math.PI);
+      if (r.taken) { ctx.fillStyle = "rgba(255,127,14,0.9)"; ctx.fill(); }
+      else { ctx.strokeStyle = "#777"; ctx.lineWidth = 1.5 * k; ctx.stroke(); }
+    });
+    const so_far = rs.filter(r => r.t <= time), note = document.getElementById("replans");
+    if (note) note.textContent = so_far.length === 0 ? (rs.length ? "no replan yet" : "") :
+      so_far.length + " replan(s); last at " + so_far[so_far.length - 1].t.toFixed(1) + " s, " +
+      (so_far[so_far.length - 1].taken ? "taken" : so_far[so_far.length - 1].late ? "too late" : "dropped") +
+      ": " + so_far[so_far.length - 1].why;
+    body.dataset.replans = rs.length;
+  }
   function draw() {
     const W = canvas.width, H = canvas.height, k = canvas.height / 700;
     ctx.fillStyle = "#f3f4ef"; ctx.fillRect(0, 0, W, H);
@@ -165,6 +194,7 @@ inline const char* viewer_script() {
     });
     // Paths: the plan, the flight so far, the flight ahead faintly.
     line(D.plan, "#1f5fbf", 2 * k, [5 * k, 4 * k]);
+    drawReplans(k, t);
     const i = frameAt(t);
     const flown = [], ahead = [];
     for (let j = 0; j < frames; j++) (j <= i ? flown : ahead).push(pos(j));
@@ -272,7 +302,22 @@ inline std::string render_flight_html(const plan::scenario& s, const sim::flight
          fixed(smp.q.z(), 5));
   }
   emit(data, "],\"dt\":", fixed(1 / fps, 6), ",\"t\":", t, "],\"p\":", p, "],\"q\":", q,
-       "],\"arm\":", fixed(f.arm, 5), "};\n");
+       "],\"arm\":", fixed(f.arm, 5), ",\"replans\":[");
+  int taken = 0, late = 0;
+  for (std::size_t i = 0; i < f.replans.size(); ++i) {
+    const auto& e = f.replans[i];
+    taken += e.taken;
+    late += e.late;
+    emit(data, i ? ",{" : "{", "\"t\":", fixed(e.t, 3), ",\"taken\":", e.taken ? "true" : "false",
+         ",\"late\":", e.late ? "true" : "false", ",\"why\":", detail::js_string(e.why),
+         ",\"at\":[", fixed(e.where[0], 3), ",", fixed(e.where[1], 3), ",", fixed(e.where[2], 3),
+         "],\"path\":[");
+    for (std::size_t j = 0; j < e.path.size(); ++j)
+      emit(data, j ? ",[" : "[", fixed(e.path[j][0], 3), ",", fixed(e.path[j][1], 3), ",",
+           fixed(e.path[j][2], 3), "]");
+    data += "]}";
+  }
+  data += "]};\n";
 
   std::string summary;
   emit(summary, "max tracking error ", fixed(f.error.max * 100, 1), " cm, RMS ",
@@ -281,6 +326,9 @@ inline std::string render_flight_html(const plan::scenario& s, const sim::flight
     emit(summary, "; flown robustness ", fixed(f.flown_robustness, 3));
   summary += f.flown_tasks.goal_reaching ? "; goal-reaching" : "; NOT goal-reaching";
   summary += f.flown_tasks.collision_free ? ", collision-free" : ", NOT collision-free";
+  if (!f.replans.empty())
+    emit(summary, "; ", std::to_string(f.replans.size()), " replan(s): ", std::to_string(taken),
+         " taken, ", std::to_string(late), " too late");
   if (f.kept_promises())
     summary += "; the flight keeps the plan's promises";
   else
@@ -302,14 +350,15 @@ inline std::string render_flight_html(const plan::scenario& s, const sim::flight
        "</div><div class=\"legend\"><span style=\"background:#1f5fbf\"></span>plan"
        "<span style=\"background:#d62728\"></span>flight<span style=\"background:#2ca02c\">"
        "</span>goal<span style=\"background:#e6b800\"></span>key<span style=\"background:"
-       "#a0522d\"></span>door<span style=\"background:#8f8f8f\"></span>obstacle — drag to "
-       "orbit, wheel to zoom, double-click to reset, space to pause</div></header>\n"
+       "#a0522d\"></span>door<span style=\"background:#8f8f8f\"></span>obstacle",
+       f.replans.empty() ? "" : "<span style=\"background:#ff7f0e\"></span>replanned",
+       " — drag to orbit, wheel to zoom, double-click to reset, space to pause</div></header>\n"
        "<canvas id=\"view\"></canvas>\n<div id=\"bar\"><button id=\"play\">pause</button>"
        "<label>speed <select id=\"speed\"><option value=\"0.5\">0.5×</option><option "
        "value=\"1\" selected>1×</option><option value=\"2\">2×</option><option value=\"5\">"
        "5×</option><option value=\"10\">10×</option></select></label><input id=\"slider\" "
        "type=\"range\" min=\"0\" value=\"0\"><span id=\"clock\"></span><span "
-       "id=\"visiting\"></span></div>\n</div>\n<script>\n",
+       "id=\"visiting\"></span><span id=\"replans\"></span></div>\n</div>\n<script>\n",
        data, "</script>\n<script>", detail::viewer_script(), "</script>\n</body>\n</html>\n");
   return out;
 }
