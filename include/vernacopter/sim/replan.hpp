@@ -132,15 +132,12 @@ inline flight simulate_replanning(const plan::scenario& sc, const plan::result& 
     e.future_margin = rr.future_margin;
     e.late = e.seconds > deadline;
     // Better: a higher prediction, or (within the cushions the margin asked leaves under the
-    // past's cap) the same with a future kept further from the faces than the current one. Off
-    // the plan (the tracking error past its margin), the old prediction assumes a drone that is
-    // not where the plan is; a replan with the old plan's choices is that plan from where the
-    // drone is, and is taken whenever it is verified.
-    const bool off_track = error > std::max(own, future_margin);
+    // past's cap) the same with a future kept further from the faces than the current one.
+    // (Taking every verified replan of the old plan's choices when the drone is off the plan,
+    // whatever its prediction, was measured worse: the plans slid down to margin 0.)
     const bool better = rr.plan.robustness >= predicted ||
                         (rr.plan.robustness >= predicted - past_limited &&
-                         rr.future_margin > future_margin + plan::detail::future_step) ||
-                        (off_track && rr.route == "choices");
+                         rr.future_margin > future_margin + plan::detail::future_step);
     e.taken = !e.late && rr.plan.status == plan::status::satisfied && rr.plan.states.cols() == n &&
               rr.plan.robustness >= 0 && better;
     events.push_back(e);

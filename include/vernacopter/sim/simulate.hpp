@@ -578,7 +578,11 @@ inline std::string flight::text() const {
     for (const auto& e : replans) {
       out += "  - sample " + std::to_string(e.sample) + " (" + detail::format_seconds(e.t) +
              " s): " + e.why + "; " + detail::format_seconds(e.seconds * 1000) + " ms, ";
-      out += e.taken  ? "taken (" + e.route + ", margin " + metres(e.margin) + " m)"
+      out += e.taken ? "taken (" + e.route + ", margin " + metres(e.margin) + " m" +
+                           (e.future_margin > e.margin
+                                ? ", its future " + metres(e.future_margin) + " m"
+                                : "") +
+                           ")"
              : e.late ? "too late (deadline " + detail::format_seconds(e.deadline * 1000) +
                             " ms): the old plan kept"
              : e.status == "satisfied"
