@@ -104,6 +104,32 @@ inline constexpr std::string_view flight_js = R"vcpage(// The flight viewer of i
     pts.forEach((p, i) => { const s = project(p); if (i) ctx.lineTo(s[0], s[1]); else ctx.moveTo(s[0], s[1]); });
     ctx.strokeStyle = style; ctx.lineWidth = width; ctx.setLineDash(dash || []); ctx.stroke(); ctx.setLineDash([]);
   }
+  // Replans (sim/replan.hpp): each taken replan's new plan from its sample on (orange, dashed)
+  // and a marker where each replan was asked (orange disc taken, grey ring dropped, purple
+  // cross too late); the bar says the last one so far.
+  function drawReplans(k, time) {
+    const rs = D.replans || [];
+    rs.forEach(r => {
+      if (r.taken && r.path.length > 1) line(r.path, "rgba(255,127,14,0.85)", 1.8 * k, [3 * k, 3 * k]);
+      const s = project(r.at), m = 5 * k;
+      ctx.beginPath();
+      if (r.late) {
+        ctx.moveTo(s[0] - m, s[1] - m); ctx.lineTo(s[0] + m, s[1] + m);
+        ctx.moveTo(s[0] - m, s[1] + m); ctx.lineTo(s[0] + m, s[1] - m);
+        ctx.strokeStyle = "#7b3fa0"; ctx.lineWidth = 2 * k; ctx.stroke();
+        return;
+      }
+      ctx.arc(s[0], s[1], m, 0, 2 * Math.PI);
+      if (r.taken) { ctx.fillStyle = "rgba(255,127,14,0.9)"; ctx.fill(); }
+      else { ctx.strokeStyle = "#777"; ctx.lineWidth = 1.5 * k; ctx.stroke(); }
+    });
+    const so_far = rs.filter(r => r.t <= time), note = document.getElementById("replans");
+    if (note) note.textContent = so_far.length === 0 ? (rs.length ? "no replan yet" : "") :
+      so_far.length + " replan(s); last at " + so_far[so_far.length - 1].t.toFixed(1) + " s, " +
+      (so_far[so_far.length - 1].taken ? "taken" : so_far[so_far.length - 1].late ? "too late" : "dropped") +
+      ": " + so_far[so_far.length - 1].why;
+    body.dataset.replans = rs.length;
+  }
   function draw() {
     const W = canvas.width, H = canvas.height, k = canvas.height / 700;
     ctx.fillStyle = "#f3f4ef"; ctx.fillRect(0, 0, W, H);
@@ -133,6 +159,7 @@ inline constexpr std::string_view flight_js = R"vcpage(// The flight viewer of i
     });
     // Paths: the plan, the flight so far, the flight ahead faintly.
     line(D.plan, "#1f5fbf", 2 * k, [5 * k, 4 * k]);
+    drawReplans(k, t);
     const i = frameAt(t);
     const flown = [], ahead = [];
     for (let j = 0; j < frames; j++) (j <= i ? flown : ahead).push(pos(j));
