@@ -24,6 +24,8 @@
 
 namespace translate_set {
 
+namespace plan = vernacopter::plan;
+
 /// The planner cross-check of one pair: the plan of each satisfies the other.
 struct cross_result {
   bool planned_intended = false, planned_translation = false;
