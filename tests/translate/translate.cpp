@@ -50,15 +50,16 @@ std::vector<fs::path> set_files() {
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},     {"dev2.tsv", 0.97},
-    {"dev3.tsv", 0.97},     {"dev4.tsv", 0.96},    {"dev5.tsv", 0.94},
-    {"dev6.tsv", 0.86},     {"families.tsv", 1.0}, {"families_words.tsv", 1.0}};
+    {"commands.tsv", 0.99},      {"dev.tsv", 0.96},      {"dev2.tsv", 0.97}, {"dev3.tsv", 0.97},
+    {"dev4.tsv", 0.96},          {"dev5.tsv", 0.94},     {"dev6.tsv", 0.86}, {"families.tsv", 1.0},
+    {"families_words.tsv", 1.0}, {"heldback5.tsv", 0.65}};
 
-/// Wrong translations a set is known to hold while a grammar round works on it (issue 26's
-/// target is 0 everywhere): its rows are printed but do not fail one by one; a further wrong
-/// fails. dev5.tsv held 7 when it was retired (2026-12-25); the round that followed took them
-/// to 0, and none is tolerated now.
-const std::map<std::string, int> wrong_known = {};
+/// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
+/// worked on prints its rows but does not fail them one by one; a held-back set is never looked
+/// at row by row. A further wrong fails. heldback5.tsv, measured once in aggregate on
+/// 2026-12-25 when it was written (after that day's rounds): 121 right, 62 refused, 2 wrong of
+/// 185 meant (65.4 %).
+const std::map<std::string, int> wrong_known = {{"heldback5.tsv", 2}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
@@ -127,7 +128,7 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
           ++n.wrong;
           if (!unseen && !tolerated)
             BOOST_TEST(false, "translated where a refusal was meant: " << t.spec_text);
-          if (tolerated)
+          if (tolerated && !unseen)
             std::cout << name << ":" << r.line << " wrong (meant REFUSE): " << t.spec_text << "\n";
           continue;
         }
@@ -135,7 +136,7 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
         const int bad = ts::sign_disagreements(want, *t.spec, paths.at(r.scenario));
         (bad == 0 ? n.right : n.wrong)++;
         if (!unseen && !tolerated) BOOST_TEST(bad == 0, "wrong: " << t.spec_text);
-        if (tolerated && bad != 0)
+        if (tolerated && !unseen && bad != 0)
           std::cout << name << ":" << r.line << " wrong: " << t.spec_text << "\n";
       }
     }
