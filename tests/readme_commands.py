@@ -23,6 +23,9 @@ SKIPS = [
     (r"eval --replay", "all 67 recorded runs (a minute and more; tool_eval_replay runs them)"),
     (r"eval merge shard-", "merges the shards of the 100-trial evaluation above (tool_eval_shards "
      "runs a merge)"),
+    (r"--replan .*tests/data/specs/", "a strong-gust replanned flight from the repository's spec "
+     "files: its replans' wall-clock deadlines make the outcome depend on the machine's load "
+     "(tool_replan_issue29 and browser_replan_viewer run --replan)"),
 ]
 
 

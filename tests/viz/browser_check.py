@@ -170,7 +170,7 @@ def main():
                 f.write(page.replace("<script>", "<script>undefined_function();</script><script>", 1))
             dead = os.path.join(work, "dead.html")
             with open(dead, "w", encoding="utf-8") as f:
-                f.write(re.sub(r"<script>\s*\"use strict\";.*?</script>", "", page, flags=re.S))
+                f.write(re.sub(r"<script>(?:\s*//[^\n]*\n)*\s*\"use strict\";.*?</script>", "", page, flags=re.S))
             missed = []
             if not any(p.startswith("console") for p in check(chromium, broken, work)):
                 missed.append("a page with a script error passed")
