@@ -6,9 +6,9 @@
 //
 //   bench_plan --benchmark_filter=encoding      sizes only (fast)
 //   bench_plan                                  sizes, first plan, default 10 s plan
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/mission/task_check.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 #include <benchmark/benchmark.h>
@@ -85,7 +85,8 @@ void planning(benchmark::State& state, const std::string& name, bool first_plan_
     benchmark::DoNotOptimize(r.states.data());  // a pointer: DoNotOptimize on a double lvalue
                                                 // garbles it with some benchmark versions
   }
-  const auto t = r.has_plan() ? mission::check_tasks(r.path(), in.scenario) : mission::task_report{};
+  const auto t =
+      r.has_plan() ? mission::check_tasks(r.path(), in.scenario) : mission::task_report{};
   state.counters["satisfied"] = r.status == plan::status::satisfied;
   state.counters["first_plan_s"] = r.stats.first_plan_seconds;
   state.counters["total_s"] = r.stats.seconds;

@@ -10,8 +10,8 @@
 //
 //   bench_sim                                   all
 //   bench_sim --benchmark_filter=treasure_hunt/ff
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 

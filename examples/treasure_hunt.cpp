@@ -10,9 +10,9 @@
 // (a 3-D viewer, open it in a browser). Exit status 0 when the plan is verified and meets the
 // task and the flight keeps its promises, 1 otherwise, 2 for bad arguments or files.
 #include <vernacopter/mission/path_analysis.hpp>
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/mission/task_check.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/sim/margin_calibration.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>

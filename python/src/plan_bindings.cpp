@@ -14,8 +14,8 @@
 #include <vernacopter/agent/prompts.hpp>
 #include <vernacopter/agent/record.hpp>
 #include <vernacopter/mission/path_analysis.hpp>
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/task_check.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/translate/translate.hpp>

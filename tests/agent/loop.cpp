@@ -33,7 +33,7 @@ const mission::scenario room = mission::parse_scenario(R"({
     {"name": "pillar", "role": "obstacle", "box": [1.5, 2, -1, 1, 0, 3]},
     {"name": "pad",    "role": "door",     "box": [-2, -1, -2, -1, 0, 1]}
   ]})",
-                                                 "room");
+                                                       "room");
 
 /// Replies from a script, one queue per purpose; records what each call was sent.
 class scripted : public agent::backend {

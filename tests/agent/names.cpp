@@ -6,9 +6,9 @@
 #include <vernacopter/agent/verdict.hpp>
 #include <vernacopter/eval/report.hpp>
 #include <vernacopter/milp/result.hpp>
+#include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/plan/relax.hpp>
 #include <vernacopter/plan/result.hpp>
-#include <vernacopter/mission/scenario.hpp>
 
 #include <boost/test/unit_test.hpp>
 
@@ -79,7 +79,8 @@ BOOST_AUTO_TEST_CASE(planner_and_solver_tables) {
   BOOST_TEST(
       names(mission::role_names) == (list{"goal", "obstacle", "key", "door", "bounds", "region"}),
       boost::test_tools::per_element());
-  BOOST_TEST(text::joined_names(mission::role_names) == "goal, obstacle, key, door, bounds, region");
+  BOOST_TEST(text::joined_names(mission::role_names) ==
+             "goal, obstacle, key, door, bounds, region");
 }
 
 BOOST_AUTO_TEST_CASE(report_order_follows_the_tables) {

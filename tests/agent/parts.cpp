@@ -26,7 +26,8 @@ namespace stl = vernacopter::stl;
 namespace {
 
 mission::scenario scenario(const char* name) {
-  return mission::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/" + name + ".json");
+  return mission::load_scenario(std::string(VERNACOPTER_SHARE_DIR) + "/scenarios/" + name +
+                                ".json");
 }
 
 const std::string corpus =
@@ -98,7 +99,8 @@ BOOST_AUTO_TEST_CASE(extraction) {
 }
 
 BOOST_AUTO_TEST_CASE(path_from_the_start_with_equal_legs) {
-  const mission::scenario s = scenario("reach_avoid");  // 35 steps of 0.7 s, start (-3.5, -3.5, 0.5)
+  const mission::scenario s =
+      scenario("reach_avoid");  // 35 steps of 0.7 s, start (-3.5, -3.5, 0.5)
   const mission::path p = agent::waypoint_path({{4.5, 4.5, 4.5}}, s);
   BOOST_TEST(p.front().p == s.start);  // prepended
   BOOST_TEST(p.size() == 36u);

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>
 #include <vernacopter/translate/translate.hpp>

@@ -156,7 +156,7 @@ BOOST_AUTO_TEST_CASE(the_flat_earth_mapping) {
 BOOST_AUTO_TEST_CASE(a_mission_has_its_corners_and_holds) {
   // Along x, a 2 s stop at (2,0,0), then up: corners at the start, (2,0,0) and the end.
   const mission::path p = {{0, {0, 0, 1}}, {1, {1, 0, 1}}, {2, {2, 0, 1}},
-                        {3, {2, 0, 1}}, {4, {2, 0, 1}}, {5, {2, 0, 2}}};
+                           {3, {2, 0, 1}}, {4, {2, 0, 1}}, {5, {2, 0, 2}}};
   const auto m = ex::qgc_plan(p, {47, 8, 400});
   BOOST_TEST(m.corners.size() == 3u);
   BOOST_TEST(m.corners[1].arrive == 2u);

@@ -1,6 +1,6 @@
+#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/plan/choices.hpp>
 #include <vernacopter/plan/planner.hpp>
-#include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print.hpp>
 

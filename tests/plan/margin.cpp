@@ -3,8 +3,8 @@
 // (legs, lazy avoidance, untils, choices); a margin the scene does not allow is planned at the
 // largest one it does and said so; the largest margin agrees with a brute-force scan and with
 // the hand-computed width of a goal.
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 #include <boost/test/unit_test.hpp>

@@ -1,6 +1,6 @@
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/mission/task_check.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl/parse.hpp>
 
 #include <boost/test/unit_test.hpp>

@@ -1,5 +1,5 @@
-#include <vernacopter/plan/relax.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/relax.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>
 

@@ -1,6 +1,6 @@
 #include <vernacopter/encode/segment.hpp>
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/plan/visit_order.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/robustness.hpp>

@@ -2,8 +2,8 @@
 // integrator's limits; the calibration is reproducible and grows with the disturbances; a plan
 // at the calibrated margin flown under those disturbances (seeds the calibration never saw)
 // keeps the spec's robustness >= 0, where the margin-0 plan does not.
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/sim/margin_calibration.hpp>
 #include <vernacopter/stl/parse.hpp>
 

@@ -12,7 +12,7 @@ namespace vernacopter::test::paper_reach_avoid {
 
 inline mission::scenario scene() {
   return mission::load_scenario(std::filesystem::path(VERNACOPTER_SHARE_DIR) / "scenarios" /
-                             "reach_avoid.json");
+                                "reach_avoid.json");
 }
 
 inline stl::formula gpt4o_spec(const mission::scenario& sc) {

@@ -4,8 +4,8 @@
 // robustness over past and future is at least the margin, one that cannot is told so; a gusty
 // flight that breaks its spec open loop at margin 0 satisfies it when it replans; a past that
 // caps the formula's robustness leaves the future's margin alone (hand-computed boxes).
-#include <vernacopter/plan/replan.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/replan.hpp>
 #include <vernacopter/sim/replan.hpp>
 #include <vernacopter/stl/parse.hpp>
 

@@ -2,8 +2,8 @@
 // plan's timing are goal-reaching and collision-free with a tracking error below the 0.1 m box
 // tolerance; feed-forward matters; a gust the margin cannot absorb is a broken promise, a small
 // one is not; a conventional (waypoint) path flies too.
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/viz/flight_svg.hpp>

@@ -209,7 +209,8 @@ inline std::optional<std::string> recorded_command(const agent::transcript& t) {
 /// A run without a person at the terminal: one-shot from `command`, or else the recorded
 /// conversation of a replay backend; nothing when neither applies (the caller talks).
 inline std::optional<agent::run_record> run_unattended(const agent::run_config& cfg,
-                                                       agent::backend& b, const mission::scenario& sc,
+                                                       agent::backend& b,
+                                                       const mission::scenario& sc,
                                                        const std::optional<std::string>& command) {
   if (command) return agent::run(cfg, b, sc, *command);
   if (auto* replay = dynamic_cast<agent::replay_backend*>(&b)) {

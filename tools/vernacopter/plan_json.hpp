@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <vernacopter/mission/path_analysis.hpp>
-#include <vernacopter/plan/result.hpp>
 #include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/mission/task_check.hpp>
+#include <vernacopter/plan/result.hpp>
 
 #include "output.hpp"
 

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/viz/flight_html.hpp>
 #include <vernacopter/viz/flight_svg.hpp>

@@ -12,9 +12,9 @@
 #include <vernacopter/milp/model_file.hpp>
 #include <vernacopter/milp/ranges.hpp>
 #include <vernacopter/mission/path_analysis.hpp>
-#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/mission/task_check.hpp>
+#include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>

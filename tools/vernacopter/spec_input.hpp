@@ -34,8 +34,8 @@ namespace vernacopter::cli {
 /// The scenario `name_or_file` (a name in scenario_dirs() or a file); the file's text goes to
 /// `contents` when given.
 inline std::optional<mission::scenario> load_scenario_arg(std::string_view command,
-                                                       const std::string& name_or_file,
-                                                       std::string* contents = nullptr) {
+                                                          const std::string& name_or_file,
+                                                          std::string* contents = nullptr) {
   try {
     return mission::load_scenario(mission::find_scenario(name_or_file, scenario_dirs()), contents);
   } catch (const mission::scenario_error& e) {

@@ -51,11 +51,11 @@
 #include <vector>
 
 #include "../mission/path_analysis.hpp"
-#include "../plan/planner.hpp"
-#include "../plan/relax.hpp"
 #include "../mission/scenario.hpp"
 #include "../mission/task_check.hpp"
 #include "../mission/text_map.hpp"
+#include "../plan/planner.hpp"
+#include "../plan/relax.hpp"
 #include "../stl/caret.hpp"
 #include "../stl/parse.hpp"
 #include "../stl/print_scene.hpp"
@@ -264,7 +264,8 @@ class session {
   }
 
   /// An accepted segment kept: the next one starts where it ends, velocity included.
-  void accept_segment(mission::scenario& seg, const segment_record& done, int index, double& offset) {
+  void accept_segment(mission::scenario& seg, const segment_record& done, int index,
+                      double& offset) {
     offset += seg.steps() * seg.dt;
     const auto& st = done.states;
     if (st.cols() > 0) {
@@ -341,8 +342,9 @@ class session {
 
   /// The offer `f` said in the command's words, if the offline translator reads the changed
   /// command as f itself (the fewest decimals that do): what the words say is what is flown.
-  static std::optional<std::string> in_words(const mission::scenario& seg, const std::string& command,
-                                             const stl::formula& given, const stl::formula& f) {
+  static std::optional<std::string> in_words(const mission::scenario& seg,
+                                             const std::string& command, const stl::formula& given,
+                                             const stl::formula& f) {
     for (int digits = 0; digits <= 2; ++digits) {
       const auto w = translate::reword(command, given, f, seg.dt, digits);
       if (!w) return std::nullopt;
@@ -353,8 +355,8 @@ class session {
   }
 
   /// Offer k flown instead of the spec without a plan: a segment of status relaxed.
-  outcome relaxed(const mission::scenario& seg, const std::string& command, int index, std::size_t k,
-                  const std::string& why) {
+  outcome relaxed(const mission::scenario& seg, const std::string& command, int index,
+                  std::size_t k, const std::string& why) {
     const plan::relaxation& x = offers_.offers.at(k);
     segment_record s;
     s.index = index;

@@ -18,8 +18,8 @@
 
 #include "../io/bounded_read.hpp"
 #include "../mission/path.hpp"
-#include "../plan/problem.hpp"
 #include "../mission/task_check.hpp"
+#include "../plan/problem.hpp"
 #include "../text/names.hpp"
 #include "backend.hpp"
 #include "extract.hpp"
@@ -173,7 +173,7 @@ struct segment_record {
   std::array<double, 3> start{}, start_velocity{};
   double time_offset = 0;  ///< seconds from the start of the run
   Eigen::MatrixXd states;  ///< 6 × (N+1), segment-local; empty for the conventional baseline
-  mission::path path;         ///< segment-local times
+  mission::path path;      ///< segment-local times
   double robustness = std::numeric_limits<double>::quiet_NaN();
   mission::task_report tasks;
   std::string analysis;

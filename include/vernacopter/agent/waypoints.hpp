@@ -118,7 +118,7 @@ inline std::vector<std::array<double, 3>> parse_waypoints(std::string_view text)
 
 /// The timed path through `points` from the scenario's start (see the file comment).
 inline mission::path waypoint_path(std::vector<std::array<double, 3>> points,
-                                const mission::scenario& s) {
+                                   const mission::scenario& s) {
   auto same = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) < 1e-9;
   };

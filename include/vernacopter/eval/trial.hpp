@@ -137,7 +137,7 @@ inline trial read_trial(const nlohmann::json& j) {
     t.collision_free = need(r, "collision_free").get<bool>();
     if (const auto& o = need(j, "original_check"); o.is_object())
       t.original_check = mission::sample_report{need(o, "goal_reaching").get<bool>(),
-                                             need(o, "collision_free").get<bool>()};
+                                                need(o, "collision_free").get<bool>()};
     t.recorded_original = opt_bool(j, "recorded_original");
     t.llm_calls = static_cast<int>(whole(r, "llm_calls", 0, int_max));
     if (const auto& tk = need(r, "tokens"); tk.is_object()) {

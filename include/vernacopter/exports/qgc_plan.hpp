@@ -149,7 +149,8 @@ inline std::vector<qgc_corner> corners(const mission::path& path, double toleran
 }
 
 /// The mission of `path` from origin `o`; std::invalid_argument for a bad origin or path.
-inline qgc_mission qgc_plan(const mission::path& path, const geo_origin& o, double tolerance = 0.01) {
+inline qgc_mission qgc_plan(const mission::path& path, const geo_origin& o,
+                            double tolerance = 0.01) {
   mission::check_path(path);
   if (path.empty()) throw std::invalid_argument("an empty path has no mission");
   if (auto why = origin_problem(o); !why.empty()) throw std::invalid_argument(why);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "../encode/segment.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
@@ -30,7 +31,6 @@
 #include "normal_form.hpp"
 #include "problem.hpp"
 #include "reach_grid.hpp"
-#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 
 namespace vernacopter::plan {

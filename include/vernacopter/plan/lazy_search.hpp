@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "../milp/solve.hpp"
+#include "../mission/scenario.hpp"
 #include "../model/double_integrator.hpp"
 #include "lazy.hpp"
 #include "problem.hpp"
 #include "result.hpp"
-#include "../mission/scenario.hpp"
 
 namespace vernacopter::plan::detail {
 

@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "../mission/scenario.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
@@ -36,7 +37,6 @@
 #include "normal_form.hpp"
 #include "problem.hpp"
 #include "reach_grid.hpp"
-#include "../mission/scenario.hpp"
 
 namespace vernacopter::plan::detail {
 

@@ -36,12 +36,12 @@
 #include "../milp/options.hpp"
 #include "../milp/ranges.hpp"
 #include "../milp/result.hpp"
+#include "../mission/scenario.hpp"
 #include "../model/double_integrator.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
 #include "normal_form.hpp"
-#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 
 namespace vernacopter::plan {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "../milp/result.hpp"
+#include "../mission/path.hpp"
 #include "../text/names.hpp"
 #include "diagnosis.hpp"
-#include "../mission/path.hpp"
 
 namespace vernacopter::plan {
 

@@ -32,11 +32,11 @@
 #include <vector>
 
 #include "../encode/segment.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "normal_form.hpp"
 #include "reach_grid.hpp"
-#include "../mission/scenario.hpp"
 #include "tuning.hpp"
 
 namespace vernacopter::plan {

@@ -60,6 +60,7 @@
 #include <vector>
 
 #include "../encode/segment.hpp"
+#include "../mission/scenario.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
 #include "../stl/nnf.hpp"
@@ -67,7 +68,6 @@
 #include "conflict.hpp"
 #include "problem.hpp"
 #include "reach_grid.hpp"
-#include "../mission/scenario.hpp"
 
 namespace vernacopter::plan {
 

@@ -149,8 +149,8 @@ struct flight {
   double arm = 0;           ///< m, the airframe's (for drawing)
   std::vector<gust> gusts;  ///< every gust that blew (given and random)
   tracking_error error;
-  mission::path planned;              ///< the plan's samples, at flight times
-  mission::path flown;                ///< the flown path, every physics step
+  mission::path planned;           ///< the plan's samples, at flight times
+  mission::path flown;             ///< the flown path, every physics step
   std::vector<double> plan_times;  ///< the flight times of the plan's samples
   Eigen::MatrixXd flown_states;    ///< 6 × samples: x y z vx vy vz at plan_times
   double planned_robustness = std::numeric_limits<double>::quiet_NaN();  ///< NaN without spec
@@ -520,8 +520,8 @@ flight simulate(const mission::scenario& sc, const Plan& r, const stl::formula& 
 
 /// Flies a timed path (waypoints joined by straight segments, as a conventional planner gives);
 /// without a spec only the task checks judge it. The spec's samples are the waypoints.
-inline flight simulate(const mission::scenario& sc, const mission::path& p, const stl::formula* spec,
-                       const options& o = {}) {
+inline flight simulate(const mission::scenario& sc, const mission::path& p,
+                       const stl::formula* spec, const options& o = {}) {
   mission::check_path(p);
   if (p.empty()) throw std::invalid_argument("simulate: the path has no waypoints");
   std::vector<double> times;

@@ -185,8 +185,8 @@ inline std::vector<std::size_t> parts_of_one(const std::vector<std::string>& p,
 }
 
 /// Objects whose name parts contain `p` in order and end with p's last word.
-inline object_match resolve_parts_tail(const std::vector<std::string>& p, const mission::scenario& s,
-                                       const object_parts_t& all) {
+inline object_match resolve_parts_tail(const std::vector<std::string>& p,
+                                       const mission::scenario& s, const object_parts_t& all) {
   object_match m;
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const auto& parts = all[i];
@@ -805,7 +805,8 @@ namespace lift_detail {
 /// written once for several names. Each word before it gets a copy of the noun (with the
 /// word's span) when it and the noun name exactly one object.
 inline std::vector<english::token> distribute(std::vector<english::token> t,
-                                              const mission::scenario& s, const object_parts_t& all) {
+                                              const mission::scenario& s,
+                                              const object_parts_t& all) {
   using english::token_kind;
   auto is_word = [&](std::size_t k) { return k < t.size() && t[k].kind == token_kind::word; };
   auto sep = [&](std::size_t k) {
@@ -942,7 +943,8 @@ inline std::vector<english::token> ordinal_lists(std::vector<english::token> t,
 /// "the red one", "the yellow one": "one" stands for the noun said before it ("any room
 /// except the red one") when the word before it and that noun name exactly one object.
 inline std::vector<english::token> pronoun_one(std::vector<english::token> t,
-                                               const mission::scenario& s, const object_parts_t& all) {
+                                               const mission::scenario& s,
+                                               const object_parts_t& all) {
   using english::token_kind;
   for (std::size_t k = 2; k < t.size(); ++k) {
     if (t[k].kind != token_kind::word || t[k].text != "one" || t[k - 1].kind != token_kind::word ||
@@ -1025,7 +1027,8 @@ inline std::pair<std::vector<std::size_t>, std::size_t> named_by_start(
     }
     if (!ok) continue;
     for (std::size_t o = 0; o < s.objects.size(); ++o)
-      if (s.objects[o].role != mission::role::bounds && s.objects[o].role != mission::role::obstacle &&
+      if (s.objects[o].role != mission::role::bounds &&
+          s.objects[o].role != mission::role::obstacle &&
           s.objects[o].box.contains(s.start[0], s.start[1], s.start[2]))
         out.push_back(o);
     if (out.size() != 1) out.clear();
@@ -1123,7 +1126,8 @@ bool word_of_known(std::string_view w, const Known& known) {
 /// its apostrophe ("obstacle7s box" → obstacle7 box) and a synonym of a name's word
 /// ("doorway" → door). Only words that neither the lexicon nor the scene knows change.
 inline std::vector<english::token> scene_spelling(std::vector<english::token> t,
-                                                  const mission::scenario& s, const word_set& scene) {
+                                                  const mission::scenario& s,
+                                                  const word_set& scene) {
   using english::token_kind;
   const vocabulary& lex = lexicon_vocabulary();
   const word_set pairs = scene_pairs(s);

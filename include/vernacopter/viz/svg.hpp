@@ -185,7 +185,7 @@ inline void boxes(std::string& out, const view& w, const mission::scenario& s, b
   };
   // Bounds, then obstacles, then what the task is about, so walls never hide a target.
   for (mission::role r : {mission::role::bounds, mission::role::region, mission::role::obstacle,
-                       mission::role::door, mission::role::key, mission::role::goal})
+                          mission::role::door, mission::role::key, mission::role::goal})
     for (const auto& o : s.objects)
       if (o.role == r) draw(o);
   if (!labels) return;
@@ -292,8 +292,8 @@ inline svg_document scene_svg(const mission::scenario& s, const std::vector<labe
     double opacity = 1.0;
   };
   std::vector<entry> legend;
-  for (mission::role r : {mission::role::goal, mission::role::key, mission::role::door, mission::role::obstacle,
-                       mission::role::region, mission::role::bounds}) {
+  for (mission::role r : {mission::role::goal, mission::role::key, mission::role::door,
+                          mission::role::obstacle, mission::role::region, mission::role::bounds}) {
     if (s.with_role(r).empty()) continue;
     const auto st = detail::style_of(r);
     legend.push_back({r == mission::role::bounds ? "bounds" : "box",
