@@ -197,7 +197,12 @@ BOOST_AUTO_TEST_CASE(an_infeasible_spec_goes_to_the_syntax_checker_with_the_diag
   scripted b;
   b.replies[purpose::planner] = {"<F[0s, 1s] inside(goal) & G[0s, 10s] outside(pillar)>"};
   b.replies[purpose::syntax_checker] = {"A later deadline. " + good};
-  const agent::run_record r = agent::run(config(), b, room, "goal");
+  // Limits no release build comes near: the window fix is searched within the diagnosis's
+  // time, which CI's loaded sanitizer build once ran out of (5 s).
+  agent::run_config c = config();
+  c.planner.time_limit = 600;
+  c.planner.diagnosis_time_limit = 600;
+  const agent::run_record r = agent::run(c, b, room, "goal");
   BOOST_TEST(agent::to_string(r.status) == "satisfied");
   BOOST_TEST(r.syntax_rounds == 1);
   BOOST_TEST(r.attempts[0].planner_status == "infeasible");

@@ -282,7 +282,9 @@ BOOST_AUTO_TEST_CASE(the_diagnosis_keeps_to_the_time_limit) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   BOOST_TEST_INFO(r.message);
   BOOST_REQUIRE(r.status == vp::status::infeasible);
-  BOOST_TEST(wall < o.time_limit + 1.0);  // 0.75 s idle: the slack is for a loaded machine
+  // 0.75 s idle, 3.5 s in CI's loaded sanitizer build: what is checked is that the
+  // diagnosis's own 60 s do not come on top of the 2 s
+  BOOST_TEST(wall < o.time_limit + 0.25 * o.diagnosis_time_limit);
   BOOST_TEST(r.stats.seconds <= wall);
   BOOST_REQUIRE(r.diagnosis.has_value());
   BOOST_TEST(r.diagnosis->culprits == (std::vector<std::size_t>{0}),
@@ -291,23 +293,23 @@ BOOST_AUTO_TEST_CASE(the_diagnosis_keeps_to_the_time_limit) {
 
 BOOST_AUTO_TEST_CASE(the_relaxations_share_the_diagnosis_budget) {
   // A planner that decides nothing and spends all it is given: the relaxations together get
-  // the budget (2 s), not options::time_limit (10 s) each, and the diagnosis says it is
+  // the budget (5 s), not options::time_limit (10 s) each, and the diagnosis says it is
   // incomplete. The budget leaves room for the checks without a solver, which take about
   // 0.5 s under the sanitizers (0.05 s optimized) and count against it.
   const auto f = spec("F[0s,20s] inside(key) & F[0s,20s] inside(b) & G[0s,20s] z >= 0.5");
   vp::diagnosis_means means;
-  means.seconds = 2.0;
+  means.seconds = 5.0;  // 2 s left CI's loaded sanitizer build room for only 4 calls
   int calls = 0;
   means.plan = [&calls](const stl::formula&, double share) {
     ++calls;
     BOOST_TEST(share > 0.0);
-    BOOST_TEST(share <= 2.0);
+    BOOST_TEST(share <= 5.0);
     std::this_thread::sleep_for(std::chrono::duration<double>(share));
     return vp::relaxation_verdict::unknown;
   };
   const auto d = vp::diagnose(hall(), f, vp::options{}, means);
-  BOOST_TEST(calls >= 5);  // every conjunct dropped in turn, then the deletion filter
-  BOOST_TEST(d.seconds < 2.0 + 0.3);
+  BOOST_TEST(calls >= 5);             // every conjunct dropped in turn, then the deletion filter
+  BOOST_TEST(d.seconds < 5.0 + 1.0);  // not 10 s a call
   BOOST_TEST(!d.complete);
   BOOST_TEST(d.culprits.empty());
 }
