@@ -166,26 +166,18 @@ class parser {
       return;
     }
   }
-  /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`.
-  bool passed_before(std::size_t i) const {
-    for (std::string_view p : lexicon::pass_verbs) {
-      std::vector<std::string_view> ws;
-      for (std::size_t b = 0; b < p.size();) {
-        std::size_t e = p.find(' ', b);
-        if (e == std::string_view::npos) e = p.size();
-        ws.push_back(p.substr(b, e - b));
-        b = e + 1;
+  /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`: a
+  /// phrase of the table read from a start before `i` that ends at it. Takes nothing.
+  bool passed_before(std::size_t i) {
+    const std::size_t save = pos_;
+    bool yes = false;
+    for (std::size_t from = i >= 4 ? i - 4 : 0; from < i && !yes; ++from)
+      for (std::string_view p : lexicon::pass_verbs) {
+        pos_ = from;
+        if (phrase(p, true) && pos_ == i) yes = true;
       }
-      if (ws.size() > i) continue;
-      bool same = true;
-      for (std::size_t k = 0; k < ws.size() && same; ++k) {
-        const token& x = t_[i - ws.size() + k];
-        same =
-            x.kind == token_kind::word && (x.text == ws[k] || (k == 0 && x.text == gerund(ws[k])));
-      }
-      if (same) return true;
-    }
-    return false;
+    pos_ = save;
+    return yes;
   }
 
   const std::vector<token>& t_;
