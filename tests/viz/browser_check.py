@@ -116,10 +116,12 @@ def check(chromium, html, workdir, replans=None):
             problems.append("the page caught %s script errors" % d.get("errors"))
         if replans is not None and d.get("replans") != str(replans):
             problems.append("the page drew %s replans, not %d" % (d.get("replans"), replans))
-        states.append((float(d.get("time", "nan")), int(d.get("frames", "0"))))
+        # played: animation time advanced in all, which unlike the shown time does not wrap
+        # when a short flight loops.
+        states.append((float(d.get("played", "nan")), int(d.get("frames", "0"))))
     (t1, f1), (t2, f2) = states
     if not (t2 > t1 + 1.0 and f2 > f1):  # 3 s more of virtual time: the clock must move
-        problems.append("the animation time does not advance: %s s (%d frames) after 1 s, "
+        problems.append("the animation clock does not advance: %s s played (%d frames) after 1 s, "
                         "%s s (%d frames) after 4 s" % (t1, f1, t2, f2))
     shot = os.path.join(workdir, "screenshot.png")
     p, console = run(chromium, url, 2000, ["--window-size=900,700", "--screenshot=" + shot],
@@ -142,7 +144,7 @@ def check(chromium, html, workdir, replans=None):
         if orange < 20:
             problems.append("no replan drawn: %d orange pixels" % orange)
         print("browser_check: %d replan-orange pixels" % orange)
-    print("browser_check: %s: time %.2f s -> %.2f s, %d -> %d frames, %.1f %% drawn, %d colours"
+    print("browser_check: %s: played %.2f s -> %.2f s, %d -> %d frames, %.1f %% drawn, %d colours"
           % (os.path.basename(html), t1, t2, f1, f2, 100 * drawn, colours))
     return problems
 

@@ -25,7 +25,7 @@
   };
   const frames = D.t.length;
   const duration = D.t[frames - 1];
-  let t = 0, playing = true, last = null, drawn = 0;
+  let t = 0, played = 0, playing = true, last = null, drawn = 0;
   // file.html#t=20 starts at 20 s (and #t=20&paused paused there).
   const start = /[#&]t=([0-9.]+)/.exec(location.hash);
   if (start) t = Math.min(Number(start[1]), duration);
@@ -161,7 +161,10 @@
   }
   function advance(now) {
     if (last !== null && playing) {
-      t += Math.max(0, now - last) / 1000 * Number(speedSel.value);
+      const step = Math.max(0, now - last) / 1000 * Number(speedSel.value);
+      t += step;
+      played += step; // unlike t, never wraps: a looped flight still shows the clock moved
+      body.dataset.played = played.toFixed(3);
       if (t > duration) t = 0; // loop
     }
     last = now;
