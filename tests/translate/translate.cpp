@@ -44,22 +44,22 @@ std::vector<fs::path> set_files() {
 /// not listed must still have no wrong translation. The held-back sets (heldback*.tsv: the
 /// grammar is never tuned on them) are measured in aggregate only, and their rows are never
 /// printed, so that nobody tunes on them from a test log; none may hold a wrong translation.
-/// dev3.tsv to dev6.tsv were the held-back heldback.tsv to heldback4.tsv (117/23/2, 104/44/4,
-/// 104/52/7 and 152/22/1 at retirement), retired into development when their failures were
-/// seen.
+/// dev3.tsv to dev7.tsv were the held-back heldback.tsv to heldback5.tsv (117/23/2, 104/44/4,
+/// 104/52/7, 152/22/1 and 121/62/2 at retirement), retired into development when their
+/// failures were seen.
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
     {"commands.tsv", 0.99},      {"dev.tsv", 0.96},      {"dev2.tsv", 0.97}, {"dev3.tsv", 0.97},
     {"dev4.tsv", 0.96},          {"dev5.tsv", 0.94},     {"dev6.tsv", 0.86}, {"families.tsv", 1.0},
-    {"families_words.tsv", 1.0}, {"heldback5.tsv", 0.65}};
+    {"dev7.tsv", 0.65}, {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
-/// at row by row. A further wrong fails. heldback5.tsv, measured once in aggregate on
-/// 2026-12-25 when it was written (after that day's rounds): 121 right, 62 refused, 2 wrong of
-/// 185 meant (65.4 %).
-const std::map<std::string, int> wrong_known = {{"heldback5.tsv", 2}};
+/// at row by row. A further wrong fails. dev7.tsv (heldback5.tsv until 2026-12-25, measured
+/// once in aggregate when it was written: 121 right, 62 refused, 2 wrong of 185 meant) holds
+/// its 2 until the round that reads it.
+const std::map<std::string, int> wrong_known = {{"dev7.tsv", 2}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
