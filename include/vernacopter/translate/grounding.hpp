@@ -704,7 +704,10 @@ inline std::optional<std::string> spelled(const misspelling& m, const word_set& 
     // swapped with the next, the first letter kept. A letter changed for another is how real
     // words differ ("went" and "west", "late" and "gate", "halt" and "hall").
     const bool pair = paired(cand);
-    const bool first = cand[0] == w[0] || (w.size() > 1 && cand[0] == w[1] && cand[1] == w[0]);
+    // the first letter kept, or the first two swapped (a swap keeps the length: "aback" is no
+    // slip of "back", nor "await" of "wait")
+    const bool first = cand[0] == w[0] || (w.size() == cand.size() && cand[0] == w[1] &&
+                                           cand[1] == w[0] && w.substr(2) == cand.substr(2));
     if (!pair && (!first || stl::name_distance(w, cand, 2) > (w.size() >= 10 ? 2u : 1u))) return;
     if (d < best_d) {
       best.clear();
@@ -1108,10 +1111,13 @@ template <class Known>
 bool word_of_known(std::string_view w, const Known& known) {
   for (std::size_t k = 3; k + 3 <= w.size(); ++k)
     if (known(std::string(w.substr(0, k))) && known(std::string(w.substr(k)))) return true;
-  for (std::string_view end : {"ing", "ed", "er", "est", "ly", "s", "d", "r"}) {
+  // "y" makes adjectives of nouns and verbs ("bumpy", "roomy", "windy", "sticky")
+  for (std::string_view end : {"ing", "ed", "er", "est", "ly", "s", "d", "r", "y"}) {
     if (w.size() < end.size() + 3 || !w.ends_with(end)) continue;
     const std::string stem(w.substr(0, w.size() - end.size()));
-    if (end.size() == 1 && end != "s" && stem.back() != 'e') continue;  // "liked", not "padd"
+    if (end.size() == 1 && end != "s" && end != "y" && stem.back() != 'e')
+      continue;  // "liked", not "padd"
+    if (end == "y" && (stem.size() < 4 || stem.back() == 'y')) continue;  // "keyy" is a slip
     if (known(stem) || known(stem + "e")) return true;
     // a doubled consonant before the ending: "stopped", "stopping"
     if (stem.size() >= 4 && stem.back() == stem[stem.size() - 2] &&

@@ -222,6 +222,11 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       t.push_back(std::move(p));
     } else if (x.kind == token_kind::other && (x.text == "&" || x.text == "+")) {
       t.push_back(word_like(x, "and"));
+    } else if (x.kind == token_kind::other && x.text == "/" && i > 0 && i + 1 < in.size() &&
+               in[i - 1].kind == token_kind::word && in[i + 1].kind == token_kind::word &&
+               in[i + 1].text != "s" && in[i + 1].text != "h" && in[i + 1].text != "sec") {
+      // "pad a / pad f", "red/blue room": a choice (not "m/s", not "1/2")
+      t.push_back(word_like(x, "or"));
     } else if ((x.text == "-" || x.text == "=") && i + 1 < in.size() &&
                in[i + 1].kind == token_kind::other && in[i + 1].text == ">") {
       // "key -> chest", "a => b": an order
