@@ -1345,8 +1345,27 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       j += kq;
     }
     if (j < t.size() && t[j].kind == token_kind::word && t[j].text == "the") ++j;
+    // "all six pads", "the 4 rooms", "both rooms": the count said must be the group's
+    std::optional<std::size_t> count;
+    if (all && t[i].text == "both") count = 2;
+    const bool the = j > i && t[j - 1].text == "the";
     if (j < t.size() && t[j].kind == token_kind::word &&
-        (t[j].text == "other" || english::small_number_word(t[j].text)) && (all || any))
+        ((t[j].text == "other" && (all || any)) ||
+         (english::small_number_word(t[j].text) && (all || any || the)))) {
+      if (auto n = english::small_number_word(t[j].text)) count = static_cast<std::size_t>(*n);
+      ++j;
+    } else if (j + 1 < t.size() && t[j].kind == token_kind::number && (all || any || the) &&
+               t[j].value >= 2 && t[j].value <= 99 && t[j].value == std::floor(t[j].value) &&
+               t[j + 1].kind == token_kind::word && singular_of(t[j + 1].text)) {
+      count = static_cast<std::size_t>(t[j].value);
+      ++j;
+    }
+    // "all the landing pads", "every coloured room": a word that says what every one of the
+    // group is, when the scene's names do not use it
+    if ((all || count) && j + 1 < t.size() && t[j].kind == token_kind::word &&
+        std::find(std::begin(lexicon::group_modifiers), std::end(lexicon::group_modifiers),
+                  t[j].text) != std::end(lexicon::group_modifiers) &&
+        !scene.count(t[j].text))
       ++j;
     object_match m;
     std::size_t len = 0;
@@ -1443,6 +1462,23 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       ++i;
       continue;
     }
+    // "both rooms on the top floor": words after it may narrow the group (the grammar reads
+    // them), so the count is checked only at the end of the reference's phrase
+    auto narrowed = [&] {
+      const std::size_t e = j + len;
+      if (e >= t.size() || t[e].kind != token_kind::word) return false;
+      for (std::string_view w : {"on", "in", "inside", "upstairs", "downstairs", "at", "of", "that",
+                                 "which", "from", "near", "by", "along", "with", "except", "but",
+                                 "besides", "other", "apart"})
+        if (t[e].text == w) return true;
+      return false;
+    };
+    if (count && m.error.empty() && m.objects.size() != *count && !narrowed()) {
+      m.error = "you said " + std::to_string(*count) + " of them, but I know " +
+                std::to_string(m.objects.size()) + ": " + detail::join_names(s, m.objects);
+      m.objects.clear();
+    }
+    if (count && (the || *count > 1)) all = true;
     reference ref;
     ref.objects = m.objects;
     ref.plural = m.plural || (all && m.objects.size() > 1);

@@ -718,6 +718,10 @@ inline constexpr sv choice_quantifiers[] = {"any of the", "any one of the",
 inline constexpr sv all_quantifiers[] = {
     "all the", "all of the", "all",          "every",          "each",   "each of the", "both the",
     "both",    "any",        "every single", "each and every", "all of", "any other"};
+/// Words that say what every one of a group is ("all the landing pads", "every coloured
+/// room"), read so only before a plural the scene names and only where its names do not use them.
+inline constexpr sv group_modifiers[] = {"landing", "coloured", "colored", "colourful", "numbered",
+                                         "lettered", "marked", "different", "various", "individual"};
 /// Words for "in the order said" and "in any order".
 inline constexpr sv in_order[] = {"in this order",       "in that order",      "in order",
                                   "one after the other", "one after another",  "in sequence",
