@@ -929,6 +929,13 @@ class parser {
       }
       // "bring it to the chest", "take a box over to X": the thing carried, before a particle
       if (const std::size_t s2 = pos_; any(lexicon::cargo_words) > 0) {
+        // "bring the box to X": a thing the scene does not hold, taken from nowhere said
+        if (t_[s2].text == "the" && !source_said()) {
+          const std::string thing = t_[s2 + 1].text;
+          return fail("where do I pick up the " + thing + "? (say 'bring the " + thing +
+                          " from X to Y')",
+                      s2, true);
+        }
         any_of({"back", "over", "up", "down", "straight", "directly"});
         if (any(lexicon::particles) == 0) pos_ = s2;
         return true;
@@ -942,6 +949,18 @@ class parser {
     return false;
   }
 
+  /// Whether the command says where something is taken: a "from", or a verb of taking.
+  bool source_said() const {
+    for (std::size_t k = 0; k < t_.size(); ++k) {
+      if (t_[k].kind != token_kind::word) continue;
+      if (t_[k].text == "from") return true;
+      for (std::string_view v : lexicon::pickup_verbs)
+        if (v.find(' ') == std::string_view::npos && v != "take" && v != "get" && t_[k].text == v)
+          return true;
+      if (t_[k].text == "pick" && k + 1 < t_.size() && t_[k + 1].text == "up") return true;
+    }
+    return false;
+  }
   /// "deliver a parcel from X", "take the printer paper from X": up to three words for the
   /// thing carried before "from" (taken when "from" follows them).
   bool pickup_from_ = false;  ///< the clause opens with a verb of taking ("collect ... from X")

@@ -1321,6 +1321,48 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       ++i;
       continue;
     }
+    // "its door", "that floor", "the same room": the one object named last, or (after "its")
+    // its part of that name ("the green room ... its door" is green_door)
+    if (!out.refs.empty() && out.refs.back().error.empty() && out.refs.back().objects.size() == 1) {
+      std::size_t k = 0;
+      const bool its = i + 2 < t.size() && x.text == "it" && t[i + 1].text == "is" &&
+                       t[i].begin == t[i + 1].begin;
+      if (its)
+        k = 2;
+      else if (i + 1 < t.size() && (x.text == "that" || x.text == "this"))
+        k = 1;
+      else if (i + 2 < t.size() && x.text == "the" && t[i + 1].text == "same")
+        k = 2;
+      // not in an avoidance ("without using its door"): whether the goal can still be reached
+      // is no question of words, and the grammar cannot tell
+      bool negated = false;
+      for (std::size_t b = i >= 4 ? i - 4 : 0; b < i; ++b)
+        negated = negated || t[b].text == "without" || t[b].text == "not" ||
+                  t[b].text == "never" || t[b].text == "no";
+      if (its && (negated || avoided_at(t, i))) k = 0;
+      if (k > 0 && t[i + k].kind == token_kind::word) {
+        const std::size_t last = out.refs.back().objects[0];
+        const auto lp = name_parts(s.objects[last].name);
+        const std::string& w = t[i + k].text;
+        std::optional<std::size_t> hit;
+        if (!its && detail::head_of(lp) == w) hit = last;
+        if (its && lp.size() > 1 && detail::head_of(lp) == lp.back() && w != lp.back()) {
+          std::vector<std::string> p(lp.begin(), lp.end() - 1);
+          p.push_back(w);
+          for (std::size_t o = 0; o < parts.size(); ++o)
+            if (parts[o] == p) hit = o;
+        }
+        if (hit) {
+          reference ref;
+          ref.objects = {*hit};
+          ref.begin = t[i].begin;
+          ref.end = t[i + k].end;
+          push_placeholder(out, std::move(ref));
+          i += k + 1;
+          continue;
+        }
+      }
+    }
     if (auto special = named_by_start(t, i, s); special.second > 0) {
       reference ref;
       ref.objects = special.first;
@@ -1356,7 +1398,8 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       ++j;
     } else if (j + 1 < t.size() && t[j].kind == token_kind::number && (all || any || the) &&
                t[j].value >= 2 && t[j].value <= 99 && t[j].value == std::floor(t[j].value) &&
-               t[j + 1].kind == token_kind::word && singular_of(t[j + 1].text)) {
+               t[j + 1].kind == token_kind::word &&
+               (singular_of(t[j + 1].text) || (j + 2 < t.size() && singular_of(t[j + 2].text)))) {
       count = static_cast<std::size_t>(t[j].value);
       ++j;
     }

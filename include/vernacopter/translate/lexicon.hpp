@@ -61,7 +61,7 @@ inline constexpr sv closing_filler[] = {"either is fine", "either one is fine", 
                                         "is good", "works",      "is enough",  "whichever",
                                         "either",  "either one", "either way", "whichever one"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
-inline constexpr sv filler[] = {"that is all", "that is it", "i do not care which", "do not care which", "i do not care", "no rush", "there is no rush", "take your time", "in your own time", "you only need to", "all you need to do is", 
+inline constexpr sv filler[] = {"order does not matter to me", "the order does not matter to me", "that is all", "that is it", "i do not care which", "do not care which", "i do not care", "no rush", "there is no rush", "take your time", "in your own time", "you only need to", "all you need to do is", 
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
     "it does not matter which", "does not matter which", "no matter which", "it does not matter",
     "does not matter", "if you can", "if possible", "for me", "please", "kindly", "pls", "plz",
@@ -727,7 +727,7 @@ inline constexpr sv in_order[] = {"in this order",       "in that order",      "
                                   "one after the other", "one after another",  "in sequence",
                                   "sequentially",        "in the order given", "in the given order",
                                   "in the order listed", "respectively",       "in turn"};
-inline constexpr sv any_order[] = {"order does not matter to me", "the order does not matter to me", "in any order",
+inline constexpr sv any_order[] = {"in any order",
                                    "in either order",
                                    "in whatever order",
                                    "in no particular order",
