@@ -50,15 +50,17 @@ std::vector<fs::path> set_files() {
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.99},      {"dev.tsv", 0.96},      {"dev2.tsv", 0.97}, {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.96},          {"dev5.tsv", 0.94},     {"dev6.tsv", 0.86}, {"families.tsv", 1.0},
-    {"dev7.tsv", 0.65}, {"families_words.tsv", 1.0}};
+    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},          {"dev2.tsv", 0.97}, {"dev3.tsv", 0.97},
+    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94},         {"dev6.tsv", 0.90}, {"families.tsv", 1.0},
+    {"dev7.tsv", 0.70},     {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
 /// at row by row. A further wrong fails. dev7.tsv (heldback5.tsv until 2026-12-25, measured
 /// once in aggregate when it was written: 121 right, 62 refused, 2 wrong of 185 meant) holds
-/// its 2 until the round that reads it.
+/// its 2 until the round that reads it. After the word round h32t: dev7.tsv:237 ("entering
+/// by" read as no order) and dev7.tsv:238 (grounded now, "X through D and after that Y through
+/// E" misordered by the structure, the same with the doors named); dev7.tsv:129 is a question.
 const std::map<std::string, int> wrong_known = {{"dev7.tsv", 2}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).

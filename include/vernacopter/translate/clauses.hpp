@@ -932,9 +932,9 @@ class parser {
         // "bring the box to X": a thing the scene does not hold, taken from nowhere said
         if (t_[s2].text == "the" && !source_said()) {
           const std::string thing = t_[s2 + 1].text;
-          return fail("where do I pick up the " + thing + "? (say 'bring the " + thing +
-                          " from X to Y')",
-                      s2, true);
+          return fail(
+              "where do I pick up the " + thing + "? (say 'bring the " + thing + " from X to Y')",
+              s2, true);
         }
         any_of({"back", "over", "up", "down", "straight", "directly"});
         if (any(lexicon::particles) == 0) pos_ = s2;

@@ -581,6 +581,7 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::copula_goal_after);
     all(lexicon::copula_goal_before);
     all(lexicon::everything_in);
+    all(lexicon::group_modifiers);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :
@@ -1116,7 +1117,7 @@ bool word_of_known(std::string_view w, const Known& known) {
     if (w.size() < end.size() + 3 || !w.ends_with(end)) continue;
     const std::string stem(w.substr(0, w.size() - end.size()));
     if (end.size() == 1 && end != "s" && end != "y" && stem.back() != 'e')
-      continue;  // "liked", not "padd"
+      continue;                                                           // "liked", not "padd"
     if (end == "y" && (stem.size() < 4 || stem.back() == 'y')) continue;  // "keyy" is a slip
     if (known(stem) || known(stem + "e")) return true;
     // a doubled consonant before the ending: "stopped", "stopping"
@@ -1337,8 +1338,8 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       // is no question of words, and the grammar cannot tell
       bool negated = false;
       for (std::size_t b = i >= 4 ? i - 4 : 0; b < i; ++b)
-        negated = negated || t[b].text == "without" || t[b].text == "not" ||
-                  t[b].text == "never" || t[b].text == "no";
+        negated = negated || t[b].text == "without" || t[b].text == "not" || t[b].text == "never" ||
+                  t[b].text == "no";
       if (its && (negated || avoided_at(t, i))) k = 0;
       if (k > 0 && t[i + k].kind == token_kind::word) {
         const std::size_t last = out.refs.back().objects[0];
@@ -1510,9 +1511,9 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     auto narrowed = [&] {
       const std::size_t e = j + len;
       if (e >= t.size() || t[e].kind != token_kind::word) return false;
-      for (std::string_view w : {"on", "in", "inside", "upstairs", "downstairs", "at", "of", "that",
-                                 "which", "from", "near", "by", "along", "with", "except", "but",
-                                 "besides", "other", "apart"})
+      for (std::string_view w :
+           {"on", "in", "inside", "upstairs", "downstairs", "at", "of", "that", "which", "from",
+            "near", "by", "along", "with", "except", "but", "besides", "other", "apart"})
         if (t[e].text == w) return true;
       return false;
     };

@@ -41,7 +41,7 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
                                                      {"let's", "let us"},
                                                      {"it's", "it is"},
                                                      {"that's", "that is"},
-{"thats", "that is"},
+                                                     {"thats", "that is"},
                                                      {"there's", "there is"},
                                                      {"here's", "here is"},
                                                      {"heres", "here is"},
@@ -57,11 +57,21 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
 /// only there (so "it is fine to use the door" keeps its words).
-inline constexpr sv closing_filler[] = {"either is fine", "either one is fine", "either will do", "either works", "any is fine", "whichever is fine", "any one will do", "will do", "is fine",    "is ok",      "would be great",
-                                        "is good", "works",      "is enough",  "whichever",
-                                        "either",  "either one", "either way", "whichever one"};
+inline constexpr sv closing_filler[] = {"either is fine",  "either one is fine",
+                                        "either will do",  "either works",
+                                        "any is fine",     "whichever is fine",
+                                        "any one will do", "will do",
+                                        "is fine",         "is ok",
+                                        "would be great",  "is good",
+                                        "works",           "is enough",
+                                        "whichever",       "either",
+                                        "either one",      "either way",
+                                        "whichever one"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
-inline constexpr sv filler[] = {"order does not matter to me", "the order does not matter to me", "that is all", "that is it", "i do not care which", "do not care which", "i do not care", "no rush", "there is no rush", "take your time", "in your own time", "you only need to", "all you need to do is", 
+inline constexpr sv filler[] = {
+    "order does not matter to me", "the order does not matter to me", "that is all", "that is it",
+    "i do not care which", "do not care which", "i do not care", "no rush", "there is no rush",
+    "take your time", "in your own time", "you only need to", "all you need to do is",
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
     "it does not matter which", "does not matter which", "no matter which", "it does not matter",
     "does not matter", "if you can", "if possible", "for me", "please", "kindly", "pls", "plz",
@@ -106,7 +116,13 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
                                              "sixth", "seventh", "eighth", "ninth",  "tenth"};
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
-inline constexpr sv motion_verbs[] = {"look in on", "have a look in", "take a look in", "look in", "meet me at", "meet me in", "reach",
+inline constexpr sv motion_verbs[] = {"look in on",
+                                      "have a look in",
+                                      "take a look in",
+                                      "look in",
+                                      "meet me at",
+                                      "meet me in",
+                                      "reach",
                                       "go",
                                       "fly",
                                       "visit",
@@ -273,7 +289,15 @@ inline constexpr sv pass_verbs[] = {"pass through", "go through",     "fly throu
                                     "fly via",      "pass by"};
 
 /// Verbs of avoidance (no negation needed).
-inline constexpr sv avoid_verbs[] = {"watch out for", "look out for", "be careful of", "be careful around", "beware of", "mind", "keep out of the way of", "stay out of the way of", "avoid",
+inline constexpr sv avoid_verbs[] = {"watch out for",
+                                     "look out for",
+                                     "be careful of",
+                                     "be careful around",
+                                     "beware of",
+                                     "mind",
+                                     "keep out of the way of",
+                                     "stay out of the way of",
+                                     "avoid",
                                      "stay away from",
                                      "stay out of",
                                      "keep out of",
@@ -327,7 +351,11 @@ inline constexpr sv avoid_verbs[] = {"watch out for", "look out for", "be carefu
                                      "no contact with",
                                      "ignore"};
 /// Words that negate a motion verb into avoidance ("never enter", "do not go into").
-inline constexpr sv negations[] = {"try not to", "try never to", "be careful not to", "take care not to", "never",
+inline constexpr sv negations[] = {"try not to",
+                                   "try never to",
+                                   "be careful not to",
+                                   "take care not to",
+                                   "never",
                                    "do not",
                                    "not",
                                    "does not",
@@ -402,22 +430,42 @@ inline constexpr sv on_the_way_end[] = {
     "on the way there", "while getting there", "on its way",    "on the way to it",
     "as you go",        "on your way there",   "in between",    "on the route"};
 /// Verbs of containment (stay inside a place, or on a level).
-inline constexpr sv stay_verbs[] = {"you are confined to", "keep it in", "keep it inside", "keep it within", "stay in",           "stay inside",
-                                    "stay within",       "remain in",
-                                    "remain inside",     "remain within",
-                                    "keep inside",       "keep within",
-                                    "keep in",           "stay on",
-                                    "remain on",         "keep to",
-                                    "stay at",           "be in",
-                                    "be inside",         "be within",
-                                    "always be in",      "stay confined to",
-                                    "be confined to",    "remain confined to",
-                                    "keep yourself in",  "fly only in",
-                                    "fly only inside",   "fly within",
-                                    "fly inside",        "only fly in",
-                                    "only fly inside",   "stay inside of",
-                                    "stay somewhere in", "operate in",
-                                    "operate within",    "stay"};
+inline constexpr sv stay_verbs[] = {"you are confined to",
+                                    "keep it in",
+                                    "keep it inside",
+                                    "keep it within",
+                                    "stay in",
+                                    "stay inside",
+                                    "stay within",
+                                    "remain in",
+                                    "remain inside",
+                                    "remain within",
+                                    "keep inside",
+                                    "keep within",
+                                    "keep in",
+                                    "stay on",
+                                    "remain on",
+                                    "keep to",
+                                    "stay at",
+                                    "be in",
+                                    "be inside",
+                                    "be within",
+                                    "always be in",
+                                    "stay confined to",
+                                    "be confined to",
+                                    "remain confined to",
+                                    "keep yourself in",
+                                    "fly only in",
+                                    "fly only inside",
+                                    "fly within",
+                                    "fly inside",
+                                    "only fly in",
+                                    "only fly inside",
+                                    "stay inside of",
+                                    "stay somewhere in",
+                                    "operate in",
+                                    "operate within",
+                                    "stay"};
 /// Verbs of leaving that, negated, mean containment ("never leave X").
 inline constexpr sv leave_verbs[] = {
     "leave",         "exit",       "go outside", "go outside of", "fly outside", "fly outside of",
@@ -720,8 +768,9 @@ inline constexpr sv all_quantifiers[] = {
     "both",    "any",        "every single", "each and every", "all of", "any other"};
 /// Words that say what every one of a group is ("all the landing pads", "every coloured
 /// room"), read so only before a plural the scene names and only where its names do not use them.
-inline constexpr sv group_modifiers[] = {"landing", "coloured", "colored", "colourful", "numbered",
-                                         "lettered", "marked", "different", "various", "individual"};
+inline constexpr sv group_modifiers[] = {"landing",  "coloured",  "colored", "colourful",
+                                         "numbered", "lettered",  "marked",  "different",
+                                         "various",  "individual"};
 /// Words for "in the order said" and "in any order".
 inline constexpr sv in_order[] = {"in this order",       "in that order",      "in order",
                                   "one after the other", "one after another",  "in sequence",
