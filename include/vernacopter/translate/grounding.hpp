@@ -1341,6 +1341,18 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
         negated = negated || t[b].text == "without" || t[b].text == "not" || t[b].text == "never" ||
                   t[b].text == "no";
       if (its && (negated || avoided_at(t, i))) k = 0;
+      // "after that pad b" is an order and a name; "that pad" is the one before only when the
+      // words do not go on naming another ("that pad b")
+      if (k == 1 && i > 0 &&
+          (t[i - 1].text == "after" || t[i - 1].text == "before" || t[i - 1].text == "than"))
+        k = 0;
+      if (k > 0 && i + k + 1 < t.size()) {
+        const std::string& w = t[i + k].text;
+        const std::string& n = t[i + k + 1].text;
+        for (const auto& p : parts)
+          for (std::size_t q = 0; q + 1 < p.size(); ++q)
+            if (p[q] == w && p[q + 1] == n) k = 0;
+      }
       if (k > 0 && t[i + k].kind == token_kind::word) {
         const std::size_t last = out.refs.back().objects[0];
         const auto lp = name_parts(s.objects[last].name);
@@ -1517,6 +1529,7 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
         if (t[e].text == w) return true;
       return false;
     };
+    if (count && t[i].text == "both" && !m.plural) count.reset();  // "both the key and ..."
     if (count && m.error.empty() && m.objects.size() != *count && !narrowed()) {
       m.error = "you said " + std::to_string(*count) + " of them, but I know " +
                 std::to_string(m.objects.size()) + ": " + detail::join_names(s, m.objects);
