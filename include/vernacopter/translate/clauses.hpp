@@ -930,7 +930,9 @@ class parser {
       // "bring it to the chest", "take a box over to X": the thing carried, before a particle
       if (const std::size_t s2 = pos_; any(lexicon::cargo_words) > 0) {
         // "bring the box to X": a thing the scene does not hold, taken from nowhere said
-        if (t_[s2].text == "the" && !source_said()) {
+        if (t_[s2].text == "the" && !source_said() &&
+            !std::count(std::begin(lexicon::vocatives), std::end(lexicon::vocatives),
+                        t_[s2 + 1].text)) {  // "take the drone over to X" carries itself
           const std::string thing = t_[s2 + 1].text;
           return fail(
               "where do I pick up the " + thing + "? (say 'bring the " + thing + " from X to Y')",

@@ -1322,6 +1322,14 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       ++i;
       continue;
     }
+    // "pad f is the target", "your goal is pad c": the role word of a copula is no reference
+    if (const std::size_t c = std::max(longest(t, i, lexicon::copula_goal_after),
+                                       longest(t, i, lexicon::copula_goal_before));
+        c > 0) {
+      for (std::size_t k = 0; k < c; ++k) out.tokens.push_back(t[i + k]);
+      i += c;
+      continue;
+    }
     // "its door", "that floor", "the same room": the one object named last, or (after "its")
     // its part of that name ("the green room ... its door" is green_door)
     if (!out.refs.empty() && out.refs.back().error.empty() && out.refs.back().objects.size() == 1) {

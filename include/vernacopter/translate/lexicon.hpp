@@ -116,7 +116,7 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
                                              "sixth", "seventh", "eighth", "ninth",  "tenth"};
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
-inline constexpr sv motion_verbs[] = {"look in on",
+inline constexpr sv motion_verbs[] = {"hit", "go open", "look in on",
                                       "have a look in",
                                       "take a look in",
                                       "look in",
@@ -232,7 +232,7 @@ inline constexpr sv motion_verbs[] = {"look in on",
                                       "pick between",
                                       "settle on"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
-inline constexpr sv cargo_words[] = {"it",           "them",       "something",  "the package",
+inline constexpr sv cargo_words[] = {"the drone", "the robot", "it",           "them",       "something",  "the package",
                                      "a package",    "the parcel", "a parcel",   "the box",
                                      "a box",        "the item",   "an item",    "the load",
                                      "the delivery", "stuff",      "the things", "the goods"};
@@ -398,7 +398,7 @@ inline constexpr sv without_verbs[] = {
     "visiting",      "getting into",   "moving through", "flying over",   "hitting any",
     "touching any",  "coming into",    "crashing"};
 /// "X is off limits", "X are forbidden": the place before these is avoided.
-inline constexpr sv forbidden_words[] = {
+inline constexpr sv forbidden_words[] = {"not be touched", "not be entered", "not be hit", "not be crossed", "not to be touched", "not to be hit", "is not to be touched", "are not to be touched", "are not to be entered", 
     "off limits",    "forbidden",         "not allowed",   "prohibited",
     "out of bounds", "a no go",           "a no go zone",  "no go",
     "banned",        "dangerous",         "to be avoided", "be avoided",
