@@ -1746,7 +1746,10 @@ class parser {
       pos_ = save;
       return false;
     }
+    // one place: "within a metre of obstacle 4, after that the goal" goes on with a clause
+    one_place_ = true;
     auto p = goal_places();
+    one_place_ = false;
     if (!p || p->items.size() != 1 || p->items[0].size() != 1)
       return out_.error.empty() ? fail("within that distance of which place?", save, true) : false;
     any_of({"at some point", "at some time", "once"});

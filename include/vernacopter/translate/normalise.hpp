@@ -146,7 +146,7 @@ inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
 inline std::vector<english::token> after_deadline(std::vector<english::token> t) {
   static constexpr std::string_view tails[] = {
       "flat",        "tops",          "max",     "maximum",   "at most",
-      "at the most", "at the latest", "or less", "or sooner", "or earlier"};
+      "at the most", "at the latest", "latest", "at latest", "or less", "or sooner", "or earlier"};
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (t[i - 1].kind != english::token_kind::word || !english::reader::time_unit(t[i - 1].text))
       continue;
