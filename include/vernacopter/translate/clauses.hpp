@@ -1758,6 +1758,14 @@ class parser {
   /// The goal "within `d` m of" the one place `p`, with the time words next.
   bool near_goal(const places& p, double d, when lead, bool after) {
     times(lead);
+    {  // "within 1 m of X first, then Y": "first" only says what the "then" says
+      const std::size_t s1 = pos_;
+      if (word("first")) {
+        ++pos_;
+        if (punct(",")) ++pos_;
+        pos_ = any(lexicon::then_words) > 0 ? s1 + 1 : s1;
+      }
+    }
     const std::size_t s0 = pos_;
     const double stay = dwell();  // "... for 5 s", "... and stay there for 5 s"
     if (stay < 0) return fail("'stay there': until the end?", s0, true);
