@@ -306,6 +306,12 @@ class parser {
         }
         r = &narrowed;
       }
+      if (r->count && r->objects.size() != *r->count) {  // "all three upstairs rooms"
+        fail("you said " + std::to_string(*r->count) + " of them, but I know " +
+                 std::to_string(r->objects.size()),
+             start);
+        return std::nullopt;
+      }
       if (r->objects.size() > 1 && (r->plural || r->all || r->any)) {
         // "every room except the green one", "any pad but pad c"
         const std::size_t s0 = pos_;

@@ -487,6 +487,7 @@ struct reference {
   bool all = false;                  ///< a universal one ("all", "every", "any obstacle")
   std::string error;                 ///< set when the words name no single object
   bool parts = false;                ///< with an error: the parts of one thing (object_match)
+  std::optional<std::size_t> count;  ///< how many were said ("all six pads"), if a number was
   std::size_t begin = 0, end = 0;    ///< byte span in the command
 };
 
@@ -1303,6 +1304,14 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     if (!scene.count(a) && scene.count(b))
       for (auto& x : t)
         if (x.kind == token_kind::word && x.text == a) x.text = std::string(b);
+  // "the upstairs rooms", "both downstairs rooms": the plural narrowed by the floor, as the
+  // grammar reads "the rooms upstairs"
+  for (std::size_t k = 0; k + 1 < t.size(); ++k)
+    if (t[k].kind == token_kind::word && t[k + 1].kind == token_kind::word &&
+        (t[k].text == "upstairs" || t[k].text == "downstairs")) {
+      const auto one = singular_of(t[k + 1].text);
+      if (one && scene.count(*one)) std::swap(t[k], t[k + 1]);
+    }
   t = ordinal_lists(std::move(t), scene);
   lifted out;
   const object_parts_t parts = object_parts(s);
@@ -1551,6 +1560,7 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     ref.all = all;
     ref.error = m.error;
     ref.parts = m.parts;
+    ref.count = count;
     ref.begin = t[i].begin;
     ref.end = t[j + len - 1].end;
     push_placeholder(out, std::move(ref));

@@ -57,7 +57,7 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
 /// only there (so "it is fine to use the door" keeps its words).
-inline constexpr sv closing_filler[] = {"either is fine",  "either one is fine",
+inline constexpr sv closing_filler[] = {"both", "all of them", "both of them", "either is fine",  "either one is fine",
                                         "either will do",  "either works",
                                         "any is fine",     "whichever is fine",
                                         "any one will do", "will do",
@@ -116,7 +116,7 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
                                              "sixth", "seventh", "eighth", "ninth",  "tenth"};
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
-inline constexpr sv motion_verbs[] = {"hit", "go open", "look in on",
+inline constexpr sv motion_verbs[] = {"i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in", "i need you at", "i want you at", "i need you in", "i want you in", "hit", "go open", "look in on",
                                       "have a look in",
                                       "take a look in",
                                       "look in",
