@@ -364,6 +364,12 @@ inline object_match match_objects(const english::reader& r, const mission::scena
       auto tp = detail::token_parts(*r.at(k));
       p.insert(p.end(), tp.begin(), tp.end());
     }
+    // "pad c pad a": a word said twice is two names, not one ("pad c pad" is no name)
+    bool twice = false;
+    for (std::size_t a = 0; a < p.size() && !twice; ++a)
+      for (std::size_t b = a + 1; b < p.size() && !twice; ++b)
+        twice = p[a] == p[b] && p[a].size() > 1 && !english::detail::is_digit(p[a][0]);
+    if (twice) continue;
     // A noun followed by a number list: "obstacles 1 and 7".
     if (len <= 2 && r.at(len) && p.size() >= 1 && !english::detail::is_digit(p.back()[0]) &&
         p.back() != "numbered" && p.back() != "number" && names_part(all, p.back())) {
@@ -1563,8 +1569,27 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     ref.count = count;
     ref.begin = t[i].begin;
     ref.end = t[j + len - 1].end;
+    // "pad b pad d pad e": names of one noun side by side are a list
+    if (!out.tokens.empty() && out.tokens.back().kind == token_kind::placeholder &&
+        ref.objects.size() == 1 && ref.error.empty()) {
+      const reference& prev = out.refs.back();
+      if (prev.objects.size() == 1 && prev.error.empty() && prev.objects[0] != ref.objects[0] &&
+          parts[prev.objects[0]].size() > 1 && parts[ref.objects[0]].size() > 1 &&
+          detail::head_of(parts[prev.objects[0]]) == detail::head_of(parts[ref.objects[0]])) {
+        english::token c;
+        c.kind = token_kind::punct;
+        c.text = ",";
+        c.begin = prev.end;
+        c.end = ref.begin;
+        out.tokens.push_back(std::move(c));
+      }
+    }
     push_placeholder(out, std::move(ref));
     i = j + len;
+    // "badge pickup", "pad c visit": a noun of the visit after the place says no more
+    if (i < t.size() && t[i].kind == token_kind::word && !scene.count(t[i].text) &&
+        (t[i].text == "pickup" || t[i].text == "collection" || t[i].text == "visit"))
+      ++i;
     if (i < t.size() && t[i].kind == token_kind::other && t[i].text.empty()) ++i;
   }
   return out;
