@@ -1605,30 +1605,11 @@ class parser {
   // ---- avoidance, containment, limits -----------------------------------------------------
   /// A length with its unit next ("1 m", "30 cm"), taken.
   std::optional<double> length_with_unit() {
-    {  // "a metre", "half a metre", "a half metre": a unit said with an article
-      const std::size_t s0 = pos_;
-      double f = 1;
-      if (any_of({"half a", "a half", "half of a"}))
-        f = 0.5;
-      else if (!any_of({"a", "one"}))
-        f = 0;
-      if (f > 0 && at() && at()->kind == token_kind::word)
-        if (auto u = english::reader::length_unit(at()->text)) {
-          ++pos_;
-          return f * *u;
-        }
-      pos_ = s0;
-    }
     english::reader r(t_);
     r.pos = pos_;
-    auto v = r.number();
-    if (!v) return std::nullopt;
-    const token* u = r.at();
-    if (!u || u->kind != token_kind::word) return std::nullopt;
-    auto f = english::reader::length_unit(u->text);
-    if (!f) return std::nullopt;
-    pos_ = r.pos + 1;
-    return *v * *f;
+    auto d = r.length_with_unit();
+    if (d) pos_ = r.pos;
+    return d;
   }
   /// "keep 1 m away from X", "stay at least 0.5 m from X", "keep 0.3 m clearance from X".
   bool clearance_clause(when lead) {

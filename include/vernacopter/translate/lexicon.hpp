@@ -57,15 +57,27 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
 /// only there (so "it is fine to use the door" keeps its words).
-inline constexpr sv closing_filler[] = {"both", "all of them", "both of them", "either is fine",  "either one is fine",
-                                        "either will do",  "either works",
-                                        "any is fine",     "whichever is fine",
-                                        "any one will do", "will do",
-                                        "is fine",         "is ok",
-                                        "would be great",  "is good",
-                                        "works",           "is enough",
-                                        "whichever",       "either",
-                                        "either one",      "either way",
+inline constexpr sv closing_filler[] = {"both",
+                                        "all of them",
+                                        "both of them",
+                                        "either is fine",
+                                        "either one is fine",
+                                        "either will do",
+                                        "either works",
+                                        "any is fine",
+                                        "whichever is fine",
+                                        "any one will do",
+                                        "will do",
+                                        "is fine",
+                                        "is ok",
+                                        "would be great",
+                                        "is good",
+                                        "works",
+                                        "is enough",
+                                        "whichever",
+                                        "either",
+                                        "either one",
+                                        "either way",
                                         "whichever one"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
@@ -116,7 +128,17 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
                                              "sixth", "seventh", "eighth", "ninth",  "tenth"};
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
-inline constexpr sv motion_verbs[] = {"i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in", "i need you at", "i want you at", "i need you in", "i want you in", "hit", "go open", "look in on",
+inline constexpr sv motion_verbs[] = {"i need the drone at",
+                                      "i want the drone at",
+                                      "i need the drone in",
+                                      "i want the drone in",
+                                      "i need you at",
+                                      "i want you at",
+                                      "i need you in",
+                                      "i want you in",
+                                      "hit",
+                                      "go open",
+                                      "look in on",
                                       "have a look in",
                                       "take a look in",
                                       "look in",
@@ -232,10 +254,10 @@ inline constexpr sv motion_verbs[] = {"i need the drone at", "i want the drone a
                                       "pick between",
                                       "settle on"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
-inline constexpr sv cargo_words[] = {"the drone", "the robot", "it",           "them",       "something",  "the package",
-                                     "a package",    "the parcel", "a parcel",   "the box",
-                                     "a box",        "the item",   "an item",    "the load",
-                                     "the delivery", "stuff",      "the things", "the goods"};
+inline constexpr sv cargo_words[] = {
+    "the drone", "the robot",  "it",           "them",    "something",  "the package",
+    "a package", "the parcel", "a parcel",     "the box", "a box",      "the item",
+    "an item",   "the load",   "the delivery", "stuff",   "the things", "the goods"};
 /// Verbs that take something at a place ("collect something from X"): with "from" and no
 /// "to" they are a goal at X.
 inline constexpr sv pickup_verbs[] = {"collect", "pick up", "grab", "fetch", "get", "take"};
@@ -398,12 +420,34 @@ inline constexpr sv without_verbs[] = {
     "visiting",      "getting into",   "moving through", "flying over",   "hitting any",
     "touching any",  "coming into",    "crashing"};
 /// "X is off limits", "X are forbidden": the place before these is avoided.
-inline constexpr sv forbidden_words[] = {"not be touched", "not be entered", "not be hit", "not be crossed", "not to be touched", "not to be hit", "is not to be touched", "are not to be touched", "are not to be entered", 
-    "off limits",    "forbidden",         "not allowed",   "prohibited",
-    "out of bounds", "a no go",           "a no go zone",  "no go",
-    "banned",        "dangerous",         "to be avoided", "be avoided",
-    "avoided",       "not to be entered", "closed",        "blocked",
-    "restricted",    "not permitted",     "to avoid"};
+inline constexpr sv forbidden_words[] = {"not be touched",
+                                         "not be entered",
+                                         "not be hit",
+                                         "not be crossed",
+                                         "not to be touched",
+                                         "not to be hit",
+                                         "is not to be touched",
+                                         "are not to be touched",
+                                         "are not to be entered",
+                                         "off limits",
+                                         "forbidden",
+                                         "not allowed",
+                                         "prohibited",
+                                         "out of bounds",
+                                         "a no go",
+                                         "a no go zone",
+                                         "no go",
+                                         "banned",
+                                         "dangerous",
+                                         "to be avoided",
+                                         "be avoided",
+                                         "avoided",
+                                         "not to be entered",
+                                         "closed",
+                                         "blocked",
+                                         "restricted",
+                                         "not permitted",
+                                         "to avoid"};
 /// After "stay there": to the end of the flight.
 inline constexpr sv until_end[] = {"until the end",
                                    "till the end",

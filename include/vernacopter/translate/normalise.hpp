@@ -145,8 +145,8 @@ inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
 /// bounds a stay from above, which no dropped word may turn into a minimum.
 inline std::vector<english::token> after_deadline(std::vector<english::token> t) {
   static constexpr std::string_view tails[] = {
-      "flat",        "tops",          "max",     "maximum",   "at most",
-      "at the most", "at the latest", "latest", "at latest", "or less", "or sooner", "or earlier"};
+      "flat",          "tops",   "max",       "maximum", "at most",   "at the most",
+      "at the latest", "latest", "at latest", "or less", "or sooner", "or earlier"};
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (t[i - 1].kind != english::token_kind::word || !english::reader::time_unit(t[i - 1].text))
       continue;

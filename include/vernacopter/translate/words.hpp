@@ -365,22 +365,44 @@ struct reader {
     const std::size_t save = pos;
     auto v = number();
     if (!v) return std::nullopt;
-    if (const token* x = at(); x && x->kind == token_kind::word) {
-      if (auto u = length_unit(x->text)) {
-        ++pos;
-        double metres = *v * *u;
-        if (phrase("and a half")) metres += 0.5 * *u;  // "a metre and a half"
-        return metres;
-      }
-      if (time_unit(x->text)) {  // "below 3 seconds" is no length
-        pos = save;
-        return std::nullopt;
-      }
+    if (auto metres = unit_after(*v)) return metres;
+    if (const token* x = at(); x && x->kind == token_kind::word && time_unit(x->text)) {
+      pos = save;  // "below 3 seconds" is no length
+      return std::nullopt;
     }
     return v;
   }
 
+  /// A length said with its unit ("2 m", "30 cm", "a metre", "half a metre", "a half metre",
+  /// "a metre and a half"), in metres; nothing is taken without a unit.
+  std::optional<double> length_with_unit() {
+    const std::size_t save = pos;
+    double f = 0;  // a unit said with an article
+    if (phrase("half a") || phrase("a half") || phrase("half of a"))
+      f = 0.5;
+    else if (phrase("a") || phrase("one"))
+      f = 1;
+    if (f > 0)
+      if (auto metres = unit_after(f)) return metres;
+    pos = save;
+    if (auto v = number())
+      if (auto metres = unit_after(*v)) return metres;
+    pos = save;
+    return std::nullopt;
+  }
+
  private:
+  /// `v` in the length unit next, taken with "and a half" after it ("a metre and a half").
+  std::optional<double> unit_after(double v) {
+    const token* x = at();
+    if (!x || x->kind != token_kind::word) return std::nullopt;
+    auto u = length_unit(x->text);
+    if (!u) return std::nullopt;
+    ++pos;
+    double metres = v * *u;
+    if (phrase("and a half")) metres += 0.5 * *u;
+    return metres;
+  }
   std::optional<double> below_hundred_after_and() {
     const std::size_t save = pos;
     if (is_word("and")) ++pos;
