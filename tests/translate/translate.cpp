@@ -51,8 +51,8 @@ std::vector<fs::path> set_files() {
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
     {"commands.tsv", 0.99}, {"dev.tsv", 0.96},          {"dev2.tsv", 0.97}, {"dev3.tsv", 0.97},
-    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94},         {"dev6.tsv", 0.90}, {"families.tsv", 1.0},
-    {"dev7.tsv", 0.70},     {"families_words.tsv", 1.0}};
+    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94},         {"dev6.tsv", 0.92}, {"families.tsv", 1.0},
+    {"dev7.tsv", 0.76},     {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked

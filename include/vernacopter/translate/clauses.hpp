@@ -1906,6 +1906,18 @@ class parser {
       else
         pos_ = s1;
     }
+    if (const std::size_t s1 = pos_; margin < 0) {
+      // "stay away from the shelves, half a metre at least", "avoid X, at least 1 m": the
+      // distance said after the places, with a word that makes it one
+      if (punct(",")) ++pos_;
+      const bool least = any_of({"at least", "a minimum of", "no less than"});
+      auto d = length_with_unit();
+      if (d && (least || any_of({"at least", "minimum", "or more", "away", "clearance",
+                                 "of clearance", "clear"})))
+        margin = *d;
+      else
+        pos_ = s1;
+    }
     when w = lead;
     times(w);
     std::optional<std::size_t> until;
