@@ -57,17 +57,7 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
 /// only there (so "it is fine to use the door" keeps its words).
-inline constexpr sv closing_filler[] = {"both",
-                                        "all of them",
-                                        "both of them",
-                                        "either is fine",
-                                        "either one is fine",
-                                        "either will do",
-                                        "either works",
-                                        "any is fine",
-                                        "whichever is fine",
-                                        "any one will do",
-                                        "will do",
+inline constexpr sv closing_filler[] = {"will do",
                                         "is fine",
                                         "is ok",
                                         "would be great",
@@ -78,7 +68,17 @@ inline constexpr sv closing_filler[] = {"both",
                                         "either",
                                         "either one",
                                         "either way",
-                                        "whichever one"};
+                                        "whichever one",
+                                        "both",
+                                        "all of them",
+                                        "both of them",
+                                        "either is fine",
+                                        "either one is fine",
+                                        "either will do",
+                                        "either works",
+                                        "any is fine",
+                                        "whichever is fine",
+                                        "any one will do"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "order does not matter to me", "the order does not matter to me", "that is all", "that is it",
@@ -128,23 +128,7 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
                                              "sixth", "seventh", "eighth", "ninth",  "tenth"};
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
-inline constexpr sv motion_verbs[] = {"i need the drone at",
-                                      "i want the drone at",
-                                      "i need the drone in",
-                                      "i want the drone in",
-                                      "i need you at",
-                                      "i want you at",
-                                      "i need you in",
-                                      "i want you in",
-                                      "hit",
-                                      "go open",
-                                      "look in on",
-                                      "have a look in",
-                                      "take a look in",
-                                      "look in",
-                                      "meet me at",
-                                      "meet me in",
-                                      "reach",
+inline constexpr sv motion_verbs[] = {"reach",
                                       "go",
                                       "fly",
                                       "visit",
@@ -252,12 +236,28 @@ inline constexpr sv motion_verbs[] = {"i need the drone at",
                                       "opt for",
                                       "pick",
                                       "pick between",
-                                      "settle on"};
+                                      "settle on",
+                                      "i need the drone at",
+                                      "i want the drone at",
+                                      "i need the drone in",
+                                      "i want the drone in",
+                                      "i need you at",
+                                      "i want you at",
+                                      "i need you in",
+                                      "i want you in",
+                                      "hit",
+                                      "go open",
+                                      "look in on",
+                                      "have a look in",
+                                      "take a look in",
+                                      "look in",
+                                      "meet me at",
+                                      "meet me in"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
 inline constexpr sv cargo_words[] = {
-    "the drone", "the robot",  "it",           "them",    "something",  "the package",
-    "a package", "the parcel", "a parcel",     "the box", "a box",      "the item",
-    "an item",   "the load",   "the delivery", "stuff",   "the things", "the goods"};
+    "it",           "them",    "something",  "the package", "a package", "the parcel",
+    "a parcel",     "the box", "a box",      "the item",    "an item",   "the load",
+    "the delivery", "stuff",   "the things", "the goods",   "the drone", "the robot"};
 /// Verbs that take something at a place ("collect something from X"): with "from" and no
 /// "to" they are a goal at X.
 inline constexpr sv pickup_verbs[] = {"collect", "pick up", "grab", "fetch", "get", "take"};
@@ -311,15 +311,7 @@ inline constexpr sv pass_verbs[] = {"pass through", "go through",     "fly throu
                                     "fly via",      "pass by"};
 
 /// Verbs of avoidance (no negation needed).
-inline constexpr sv avoid_verbs[] = {"watch out for",
-                                     "look out for",
-                                     "be careful of",
-                                     "be careful around",
-                                     "beware of",
-                                     "mind",
-                                     "keep out of the way of",
-                                     "stay out of the way of",
-                                     "avoid",
+inline constexpr sv avoid_verbs[] = {"avoid",
                                      "stay away from",
                                      "stay out of",
                                      "keep out of",
@@ -371,13 +363,17 @@ inline constexpr sv avoid_verbs[] = {"watch out for",
                                      "no flying into",
                                      "no flying over",
                                      "no contact with",
-                                     "ignore"};
+                                     "ignore",
+                                     "watch out for",
+                                     "look out for",
+                                     "be careful of",
+                                     "be careful around",
+                                     "beware of",
+                                     "mind",
+                                     "keep out of the way of",
+                                     "stay out of the way of"};
 /// Words that negate a motion verb into avoidance ("never enter", "do not go into").
-inline constexpr sv negations[] = {"try not to",
-                                   "try never to",
-                                   "be careful not to",
-                                   "take care not to",
-                                   "never",
+inline constexpr sv negations[] = {"never",
                                    "do not",
                                    "not",
                                    "does not",
@@ -398,7 +394,11 @@ inline constexpr sv negations[] = {"try not to",
                                    "you are not permitted to",
                                    "not permitted to",
                                    "you can not",
-                                   "you are not to"};
+                                   "you are not to",
+                                   "try not to",
+                                   "try never to",
+                                   "be careful not to",
+                                   "take care not to"};
 /// What follows a negation to make avoidance.
 inline constexpr sv negated_verbs[] = {
     "enter",        "touch",          "hit",          "go into",      "go in",
@@ -420,16 +420,7 @@ inline constexpr sv without_verbs[] = {
     "visiting",      "getting into",   "moving through", "flying over",   "hitting any",
     "touching any",  "coming into",    "crashing"};
 /// "X is off limits", "X are forbidden": the place before these is avoided.
-inline constexpr sv forbidden_words[] = {"not be touched",
-                                         "not be entered",
-                                         "not be hit",
-                                         "not be crossed",
-                                         "not to be touched",
-                                         "not to be hit",
-                                         "is not to be touched",
-                                         "are not to be touched",
-                                         "are not to be entered",
-                                         "off limits",
+inline constexpr sv forbidden_words[] = {"off limits",
                                          "forbidden",
                                          "not allowed",
                                          "prohibited",
@@ -447,7 +438,16 @@ inline constexpr sv forbidden_words[] = {"not be touched",
                                          "blocked",
                                          "restricted",
                                          "not permitted",
-                                         "to avoid"};
+                                         "to avoid",
+                                         "not be touched",
+                                         "not be entered",
+                                         "not be hit",
+                                         "not be crossed",
+                                         "not to be touched",
+                                         "not to be hit",
+                                         "is not to be touched",
+                                         "are not to be touched",
+                                         "are not to be entered"};
 /// After "stay there": to the end of the flight.
 inline constexpr sv until_end[] = {"until the end",
                                    "till the end",
@@ -474,11 +474,7 @@ inline constexpr sv on_the_way_end[] = {
     "on the way there", "while getting there", "on its way",    "on the way to it",
     "as you go",        "on your way there",   "in between",    "on the route"};
 /// Verbs of containment (stay inside a place, or on a level).
-inline constexpr sv stay_verbs[] = {"you are confined to",
-                                    "keep it in",
-                                    "keep it inside",
-                                    "keep it within",
-                                    "stay in",
+inline constexpr sv stay_verbs[] = {"stay in",
                                     "stay inside",
                                     "stay within",
                                     "remain in",
@@ -509,7 +505,11 @@ inline constexpr sv stay_verbs[] = {"you are confined to",
                                     "stay somewhere in",
                                     "operate in",
                                     "operate within",
-                                    "stay"};
+                                    "stay",
+                                    "you are confined to",
+                                    "keep it in",
+                                    "keep it inside",
+                                    "keep it within"};
 /// Verbs of leaving that, negated, mean containment ("never leave X").
 inline constexpr sv leave_verbs[] = {
     "leave",         "exit",       "go outside", "go outside of", "fly outside", "fly outside of",
