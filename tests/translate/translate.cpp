@@ -56,10 +56,9 @@ const std::map<std::string, double> floors = {
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
-/// at row by row. A further wrong fails. dev7.tsv (heldback5.tsv until 2026-12-25, measured
-/// once in aggregate when it was written: 121 right, 62 refused, 2 wrong of 185 meant) holds
-/// its 2 until the round that reads it.
-const std::map<std::string, int> wrong_known = {{"dev7.tsv", 2}};
+/// at row by row. A further wrong fails. None is tolerated now (dev7.tsv's 2 were taken to 0 by
+/// the round that read it).
+const std::map<std::string, int> wrong_known = {};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

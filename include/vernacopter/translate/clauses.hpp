@@ -917,9 +917,13 @@ class parser {
   bool adjacent_ = false;  ///< this clause follows the one before with no word between
   /// "stay in the corridor for 20 s, then ...": what follows "then" starts after it.
   std::optional<double> not_before_;
+  bool unsourced_cargo_ = false;  ///< the latest motion verb carried a thing from nowhere said
+  bool entering_ = false;         ///< the latest motion verb was "enter" ("enter X by the door")
   bool motion_verb() {
     const std::size_t save = pos_;
+    unsourced_cargo_ = false;
     landing = word("land") || word("landing");
+    entering_ = word("enter") || word("entering");
     gerund_ = at() && at()->text.size() > 4 && at()->text.ends_with("ing");
     if (any(lexicon::motion_verbs, true) > 0 || any(lexicon::pass_verbs, true) > 0) {
       // "go get the key", "go and check on X": the second verb says the same motion
@@ -929,8 +933,16 @@ class parser {
       }
       // "bring it to the chest", "take a box over to X": the thing carried, before a particle
       if (const std::size_t s2 = pos_; any(lexicon::cargo_words) > 0) {
+        // A thing named for the first time ("the box", not "it") is carried from somewhere
+        // no word says: where it is picked up is asked ("bring the box from X to Y")
+        const bool named = t_[pos_ - 1].text != "it" && t_[pos_ - 1].text != "them";
         any_of({"back", "over", "up", "down", "straight", "directly"});
+        const std::size_t s3 = pos_;
         if (any(lexicon::particles) == 0) pos_ = s2;
+        // ... but "pick something up at X" says where it is taken
+        for (std::size_t k = s3; k < pos_ && named; ++k)
+          unsourced_cargo_ = unsourced_cargo_ || t_[k].text == "to" || t_[k].text == "into" ||
+                             t_[k].text == "onto" || t_[k].text == "towards";
         return true;
       }
       any_of({"back", "again", "over", "up", "down", "straight", "directly", "first", "on",
@@ -999,8 +1011,12 @@ class parser {
     if (any(lexicon::from_verbs) > 0 && (carried_thing(), word("from"))) {
       from = true;
     } else if (pos_ = save; motion_verb()) {
+      if (unsourced_cargo_)
+        return fail("carry it from where? (say 'bring it from X to Y')", save, true);
       // "fly to Y using X": a gerund right after a goal could be a stop or a later goal
-      if (adjacent_ && gerund_)
+      // "go to Y, visiting X": a participle after a goal is a circumstance of it, not a
+      // next goal: on the way or after is asked (a verb of passing is read as a stop before)
+      if (gerund_ && (adjacent_ || (prev_goal_ && !after && !and_sequence_)))
         return fail("a verb ending in -ing right after a goal: a stop on the way, or after it?",
                     save, true);
       after = after || and_sequence_;
@@ -1148,7 +1164,9 @@ class parser {
       const std::size_t s2 = pos_;
       if (punct(",")) ++pos_;
       if (word("and")) ++pos_;
-      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0) {
+      // "enter the red room by the red door": with a verb of entering, "by" is the way in
+      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0 ||
+          (entering_ && word("by") && placeholder(1) && (++pos_, true))) {
         via = goal_places();
         if (!via) {
           if (!out_.error.empty()) return false;

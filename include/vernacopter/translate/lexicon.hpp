@@ -260,7 +260,16 @@ inline constexpr sv via_words[] = {"via",
                                    "taking",
                                    "by taking",
                                    "by going through",
-                                   "going by way of"};
+                                   "going by way of",
+                                   "entering by",
+                                   "entering through",
+                                   "entering via",
+                                   "going in by",
+                                   "going in through",
+                                   "coming in by",
+                                   "coming in through",
+                                   "getting in by",
+                                   "getting in through"};
 /// Phrases for "on the way to" (pass X on the way to Y).
 inline constexpr sv on_the_way[] = {
     "on the way to",        "on your way to",     "on its way to",        "en route to",
