@@ -2479,6 +2479,10 @@ class parser {
       }
       const std::size_t clause_start = pos_;
       if ((any(lexicon::then_words) > 0 || any(lexicon::first_words) > 0) && sentence_end()) {
+        // "avoid X until you reach Y, afterwards it does not matter": the end said again
+        if (!out_.what.avoid.empty() && out_.what.avoid.back().until &&
+            release(out_.what.avoid.back().until, false))
+          continue;
         return fail("an order word with nothing after it", clause_start);
       }
       pos_ = clause_start;
@@ -2522,7 +2526,10 @@ class parser {
         pos_ = s;
         if (any_of({"after that", "after this", "then", "once there", "afterwards",
                     "only after that", "only after this", "only afterwards", "only then",
-                    "only once there", "only once that is done"}) &&
+                    "only once there", "only once that is done", "once you are there",
+                    "once you get there", "when you get there", "when you are there",
+                    "once you have got there", "once you arrive", "once you have arrived",
+                    "after you get there", "once you reach it", "once you have reached it"}) &&
             !last_goals_.empty())
           after_goal = out_.what.goals[last_goals_.back()].places[0];
         else if (pos_ > s && !out_.what.avoid.empty() && out_.what.avoid.back().until)
@@ -2849,6 +2856,10 @@ class parser {
     };
     if (try_rule([&] { return permission_clause(after_goal); })) return true;
     if (!out_.error.empty()) return false;
+    if (try_rule([&] { return release_clause(after_goal); })) return true;
+    if (!out_.error.empty()) return false;
+    if (try_rule([&] { return ignore_clause(); })) return true;
+    if (!out_.error.empty()) return false;
     if (try_rule([&] { return finish_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return shared_deadline_clause(); })) return true;
@@ -2923,6 +2934,85 @@ class parser {
     place_goals({g}, after || and_sequence_);
     goal_clause_last_ = true;
     return out_.error.empty();
+  }
+  /// Every restriction said so far ends when `e` is reached: those that end then already say
+  /// it again; with `lift`, one with no window or event of its own is made to end then. False
+  /// (nothing changed) when there is none, or one that ends otherwise.
+  bool release(std::optional<std::size_t> e, bool lift) {
+    if (!e) return false;
+    auto& w = out_.what;
+    if (w.avoid.empty() && w.stay.empty() && w.limits.empty()) return false;
+    auto fits = [&](const auto& r) {
+      return r.until ? *r.until == *e : lift && !r.window.given;
+    };
+    for (const auto& a : w.avoid)
+      if (!fits(a) || (!a.until && a.margin >= 0)) return false;
+    for (const auto& c : w.stay)
+      if (!fits(c)) return false;
+    for (const auto& l : w.limits)
+      if (!fits(l)) return false;
+    for (auto& a : w.avoid) a.until = e;
+    for (auto& c : w.stay) c.until = e;
+    for (auto& l : w.limits) l.until = e;
+    return true;
+  }
+  /// The event that ends the restriction said last, if it has one.
+  std::optional<std::size_t> last_until() const {
+    const auto& w = out_.what;
+    word_span best{};
+    std::optional<std::size_t> e;
+    auto take = [&](const auto& r) {
+      if (r.where.begin >= best.begin) best = r.where, e = r.until;
+    };
+    for (const auto& a : w.avoid) take(a);
+    for (const auto& c : w.stay) take(c);
+    for (const auto& l : w.limits) take(l);
+    return e;
+  }
+  /// "after that you can go anywhere", "once there, do what you like": a release naming no
+  /// place ends every restriction said before at the event; "then you may climb" only where
+  /// they end then already. Anything else is asked.
+  bool release_clause(std::optional<std::size_t> after_goal) {
+    const std::size_t save = pos_;
+    const bool any_way = any(lexicon::release_words) > 0;
+    if (!any_way && any(lexicon::release_again_words) == 0) return false;
+    any_of({"you like", "you want", "after that", "afterwards", "then"});
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    if (!after_goal) after_goal = last_until();
+    if (!release(after_goal, any_way))
+      return fail("free after what? (say 'avoid X until you reach Y')", save, true);
+    return true;
+  }
+  /// "you can ignore obstacle 3": an avoidance of it said before, for the whole flight, is
+  /// lifted (nothing is asked of it either way); "the others you can ignore" after an
+  /// avoidance of some of a group asks nothing of the rest.
+  bool ignore_clause() {
+    const std::size_t save = pos_;
+    if (any(lexicon::rest_words) > 0) {
+      any(lexicon::permission_words);
+      if (any(lexicon::ignore_words) > 0 || any_of({"do not matter", "does not matter", "are fine"})) {
+        if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+        if (out_.what.avoid.empty()) return fail("the others than what?", save, true);
+        return true;
+      }
+      return (pos_ = save, false);
+    }
+    if (any(lexicon::ignore_words) == 0) return false;
+    auto objs = object_list();
+    if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    auto& av = out_.what.avoid;
+    for (auto o : *objs)
+      for (const auto& a : av)
+        if (a.object == o && (a.until || a.window.given || a.margin >= 0))
+          return fail("avoid it or ignore it?", save, true);
+    av.erase(std::remove_if(av.begin(), av.end(),
+                            [&](const avoidance& a) {
+                              return std::find(objs->begin(), objs->end(), a.object) !=
+                                     objs->end();
+                            }),
+             av.end());
+    return true;
   }
   /// "X, then avoid Y": a restriction that starts at an event is not read.
   bool refuse_then_rule(std::size_t) {

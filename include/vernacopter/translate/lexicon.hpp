@@ -41,6 +41,7 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
                                                      {"let's", "let us"},
                                                      {"it's", "it is"},
                                                      {"that's", "that is"},
+                                                     {"thats", "that is"},
                                                      {"there's", "there is"},
                                                      {"here's", "here is"},
                                                      {"heres", "here is"},
@@ -56,9 +57,14 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
 /// only there (so "it is fine to use the door" keeps its words).
-inline constexpr sv closing_filler[] = {"will do", "is fine",    "is ok",      "would be great",
-                                        "is good", "works",      "is enough",  "whichever",
-                                        "either",  "either one", "either way", "whichever one"};
+inline constexpr sv closing_filler[] = {"will do",        "is fine",           "is ok",
+                                        "would be great", "is good",           "works",
+                                        "is enough",      "whichever",         "either",
+                                        "either one",     "either way",        "whichever one",
+                                        "either is fine", "either one is fine", "either is ok",
+                                        "either will do", "either one will do", "either works",
+                                        "that is all",    "that is it",        "nothing else",
+                                        "go to one",      "pick one",          "just one"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -82,7 +88,12 @@ inline constexpr sv filler[] = {
     "now", "right away", "immediately",
     // leave to choose (haste is no filler: no spec says it)
     "your pick", "your call", "up to you", "it is up to you", "you pick", "you choose",
-    "dealers choice"};
+    "dealers choice",
+    // a choice or an order left open, said again ("X or Y, do not care which")
+    "do not care which", "i do not care which", "i do not mind which", "do not mind which",
+    "whichever is closer", "whichever is nearer", "whichever is closest", "whichever is nearest",
+    "the order does not matter to me", "order does not matter to me", "the order does not matter",
+    "order does not matter", "the order is not important", "order is not important"};
 
 /// Requests that carry no meaning at the start of a sentence only ("can you go to X"): inside
 /// one they are a permission ("only then can you enter X").
@@ -701,6 +712,45 @@ inline constexpr sv permission_words[] = {"you may",
                                           "you have permission to",
                                           "it is okay to",
                                           "it is alright to"};
+/// Releases that name no place ("after that you can go anywhere", "then do what you like"):
+/// the restrictions said before end at the event; nothing is asked of the drone.
+inline constexpr sv release_words[] = {"you can go anywhere",
+                                       "you may go anywhere",
+                                       "you can go wherever",
+                                       "you may go wherever",
+                                       "you can go wherever you like",
+                                       "you can go wherever you want",
+                                       "go wherever you like",
+                                       "go wherever you want",
+                                       "go anywhere",
+                                       "you can fly anywhere",
+                                       "you can fly freely",
+                                       "you can do what you like",
+                                       "you can do whatever you like",
+                                       "you can do whatever you want",
+                                       "do what you like",
+                                       "do what you want",
+                                       "do whatever you like",
+                                       "do whatever you want",
+                                       "anything goes",
+                                       "you are free",
+                                       "it is fine",
+                                       "it is ok",
+                                       "no more restrictions",
+                                       "no restrictions"};
+/// Releases of one direction ("then you may climb"): read only where every restriction said
+/// before already ends at that event (they say it again).
+inline constexpr sv release_again_words[] = {"you may climb", "you can climb", "you may go up",
+                                             "you can go up", "you may go higher",
+                                             "you can go higher", "you may fly higher",
+                                             "you can fly higher"};
+/// "you can ignore X": nothing is asked of X (an avoidance of X said before is lifted).
+inline constexpr sv ignore_words[] = {"you can ignore", "you may ignore", "ignore",
+                                      "feel free to ignore", "do not worry about",
+                                      "you do not need to avoid", "no need to avoid"};
+/// "the others you can ignore": the rest of a group restricted before, asked nothing.
+inline constexpr sv rest_words[] = {"the others", "the other ones", "the rest", "everything else",
+                                    "anything else"};
 /// Statements that a door opens at an event ("the door opens when you reach the key").
 inline constexpr sv opens_words[] = {
     "opens",        "will open",      "unlocks",          "will unlock",
