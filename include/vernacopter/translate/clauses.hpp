@@ -718,6 +718,9 @@ class parser {
                 "of the flight",
                 "or less",
                 "at the latest",
+                "at the very latest",
+                "latest",
+                "or earlier",
                 "at most",
                 "or sooner",
                 "from the start",
@@ -819,6 +822,14 @@ class parser {
     return any_time;
   }
   /// "and stay there for T", "for T" after a goal: the dwell, or 0.
+  /// How long a stay lasts: "5 s", "3 seconds or more"; "for 5" after a time said with its
+  /// unit ("within 20 seconds and then wait there for 5") is in that unit.
+  std::optional<double> stay_length() {
+    auto d = duration();
+    if (!d) d = number_in_last_unit();
+    if (d) any_of({"or more", "or longer", "at least", "minimum", "at a minimum"});
+    return d;
+  }
   double dwell() {
     const std::size_t save = pos_;
     if (punct(",")) ++pos_;
@@ -828,9 +839,7 @@ class parser {
       const bool there = any(lexicon::there_words) > 0;
       if (there && (any(lexicon::until_end) > 0 || sentence_end() || punct(","))) return -1;
       any_of({"for at least", "for", "at least", "for a minimum of", "for about"});
-      if (auto d = duration()) {
-        return *d;
-      }
+      if (auto d = stay_length()) return *d;
     }
     pos_ = save;
     if (any_of({"for at least", "for", "for a minimum of"}))
@@ -1875,8 +1884,10 @@ class parser {
       }
     } else if (word("without")) {
       ++pos_;
+      // "without ever entering X": "ever" stretches it over the whole flight, not the way
+      const bool ever = any_of({"ever", "once", "at any point", "at any time"});
       if (any(lexicon::negated_verbs, true) > 0) ok = true;
-      to_goal = true;
+      to_goal = !ever;
     } else if (any_of({"collisions with", "collision with", "no collisions with",
                        "no collision with", "contact with", "no contact with", "crashing into",
                        "touching", "entering"})) {
@@ -2154,6 +2165,7 @@ class parser {
       if (any(lexicon::leave_verbs, true) > 0) ok = true;
     } else if (word("without")) {
       ++pos_;
+      any_of({"ever", "once", "at any point", "at any time"});
       if (any(lexicon::leave_verbs, true) > 0) ok = true;
     } else if (any(lexicon::stay_verbs, true) > 0) {
       ok = true;
@@ -2367,6 +2379,7 @@ class parser {
       // "spend 5 s in X" (a dwell), "spend the last 4 seconds (of the flight) inside X"
       when w = lead;
       double d = 0;
+      any_of({"at least", "a minimum of", "no less than", "not less than"});
       if (auto t = duration()) {
         d = *t;
       } else {
@@ -2403,7 +2416,7 @@ class parser {
         return true;
       }
       any_of({"for at least", "for", "for a minimum of"});
-      auto d = duration();
+      auto d = stay_length();
       if (!d || last_goals_.empty()) {
         pos_ = save;
         return false;
@@ -2685,6 +2698,7 @@ class parser {
             "the whole flight' or 'avoid X on the way to Y')",
             words_start, true);
       avoid_while_ = false;
+      prev_avoid_ = {n_avoid, out_.what.avoid.size()};
       avoid_last_ = out_.what.avoid.size() > n_avoid && out_.what.goals.size() == n_goal &&
                     !out_.what.avoid.back().until && !out_.what.avoid.back().window.given;
       restriction_last_ = out_.what.goals.size() == n_goal && out_.what.avoid.size() == n_avoid &&
@@ -2817,6 +2831,26 @@ class parser {
     if (n != 1 || w.goals.size() != goals_of_clause) return std::nullopt;
     return end;
   }
+  /// The avoidances [first, second) the clause before added.
+  std::pair<std::size_t, std::size_t> prev_avoid_{0, 0};
+  /// "stay away from the shelves, half a metre at least": a distance said alone after an
+  /// avoidance is its margin.
+  bool distance_apposition() {
+    const std::size_t save = pos_;
+    const auto [b, e] = prev_avoid_;
+    if (b >= e || e != out_.what.avoid.size()) return false;
+    any_of({"at least", "a minimum of", "no less than", "by at least", "by"});
+    auto d = length_with_unit();
+    if (!d) return (pos_ = save, false);
+    any_of({"at least", "minimum", "at a minimum", "or more", "of clearance", "clearance", "away",
+            "clear", "of space", "at all times"});
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    for (std::size_t k = b; k < e; ++k)
+      if (out_.what.avoid[k].margin >= 0 || out_.what.avoid[k].until)
+        return fail("which distance holds?", save, true);
+    for (std::size_t k = b; k < e; ++k) out_.what.avoid[k].margin = *d;
+    return true;
+  }
   bool restriction_last_ = false;  ///< the clause before only kept a place or a limit
   bool avoid_last_ = false;        ///< the clause before only avoided, for the whole flight
   bool avoid_while_ = false;       ///< ... and "while" came after it
@@ -2863,6 +2897,8 @@ class parser {
     if (try_rule([&] { return finish_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return shared_deadline_clause(); })) return true;
+    if (!out_.error.empty()) return false;
+    if (!lead.given && try_rule([&] { return distance_apposition(); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return clearance_clause(lead); }))
       return after ? refuse_then_rule(n_avoid) : true;

@@ -452,7 +452,8 @@ inline constexpr sv dwell_verbs[] = {"stay",          "wait",          "hover",
                                      "keep hovering", "dwell",         "be",
                                      "hang out",      "hang about",    "hover around",
                                      "wait around",   "sit tight",     "chill",
-                                     "loiter around", "stick around",  "stay put"};
+                                     "loiter around", "stick around",  "stay put",
+                                     "keep"};
 /// Words that refer back to the last place ("stay there", "hover in it").
 inline constexpr sv there_words[] = {"there",
                                      "in it",
@@ -466,6 +467,9 @@ inline constexpr sv there_words[] = {"there",
                                      "at the spot",
                                      "for a while there",
                                      "in place",
+                                     "in the air",
+                                     "in mid air",
+                                     "in midair",
                                      "put"};
 
 /// Connectives that order what follows after what came before.
