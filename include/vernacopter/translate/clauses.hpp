@@ -62,6 +62,7 @@ struct when {
   /// said as "between A and B": with "be in / be at", a moment in it (unless "the whole time")
   bool between = false;
   bool whole = false;  ///< "the whole time", "throughout": the whole window
+  bool by_end = false;  ///< said "by the end (of the flight)": with "be at X", at the end
 };
 
 struct goal {
@@ -141,6 +142,7 @@ class parser {
       if (!sentence()) break;
     }
     if (out_.error.empty()) unordered_pass();
+    if (out_.error.empty()) back_to_start();
     return std::move(out_);
   }
 
@@ -165,6 +167,18 @@ class parser {
            i, true);
       return;
     }
+  }
+  /// "visit the red room, then return to the corridor (where you started), be there at the
+  /// end": a place the drone starts in, held at the end, comes after the other goals by being
+  /// the end; "not before them" cannot hold (it is there at take-off) and is not meant.
+  void back_to_start() {
+    auto& w = out_.what;
+    const auto& st = s_.start;
+    std::erase_if(w.order, [&](const std::pair<std::size_t, std::size_t>& e) {
+      const goal& b = w.goals[e.second];
+      return b.at_end && b.places.size() == 1 &&
+             s_.objects[b.places[0]].box.contains(st[0], st[1], st[2]);
+    });
   }
   /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`: a
   /// phrase of the table read from a start before `i` that ends at it. Takes nothing.
@@ -625,6 +639,7 @@ class parser {
     const std::size_t save = pos_;
     if (any(lexicon::by_the_end) > 0) {
       w.given = true;  // the whole flight
+      w.by_end = true;
       return true;
     }
     // "at 35 s", "at t = 21 s": that moment
@@ -835,6 +850,13 @@ class parser {
     if (punct(",")) ++pos_;
     if (word("and") || word("then")) ++pos_;
     if (word("then")) ++pos_;
+    // "and do not leave (it) until the flight is over": there to the end
+    if (const std::size_t s1 = pos_; any(lexicon::negations) > 0 &&
+                                     (any(lexicon::leave_verbs) > 0 || any_of({"come out"}))) {
+      any_of({"it", "there", "of it", "from there"});
+      if (any(lexicon::until_end) > 0) return -1;
+      pos_ = s1;
+    }
     if (any(lexicon::dwell_verbs) > 0) {
       const bool there = any(lexicon::there_words) > 0;
       if (there && (any(lexicon::until_end) > 0 || sentence_end() || punct(","))) return -1;
@@ -928,9 +950,11 @@ class parser {
   std::optional<double> not_before_;
   bool unsourced_cargo_ = false;  ///< the latest motion verb carried a thing from nowhere said
   bool entering_ = false;         ///< the latest motion verb was "enter" ("enter X by the door")
+  bool stative_ = false;          ///< ... was "be at", "i need the drone at": a state, no motion
   bool motion_verb() {
     const std::size_t save = pos_;
     unsourced_cargo_ = false;
+    stative_ = word("be") || word("i");
     landing = word("land") || word("landing");
     entering_ = word("enter") || word("entering");
     gerund_ = at() && at()->text.size() > 4 && at()->text.ends_with("ing");
@@ -1268,6 +1292,12 @@ class parser {
       }
     }
     bool to_end = false;
+    // "be sitting on pad a by the time the flight ends": a state said by "be" at the end of
+    // the flight is the state the flight ends in ("reach X by the end" is any time)
+    if (stative_ && w.by_end && w.lo == 0 && !w.hi && d == 0 && !via) {
+      to_end = true;
+      w = when{};
+    }
     if (const std::size_t s7 = pos_; d == 0 && !w.given) {
       if (punct(",")) ++pos_;
       if (any(lexicon::at_the_end) > 0)

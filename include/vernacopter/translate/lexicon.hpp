@@ -101,6 +101,12 @@ inline constexpr sv opening_filler[] = {"can you",          "could you",       "
                                         "will you",         "could the drone", "can the drone",
                                         "would the drone",  "can you please",  "could you please",
                                         "would you please", "would you mind"};
+/// Participles of position that "be" takes as its progressive ("be sitting on X"), dropped
+/// before one of `position_particles`.
+inline constexpr sv position_participles[] = {"sitting", "waiting",    "hovering",   "parked",
+                                              "resting", "perched",    "positioned", "located",
+                                              "landed",  "stationed",  "idling",     "floating"};
+inline constexpr sv position_particles[] = {"at", "on", "in", "inside", "over", "above", "back"};
 /// Words a person calls the drone by, dropped with the comma after them at a sentence start.
 inline constexpr sv vocatives[] = {"robot",     "drone",     "copter",   "quadcopter",
                                    "uav",       "hey drone", "ok drone", "okay drone",
@@ -117,6 +123,16 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
 inline constexpr sv motion_verbs[] = {"reach",
+                                      "i need the drone at",
+                                      "i want the drone at",
+                                      "i need the drone in",
+                                      "i want the drone in",
+                                      "i need the drone on",
+                                      "i want the drone on",
+                                      "i need you at",
+                                      "i want you at",
+                                      "i need you in",
+                                      "i want you in",
                                       "go",
                                       "fly",
                                       "visit",
@@ -413,7 +429,15 @@ inline constexpr sv until_end[] = {"until the end",
                                    "for the remainder of the flight",
                                    "for the rest of the time",
                                    "until the flight is over",
-                                   "till the end of the flight"};
+                                   "till the end of the flight",
+                                   "till the flight is over",
+                                   "until the mission is over",
+                                   "till the mission is over",
+                                   "until time runs out",
+                                   "till time runs out",
+                                   "until the time is up",
+                                   "until we are done",
+                                   "until you are done"};
 /// After an avoidance: it holds until the goal of the clause is reached.
 inline constexpr sv on_the_way_end[] = {
     "before that",      "before then",         "until then",    "till then",
@@ -962,7 +986,12 @@ inline constexpr sv by_the_end[] = {"by the end",
                                     "before the time runs out",
                                     "any time",
                                     "anytime",
-                                    "at any time during the flight"};
+                                    "at any time during the flight",
+                                    "by the time the flight ends",
+                                    "by the time the flight is over",
+                                    "by the time the mission ends",
+                                    "by the time you finish",
+                                    "by the time you are done"};
 /// A place the goal reads in the passive ("the goal must be reached after 16 s").
 inline constexpr sv passive_goal[] = {
     "be reached",   "is reached",   "be visited",   "is visited",       "get reached",
