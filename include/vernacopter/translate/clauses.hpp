@@ -80,6 +80,7 @@ struct avoidance {
   when until_window;                 ///< when that is to happen (the goal's own window)
   word_span where;
   double margin = -1;  ///< "keep 1 m from X": the box grown by it; -1: the tolerance
+  bool not_in = false;  ///< "reach X after T, not before": not inside X (a goal), not kept clear
 };
 struct containment {
   std::size_t object = 0;
@@ -1323,6 +1324,11 @@ class parser {
       if (times(after_stay) && after_stay.given)
         return fail("a time after a stay: is it for arriving or for leaving?", s4, true);
     }
+    if (p->ordered) {  // "X then Y then Z, in that order": the order said again
+      const std::size_t s3 = pos_;
+      if (punct(",")) ++pos_;
+      if (any(lexicon::in_order) == 0) pos_ = s3;
+    }
     if (!p->ordered && !p->choice) {
       const std::size_t s3 = pos_;
       if (punct(",")) ++pos_;
@@ -1973,7 +1979,8 @@ class parser {
       if (punct(",")) ++pos_;
       if (any_of({"on the way to", "on your way to", "on its way to", "en route to",
                   "along the way to", "to reach", "to get to", "in order to reach",
-                  "in order to get to"})) {
+                  "in order to get to"}) ||
+          any(lexicon::on_the_way) > 0) {
         if (!event_into(until, s4)) return false;
       } else {
         pos_ = s4;
@@ -2085,6 +2092,10 @@ class parser {
     // "you may enter X (only) after / once you reach Y"
     std::optional<std::size_t> event_obj = after_goal;
     if (any(lexicon::permission_words) > 0) {
+      // "pick up the badge, you may then go through the gate": after the goal said last
+      if ((word("then") || t_[pos_ - 1].text == "then") && !event_obj && !last_goals_.empty() &&
+          out_.what.goals[last_goals_.back()].places.size() == 1)
+        event_obj = out_.what.goals[last_goals_.back()].places[0];
       any_of({"only", "then", "now", "also"});
       if (any(lexicon::negated_verbs) > 0 || any(lexicon::motion_verbs) > 0 ||
           any(lexicon::particles) > 0) {
@@ -2572,9 +2583,14 @@ class parser {
                     "only once there", "only once that is done", "once you are there",
                     "once you get there", "when you get there", "when you are there",
                     "once you have got there", "once you arrive", "once you have arrived",
-                    "after you get there", "once you reach it", "once you have reached it"}) &&
-            !last_goals_.empty())
+                    "after you get there", "once you reach it", "once you have reached it",
+                    "after you have got it", "once you have got it", "once you have it",
+                    "after you have it", "after getting it", "once you got it",
+                    "after you got it", "when you have it", "when you have got it"}) &&
+            !last_goals_.empty()) {
           after_goal = out_.what.goals[last_goals_.back()].places[0];
+          after = true;  // "go to X, once you have it go to Y": Y after X
+        }
         else if (pos_ > s && !out_.what.avoid.empty() && out_.what.avoid.back().until)
           after_goal = out_.what.avoid.back().until;  // "avoid X until you have Y, after that"
         else if (pos_ > s && !out_.what.stay.empty() && out_.what.stay.back().until)
@@ -2597,7 +2613,9 @@ class parser {
         const std::size_t s = pos_;
         if ((any(lexicon::before_words) > 0 ||
              any_of({"on the way to", "on your way to", "en route to", "along the way to",
-                     "on its way to", "on the way over to", "on your way over to"})) &&
+                     "on its way to", "on the way over to", "on your way over to",
+                     "on the way up to", "on your way up to", "on the way down to",
+                     "on your way down to"})) &&
             placeholder()) {
           auto p = goal_places();
           if (p && !p->choice) {
@@ -2679,6 +2697,18 @@ class parser {
           continue;
         }
         pos_ = s;
+      }
+      // "first you go and get the key", "you are confined to the corridor": a subject before
+      // a verb of the grammar says nothing more ("you may", "you are not to" keep theirs)
+      if (const std::size_t s0 = pos_; any(lexicon::negations) == 0 && (pos_ = s0, true) &&
+                                       any_of({"you", "the drone", "we"})) {
+        const std::size_t s1 = pos_;
+        const bool verb = any(lexicon::motion_verbs) > 0 || any(lexicon::avoid_verbs) > 0 ||
+                          any(lexicon::stay_verbs) > 0 || any(lexicon::dwell_verbs) > 0 ||
+                          any(lexicon::negations) > 0;
+        pos_ = verb ? s1 : s0;
+      } else {
+        pos_ = s0;
       }
       if (remark()) continue;
       // "take off, go to X": every flight starts so; said alone before a clause, it says nothing
@@ -2920,6 +2950,8 @@ class parser {
     };
     if (try_rule([&] { return permission_clause(after_goal); })) return true;
     if (!out_.error.empty()) return false;
+    if (try_rule([&] { return not_before_clause(); })) return true;
+    if (!out_.error.empty()) return false;
     if (try_rule([&] { return release_clause(after_goal); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return ignore_clause(); })) return true;
@@ -3020,6 +3052,26 @@ class parser {
     for (auto& a : w.avoid) a.until = e;
     for (auto& c : w.stay) c.until = e;
     for (auto& l : w.limits) l.until = e;
+    return true;
+  }
+  /// "get to the goal after 15 s, not before": the goal said last is kept out of until its
+  /// window opens (not only reached in it).
+  bool not_before_clause() {
+    const std::size_t save = pos_;
+    if (!prev_goal_ || last_goals_.size() != 1) return false;
+    if (!any_of({"not before", "not before that", "not before then", "not earlier", "no earlier",
+                 "not any earlier", "not any sooner", "not sooner", "no sooner"}))
+      return false;
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    const goal& g = out_.what.goals[last_goals_[0]];
+    if (g.places.size() != 1 || g.at_end || g.window.hold || g.window.lo <= 0 || g.near >= 0)
+      return fail("not before when?", save, true);
+    when w;
+    w.lo = 0;
+    w.hi = g.window.lo;
+    w.given = true;
+    out_.what.avoid.push_back(
+        {g.places[0], w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, -1, true});
     return true;
   }
   /// The event that ends the restriction said last, if it has one.

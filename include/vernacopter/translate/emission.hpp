@@ -190,6 +190,10 @@ inline emitted emit(const task& t, const mission::scenario& s,
       parts.push_back(stl::always(stl::formula(stl::outside(obj[av.object].box, av.margin)), a, b));
       e.sentences.push_back("Keep " + secs(av.margin) + " m away from " + obj[av.object].name +
                             window_words(av.window) + ".");
+    } else if (av.not_in) {
+      auto [a, b] = steps(av.window);
+      parts.push_back(stl::always(!stl::formula(stl::inside(obj[av.object].box, tolerance)), a, b));
+      e.sentences.push_back("Do not be in " + obj[av.object].name + window_words(av.window) + ".");
     } else {
       auto [a, b] = steps(av.window);
       parts.push_back(stl::always(stl::formula(stl::outside(obj[av.object].box, tolerance)), a, b));

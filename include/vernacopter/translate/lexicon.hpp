@@ -64,7 +64,9 @@ inline constexpr sv closing_filler[] = {"will do",        "is fine",           "
                                         "either is fine", "either one is fine", "either is ok",
                                         "either will do", "either one will do", "either works",
                                         "that is all",    "that is it",        "nothing else",
-                                        "go to one",      "pick one",          "just one"};
+                                        "go to one",      "pick one",          "just one",
+                                        "both",           "both of them",      "all of them",
+                                        "each of them",   "off you go"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -89,6 +91,14 @@ inline constexpr sv filler[] = {
     // leave to choose (haste is no filler: no spec says it)
     "your pick", "your call", "up to you", "it is up to you", "you pick", "you choose",
     "dealers choice",
+    // haste left open, and what only needs doing ("you only need to come within 50 cm")
+    "take your time", "no rush", "no hurry", "there is no rush", "in your own time",
+    "you only need to", "you only have to", "the drone only needs to", "all you need to do is",
+    // a wish that is the ask ("it would be great if it never hit X"): what follows is read
+    "it would be great if it", "it would be great if you", "it would be nice if it",
+    "it would be nice if you", "it would be good if it", "it would be good if you",
+    "i would appreciate it if you", "i would appreciate it if it", "it would help if you",
+    "ideally it", "ideally you", "ideally",
     // a choice or an order left open, said again ("X or Y, do not care which")
     "do not care which", "i do not care which", "i do not mind which", "do not mind which",
     "whichever is closer", "whichever is nearer", "whichever is closest", "whichever is nearest",
@@ -240,7 +250,11 @@ inline constexpr sv motion_verbs[] = {"reach",
                                       "opt for",
                                       "pick",
                                       "pick between",
-                                      "settle on"};
+                                      "settle on",
+                                      "settle into",
+                                      "settle in",
+                                      "settle down on",
+                                      "settle down in"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
 inline constexpr sv cargo_words[] = {"it",           "them",       "something",  "the package",
                                      "a package",    "the parcel", "a parcel",   "the box",
@@ -301,7 +315,8 @@ inline constexpr sv via_words[] = {"via",
 inline constexpr sv on_the_way[] = {
     "on the way to",        "on your way to",     "on its way to",        "en route to",
     "along the way to",     "before going on to", "before continuing to", "and continue to",
-    "and then continue to", "and on to"};
+    "and then continue to", "and on to",         "on the way up to",     "on your way up to",
+    "on the way down to",   "on your way down to", "on the way over to", "on your way over to"};
 /// Verbs that mean "pass through X" on their own (a stop on the way once an order is said).
 inline constexpr sv pass_verbs[] = {"pass through", "go through",     "fly through",  "pass",
                                     "cross",        "travel through", "move through", "go via",
@@ -383,7 +398,15 @@ inline constexpr sv negations[] = {"never",
                                    "you are not permitted to",
                                    "not permitted to",
                                    "you can not",
-                                   "you are not to"};
+                                   "you are not to",
+                                   "try not to",
+                                   "try to not",
+                                   "be careful not to",
+                                   "take care not to",
+                                   "careful not to",
+                                   "make sure not to",
+                                   "make sure you do not",
+                                   "see that you do not"};
 /// What follows a negation to make avoidance.
 inline constexpr sv negated_verbs[] = {
     "enter",        "touch",          "hit",          "go into",      "go in",
@@ -396,7 +419,11 @@ inline constexpr sv negated_verbs[] = {
     "fly",          "hit any",        "touch any",    "be in",        "be inside",
     "step into",    "move in",        "through",      "into",         "use",
     "go past",      "fly past",       "clip",         "graze",        "scrape",
-    "brush",        "knock into",     "smash into",   "brush against"};
+    "brush",        "knock into",     "smash into",   "brush against", "go up to",
+    "go down to",   "fly up to",      "fly down to",  "go onto",       "go up into",
+    // the past after "it would be great if it never ...": the same ask
+    "bumped into",  "touched",        "hit any",      "entered",       "crashed into",
+    "went into",    "collided with",  "flew into",    "ran into"};
 /// After "without": avoidance gerunds.
 inline constexpr sv without_verbs[] = {
     "entering",      "touching",       "hitting",        "going into",    "going in",
@@ -443,7 +470,8 @@ inline constexpr sv on_the_way_end[] = {
     "before that",      "before then",         "until then",    "till then",
     "on the way",       "on your way",         "along the way", "en route",
     "on the way there", "while getting there", "on its way",    "on the way to it",
-    "as you go",        "on your way there",   "in between",    "on the route"};
+    "as you go",        "on your way there",   "in between",    "on the route",
+    "to get there",     "to reach it",         "to get to it",  "getting there"};
 /// Verbs of containment (stay inside a place, or on a level).
 inline constexpr sv stay_verbs[] = {"stay in",           "stay inside",
                                     "stay within",       "remain in",
@@ -460,7 +488,8 @@ inline constexpr sv stay_verbs[] = {"stay in",           "stay inside",
                                     "fly inside",        "only fly in",
                                     "only fly inside",   "stay inside of",
                                     "stay somewhere in", "operate in",
-                                    "operate within",    "stay"};
+                                    "operate within",    "are confined to",
+                                    "stay"};
 /// Verbs of leaving that, negated, mean containment ("never leave X").
 inline constexpr sv leave_verbs[] = {
     "leave",         "exit",       "go outside", "go outside of", "fly outside", "fly outside of",
@@ -492,6 +521,11 @@ inline constexpr sv there_words[] = {"there",
                                      "for a while there",
                                      "in place",
                                      "in the air",
+                                     "on that floor",
+                                     "on that level",
+                                     "on this floor",
+                                     "in that room",
+                                     "in this room",
                                      "in mid air",
                                      "in midair",
                                      "put"};
@@ -538,7 +572,8 @@ inline constexpr sv then_words[] = {"then",
 /// Words that open the first of an ordered list ("first go to X, then ...").
 inline constexpr sv first_words[] = {"first",         "firstly",   "first of all",  "to begin",
                                      "to begin with", "to start",  "to start with", "start by",
-                                     "begin by",      "initially", "at first"};
+                                     "begin by",      "initially", "at first",
+                                     "start with",    "begin with", "start off with"};
 /// Words after a clause that put it before the one that came earlier ("go to Y, but visit X
 /// first").
 inline constexpr sv first_after[] = {
@@ -789,7 +824,10 @@ inline constexpr sv opens_words[] = {
 inline constexpr sv locked_words[] = {"is locked",      "is closed",      "stays locked",
                                       "stays closed",   "remains locked", "remains closed",
                                       "will be locked", "will be closed", "is shut",
-                                      "are locked",     "are closed"};
+                                      "are locked",     "are closed",
+                                      "stays shut",     "remains shut",   "will stay shut",
+                                      "stays closed",   "will stay closed", "is kept shut",
+                                      "is kept closed", "is kept locked"};
 
 /// Words of choice between goals.
 inline constexpr sv or_words[] = {"or",       "or else",    "or alternatively", "alternatively",

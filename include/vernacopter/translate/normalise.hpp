@@ -301,6 +301,25 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       ++i;
       continue;
     }
+    // "red room, go": a "go" that is a clause of its own (after a comma, before its end) is
+    // the signal to start, no verb of a clause
+    if (t[i].kind == token_kind::word && t[i].text == "go" && !out.empty() &&
+        out.back().kind == token_kind::punct && out.back().text == "," &&
+        (i + 1 == t.size() || t[i + 1].kind == token_kind::punct)) {
+      out.pop_back();
+      ++i;
+      continue;
+    }
+    // "pad a / pad f": a slash between two words is a choice
+    if (t[i].text == "/" && !out.empty() && out.back().kind != token_kind::punct &&
+        i + 1 < t.size() && t[i + 1].kind != token_kind::punct) {
+      english::token o = t[i];
+      o.kind = token_kind::word;
+      o.text = "or";
+      out.push_back(std::move(o));
+      ++i;
+      continue;
+    }
     // A comma at the start of a sentence or after another is no separator.
     if (t[i].kind == token_kind::punct && t[i].text == "," &&
         (sentence_start || (out.back().kind == token_kind::punct && out.back().text == ","))) {
