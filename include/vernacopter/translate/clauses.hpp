@@ -281,11 +281,33 @@ class parser {
   // ---- places ----------------------------------------------------------------------------
   /// The placeholder next, taken; refuses a reference that names no single object.
   const reference* place() {
-    if (!placeholder()) return nullptr;
-    const reference& r = refs_[static_cast<std::size_t>(at()->value)];
-    ++pos_;
-    return &r;
+    const reference* r = here();
+    if (r) pos_ += here_len_;
+    return r;
   }
+  /// The reference of the placeholder next (not taken), or null.
+  const reference* here() {
+    demonstrated_ = false;
+    here_len_ = 1;
+    // "go to floor 2, then stay on that floor": a demonstrative picks the one place of the
+    // goal said last among those its noun could mean
+    if ((word("that") || word("this")) && placeholder(1) && last_goals_.size() == 1 &&
+        out_.what.goals[last_goals_[0]].places.size() == 1) {
+      const reference& r = refs_[static_cast<std::size_t>(at(1)->value)];
+      const std::size_t o = out_.what.goals[last_goals_[0]].places[0];
+      if (std::find(r.objects.begin(), r.objects.end(), o) != r.objects.end()) {
+        demonstrative_ = reference{{o}, false, false, false, "", false, r.begin, r.end};
+        demonstrated_ = true;
+        here_len_ = 2;
+        return &demonstrative_;
+      }
+    }
+    if (!placeholder()) return nullptr;
+    return &refs_[static_cast<std::size_t>(at()->value)];
+  }
+  std::size_t here_len_ = 1;  ///< tokens here() read
+  reference demonstrative_;    ///< the place "that floor" picked (see here())
+  bool demonstrated_ = false;  ///< here() picked it so
   struct places {
     std::vector<std::vector<std::size_t>> items;  ///< each item: one object or a choice
     bool ordered = false;                         ///< "then" or "in this order"
@@ -707,6 +729,16 @@ class parser {
     if (any(lexicon::last_words) > 0) {
       if (auto d = duration()) {
         w.lo = s_.steps() * s_.dt - *d;
+        w.given = true;
+        return true;
+      }
+      pos_ = save;
+    }
+    // "you have 20 seconds to reach the goal": a deadline said as the time given
+    if (any_of({"you have", "you have got", "you get", "you only have", "you have only"})) {
+      if (auto d = duration(); d && word("to")) {
+        ++pos_;
+        w.hi = *d;
         w.given = true;
         return true;
       }
@@ -1479,6 +1511,8 @@ class parser {
     pos_ = s1;
     if (any_of({"not before", "only after", "not until", "not before you have",
                 "only once you have", "only once", "only when you have"})) {
+      if (event_before(gs)) return;
+      if (!out_.error.empty()) return;
       motion_verb();
       any_of({"you", "you have", "you got", "you get", "you reach", "reaching", "visiting",
               "getting", "got", "visited", "reached", "been to"});
@@ -1491,10 +1525,22 @@ class parser {
     }
     pos_ = s1;
     if (any(lexicon::after_words) > 0) {
+      if (event_before(gs) || !out_.error.empty()) return;
       motion_verb();
       if (order_against(gs, false) || !out_.error.empty()) return;
     }
     pos_ = save;
+  }
+  /// "pad e, but only after you grab the badge": an event said with its subject, a goal before
+  /// the goals `gs`; false (nothing taken) when no subject and event come next.
+  bool event_before(const std::vector<std::size_t>& gs) {
+    const std::size_t save = pos_;
+    if (!(word("you") || word("we") || (word("the") && word("drone", 1)))) return false;
+    auto e = event();
+    if (!e) return (pos_ = save, false);
+    auto first = add_goal({*e}, when{}, 0, {t_[save].begin, t_[pos_ - 1].end});
+    for (auto g : gs) order(first, g);
+    return true;
   }
 
   /// The places next as goals ordered after (`later`) or before the goals `gs`; false (and
@@ -1788,7 +1834,9 @@ class parser {
       pos_ = save;
       return false;
     }
+    one_place_ = true;  // "within 1 m of X, then Y": one place, the order read after
     auto p = goal_places();
+    one_place_ = false;
     if (!p || p->items.size() != 1 || p->items[0].size() != 1)
       return out_.error.empty() ? fail("within that distance of which place?", save, true) : false;
     any_of({"at some point", "at some time", "once"});
@@ -1807,8 +1855,20 @@ class parser {
     g.dwell = stay;
     g.where = p.where;
     out_.what.goals.push_back(std::move(g));
-    place_goals({out_.what.goals.size() - 1}, after || and_sequence_);
+    const std::size_t near = out_.what.goals.size() - 1;
+    place_goals({near}, after || and_sequence_);
     goal_clause_last_ = true;
+    // "pass within 1 m of X on your way to Y": a stop before Y
+    if (const std::size_t s1 = pos_;
+        any(lexicon::on_the_way) > 0 || any_of({"on the way to", "on your way to"})) {
+      auto q = goal_places();
+      if (!q || q->choice) return out_.error.empty() ? fail("on the way to where?", s1, true) : false;
+      when w;
+      times(w);
+      std::vector<std::size_t> later = goals_of(*q, w, 0);
+      for (auto l : later) order(near, l);
+      last_goals_ = later;
+    }
     return true;
   }
   void add_avoid(const std::vector<std::size_t>& objs, const when& w,
@@ -1862,8 +1922,12 @@ class parser {
       if (out_.error.empty()) pos_ = save;
       return std::nullopt;
     }
+    // the passive, in any tense: "till the key is picked up", "the key's been picked up"
     any_of({"first", "is reached", "has been reached", "is visited", "has been visited", "up",
-            "in hand", "with you", "on board"});
+            "in hand", "with you", "on board", "is picked up", "has been picked up",
+            "is been picked up", "been picked up", "is collected", "has been collected",
+            "is been collected", "is taken", "has been taken", "is grabbed", "has been grabbed",
+            "is fetched", "has been fetched", "is in hand", "is been reached", "is been visited"});
     return p->items[0][0];
   }
 
@@ -2218,12 +2282,30 @@ class parser {
     const bool be_verb = t_[save].kind == token_kind::word && t_[save].text == "be";
     const std::size_t at_place = pos_;
     any(lexicon::locatives);
-    const reference* r = placeholder() ? &refs_[static_cast<std::size_t>(at()->value)] : nullptr;
+    const reference* r = here();
     if (!r) {
       pos_ = save;
       return false;
     }
-    ++pos_;
+    pos_ += here_len_;
+    // "go to floor 2, then stay on that floor until the end": the goal said last, held
+    if (demonstrated_) {
+      if (any(lexicon::until_end) > 0) {
+        goal& g = out_.what.goals[last_goals_[0]];
+        if (g.window.given || g.dwell > 0 || g.near >= 0)
+          return fail("there until the end, and a time of its own?", save, true);
+        g.at_end = true;
+        return true;
+      }
+      any_of({"for at least", "for", "for a minimum of"});
+      if (auto d = stay_length()) {  // "... then stay in that room for 5 s"
+        goal& g = out_.what.goals[last_goals_[0]];
+        if (g.dwell > 0 || g.at_end || g.near >= 0) return fail("a stay there with two times", save);
+        g.dwell = *d;
+        return true;
+      }
+      return fail("stay there for how long?", save, true);
+    }
     std::vector<std::size_t> objs = r->objects;
     // "the room you start in", "your starting floor": the one the start lies in.
     if (any_of({"you start in", "you are in", "you start on", "you are on", "you begin in",
@@ -2320,7 +2402,15 @@ class parser {
     }
     any_of({"is", "must stay", "must be", "stays", "should stay", "should be", "remains", "always",
             "must remain", "stay", "remain", "be"});
-    if (!verb && !negated && !limit_last_) {
+    // "stay in the hall and below 3 m": the verb of the containment before
+    auto bound_next = [&] {
+      const std::size_t s0 = pos_;
+      const bool yes = (any(lexicon::upper_words) > 0 || any(lexicon::lower_words) > 0) &&
+                       length_with_unit().has_value();
+      pos_ = s0;
+      return yes;
+    };
+    if (!verb && !negated && !limit_last_ && !(restriction_last_ && bound_next())) {
       pos_ = save;
       return false;
     }
@@ -2450,6 +2540,14 @@ class parser {
     }
     if (any(lexicon::dwell_verbs) == 0) return false;
     if (any(lexicon::there_words) > 0) {
+      // "then stay on that floor until the end": the goal said last, held at the end
+      if (any(lexicon::until_end) > 0 && last_goals_.size() == 1) {
+        goal& g = out_.what.goals[last_goals_[0]];
+        if (g.window.given || g.dwell > 0 || g.places.size() != 1 || g.near >= 0)
+          return fail("there until the end, and a time of its own?", save, true);
+        g.at_end = true;
+        return true;
+      }
       if (when h; time_words(h) && h.hold && !last_goals_.empty()) {
         goal& g = out_.what.goals[last_goals_.back()];
         if (g.window.given || g.dwell > 0) return fail("a stay there with two times", save);
@@ -2969,8 +3067,9 @@ class parser {
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return limit_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
+    const std::size_t n_stay = out_.what.stay.size();
     if (try_rule([&] { return stay_clause(lead); }))
-      return after ? refuse_then_rule(n_avoid) : true;
+      return after && out_.what.stay.size() > n_stay ? refuse_then_rule(n_avoid) : true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return avoid_clause(lead); }))
       return after ? refuse_then_rule(n_avoid) : true;
@@ -3016,11 +3115,14 @@ class parser {
     one_place_ = false;
     if (!p || p->items.size() != 1) return out_.error.empty() ? (pos_ = save, false) : false;
     if (role && !holds(role, p->items[0])) return (pos_ = save, false);
+    const std::size_t save_is = pos_;
     if (!before && any(lexicon::copula_goal_after) == 0) {
       // "the chest is your target"
       if (word("is") && any_of({"is your", "is the", "is our", "is my"}) && role_of(0) &&
           holds(role_of(0), p->items[0])) {
         ++pos_;
+      } else if (pos_ = save_is, word("is") && role_of(1) && holds(role_of(1), p->items[0])) {
+        pos_ += 2;  // "pad f is the target": "the" went into the role's words
       } else {
         pos_ = save;
         return false;

@@ -437,7 +437,10 @@ inline constexpr sv forbidden_words[] = {
     "out of bounds", "a no go",           "a no go zone",  "no go",
     "banned",        "dangerous",         "to be avoided", "be avoided",
     "avoided",       "not to be entered", "closed",        "blocked",
-    "restricted",    "not permitted",     "to avoid"};
+    "restricted",    "not permitted",     "to avoid",
+    // the passive negated ("the walls must not be touched": "must" is filler)
+    "not be touched", "not be entered",  "not be hit",   "never be touched", "never be entered",
+    "not to be touched", "be left alone", "not be crossed"};
 /// After "stay there": to the end of the flight.
 inline constexpr sv until_end[] = {"until the end",
                                    "till the end",
@@ -560,6 +563,8 @@ inline constexpr sv then_words[] = {"then",
                                     "and thereafter",
                                     "from there",
                                     "and from there",
+                                    "from there on",
+                                    "and from there on",
                                     "then from there",
                                     "before finally",
                                     "and subsequently",
