@@ -1535,9 +1535,17 @@ class parser {
   /// the goals `gs`; false (nothing taken) when no subject and event come next.
   bool event_before(const std::vector<std::size_t>& gs) {
     const std::size_t save = pos_;
-    if (!(word("you") || word("we") || (word("the") && word("drone", 1)))) return false;
+    const bool subject_said = pos_ > 0 && t_[pos_ - 1].kind == token_kind::word &&
+                              (t_[pos_ - 1].text == "you" || t_[pos_ - 1].text == "have" ||
+                               t_[pos_ - 1].text == "has");  // "after you have" was one phrase
+    if (!(subject_said || word("you") || word("we") || (word("the") && word("drone", 1))) ||
+        word("it"))  // "once you have it go to Y": "it" is the goal said, not a subject
+      return false;
     auto e = event();
     if (!e) return (pos_ = save, false);
+    for (auto g : gs)  // "X, once you have it ...": the goal itself, read by the next clause
+      for (auto p : out_.what.goals[g].places)
+        if (p == *e) return (pos_ = save, false);
     auto first = add_goal({*e}, when{}, 0, {t_[save].begin, t_[pos_ - 1].end});
     for (auto g : gs) order(first, g);
     return true;
@@ -2666,6 +2674,17 @@ class parser {
           if (p && !p->choice) {
             when w;
             times(w);
+            // "go to Y after you have picked up X": said last, X comes before the goals of the
+            // clause before (never an unordered goal)
+            if (sentence_end()) {
+              if (last_goals_.empty()) return fail("after that, what?", s, true);
+              const auto later = last_goals_;
+              std::vector<std::size_t> gs = goals_of(*p, w, 0);
+              for (auto g : gs)
+                for (auto l : later)
+                  if (!out_.what.goals[l].at_end) order(g, l);
+              continue;
+            }
             std::vector<std::size_t> gs = goals_of(*p, w, 0);
             place_goals(gs, after);
             after = true;
