@@ -133,16 +133,6 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
 inline constexpr sv motion_verbs[] = {"reach",
-                                      "i need the drone at",
-                                      "i want the drone at",
-                                      "i need the drone in",
-                                      "i want the drone in",
-                                      "i need the drone on",
-                                      "i want the drone on",
-                                      "i need you at",
-                                      "i want you at",
-                                      "i need you in",
-                                      "i want you in",
                                       "go",
                                       "fly",
                                       "visit",
@@ -254,7 +244,18 @@ inline constexpr sv motion_verbs[] = {"reach",
                                       "settle into",
                                       "settle in",
                                       "settle down on",
-                                      "settle down in"};
+                                      "settle down in",
+                                      // "i need the drone at X": the state wanted, as "be at X"
+                                      "i need the drone at",
+                                      "i want the drone at",
+                                      "i need the drone in",
+                                      "i want the drone in",
+                                      "i need the drone on",
+                                      "i want the drone on",
+                                      "i need you at",
+                                      "i want you at",
+                                      "i need you in",
+                                      "i want you in"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
 inline constexpr sv cargo_words[] = {"it",           "them",       "something",  "the package",
                                      "a package",    "the parcel", "a parcel",   "the box",
