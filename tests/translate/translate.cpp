@@ -50,9 +50,9 @@ std::vector<fs::path> set_files() {
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.99},      {"dev.tsv", 0.96},      {"dev2.tsv", 0.97}, {"dev3.tsv", 0.98},
-    {"dev4.tsv", 0.96},          {"dev5.tsv", 0.94},     {"dev6.tsv", 0.94}, {"families.tsv", 1.0},
-    {"dev7.tsv", 0.86},          {"families_words.tsv", 1.0}};
+    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},          {"dev2.tsv", 0.97}, {"dev3.tsv", 0.98},
+    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94},         {"dev6.tsv", 0.94}, {"families.tsv", 1.0},
+    {"dev7.tsv", 0.86},     {"families_words.tsv", 1.0}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked

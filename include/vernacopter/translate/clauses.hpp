@@ -61,7 +61,7 @@ struct when {
   bool hold = false;   ///< the whole window, not some time in it ("at 35 s", "from A to B")
   /// said as "between A and B": with "be in / be at", a moment in it (unless "the whole time")
   bool between = false;
-  bool whole = false;  ///< "the whole time", "throughout": the whole window
+  bool whole = false;   ///< "the whole time", "throughout": the whole window
   bool by_end = false;  ///< said "by the end (of the flight)": with "be at X", at the end
 };
 
@@ -79,7 +79,7 @@ struct avoidance {
   std::optional<std::size_t> until;  ///< the object whose reaching ends it
   when until_window;                 ///< when that is to happen (the goal's own window)
   word_span where;
-  double margin = -1;  ///< "keep 1 m from X": the box grown by it; -1: the tolerance
+  double margin = -1;   ///< "keep 1 m from X": the box grown by it; -1: the tolerance
   bool not_in = false;  ///< "reach X after T, not before": not inside X (a goal), not kept clear
 };
 struct containment {
@@ -305,7 +305,7 @@ class parser {
     if (!placeholder()) return nullptr;
     return &refs_[static_cast<std::size_t>(at()->value)];
   }
-  std::size_t here_len_ = 1;  ///< tokens here() read
+  std::size_t here_len_ = 1;   ///< tokens here() read
   reference demonstrative_;    ///< the place "that floor" picked (see here())
   bool demonstrated_ = false;  ///< here() picked it so
   struct places {
@@ -884,8 +884,8 @@ class parser {
     if (word("and") || word("then")) ++pos_;
     if (word("then")) ++pos_;
     // "and do not leave (it) until the flight is over": there to the end
-    if (const std::size_t s1 = pos_; any(lexicon::negations) > 0 &&
-                                     (any(lexicon::leave_verbs) > 0 || any_of({"come out"}))) {
+    if (const std::size_t s1 = pos_;
+        any(lexicon::negations) > 0 && (any(lexicon::leave_verbs) > 0 || any_of({"come out"}))) {
       any_of({"it", "there", "of it", "from there"});
       if (any(lexicon::until_end) > 0) return -1;
       pos_ = s1;
@@ -1870,7 +1870,8 @@ class parser {
     if (const std::size_t s1 = pos_;
         any(lexicon::on_the_way) > 0 || any_of({"on the way to", "on your way to"})) {
       auto q = goal_places();
-      if (!q || q->choice) return out_.error.empty() ? fail("on the way to where?", s1, true) : false;
+      if (!q || q->choice)
+        return out_.error.empty() ? fail("on the way to where?", s1, true) : false;
       when w;
       times(w);
       std::vector<std::size_t> later = goals_of(*q, w, 0);
@@ -1931,11 +1932,31 @@ class parser {
       return std::nullopt;
     }
     // the passive, in any tense: "till the key is picked up", "the key's been picked up"
-    any_of({"first", "is reached", "has been reached", "is visited", "has been visited", "up",
-            "in hand", "with you", "on board", "is picked up", "has been picked up",
-            "is been picked up", "been picked up", "is collected", "has been collected",
-            "is been collected", "is taken", "has been taken", "is grabbed", "has been grabbed",
-            "is fetched", "has been fetched", "is in hand", "is been reached", "is been visited"});
+    any_of({"first",
+            "is reached",
+            "has been reached",
+            "is visited",
+            "has been visited",
+            "up",
+            "in hand",
+            "with you",
+            "on board",
+            "is picked up",
+            "has been picked up",
+            "is been picked up",
+            "been picked up",
+            "is collected",
+            "has been collected",
+            "is been collected",
+            "is taken",
+            "has been taken",
+            "is grabbed",
+            "has been grabbed",
+            "is fetched",
+            "has been fetched",
+            "is in hand",
+            "is been reached",
+            "is been visited"});
     return p->items[0][0];
   }
 
@@ -2308,7 +2329,8 @@ class parser {
       any_of({"for at least", "for", "for a minimum of"});
       if (auto d = stay_length()) {  // "... then stay in that room for 5 s"
         goal& g = out_.what.goals[last_goals_[0]];
-        if (g.dwell > 0 || g.at_end || g.near >= 0) return fail("a stay there with two times", save);
+        if (g.dwell > 0 || g.at_end || g.near >= 0)
+          return fail("a stay there with two times", save);
         g.dwell = *d;
         return true;
       }
@@ -2695,20 +2717,40 @@ class parser {
           if (!out_.error.empty()) return false;
         }
         pos_ = s;
-        if (any_of({"after that", "after this", "then", "once there", "afterwards",
-                    "only after that", "only after this", "only afterwards", "only then",
-                    "only once there", "only once that is done", "once you are there",
-                    "once you get there", "when you get there", "when you are there",
-                    "once you have got there", "once you arrive", "once you have arrived",
-                    "after you get there", "once you reach it", "once you have reached it",
-                    "after you have got it", "once you have got it", "once you have it",
-                    "after you have it", "after getting it", "once you got it",
-                    "after you got it", "when you have it", "when you have got it"}) &&
+        if (any_of({"after that",
+                    "after this",
+                    "then",
+                    "once there",
+                    "afterwards",
+                    "only after that",
+                    "only after this",
+                    "only afterwards",
+                    "only then",
+                    "only once there",
+                    "only once that is done",
+                    "once you are there",
+                    "once you get there",
+                    "when you get there",
+                    "when you are there",
+                    "once you have got there",
+                    "once you arrive",
+                    "once you have arrived",
+                    "after you get there",
+                    "once you reach it",
+                    "once you have reached it",
+                    "after you have got it",
+                    "once you have got it",
+                    "once you have it",
+                    "after you have it",
+                    "after getting it",
+                    "once you got it",
+                    "after you got it",
+                    "when you have it",
+                    "when you have got it"}) &&
             !last_goals_.empty()) {
           after_goal = out_.what.goals[last_goals_.back()].places[0];
           after = true;  // "go to X, once you have it go to Y": Y after X
-        }
-        else if (pos_ > s && !out_.what.avoid.empty() && out_.what.avoid.back().until)
+        } else if (pos_ > s && !out_.what.avoid.empty() && out_.what.avoid.back().until)
           after_goal = out_.what.avoid.back().until;  // "avoid X until you have Y, after that"
         else if (pos_ > s && !out_.what.stay.empty() && out_.what.stay.back().until)
           after_goal = out_.what.stay.back().until;
@@ -2817,8 +2859,8 @@ class parser {
       }
       // "first you go and get the key", "you are confined to the corridor": a subject before
       // a verb of the grammar says nothing more ("you may", "you are not to" keep theirs)
-      if (const std::size_t s0 = pos_; any(lexicon::negations) == 0 && (pos_ = s0, true) &&
-                                       any_of({"you", "the drone", "we"})) {
+      if (const std::size_t s0 = pos_;
+          any(lexicon::negations) == 0 && (pos_ = s0, true) && any_of({"you", "the drone", "we"})) {
         const std::size_t s1 = pos_;
         const bool verb = any(lexicon::motion_verbs) > 0 || any(lexicon::avoid_verbs) > 0 ||
                           any(lexicon::stay_verbs) > 0 || any(lexicon::dwell_verbs) > 0 ||
@@ -3161,9 +3203,7 @@ class parser {
     if (!e) return false;
     auto& w = out_.what;
     if (w.avoid.empty() && w.stay.empty() && w.limits.empty()) return false;
-    auto fits = [&](const auto& r) {
-      return r.until ? *r.until == *e : lift && !r.window.given;
-    };
+    auto fits = [&](const auto& r) { return r.until ? *r.until == *e : lift && !r.window.given; };
     for (const auto& a : w.avoid)
       if (!fits(a) || (!a.until && a.margin >= 0)) return false;
     for (const auto& c : w.stay)
@@ -3229,8 +3269,10 @@ class parser {
     const std::size_t save = pos_;
     if (any(lexicon::rest_words) > 0) {
       any(lexicon::permission_words);
-      if (any(lexicon::ignore_words) > 0 || any_of({"do not matter", "does not matter", "are fine"})) {
-        if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+      if (any(lexicon::ignore_words) > 0 ||
+          any_of({"do not matter", "does not matter", "are fine"})) {
+        if (!(sentence_end() || punct(",") || word("and") || word("but")))
+          return (pos_ = save, false);
         if (out_.what.avoid.empty()) return fail("the others than what?", save, true);
         return true;
       }
@@ -3247,8 +3289,7 @@ class parser {
           return fail("avoid it or ignore it?", save, true);
     av.erase(std::remove_if(av.begin(), av.end(),
                             [&](const avoidance& a) {
-                              return std::find(objs->begin(), objs->end(), a.object) !=
-                                     objs->end();
+                              return std::find(objs->begin(), objs->end(), a.object) != objs->end();
                             }),
              av.end());
     return true;

@@ -57,16 +57,35 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
 /// only there (so "it is fine to use the door" keeps its words).
-inline constexpr sv closing_filler[] = {"will do",        "is fine",           "is ok",
-                                        "would be great", "is good",           "works",
-                                        "is enough",      "whichever",         "either",
-                                        "either one",     "either way",        "whichever one",
-                                        "either is fine", "either one is fine", "either is ok",
-                                        "either will do", "either one will do", "either works",
-                                        "that is all",    "that is it",        "nothing else",
-                                        "go to one",      "pick one",          "just one",
-                                        "both",           "both of them",      "all of them",
-                                        "each of them",   "off you go"};
+inline constexpr sv closing_filler[] = {"will do",
+                                        "is fine",
+                                        "is ok",
+                                        "would be great",
+                                        "is good",
+                                        "works",
+                                        "is enough",
+                                        "whichever",
+                                        "either",
+                                        "either one",
+                                        "either way",
+                                        "whichever one",
+                                        "either is fine",
+                                        "either one is fine",
+                                        "either is ok",
+                                        "either will do",
+                                        "either one will do",
+                                        "either works",
+                                        "that is all",
+                                        "that is it",
+                                        "nothing else",
+                                        "go to one",
+                                        "pick one",
+                                        "just one",
+                                        "both",
+                                        "both of them",
+                                        "all of them",
+                                        "each of them",
+                                        "off you go"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -113,9 +132,9 @@ inline constexpr sv opening_filler[] = {"can you",          "could you",       "
                                         "would you please", "would you mind"};
 /// Participles of position that "be" takes as its progressive ("be sitting on X"), dropped
 /// before one of `position_particles`.
-inline constexpr sv position_participles[] = {"sitting", "waiting",    "hovering",   "parked",
-                                              "resting", "perched",    "positioned", "located",
-                                              "landed",  "stationed",  "idling",     "floating"};
+inline constexpr sv position_participles[] = {"sitting", "waiting",   "hovering",   "parked",
+                                              "resting", "perched",   "positioned", "located",
+                                              "landed",  "stationed", "idling",     "floating"};
 inline constexpr sv position_particles[] = {"at", "on", "in", "inside", "over", "above", "back"};
 /// Words a person calls the drone by, dropped with the comma after them at a sentence start.
 inline constexpr sv vocatives[] = {"robot",     "drone",     "copter",   "quadcopter",
@@ -132,130 +151,25 @@ inline constexpr std::array<sv, 10> ordinals{"first", "second",  "third",  "four
                                              "sixth", "seventh", "eighth", "ninth",  "tenth"};
 
 /// Motion verbs that make a goal of the places after them (with a particle or not).
-inline constexpr sv motion_verbs[] = {"reach",
-                                      "go",
-                                      "fly",
-                                      "visit",
-                                      "get",
-                                      "navigate",
-                                      "move",
-                                      "head",
-                                      "travel",
-                                      "be back in",
-                                      "proceed",
-                                      "land",
-                                      "return",
-                                      "come",
-                                      "arrive",
-                                      "make your way",
-                                      "find your way",
-                                      "pick up",
-                                      "collect",
-                                      "fetch",
-                                      "grab",
-                                      "enter",
-                                      "end up",
-                                      "hop",
-                                      "drive",
-                                      "continue",
-                                      "go back",
-                                      "fly back",
-                                      "come back",
-                                      "head back",
-                                      "get back",
-                                      "move back",
-                                      "pass by",
-                                      "stop",
-                                      "touch",
-                                      "tag",
-                                      "drop off",
-                                      "drop at",
-                                      "drop it at",
-                                      "drop it off at",
-                                      "proceed on",
-                                      "take",
-                                      "use",
-                                      "make a stop",
-                                      "stop by",
-                                      "swing by",
-                                      "pop over",
-                                      "be at",
-                                      "be on",
-                                      "get over to",
-                                      "fly over to",
-                                      "go over to",
-                                      "be back at",
-                                      "climb",
-                                      "ascend",
-                                      "descend",
-                                      "make for",
-                                      "head for",
-                                      "aim for",
-                                      "check",
-                                      "check on",
-                                      "check out",
-                                      "carry",
-                                      "bring",
-                                      "zip",
-                                      "zoom",
-                                      "hurry",
-                                      "rush",
-                                      "dash",
-                                      "cruise",
-                                      "pop",
-                                      "drop by",
-                                      "pop by",
-                                      "pop into",
-                                      "nip",
-                                      "deliver it",
-                                      "deliver them",
-                                      "drop it off",
-                                      "drop it",
-                                      "go see",
-                                      "come see",
-                                      "go look at",
-                                      "look at",
-                                      "take a look at",
-                                      "have a look at",
-                                      "go check",
-                                      "go check out",
-                                      "find",
-                                      "locate",
-                                      "seek out",
-                                      "scoot",
-                                      "go on to",
-                                      "go on over to",
-                                      "go up",
-                                      "go down",
-                                      "fly up",
-                                      "fly down",
-                                      "head up",
-                                      "head down",
-                                      "swing past",
-                                      "swing over to",
-                                      "swing through",
-                                      "choose",
-                                      "choose between",
-                                      "select",
-                                      "opt for",
-                                      "pick",
-                                      "pick between",
-                                      "settle on",
-                                      "settle into",
-                                      "settle in",
-                                      "settle down on",
-                                      "settle down in",
-                                      // "i need the drone at X": the state wanted, as "be at X"
-                                      "i need the drone at",
-                                      "i want the drone at",
-                                      "i need the drone in",
-                                      "i want the drone in",
-                                      "i need the drone on",
-                                      "i want the drone on",
-                                      "i need you at",
-                                      "i want you at",
-                                      "i need you in",
-                                      "i want you in"};
+inline constexpr sv motion_verbs[] = {
+    "reach", "go", "fly", "visit", "get", "navigate", "move", "head", "travel", "be back in",
+    "proceed", "land", "return", "come", "arrive", "make your way", "find your way", "pick up",
+    "collect", "fetch", "grab", "enter", "end up", "hop", "drive", "continue", "go back",
+    "fly back", "come back", "head back", "get back", "move back", "pass by", "stop", "touch",
+    "tag", "drop off", "drop at", "drop it at", "drop it off at", "proceed on", "take", "use",
+    "make a stop", "stop by", "swing by", "pop over", "be at", "be on", "get over to",
+    "fly over to", "go over to", "be back at", "climb", "ascend", "descend", "make for", "head for",
+    "aim for", "check", "check on", "check out", "carry", "bring", "zip", "zoom", "hurry", "rush",
+    "dash", "cruise", "pop", "drop by", "pop by", "pop into", "nip", "deliver it", "deliver them",
+    "drop it off", "drop it", "go see", "come see", "go look at", "look at", "take a look at",
+    "have a look at", "go check", "go check out", "find", "locate", "seek out", "scoot", "go on to",
+    "go on over to", "go up", "go down", "fly up", "fly down", "head up", "head down", "swing past",
+    "swing over to", "swing through", "choose", "choose between", "select", "opt for", "pick",
+    "pick between", "settle on", "settle into", "settle in", "settle down on", "settle down in",
+    // "i need the drone at X": the state wanted, as "be at X"
+    "i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in",
+    "i need the drone on", "i want the drone on", "i need you at", "i want you at", "i need you in",
+    "i want you in"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
 inline constexpr sv cargo_words[] = {"it",           "them",       "something",  "the package",
                                      "a package",    "the parcel", "a parcel",   "the box",
@@ -314,10 +228,10 @@ inline constexpr sv via_words[] = {"via",
                                    "getting in through"};
 /// Phrases for "on the way to" (pass X on the way to Y).
 inline constexpr sv on_the_way[] = {
-    "on the way to",        "on your way to",     "on its way to",        "en route to",
-    "along the way to",     "before going on to", "before continuing to", "and continue to",
-    "and then continue to", "and on to",         "on the way up to",     "on your way up to",
-    "on the way down to",   "on your way down to", "on the way over to", "on your way over to"};
+    "on the way to",        "on your way to",      "on its way to",        "en route to",
+    "along the way to",     "before going on to",  "before continuing to", "and continue to",
+    "and then continue to", "and on to",           "on the way up to",     "on your way up to",
+    "on the way down to",   "on your way down to", "on the way over to",   "on your way over to"};
 /// Verbs that mean "pass through X" on their own (a stop on the way once an order is said).
 inline constexpr sv pass_verbs[] = {"pass through", "go through",     "fly through",  "pass",
                                     "cross",        "travel through", "move through", "go via",
@@ -410,21 +324,17 @@ inline constexpr sv negations[] = {"never",
                                    "see that you do not"};
 /// What follows a negation to make avoidance.
 inline constexpr sv negated_verbs[] = {
-    "enter",        "touch",          "hit",          "go into",      "go in",
-    "go inside",    "go through",     "go to",        "fly into",     "fly in",
-    "fly inside",   "fly through",    "fly to",       "fly over",     "pass through",
-    "pass",         "cross",          "collide with", "bump into",    "crash into",
-    "run into",     "visit",          "get into",     "get in",       "move into",
-    "move through", "travel through", "come into",    "set foot in",  "intrude into",
-    "intrude on",   "reach",          "land in",      "land on",      "go",
-    "fly",          "hit any",        "touch any",    "be in",        "be inside",
-    "step into",    "move in",        "through",      "into",         "use",
-    "go past",      "fly past",       "clip",         "graze",        "scrape",
-    "brush",        "knock into",     "smash into",   "brush against", "go up to",
-    "go down to",   "fly up to",      "fly down to",  "go onto",       "go up into",
+    "enter", "touch", "hit", "go into", "go in", "go inside", "go through", "go to", "fly into",
+    "fly in", "fly inside", "fly through", "fly to", "fly over", "pass through", "pass", "cross",
+    "collide with", "bump into", "crash into", "run into", "visit", "get into", "get in",
+    "move into", "move through", "travel through", "come into", "set foot in", "intrude into",
+    "intrude on", "reach", "land in", "land on", "go", "fly", "hit any", "touch any", "be in",
+    "be inside", "step into", "move in", "through", "into", "use", "go past", "fly past", "clip",
+    "graze", "scrape", "brush", "knock into", "smash into", "brush against", "go up to",
+    "go down to", "fly up to", "fly down to", "go onto", "go up into",
     // the past after "it would be great if it never ...": the same ask
-    "bumped into",  "touched",        "hit any",      "entered",       "crashed into",
-    "went into",    "collided with",  "flew into",    "ran into"};
+    "bumped into", "touched", "hit any", "entered", "crashed into", "went into", "collided with",
+    "flew into", "ran into"};
 /// After "without": avoidance gerunds.
 inline constexpr sv without_verbs[] = {
     "entering",      "touching",       "hitting",        "going into",    "going in",
@@ -434,13 +344,11 @@ inline constexpr sv without_verbs[] = {
     "touching any",  "coming into",    "crashing"};
 /// "X is off limits", "X are forbidden": the place before these is avoided.
 inline constexpr sv forbidden_words[] = {
-    "off limits",    "forbidden",         "not allowed",   "prohibited",
-    "out of bounds", "a no go",           "a no go zone",  "no go",
-    "banned",        "dangerous",         "to be avoided", "be avoided",
-    "avoided",       "not to be entered", "closed",        "blocked",
-    "restricted",    "not permitted",     "to avoid",
+    "off limits", "forbidden", "not allowed", "prohibited", "out of bounds", "a no go",
+    "a no go zone", "no go", "banned", "dangerous", "to be avoided", "be avoided", "avoided",
+    "not to be entered", "closed", "blocked", "restricted", "not permitted", "to avoid",
     // the passive negated ("the walls must not be touched": "must" is filler)
-    "not be touched", "not be entered",  "not be hit",   "never be touched", "never be entered",
+    "not be touched", "not be entered", "not be hit", "never be touched", "never be entered",
     "not to be touched", "be left alone", "not be crossed"};
 /// After "stay there": to the end of the flight.
 inline constexpr sv until_end[] = {"until the end",
@@ -471,28 +379,43 @@ inline constexpr sv until_end[] = {"until the end",
                                    "until you are done"};
 /// After an avoidance: it holds until the goal of the clause is reached.
 inline constexpr sv on_the_way_end[] = {
-    "before that",      "before then",         "until then",    "till then",
-    "on the way",       "on your way",         "along the way", "en route",
-    "on the way there", "while getting there", "on its way",    "on the way to it",
-    "as you go",        "on your way there",   "in between",    "on the route",
-    "to get there",     "to reach it",         "to get to it",  "getting there"};
+    "before that",  "before then",      "until then",  "till then",         "on the way",
+    "on your way",  "along the way",    "en route",    "on the way there",  "while getting there",
+    "on its way",   "on the way to it", "as you go",   "on your way there", "in between",
+    "on the route", "to get there",     "to reach it", "to get to it",      "getting there"};
 /// Verbs of containment (stay inside a place, or on a level).
-inline constexpr sv stay_verbs[] = {"stay in",           "stay inside",
-                                    "stay within",       "remain in",
-                                    "remain inside",     "remain within",
-                                    "keep inside",       "keep within",
-                                    "keep in",           "stay on",
-                                    "remain on",         "keep to",
-                                    "stay at",           "be in",
-                                    "be inside",         "be within",
-                                    "always be in",      "stay confined to",
-                                    "be confined to",    "remain confined to",
-                                    "keep yourself in",  "fly only in",
-                                    "fly only inside",   "fly within",
-                                    "fly inside",        "only fly in",
-                                    "only fly inside",   "stay inside of",
-                                    "stay somewhere in", "operate in",
-                                    "operate within",    "are confined to",
+inline constexpr sv stay_verbs[] = {"stay in",
+                                    "stay inside",
+                                    "stay within",
+                                    "remain in",
+                                    "remain inside",
+                                    "remain within",
+                                    "keep inside",
+                                    "keep within",
+                                    "keep in",
+                                    "stay on",
+                                    "remain on",
+                                    "keep to",
+                                    "stay at",
+                                    "be in",
+                                    "be inside",
+                                    "be within",
+                                    "always be in",
+                                    "stay confined to",
+                                    "be confined to",
+                                    "remain confined to",
+                                    "keep yourself in",
+                                    "fly only in",
+                                    "fly only inside",
+                                    "fly within",
+                                    "fly inside",
+                                    "only fly in",
+                                    "only fly inside",
+                                    "stay inside of",
+                                    "stay somewhere in",
+                                    "operate in",
+                                    "operate within",
+                                    "are confined to",
                                     "stay"};
 /// Verbs of leaving that, negated, mean containment ("never leave X").
 inline constexpr sv leave_verbs[] = {
@@ -576,10 +499,10 @@ inline constexpr sv then_words[] = {"then",
                                     "only then",
                                     "and only then"};
 /// Words that open the first of an ordered list ("first go to X, then ...").
-inline constexpr sv first_words[] = {"first",         "firstly",   "first of all",  "to begin",
-                                     "to begin with", "to start",  "to start with", "start by",
-                                     "begin by",      "initially", "at first",
-                                     "start with",    "begin with", "start off with"};
+inline constexpr sv first_words[] = {
+    "first",    "firstly",       "first of all", "to begin",      "to begin with",
+    "to start", "to start with", "start by",     "begin by",      "initially",
+    "at first", "start with",    "begin with",   "start off with"};
 /// Words after a clause that put it before the one that came earlier ("go to Y, but visit X
 /// first").
 inline constexpr sv first_after[] = {
@@ -809,14 +732,13 @@ inline constexpr sv release_words[] = {"you can go anywhere",
                                        "no restrictions"};
 /// Releases of one direction ("then you may climb"): read only where every restriction said
 /// before already ends at that event (they say it again).
-inline constexpr sv release_again_words[] = {"you may climb", "you can climb", "you may go up",
-                                             "you can go up", "you may go higher",
-                                             "you can go higher", "you may fly higher",
-                                             "you can fly higher"};
+inline constexpr sv release_again_words[] = {
+    "you may climb",     "you can climb",     "you may go up",      "you can go up",
+    "you may go higher", "you can go higher", "you may fly higher", "you can fly higher"};
 /// "you can ignore X": nothing is asked of X (an avoidance of X said before is lifted).
-inline constexpr sv ignore_words[] = {"you can ignore", "you may ignore", "ignore",
-                                      "feel free to ignore", "do not worry about",
-                                      "you do not need to avoid", "no need to avoid"};
+inline constexpr sv ignore_words[] = {
+    "you can ignore",     "you may ignore",           "ignore",          "feel free to ignore",
+    "do not worry about", "you do not need to avoid", "no need to avoid"};
 /// "the others you can ignore": the rest of a group restricted before, asked nothing.
 inline constexpr sv rest_words[] = {"the others", "the other ones", "the rest", "everything else",
                                     "anything else"};
@@ -827,13 +749,11 @@ inline constexpr sv opens_words[] = {
     "will be open", "will be opened", "will be unlocked", "gets unlocked",
     "gets opened",  "is open",        "is only open",     "can be opened",
     "open",         "unlock"};
-inline constexpr sv locked_words[] = {"is locked",      "is closed",      "stays locked",
-                                      "stays closed",   "remains locked", "remains closed",
-                                      "will be locked", "will be closed", "is shut",
-                                      "are locked",     "are closed",
-                                      "stays shut",     "remains shut",   "will stay shut",
-                                      "stays closed",   "will stay closed", "is kept shut",
-                                      "is kept closed", "is kept locked"};
+inline constexpr sv locked_words[] = {
+    "is locked",        "is closed",      "stays locked",   "stays closed",   "remains locked",
+    "remains closed",   "will be locked", "will be closed", "is shut",        "are locked",
+    "are closed",       "stays shut",     "remains shut",   "will stay shut", "stays closed",
+    "will stay closed", "is kept shut",   "is kept closed", "is kept locked"};
 
 /// Words of choice between goals.
 inline constexpr sv or_words[] = {"or",       "or else",    "or alternatively", "alternatively",

@@ -294,7 +294,8 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     // on pad a", "be hovering over the goal"): the participle is dropped.
     if (t[i].kind == token_kind::word && !out.empty() && out.back().kind == token_kind::word &&
         out.back().text == "be" && i + 1 < t.size() && t[i + 1].kind == token_kind::word &&
-        std::find(std::begin(lexicon::position_participles), std::end(lexicon::position_participles),
+        std::find(std::begin(lexicon::position_participles),
+                  std::end(lexicon::position_participles),
                   t[i].text) != std::end(lexicon::position_participles) &&
         std::find(std::begin(lexicon::position_particles), std::end(lexicon::position_particles),
                   t[i + 1].text) != std::end(lexicon::position_particles)) {
