@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <vernacopter/exports/format.hpp>
 #include <vernacopter/mission/path.hpp>
+#include <vernacopter/text/names.hpp>
 
 #include "common.hpp"
 #include "export_options.hpp"  // tools/vernacopter/: the formats as the CLI writes them
@@ -21,9 +23,8 @@ void bind_export(py::module_& m) {
          double tolerance, bool json,
          const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>&
              velocities) {
-        if (format != "crazyswarm" && format != "setpoints" && format != "qgc-plan")
-          throw py::value_error("format must be crazyswarm, setpoints or qgc-plan, not '" + format +
-                                "'");
+        const auto f = exports::parse_format(format);
+        if (!f) throw py::value_error(text::unknown_name(exports::format_names, "format", format));
         if (!(rate > 0 && rate <= 10000)) throw py::value_error("rate must be in (0, 10000] Hz");
         if (!(tolerance >= 0 && tolerance <= 100))
           throw py::value_error("tolerance must be from 0 to 100 m");
@@ -31,7 +32,7 @@ void bind_export(py::module_& m) {
             positions.shape(1) != times.shape(0))
           throw py::value_error("the result's times and states do not match");
         cli::export_request r;
-        r.format = format;
+        r.format = *f;
         r.file = json ? "plan.json" : "plan.csv";  // setpoints: JSON or CSV by the name
         r.rate = rate;
         r.tolerance = tolerance;
@@ -40,7 +41,7 @@ void bind_export(py::module_& m) {
           r.origin = exports::geo_origin{(*origin)[0], (*origin)[1], (*origin)[2]};
           if (auto why = exports::origin_problem(*r.origin); !why.empty())
             throw py::value_error("origin: " + why);
-        } else if (format == "qgc-plan") {
+        } else if (*f == exports::format::qgc_plan) {
           throw py::value_error("qgc-plan needs origin=(lat, lon, alt), where (0, 0, 0) is");
         }
         mission::path p;

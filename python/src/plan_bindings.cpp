@@ -16,15 +16,16 @@
 #include <vernacopter/mission/path_analysis.hpp>
 #include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/result_json.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
+#include <vernacopter/text/names.hpp>
 #include <vernacopter/translate/translate.hpp>
 #ifdef VERNACOPTER_AGENT_HTTP
 #include <vernacopter/agent/openai.hpp>
 #endif
 
 #include "common.hpp"
-#include "plan_json.hpp"    // tools/vernacopter/: the diagnosis as `solve --json` writes it
 #include "prompt_dirs.hpp"  // tools/vernacopter/: where `vernacopter plan` finds its prompts
 
 namespace vernacopter::python {
@@ -160,14 +161,14 @@ agent_object run_agent(const scenario_ptr& sc, const std::string& command,
                        std::optional<long> seed, std::optional<int> max_tokens, double timeout,
                        int retries, const std::optional<std::string>& prompts) {
   agent::run_config cfg;
-  if (checkers != "none" && checkers != "syntax" && checkers != "semantic" && checkers != "both")
-    throw py::value_error("checkers must be none, syntax, semantic or both, not '" + checkers +
-                          "'");
-  cfg.syntax_checker = checkers == "syntax" || checkers == "both";
-  cfg.semantic_checker = checkers == "semantic" || checkers == "both";
-  const auto unit =
-      agent::parse_time_unit(times.value_or(backend_name == "openai" ? "seconds" : "steps"));
-  if (!unit) throw py::value_error("times must be seconds or steps");
+  const auto named = agent::parse_checkers(checkers);
+  if (!named)
+    throw py::value_error(text::unknown_name(agent::checkers_names, "checkers", checkers));
+  cfg.syntax_checker = agent::asks_syntax(*named);
+  cfg.semantic_checker = agent::asks_semantic(*named);
+  const std::string unit_name = times.value_or(backend_name == "openai" ? "seconds" : "steps");
+  const auto unit = agent::parse_time_unit(unit_name);
+  if (!unit) throw py::value_error(text::unknown_name(agent::time_unit_names, "times", unit_name));
   cfg.times = *unit;
   cfg.chat.model = model;
   cfg.chat.temperature = temperature;
@@ -297,7 +298,7 @@ and the checks, as `vernacopter solve --json` reports them.)")
       .def_property_readonly(
           "diagnosis",
           [](const plan_object& p) -> py::object {
-            return p.r.diagnosis ? json_to_python(cli::to_json(*p.r.diagnosis)) : py::none();
+            return p.r.diagnosis ? json_to_python(plan::to_json(*p.r.diagnosis)) : py::none();
           },
           "For infeasible: a dict of conjuncts, conflict, culprits, window_fixes, complete and "
           "text (which conjuncts cannot hold together); None otherwise.")

@@ -5,6 +5,7 @@
 #include <vernacopter/agent/run_record.hpp>
 #include <vernacopter/agent/verdict.hpp>
 #include <vernacopter/eval/report.hpp>
+#include <vernacopter/exports/format.hpp>
 #include <vernacopter/milp/result.hpp>
 #include <vernacopter/mission/scenario.hpp>
 #include <vernacopter/plan/relax.hpp>
@@ -60,6 +61,10 @@ BOOST_AUTO_TEST_CASE(agent_tables) {
              boost::test_tools::per_element());
   BOOST_TEST(names(agent::verdict_names) == (list{"accepted", "rejected", "no_verdict"}),
              boost::test_tools::per_element());
+  BOOST_TEST(names(agent::checkers_names) == (list{"none", "syntax", "semantic", "both"}),
+             boost::test_tools::per_element());
+  BOOST_TEST(names(agent::backend_kind_names) == (list{"offline", "openai", "replay"}),
+             boost::test_tools::per_element());
   BOOST_TEST(agent::to_string(agent::run_status::transcript_exhausted) == "transcript_exhausted");
   BOOST_TEST((agent::parse_approach("conventional") == agent::approach::conventional));
   BOOST_TEST(!agent::parse_approach("Conventional"));
@@ -81,6 +86,29 @@ BOOST_AUTO_TEST_CASE(planner_and_solver_tables) {
       boost::test_tools::per_element());
   BOOST_TEST(text::joined_names(mission::role_names) ==
              "goal, obstacle, key, door, bounds, region");
+}
+
+BOOST_AUTO_TEST_CASE(checkers_from_and_to_the_two_flags) {
+  // Each pair of flags has its own name and asks exactly the checkers it names.
+  for (bool syntax : {false, true})
+    for (bool semantic : {false, true}) {
+      const agent::checkers c = agent::checkers_of(syntax, semantic);
+      BOOST_TEST(agent::asks_syntax(c) == syntax);
+      BOOST_TEST(agent::asks_semantic(c) == semantic);
+    }
+  BOOST_TEST((agent::checkers_of(true, true) == agent::checkers::both));
+  BOOST_TEST((agent::parse_checkers("semantic") == agent::checkers::semantic));
+  BOOST_TEST(!agent::parse_checkers("all"));
+  BOOST_TEST(vernacopter::text::unknown_name(agent::checkers_names, "--checkers", "all") ==
+             "--checkers must be none, syntax, semantic or both, not 'all'");
+}
+
+BOOST_AUTO_TEST_CASE(export_formats) {
+  namespace ex = vernacopter::exports;
+  BOOST_TEST(names(ex::format_names) == (list{"crazyswarm", "setpoints", "qgc-plan"}),
+             boost::test_tools::per_element());
+  BOOST_TEST((ex::parse_format("qgc-plan") == ex::format::qgc_plan));
+  BOOST_TEST(!ex::parse_format("qgc_plan"));  // the enum's spelling is not the name
 }
 
 BOOST_AUTO_TEST_CASE(report_order_follows_the_tables) {

@@ -43,13 +43,13 @@ step("run the consumer" "${WORK_DIR}/consumer/consumer")
 step("run the JSON consumer" "${WORK_DIR}/consumer/consumer_json" "${prefix}/share/vernacopter/scenarios")
 
 # Every library a header includes must be one its target declares: the core headers may use
-# the standard library, Eigen and Boost; scenario_json.hpp, io/json.hpp and exports/ add nlohmann/json; agent/ (and eval/,
+# the standard library, Eigen and Boost; the *_json.hpp headers, io/json.hpp and exports/ add nlohmann/json; agent/ (and eval/,
 # which reads and writes its records) adds nlohmann/json and libcurl. Anything else would compile here only because it happens to sit
 # in /usr/include.
 file(GLOB_RECURSE installed_headers RELATIVE "${prefix}/include" "${prefix}/include/vernacopter/*.hpp")
 foreach(header IN LISTS installed_headers)
   set(allowed "Eigen|boost")
-  if(header MATCHES "^vernacopter/(mission/scenario_json\\.hpp|io/json\\.hpp|exports/)")
+  if(header MATCHES "^vernacopter/([a-z]+/[a-z_]+_json\\.hpp|io/json\\.hpp|exports/)")
     set(allowed "Eigen|boost|nlohmann")
   elseif(header MATCHES "^vernacopter/(agent|eval)/")
     set(allowed "Eigen|boost|nlohmann|curl")

@@ -38,6 +38,16 @@ BOOST_AUTO_TEST_CASE(joined_in_table_order) {
   BOOST_TEST(text::joined_names(colour_names, " or ") == "red or green or blue");
 }
 
+BOOST_AUTO_TEST_CASE(a_sentence_lists_the_names) {
+  BOOST_TEST(text::listed_names(colour_names) == "red, green or blue");
+  constexpr text::name_table<colour, 2> two{{{colour::red, "red"}, {colour::green, "green"}}};
+  BOOST_TEST(text::listed_names(two) == "red or green");
+  constexpr text::name_table<colour, 1> one{{{colour::blue, "blue"}}};
+  BOOST_TEST(text::listed_names(one) == "blue");
+  BOOST_TEST(text::unknown_name(colour_names, "--colour", "Red") ==
+             "--colour must be red, green or blue, not 'Red'");
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace text_names_test

@@ -22,14 +22,15 @@
 #include <vernacopter/agent/replay.hpp>
 #include <vernacopter/agent/replay_person.hpp>
 #include <vernacopter/mission/scenario.hpp>
+#include <vernacopter/sim/flight_json.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/stl/parse.hpp>
+#include <vernacopter/text/names.hpp>
 #ifdef VERNACOPTER_AGENT_HTTP
 #include <vernacopter/agent/openai.hpp>
 #endif
 
 #include "args.hpp"
-#include "flight_json.hpp"
 #include "margin_auto.hpp"
 #include "margin_option.hpp"
 #include "output.hpp"
@@ -68,17 +69,9 @@ inline std::string backend_choice(std::string_view command, const args& a, bool 
 }
 
 inline std::optional<std::string> check_backend_name(const std::string& name) {
-  if (name != "offline" && name != "openai" && name != "replay")
-    return "--backend must be offline, openai or replay, not '" + name + "'";
+  if (!agent::parse_backend_kind(name))
+    return text::unknown_name(agent::backend_kind_names, "--backend", name);
   return std::nullopt;
-}
-
-/// The checkers of a recording, as --checkers names them.
-inline std::string recorded_checkers(const agent::transcript& t) {
-  return t.syntax_checker && t.semantic_checker ? "both"
-         : t.syntax_checker                     ? "syntax"
-         : t.semantic_checker                   ? "semantic"
-                                                : "none";
 }
 
 /// Fills `cfg` (all but the approach, the prompts and the log) from the options. With a
@@ -86,15 +79,16 @@ inline std::string recorded_checkers(const agent::transcript& t) {
 inline std::optional<std::string> read_loop_options(const args& a, const std::string& backend_name,
                                                     const agent::transcript* recording,
                                                     agent::run_config& cfg) {
-  std::string checkers = "both";
-  if (auto c = a.value("--checkers"))
-    checkers = *c;
-  else if (recording)
-    checkers = recorded_checkers(*recording);
-  if (checkers != "none" && checkers != "syntax" && checkers != "semantic" && checkers != "both")
-    return "--checkers must be none, syntax, semantic or both";
-  cfg.syntax_checker = checkers == "syntax" || checkers == "both";
-  cfg.semantic_checker = checkers == "semantic" || checkers == "both";
+  agent::checkers checkers = agent::checkers::both;
+  if (auto c = a.value("--checkers")) {
+    const auto named = agent::parse_checkers(*c);
+    if (!named) return text::unknown_name(agent::checkers_names, "--checkers", *c);
+    checkers = *named;
+  } else if (recording) {
+    checkers = agent::checkers_of(recording->syntax_checker, recording->semantic_checker);
+  }
+  cfg.syntax_checker = agent::asks_syntax(checkers);
+  cfg.semantic_checker = agent::asks_semantic(checkers);
   // Every number that is sent or that a count is derived from is range-checked here.
   try {
     constexpr long long most_rounds = 10000;
@@ -116,7 +110,7 @@ inline std::optional<std::string> read_loop_options(const args& a, const std::st
   if (auto unit = agent::parse_time_unit(times))
     cfg.times = *unit;
   else
-    return "--times must be seconds or steps";
+    return text::unknown_name(agent::time_unit_names, "--times", times);
   cfg.chat.model = a.value("--model").value_or(cfg.chat.model);
   cfg.chat.temperature = a.number("--temperature", cfg.chat.temperature);
   if (!(cfg.chat.temperature >= 0 && cfg.chat.temperature <= 2))

@@ -582,7 +582,7 @@ int run(std::span<const std::string> argv) {
         try {
           const auto flight = cli::fly(sc, rec);
           f = nlohmann::json::object();
-          cli::add_flight_json(f, flight);
+          vernacopter::sim::add_flight_json(f, flight);
         } catch (const std::exception& e) {
           f = {{"error", e.what()}};
         }

@@ -20,6 +20,8 @@ namespace export_command {
 namespace cli = vernacopter::cli;
 namespace mission = vernacopter::mission;
 namespace io = vernacopter::io;
+namespace exports = vernacopter::exports;
+namespace text = vernacopter::text;
 
 constexpr const char* help_text =
     R"(usage: vernacopter export --format FORMAT --from RESULT.json [--out FILE] [options]
@@ -107,12 +109,12 @@ int run(std::span<const std::string> argv) {
   if (!a.positional().empty()) return usage("unexpected argument '" + a.positional().front() + "'");
   if (a.value("--export"))
     return usage("--export belongs to plan, solve and simulate; use --format");
-  if (!a.value("--format")) return usage("--format is required (crazyswarm, setpoints, qgc-plan)");
+  if (!a.value("--format"))
+    return usage("--format is required (" + text::joined_names(exports::format_names) + ")");
   if (!a.value("--from")) return usage("--from RESULT.json is required");
   cli::export_request r;
-  r.format = *a.value("--format");
   r.file = a.value("--out").value_or("-");
-  if (auto why = cli::read_export_options(a, r)) return usage(*why);
+  if (auto why = cli::read_export_options(a, *a.value("--format"), r)) return usage(*why);
   const std::string from = *a.value("--from");
   constexpr std::size_t limit = 64 << 20;
   try {

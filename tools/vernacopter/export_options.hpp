@@ -8,12 +8,14 @@
 #include <set>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include <vernacopter/exports/crazyswarm.hpp>
 #include <vernacopter/exports/curve.hpp>
+#include <vernacopter/exports/format.hpp>
 #include <vernacopter/exports/qgc_plan.hpp>
 #include <vernacopter/exports/setpoints.hpp>
 #include <vernacopter/io/redact.hpp>
@@ -34,18 +36,22 @@ inline std::set<std::string> with_export_options(std::set<std::string> own) {
 }
 
 struct export_request {
-  std::string format;  ///< crazyswarm, setpoints, qgc-plan
-  std::string file;    ///< "-": standard output
+  exports::format format = exports::format::crazyswarm;
+  std::string file;  ///< "-": standard output
   double rate = 100;
   std::optional<exports::geo_origin> origin;
   double tolerance = 0.01;
+
+  std::string format_name() const { return std::string(exports::to_string(format)); }
 };
 
-/// Reads the format's options into `r` (format and file set by the caller): the usage error's
-/// text, or nothing.
-inline std::optional<std::string> read_export_options(const args& a, export_request& r) {
-  if (r.format != "crazyswarm" && r.format != "setpoints" && r.format != "qgc-plan")
-    return "the export format must be crazyswarm, setpoints or qgc-plan, not '" + r.format + "'";
+/// Reads the format called `format_name` and its options into `r` (the file set by the
+/// caller): the usage error's text, or nothing.
+inline std::optional<std::string> read_export_options(const args& a, std::string_view format_name,
+                                                      export_request& r) {
+  const auto f = exports::parse_format(format_name);
+  if (!f) return text::unknown_name(exports::format_names, "the export format", format_name);
+  r.format = *f;
   r.rate = a.number("--rate", r.rate);
   if (!(r.rate > 0 && r.rate <= 10000))
     return "--rate must be a number of Hz from above 0 to 10000";
@@ -72,7 +78,7 @@ inline std::optional<std::string> read_export_options(const args& a, export_requ
     r.origin = exports::geo_origin{v[0], v[1], v[2]};
     if (auto why = exports::origin_problem(*r.origin); !why.empty()) return "--origin: " + why;
   }
-  if (r.format == "qgc-plan" && !r.origin)
+  if (r.format == exports::format::qgc_plan && !r.origin)
     return "qgc-plan needs --origin LAT,LON,ALT (where the scenario's (0, 0, 0) is)";
   return std::nullopt;
 }
@@ -88,13 +94,13 @@ inline std::optional<export_request> read_export_flag(const args& a, std::string
   }
   const auto colon = e->find(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == e->size()) {
-    error = "--export takes FORMAT:FILE (crazyswarm, setpoints or qgc-plan), not '" + *e + "'";
+    error = "--export takes FORMAT:FILE (" + text::listed_names(exports::format_names) +
+            "), not '" + *e + "'";
     return std::nullopt;
   }
   export_request r;
-  r.format = e->substr(0, colon);
   r.file = e->substr(colon + 1);
-  if (auto why = read_export_options(a, r)) {
+  if (auto why = read_export_options(a, e->substr(0, colon), r)) {
     error = *why;
     return std::nullopt;
   }
@@ -122,7 +128,7 @@ inline std::vector<exports::vec3> state_velocities(const Eigen::MatrixXd& states
 inline export_text export_path(const export_request& r, const mission::path& path,
                                std::span<const exports::vec3> velocities = {}) {
   export_text out;
-  if (r.format == "qgc-plan") {
+  if (r.format == exports::format::qgc_plan) {
     const exports::qgc_mission m = exports::qgc_plan(path, *r.origin, r.tolerance);
     out.text = dump(m.plan, 4) + "\n";
     out.note = "qgc-plan: " + m.timing_note;
@@ -134,7 +140,7 @@ inline export_text export_path(const export_request& r, const mission::path& pat
                           " (C1; the acceleration steps at the samples), peak " +
                           number(c.peak_speed, 3) + " m/s and " + number(c.peak_acceleration, 3) +
                           " m/s^2 per axis";
-  if (r.format == "crazyswarm") {
+  if (r.format == exports::format::crazyswarm) {
     out.text = exports::crazyswarm_csv(c);
     out.note = "crazyswarm: " + std::to_string(c.pieces.size()) + " pieces, " +
                number(c.end() - c.start()) + " s" + cut;

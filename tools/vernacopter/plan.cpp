@@ -194,10 +194,11 @@ int run(std::span<const std::string> argv) {
   // The planner's margin: by default the one the flight needs (--margin auto).
   const auto automatic = cli::resolve_loop_margin(a, sc, cfg, {cli::margin_choice::automatic, 0});
   if (automatic && !quiet) shown << automatic->text() << '\n';
-  if (auto ap = agent::parse_approach(a.value("--approach").value_or("vernacopter")))
+  const std::string approach = a.value("--approach").value_or("vernacopter");
+  if (auto ap = agent::parse_approach(approach))
     cfg.approach = *ap;
   else
-    return usage("--approach must be vernacopter or conventional");
+    return usage(vernacopter::text::unknown_name(agent::approach_names, "--approach", approach));
   if (!quiet) cfg.log = &shown;
   cfg.offer_relaxations = true;
   cfg.take_first_relaxation = a.flag("--relax");
@@ -251,7 +252,7 @@ int run(std::span<const std::string> argv) {
     });
   if (exported && rec.path.empty()) std::cerr << "vernacopter plan: no planned path to export\n";
   if (exported && !rec.path.empty())
-    files.write(exported->file, "--" + exported->format, [&](const std::string&) {
+    files.write(exported->file, "--" + exported->format_name(), [&](const std::string&) {
       std::cerr << "vernacopter plan: "
                 << cli::write_export(*exported, rec.path,
                                      cli::state_velocities(rec.states, rec.path.size()))
@@ -283,7 +284,7 @@ int run(std::span<const std::string> argv) {
   if (files.failed()) code = cli::exit_usage;
   if (json) {
     nlohmann::json j = agent::to_json(rec);
-    if (flight) cli::add_flight_json(j, *flight);
+    if (flight) sim::add_flight_json(j, *flight);
     j["margin"] =
         cfg.planner.largest_margin ? nlohmann::json("max") : nlohmann::json(cfg.planner.margin);
     files.add_errors_to(j);

@@ -13,6 +13,8 @@
 
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/result_json.hpp>
+#include <vernacopter/sim/flight_json.hpp>
 #include <vernacopter/sim/simulate.hpp>
 #include <vernacopter/viz/flight_html.hpp>
 #include <vernacopter/viz/flight_svg.hpp>
@@ -20,11 +22,9 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "export_options.hpp"
-#include "flight_json.hpp"
 #include "margin_auto.hpp"
 #include "margin_option.hpp"
 #include "output.hpp"
-#include "plan_json.hpp"
 #include "planner_options.hpp"
 #include "replan_json.hpp"
 #include "spec_input.hpp"
@@ -244,7 +244,7 @@ int run(std::span<const std::string> argv) {
   if (!export_error.empty()) return usage(export_error);
 
   // The scenario and the spec's text, the spec read and planned as `solve` does (spec_input.hpp,
-  // plan_json.hpp), then flown.
+  // plan/result_json.hpp), then flown.
   const auto in = cli::read_command_input("simulate", a);
   if (!in) return cli::exit_usage;
   const mission::scenario& sc = in->scenario;
@@ -261,8 +261,8 @@ int run(std::span<const std::string> argv) {
     popt.margin = automatic->metres;
   }
 
-  nlohmann::json out = cli::empty_plan_json(sc);
-  cli::add_unflown_json(out);
+  nlohmann::json out = plan::unplanned_json(sc);
+  sim::add_unflown_json(out);
   auto negative = [&](const std::string& status, const std::string& message) {
     out["status"] = status;
     out["message"] = message;
@@ -288,7 +288,7 @@ int run(std::span<const std::string> argv) {
                           {"errors", automatic->errors}};
   const plan::result r = plan::solve(sc, f, popt);
   cli::add_margin_json(out, r);
-  cli::add_plan_json(out, r, sc);
+  plan::add_result_json(out, r, sc);
   if (r.status != plan::status::satisfied)
     return negative(std::string(plan::to_string(r.status)),
                     r.message.empty() ? "no verified plan to fly" : r.message);
@@ -304,10 +304,10 @@ int run(std::span<const std::string> argv) {
              : sim::simulate(sc, r, f, so);
   const double compute =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  cli::add_flight_details_json(out, fl, compute);
+  sim::add_flight_details_json(out, fl, compute);
   if (replan) {
     out["replan_margin"] = replan_margin;
-    cli::add_replan_json(out, fl);
+    sim::add_replan_json(out, fl);
   }
 
   // A file that cannot be written is exit 2, said on stderr and in the JSON; the result is
@@ -323,7 +323,7 @@ int run(std::span<const std::string> argv) {
   files.write(a.value("--html"), "--html",
               [&](const std::string& f) { viz::write_flight_html(f, sc, fl, labels); });
   if (exported)
-    files.write(exported->file, "--" + exported->format, [&](const std::string&) {
+    files.write(exported->file, "--" + exported->format_name(), [&](const std::string&) {
       std::cerr << "vernacopter simulate: "
                 << cli::write_export(*exported, r.path(),
                                      cli::state_velocities(r.states, r.path().size()))

@@ -15,6 +15,7 @@
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/plan/planner.hpp>
+#include <vernacopter/plan/result_json.hpp>
 #include <vernacopter/stl/measure.hpp>
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/stl/print_scene.hpp>
@@ -25,9 +26,7 @@
 #include "export_options.hpp"
 #include "margin_option.hpp"
 #include "output.hpp"
-#include "plan_json.hpp"
 #include "planner_options.hpp"
-#include "relax_json.hpp"
 #include "report_error.hpp"
 #include "spec_input.hpp"
 
@@ -129,7 +128,7 @@ int run(std::span<const std::string> argv) {
   if (!in) return cli::exit_usage;
   const mission::scenario& sc = in->scenario;
 
-  nlohmann::json out = cli::empty_plan_json(sc);
+  nlohmann::json out = plan::unplanned_json(sc);
   auto emit_json = [&]() -> bool {
     if (json) std::cout << cli::dump(out) << '\n';
     const auto file = a.value("--out");
@@ -187,7 +186,7 @@ int run(std::span<const std::string> argv) {
         plan::relaxations(sc, f, ro,
                           {plan::relaxation_budget(opt, r), r.diagnosis ? &*r.diagnosis : nullptr,
                            r.status == plan::status::limit});
-    out["relaxations"] = cli::to_json(*offers, sc);
+    out["relaxations"] = plan::to_json(*offers, sc);
     out["relaxations_complete"] = offers->complete;
     out["first_offer_seconds"] = cli::num(offers->first_offer_seconds);
     out["relaxations_seconds"] = offers->seconds;
@@ -204,14 +203,14 @@ int run(std::span<const std::string> argv) {
     out["formula"] = stl::to_string(x.formula, scene);
     out["relaxation"] = x.description;
     const double spent = r.stats.seconds + offers->seconds;
-    if (r.diagnosis) out["diagnosis"] = cli::to_json(*r.diagnosis);
+    if (r.diagnosis) out["diagnosis"] = plan::to_json(*r.diagnosis);
     r = x.plan;
     r.stats.seconds += spent;
     r.message = "the task as given has no plan; flown instead: " + x.description;
   }
   const auto& st = r.stats;
   cli::add_margin_json(out, r);
-  const auto rep = cli::add_plan_json(out, r, sc);
+  const auto rep = plan::add_result_json(out, r, sc);
   if (relaxed) out["status"] = "relaxed";  // never `satisfied`: the task as given has no plan
   const std::string status_word = relaxed ? "relaxed" : std::string(plan::to_string(r.status));
   if (rep) {

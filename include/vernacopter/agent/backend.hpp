@@ -126,10 +126,27 @@ class transcript_exhausted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The backends of this library, by the names they give (`backend::name`) and that `--backend`
+/// and the Python module choose them by; another backend may give another name.
+enum class backend_kind { offline, openai, replay };
+
+inline constexpr text::name_table<backend_kind, 3> backend_kind_names{
+    {{backend_kind::offline, "offline"},
+     {backend_kind::openai, "openai"},
+     {backend_kind::replay, "replay"}}};
+
+constexpr std::string_view to_string(backend_kind k) {
+  return text::name_of(backend_kind_names, k);
+}
+
+constexpr std::optional<backend_kind> parse_backend_kind(std::string_view s) {
+  return text::parse_name(backend_kind_names, s);
+}
+
 class backend {
  public:
   virtual ~backend() = default;
-  /// "openai", "replay", "offline", ...
+  /// "openai", "replay", "offline" (backend_kind_names), or a backend's own
   virtual std::string name() const = 0;
   /// The reply to `messages` (the whole conversation so far, system prompt first).
   virtual chat_reply chat(purpose p, const conversation& messages, const chat_options& o) = 0;

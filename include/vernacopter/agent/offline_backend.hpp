@@ -28,7 +28,7 @@ class offline_backend : public backend {
  public:
   explicit offline_backend(mission::scenario s) : s_(std::move(s)), scene_(s_.scene()) {}
 
-  std::string name() const override { return "offline"; }
+  std::string name() const override { return std::string(to_string(backend_kind::offline)); }
   bool has_model() const override { return false; }
   bool deterministic() const override { return true; }
 

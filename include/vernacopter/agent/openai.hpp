@@ -199,7 +199,7 @@ class openai_backend : public backend {
     detail::curl_init_once();
   }
 
-  std::string name() const override { return "openai"; }
+  std::string name() const override { return std::string(to_string(backend_kind::openai)); }
   const std::string& base_url() const { return cfg_.base_url; }
   /// The base URL as it may be shown (no user:password).
   std::string display_url() const { return io::without_userinfo(cfg_.base_url); }

@@ -222,7 +222,7 @@ class replay_backend : public backend {
  public:
   explicit replay_backend(transcript t) : t_(std::move(t)) {}
 
-  std::string name() const override { return "replay"; }
+  std::string name() const override { return std::string(to_string(backend_kind::replay)); }
   bool deterministic() const override { return true; }
   const transcript& recording() const { return t_; }
 

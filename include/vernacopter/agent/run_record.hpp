@@ -94,6 +94,39 @@ constexpr std::optional<time_unit> parse_time_unit(std::string_view name) {
   return text::parse_name(time_unit_names, name);
 }
 
+/// Which of the two checkers a run asks (--checkers, the Python module's `checkers`).
+enum class checkers { none, syntax, semantic, both };
+
+inline constexpr text::name_table<checkers, 4> checkers_names{{{checkers::none, "none"},
+                                                               {checkers::syntax, "syntax"},
+                                                               {checkers::semantic, "semantic"},
+                                                               {checkers::both, "both"}}};
+
+constexpr std::string_view to_string(checkers c) {
+  return text::name_of(checkers_names, c);
+}
+
+/// The checkers called `name` (none, syntax, semantic, both), if there are.
+constexpr std::optional<checkers> parse_checkers(std::string_view name) {
+  return text::parse_name(checkers_names, name);
+}
+
+/// The checkers of the two flags a run or a recording keeps.
+constexpr checkers checkers_of(bool syntax, bool semantic) {
+  return syntax && semantic ? checkers::both
+         : syntax           ? checkers::syntax
+         : semantic         ? checkers::semantic
+                            : checkers::none;
+}
+
+constexpr bool asks_syntax(checkers c) {
+  return c == checkers::syntax || c == checkers::both;
+}
+
+constexpr bool asks_semantic(checkers c) {
+  return c == checkers::semantic || c == checkers::both;
+}
+
 struct run_config {
   agent::approach approach = approach::vernacopter;
   bool syntax_checker = true;

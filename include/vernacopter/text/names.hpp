@@ -8,6 +8,8 @@
 ///     constexpr std::string_view to_string(approach a) { return text::name_of(approach_names, a);
 ///     } text::parse_name(approach_names, "conventional");  // approach::conventional
 ///     text::parse_name(approach_names, "other");         // nullopt
+///     text::unknown_name(approach_names, "--approach", "other")
+///         // "--approach must be vernacopter or conventional, not 'other'"
 ///
 /// A table lists the names in the order they are shown (reports, error messages).
 
@@ -53,6 +55,23 @@ std::string joined_names(const name_table<E, N>& t, std::string_view sep = ", ")
     out += e.name;
   }
   return out;
+}
+
+/// The names of `t` as a sentence lists them: "none, syntax, semantic or both".
+template <class E, std::size_t N>
+std::string listed_names(const name_table<E, N>& t) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i > 0) out += i + 1 == N ? " or " : ", ";
+    out += t[i].name;
+  }
+  return out;
+}
+
+/// The message for a name `t` lacks: "WHAT must be a, b or c, not 'NAME'".
+template <class E, std::size_t N>
+std::string unknown_name(const name_table<E, N>& t, std::string_view what, std::string_view name) {
+  return std::string(what) + " must be " + listed_names(t) + ", not '" + std::string(name) + "'";
 }
 
 }  // namespace vernacopter::text

@@ -1,24 +1,35 @@
 #pragma once
-// The JSON form of a planner result, shared by every subcommand that plans (solve, and the
-// agent, simulation and evaluation commands built on it): every field is present whatever
-// happened, so that scripts need no special cases.
+/// \file
+/// The JSON form of the planner's answers, as `vernacopter solve --json`, `simulate --json`
+/// and the Python module give them: a result (status, figures, with a plan its task checks,
+/// the path in words and the waypoints; without one its diagnosis), a diagnosis, and the ranked
+/// relaxations of a spec without a plan. Every field of a result is present whatever happened,
+/// so that scripts need no special cases.
+///
+///     nlohmann::json out = plan::unplanned_json(sc);   // status error until it plans
+///     const auto rep = plan::add_result_json(out, r, sc);
+///
+/// Numbers that JSON cannot hold (NaN, infinities) are null (io/json.hpp). Needs nlohmann/json
+/// (CMake target vernacopter::json).
 
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include <vernacopter/mission/path_analysis.hpp>
-#include <vernacopter/mission/scenario.hpp>
-#include <vernacopter/mission/task_check.hpp>
-#include <vernacopter/plan/result.hpp>
+#include "../io/json.hpp"
+#include "../mission/path_analysis.hpp"
+#include "../mission/scenario.hpp"
+#include "../mission/task_check.hpp"
+#include "../stl/print_scene.hpp"
+#include "diagnosis.hpp"
+#include "relax.hpp"
+#include "result.hpp"
 
-#include "output.hpp"
-
-namespace vernacopter::cli {
+namespace vernacopter::plan {
 
 /// The fields of a run that has not planned yet (status error until it does).
-inline nlohmann::json empty_plan_json(const mission::scenario& sc) {
+inline nlohmann::json unplanned_json(const mission::scenario& sc) {
   return {{"scenario", sc.name},    {"status", "error"},
           {"message", ""},          {"robustness", nullptr},
           {"goal_reaching", false}, {"collision_free", false},
@@ -27,7 +38,7 @@ inline nlohmann::json empty_plan_json(const mission::scenario& sc) {
           {"path_analysis", ""},    {"waypoints", nlohmann::json::array()}};
 }
 
-inline nlohmann::json to_json(const plan::diagnosis& d) {
+inline nlohmann::json to_json(const diagnosis& d) {
   nlohmann::json dj;
   dj["conjuncts"] = d.conjuncts;
   dj["conflict"] = d.conflict;
@@ -43,8 +54,25 @@ inline nlohmann::json to_json(const plan::diagnosis& d) {
   return dj;
 }
 
+/// The offers of `rr`, best first, with their formulas in `sc`'s object names.
+inline nlohmann::json to_json(const relaxation_report& rr, const mission::scenario& sc) {
+  nlohmann::json out = nlohmann::json::array();
+  const stl::scene scene = sc.scene();
+  for (const auto& x : rr.offers)
+    out.push_back({{"kind", std::string(to_string(x.kind))},
+                   {"description", x.description},
+                   {"formula", stl::to_string(x.formula, scene)},
+                   {"conjuncts", x.conjuncts},
+                   {"change", x.change},
+                   {"unit", x.unit},
+                   {"safety", x.safety},
+                   {"effort", io::num(x.plan.effort)},
+                   {"robustness", io::num(x.plan.robustness)}});
+  return out;
+}
+
 /// A plan's path with its analysis and task checks, computed once for the JSON and the text.
-struct plan_report {
+struct result_report {
   mission::path path;
   mission::path_analysis analysis;
   mission::task_report tasks;
@@ -52,10 +80,11 @@ struct plan_report {
 
 /// Adds what `r` says to `out`: status, figures, and with a plan the task checks, the path in
 /// words and the waypoints (returned too); without one the diagnosis, if there is one.
-inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan::result& r,
-                                                const mission::scenario& sc) {
+inline std::optional<result_report> add_result_json(nlohmann::json& out, const result& r,
+                                                    const mission::scenario& sc) {
+  using io::num;
   const auto& st = r.stats;
-  out["status"] = std::string(plan::to_string(r.status));
+  out["status"] = std::string(to_string(r.status));
   out["message"] = r.message;
   out["robustness"] = num(r.robustness);
   out["binaries"] = st.binaries;
@@ -74,7 +103,7 @@ inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan:
     if (r.diagnosis) out["diagnosis"] = to_json(*r.diagnosis);
     return std::nullopt;
   }
-  plan_report rep{r.path(), {}, {}};
+  result_report rep{r.path(), {}, {}};
   rep.analysis = mission::analyze_path(rep.path, sc);
   rep.tasks = mission::check_tasks(rep.path, sc);
   out["goal_reaching"] = rep.tasks.goal_reaching;
@@ -90,4 +119,4 @@ inline std::optional<plan_report> add_plan_json(nlohmann::json& out, const plan:
   return rep;
 }
 
-}  // namespace vernacopter::cli
+}  // namespace vernacopter::plan
