@@ -102,10 +102,6 @@ inline constexpr text::name_table<checkers, 4> checkers_names{{{checkers::none, 
                                                                {checkers::semantic, "semantic"},
                                                                {checkers::both, "both"}}};
 
-constexpr std::string_view to_string(checkers c) {
-  return text::name_of(checkers_names, c);
-}
-
 /// The checkers called `name` (none, syntax, semantic, both), if there are.
 constexpr std::optional<checkers> parse_checkers(std::string_view name) {
   return text::parse_name(checkers_names, name);
