@@ -20,8 +20,6 @@ namespace export_command {
 namespace cli = vernacopter::cli;
 namespace mission = vernacopter::mission;
 namespace io = vernacopter::io;
-namespace exports = vernacopter::exports;
-namespace text = vernacopter::text;
 
 constexpr const char* help_text =
     R"(usage: vernacopter export --format FORMAT --from RESULT.json [--out FILE] [options]
@@ -110,7 +108,8 @@ int run(std::span<const std::string> argv) {
   if (a.value("--export"))
     return usage("--export belongs to plan, solve and simulate; use --format");
   if (!a.value("--format"))
-    return usage("--format is required (" + text::joined_names(exports::format_names) + ")");
+    return usage("--format is required (" +
+                 vernacopter::text::joined_names(vernacopter::exports::format_names) + ")");
   if (!a.value("--from")) return usage("--from RESULT.json is required");
   cli::export_request r;
   r.file = a.value("--out").value_or("-");
