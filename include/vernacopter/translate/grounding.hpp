@@ -1345,58 +1345,43 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       i += c;
       continue;
     }
-    // "its door", "that floor", "the same room": the one object named last, or (after "its")
-    // its part of that name ("the green room ... its door" is green_door)
-    if (!out.refs.empty() && out.refs.back().error.empty() && out.refs.back().objects.size() == 1) {
-      std::size_t k = 0;
-      const bool its = i + 2 < t.size() && x.text == "it" && t[i + 1].text == "is" &&
-                       t[i].begin == t[i + 1].begin;
-      if (its)
-        k = 2;
-      else if (i + 1 < t.size() && (x.text == "that" || x.text == "this"))
-        k = 1;
-      else if (i + 2 < t.size() && x.text == "the" && t[i + 1].text == "same")
-        k = 2;
-      // not in an avoidance ("without using its door"): whether the goal can still be reached
-      // is no question of words, and the grammar cannot tell
-      bool negated = false;
+    // "its door": the part of the name of the one object named last ("the green room ... its
+    // door" is green_door). Not in an avoidance ("without using its door"): whether the goal can
+    // still be reached is no question of words, and the grammar cannot tell. ("that floor" is
+    // clauses.hpp's here(): the goal said last.)
+    if (!out.refs.empty() && out.refs.back().error.empty() && out.refs.back().objects.size() == 1 &&
+        i + 2 < t.size() && x.text == "it" && t[i + 1].text == "is" &&
+        t[i].begin == t[i + 1].begin && t[i + 2].kind == token_kind::word) {
+      bool negated = avoided_at(t, i);
       for (std::size_t b = i >= 4 ? i - 4 : 0; b < i; ++b)
         negated = negated || t[b].text == "without" || t[b].text == "not" || t[b].text == "never" ||
                   t[b].text == "no";
-      if (its && (negated || avoided_at(t, i))) k = 0;
-      // "after that pad b" is an order and a name; "that pad" is the one before only when the
-      // words do not go on naming another ("that pad b")
-      if (k == 1 && i > 0 &&
-          (t[i - 1].text == "after" || t[i - 1].text == "before" || t[i - 1].text == "than"))
-        k = 0;
-      if (k > 0 && i + k + 1 < t.size()) {
-        const std::string& w = t[i + k].text;
-        const std::string& n = t[i + k + 1].text;
-        for (const auto& p : parts)
-          for (std::size_t q = 0; q + 1 < p.size(); ++q)
-            if (p[q] == w && p[q + 1] == n) k = 0;
+      // only with a verb of motion in its clause: a verbless "then the yellow room through the
+      // yellow door" is misordered by the structure (see the report of branch h32t)
+      bool verb = false;
+      for (std::size_t b = i; b-- > 0;) {
+        if (t[b].kind == token_kind::punct || t[b].text == "then" || t[b].text == "and") break;
+        for (std::string_view v : lexicon::motion_verbs)
+          verb = verb || (v.find(' ') == std::string_view::npos && t[b].text == v);
       }
-      if (k > 0 && t[i + k].kind == token_kind::word) {
-        const std::size_t last = out.refs.back().objects[0];
-        const auto lp = name_parts(s.objects[last].name);
-        const std::string& w = t[i + k].text;
-        std::optional<std::size_t> hit;
-        if (!its && detail::head_of(lp) == w) hit = last;
-        if (its && lp.size() > 1 && detail::head_of(lp) == lp.back() && w != lp.back()) {
-          std::vector<std::string> p(lp.begin(), lp.end() - 1);
-          p.push_back(w);
-          for (std::size_t o = 0; o < parts.size(); ++o)
-            if (parts[o] == p) hit = o;
-        }
-        if (hit) {
-          reference ref;
-          ref.objects = {*hit};
-          ref.begin = t[i].begin;
-          ref.end = t[i + k].end;
-          push_placeholder(out, std::move(ref));
-          i += k + 1;
-          continue;
-        }
+      negated = negated || !verb;
+      const auto lp = name_parts(s.objects[out.refs.back().objects[0]].name);
+      const std::string& w = t[i + 2].text;
+      std::optional<std::size_t> hit;
+      if (!negated && lp.size() > 1 && detail::head_of(lp) == lp.back() && w != lp.back()) {
+        std::vector<std::string> p(lp.begin(), lp.end() - 1);
+        p.push_back(w);
+        for (std::size_t o = 0; o < parts.size(); ++o)
+          if (parts[o] == p) hit = o;
+      }
+      if (hit) {
+        reference ref;
+        ref.objects = {*hit};
+        ref.begin = t[i].begin;
+        ref.end = t[i + 2].end;
+        push_placeholder(out, std::move(ref));
+        i += 3;
+        continue;
       }
     }
     if (auto special = named_by_start(t, i, s); special.second > 0) {
