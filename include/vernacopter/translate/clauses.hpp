@@ -343,6 +343,12 @@ class parser {
         }
         r = &narrowed;
       }
+      if (r->count && r->objects.size() != *r->count) {  // "all three upstairs rooms"
+        fail("you said " + std::to_string(*r->count) + " of them, but I know " +
+                 std::to_string(r->objects.size()),
+             start);
+        return std::nullopt;
+      }
       if (r->objects.size() > 1 && (r->plural || r->all || r->any)) {
         // "every room except the green one", "any pad but pad c"
         const std::size_t s0 = pos_;
@@ -1001,7 +1007,10 @@ class parser {
       if (const std::size_t s2 = pos_; any(lexicon::cargo_words) > 0) {
         // A thing named for the first time ("the box", not "it") is carried from somewhere
         // no word says: where it is picked up is asked ("bring the box from X to Y")
-        const bool named = t_[pos_ - 1].text != "it" && t_[pos_ - 1].text != "them";
+        // ("take the drone over to X": the drone carries itself)
+        const bool named = t_[pos_ - 1].text != "it" && t_[pos_ - 1].text != "them" &&
+                           !std::count(std::begin(lexicon::vocatives), std::end(lexicon::vocatives),
+                                       t_[pos_ - 1].text);
         any_of({"back", "over", "up", "down", "straight", "directly"});
         const std::size_t s3 = pos_;
         if (any(lexicon::particles) == 0) pos_ = s2;
@@ -1695,30 +1704,11 @@ class parser {
   // ---- avoidance, containment, limits -----------------------------------------------------
   /// A length with its unit next ("1 m", "30 cm"), taken.
   std::optional<double> length_with_unit() {
-    {  // "a metre", "half a metre", "a half metre": a unit said with an article
-      const std::size_t s0 = pos_;
-      double f = 1;
-      if (any_of({"half a", "a half", "half of a"}))
-        f = 0.5;
-      else if (!any_of({"a", "one"}))
-        f = 0;
-      if (f > 0 && at() && at()->kind == token_kind::word)
-        if (auto u = english::reader::length_unit(at()->text)) {
-          ++pos_;
-          return f * *u;
-        }
-      pos_ = s0;
-    }
     english::reader r(t_);
     r.pos = pos_;
-    auto v = r.number();
-    if (!v) return std::nullopt;
-    const token* u = r.at();
-    if (!u || u->kind != token_kind::word) return std::nullopt;
-    auto f = english::reader::length_unit(u->text);
-    if (!f) return std::nullopt;
-    pos_ = r.pos + 1;
-    return *v * *f;
+    auto d = r.length_with_unit();
+    if (d) pos_ = r.pos;
+    return d;
   }
   /// "keep 1 m away from X", "stay at least 0.5 m from X", "keep 0.3 m clearance from X".
   bool clearance_clause(when lead) {
@@ -1853,6 +1843,14 @@ class parser {
   /// The goal "within `d` m of" the one place `p`, with the time words next.
   bool near_goal(const places& p, double d, when lead, bool after) {
     times(lead);
+    {  // "within 1 m of X first, then Y": "first" only says what the "then" says
+      const std::size_t s1 = pos_;
+      if (word("first")) {
+        ++pos_;
+        if (punct(",")) ++pos_;
+        pos_ = any(lexicon::then_words) > 0 ? s1 + 1 : s1;
+      }
+    }
     const std::size_t s0 = pos_;
     const double stay = dwell();  // "... for 5 s", "... and stay there for 5 s"
     if (stay < 0) return fail("'stay there': until the end?", s0, true);
@@ -2041,6 +2039,18 @@ class parser {
     double margin = -1;
     if (const std::size_t s1 = pos_; any_of({"by", "by at least", "by a margin of"})) {
       if (auto d = length_with_unit())
+        margin = *d;
+      else
+        pos_ = s1;
+    }
+    if (const std::size_t s1 = pos_; margin < 0) {
+      // "stay away from the shelves, half a metre at least", "avoid X, at least 1 m": the
+      // distance said after the places, with a word that makes it one
+      if (punct(",")) ++pos_;
+      const bool least = any_of({"at least", "a minimum of", "no less than"});
+      auto d = length_with_unit();
+      if (d && (least || any_of({"at least", "minimum", "or more", "away", "clearance",
+                                 "of clearance", "clear"})))
         margin = *d;
       else
         pos_ = s1;

@@ -364,6 +364,12 @@ inline object_match match_objects(const english::reader& r, const mission::scena
       auto tp = detail::token_parts(*r.at(k));
       p.insert(p.end(), tp.begin(), tp.end());
     }
+    // "pad c pad a": a word said twice is two names, not one ("pad c pad" is no name)
+    bool twice = false;
+    for (std::size_t a = 0; a < p.size() && !twice; ++a)
+      for (std::size_t b = a + 1; b < p.size() && !twice; ++b)
+        twice = p[a] == p[b] && p[a].size() > 1 && !english::detail::is_digit(p[a][0]);
+    if (twice) continue;
     // A noun followed by a number list: "obstacles 1 and 7".
     if (len <= 2 && r.at(len) && p.size() >= 1 && !english::detail::is_digit(p.back()[0]) &&
         p.back() != "numbered" && p.back() != "number" && names_part(all, p.back())) {
@@ -487,6 +493,7 @@ struct reference {
   bool all = false;                  ///< a universal one ("all", "every", "any obstacle")
   std::string error;                 ///< set when the words name no single object
   bool parts = false;                ///< with an error: the parts of one thing (object_match)
+  std::optional<std::size_t> count;  ///< how many were said ("all six pads"), if a number was
   std::size_t begin = 0, end = 0;    ///< byte span in the command
 };
 
@@ -581,6 +588,7 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::copula_goal_after);
     all(lexicon::copula_goal_before);
     all(lexicon::everything_in);
+    all(lexicon::group_modifiers);
     for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
       w.emplace(x);
     for (std::string_view x :
@@ -704,7 +712,10 @@ inline std::optional<std::string> spelled(const misspelling& m, const word_set& 
     // swapped with the next, the first letter kept. A letter changed for another is how real
     // words differ ("went" and "west", "late" and "gate", "halt" and "hall").
     const bool pair = paired(cand);
-    const bool first = cand[0] == w[0] || (w.size() > 1 && cand[0] == w[1] && cand[1] == w[0]);
+    // the first letter kept, or the first two swapped (a swap keeps the length: "aback" is no
+    // slip of "back", nor "await" of "wait")
+    const bool first = cand[0] == w[0] || (w.size() == cand.size() && cand[0] == w[1] &&
+                                           cand[1] == w[0] && w.substr(2) == cand.substr(2));
     if (!pair && (!first || stl::name_distance(w, cand, 2) > (w.size() >= 10 ? 2u : 1u))) return;
     if (d < best_d) {
       best.clear();
@@ -1108,10 +1119,13 @@ template <class Known>
 bool word_of_known(std::string_view w, const Known& known) {
   for (std::size_t k = 3; k + 3 <= w.size(); ++k)
     if (known(std::string(w.substr(0, k))) && known(std::string(w.substr(k)))) return true;
-  for (std::string_view end : {"ing", "ed", "er", "est", "ly", "s", "d", "r"}) {
+  // "y" makes adjectives of nouns and verbs ("bumpy", "roomy", "windy", "sticky")
+  for (std::string_view end : {"ing", "ed", "er", "est", "ly", "s", "d", "r", "y"}) {
     if (w.size() < end.size() + 3 || !w.ends_with(end)) continue;
     const std::string stem(w.substr(0, w.size() - end.size()));
-    if (end.size() == 1 && end != "s" && stem.back() != 'e') continue;  // "liked", not "padd"
+    if (end.size() == 1 && end != "s" && end != "y" && stem.back() != 'e')
+      continue;                                                           // "liked", not "padd"
+    if (end == "y" && (stem.size() < 4 || stem.back() == 'y')) continue;  // "keyy" is a slip
     if (known(stem) || known(stem + "e")) return true;
     // a doubled consonant before the ending: "stopped", "stopping"
     if (stem.size() >= 4 && stem.back() == stem[stem.size() - 2] &&
@@ -1296,6 +1310,14 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     if (!scene.count(a) && scene.count(b))
       for (auto& x : t)
         if (x.kind == token_kind::word && x.text == a) x.text = std::string(b);
+  // "the upstairs rooms", "both downstairs rooms": the plural narrowed by the floor, as the
+  // grammar reads "the rooms upstairs"
+  for (std::size_t k = 0; k + 1 < t.size(); ++k)
+    if (t[k].kind == token_kind::word && t[k + 1].kind == token_kind::word &&
+        (t[k].text == "upstairs" || t[k].text == "downstairs")) {
+      const auto one = singular_of(t[k + 1].text);
+      if (one && scene.count(*one)) std::swap(t[k], t[k + 1]);
+    }
   t = ordinal_lists(std::move(t), scene);
   lifted out;
   const object_parts_t parts = object_parts(s);
@@ -1314,6 +1336,53 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       out.tokens.push_back(x);
       ++i;
       continue;
+    }
+    // "pad f is the target", "your goal is pad c": the role word of a copula is no reference
+    if (const std::size_t c = std::max(longest(t, i, lexicon::copula_goal_after),
+                                       longest(t, i, lexicon::copula_goal_before));
+        c > 0) {
+      for (std::size_t k = 0; k < c; ++k) out.tokens.push_back(t[i + k]);
+      i += c;
+      continue;
+    }
+    // "its door": the part of the name of the one object named last ("the green room ... its
+    // door" is green_door). Not in an avoidance ("without using its door"): whether the goal can
+    // still be reached is no question of words, and the grammar cannot tell. ("that floor" is
+    // clauses.hpp's here(): the goal said last.)
+    if (!out.refs.empty() && out.refs.back().error.empty() && out.refs.back().objects.size() == 1 &&
+        i + 2 < t.size() && x.text == "it" && t[i + 1].text == "is" &&
+        t[i].begin == t[i + 1].begin && t[i + 2].kind == token_kind::word) {
+      bool negated = avoided_at(t, i);
+      for (std::size_t b = i >= 4 ? i - 4 : 0; b < i; ++b)
+        negated = negated || t[b].text == "without" || t[b].text == "not" || t[b].text == "never" ||
+                  t[b].text == "no";
+      // only with a verb of motion in its clause: a verbless "then the yellow room through the
+      // yellow door" is misordered by the structure (see the report of branch h32t)
+      bool verb = false;
+      for (std::size_t b = i; b-- > 0;) {
+        if (t[b].kind == token_kind::punct || t[b].text == "then" || t[b].text == "and") break;
+        for (std::string_view v : lexicon::motion_verbs)
+          verb = verb || (v.find(' ') == std::string_view::npos && t[b].text == v);
+      }
+      negated = negated || !verb;
+      const auto lp = name_parts(s.objects[out.refs.back().objects[0]].name);
+      const std::string& w = t[i + 2].text;
+      std::optional<std::size_t> hit;
+      if (!negated && lp.size() > 1 && detail::head_of(lp) == lp.back() && w != lp.back()) {
+        std::vector<std::string> p(lp.begin(), lp.end() - 1);
+        p.push_back(w);
+        for (std::size_t o = 0; o < parts.size(); ++o)
+          if (parts[o] == p) hit = o;
+      }
+      if (hit) {
+        reference ref;
+        ref.objects = {*hit};
+        ref.begin = t[i].begin;
+        ref.end = t[i + 2].end;
+        push_placeholder(out, std::move(ref));
+        i += 3;
+        continue;
+      }
     }
     if (auto special = named_by_start(t, i, s); special.second > 0) {
       reference ref;
@@ -1339,8 +1408,28 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       j += kq;
     }
     if (j < t.size() && t[j].kind == token_kind::word && t[j].text == "the") ++j;
+    // "all six pads", "the 4 rooms", "both rooms": the count said must be the group's
+    std::optional<std::size_t> count;
+    if (all && t[i].text == "both") count = 2;
+    const bool the = j > i && t[j - 1].text == "the";
     if (j < t.size() && t[j].kind == token_kind::word &&
-        (t[j].text == "other" || english::small_number_word(t[j].text)) && (all || any))
+        ((t[j].text == "other" && (all || any)) ||
+         (english::small_number_word(t[j].text) && (all || any || the)))) {
+      if (auto n = english::small_number_word(t[j].text)) count = static_cast<std::size_t>(*n);
+      ++j;
+    } else if (j + 1 < t.size() && t[j].kind == token_kind::number && (all || any || the) &&
+               t[j].value >= 2 && t[j].value <= 99 && t[j].value == std::floor(t[j].value) &&
+               t[j + 1].kind == token_kind::word &&
+               (singular_of(t[j + 1].text) || (j + 2 < t.size() && singular_of(t[j + 2].text)))) {
+      count = static_cast<std::size_t>(t[j].value);
+      ++j;
+    }
+    // "all the landing pads", "every coloured room": a word that says what every one of the
+    // group is, when the scene's names do not use it
+    if ((all || count) && j + 1 < t.size() && t[j].kind == token_kind::word &&
+        std::find(std::begin(lexicon::group_modifiers), std::end(lexicon::group_modifiers),
+                  t[j].text) != std::end(lexicon::group_modifiers) &&
+        !scene.count(t[j].text))
       ++j;
     object_match m;
     std::size_t len = 0;
@@ -1437,6 +1526,24 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       ++i;
       continue;
     }
+    // "both rooms on the top floor": words after it may narrow the group (the grammar reads
+    // them), so the count is checked only at the end of the reference's phrase
+    auto narrowed = [&] {
+      const std::size_t e = j + len;
+      if (e >= t.size() || t[e].kind != token_kind::word) return false;
+      for (std::string_view w :
+           {"on", "in", "inside", "upstairs", "downstairs", "at", "of", "that", "which", "from",
+            "near", "by", "along", "with", "except", "but", "besides", "other", "apart"})
+        if (t[e].text == w) return true;
+      return false;
+    };
+    if (count && t[i].text == "both" && !m.plural) count.reset();  // "both the key and ..."
+    if (count && m.error.empty() && m.objects.size() != *count && !narrowed()) {
+      m.error = "you said " + std::to_string(*count) + " of them, but I know " +
+                std::to_string(m.objects.size()) + ": " + detail::join_names(s, m.objects);
+      m.objects.clear();
+    }
+    if (count && (the || *count > 1)) all = true;
     reference ref;
     ref.objects = m.objects;
     ref.plural = m.plural || (all && m.objects.size() > 1);
@@ -1444,10 +1551,30 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     ref.all = all;
     ref.error = m.error;
     ref.parts = m.parts;
+    ref.count = count;
     ref.begin = t[i].begin;
     ref.end = t[j + len - 1].end;
+    // "pad b pad d pad e": names of one noun side by side are a list
+    if (!out.tokens.empty() && out.tokens.back().kind == token_kind::placeholder &&
+        ref.objects.size() == 1 && ref.error.empty()) {
+      const reference& prev = out.refs.back();
+      if (prev.objects.size() == 1 && prev.error.empty() && prev.objects[0] != ref.objects[0] &&
+          parts[prev.objects[0]].size() > 1 && parts[ref.objects[0]].size() > 1 &&
+          detail::head_of(parts[prev.objects[0]]) == detail::head_of(parts[ref.objects[0]])) {
+        english::token c;
+        c.kind = token_kind::punct;
+        c.text = ",";
+        c.begin = prev.end;
+        c.end = ref.begin;
+        out.tokens.push_back(std::move(c));
+      }
+    }
     push_placeholder(out, std::move(ref));
     i = j + len;
+    // "badge pickup", "pad c visit": a noun of the visit after the place says no more
+    if (i < t.size() && t[i].kind == token_kind::word && !scene.count(t[i].text) &&
+        (t[i].text == "pickup" || t[i].text == "collection" || t[i].text == "visit"))
+      ++i;
     if (i < t.size() && t[i].kind == token_kind::other && t[i].text.empty()) ++i;
   }
   return out;

@@ -85,7 +85,10 @@ inline constexpr sv closing_filler[] = {"will do",
                                         "both of them",
                                         "all of them",
                                         "each of them",
-                                        "off you go"};
+                                        "off you go",
+                                        "any is fine",
+                                        "whichever is fine",
+                                        "any one will do"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -122,7 +125,8 @@ inline constexpr sv filler[] = {
     "do not care which", "i do not care which", "i do not mind which", "do not mind which",
     "whichever is closer", "whichever is nearer", "whichever is closest", "whichever is nearest",
     "the order does not matter to me", "order does not matter to me", "the order does not matter",
-    "order does not matter", "the order is not important", "order is not important"};
+    "order does not matter", "the order is not important", "order is not important", "that is all",
+    "that is it", "i do not care"};
 
 /// Requests that carry no meaning at the start of a sentence only ("can you go to X"): inside
 /// one they are a permission ("only then can you enter X").
@@ -169,12 +173,13 @@ inline constexpr sv motion_verbs[] = {
     // "i need the drone at X": the state wanted, as "be at X"
     "i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in",
     "i need the drone on", "i want the drone on", "i need you at", "i want you at", "i need you in",
-    "i want you in"};
+    "i want you in", "hit", "go open", "look in on", "have a look in", "take a look in", "look in",
+    "meet me at", "meet me in"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
-inline constexpr sv cargo_words[] = {"it",           "them",       "something",  "the package",
-                                     "a package",    "the parcel", "a parcel",   "the box",
-                                     "a box",        "the item",   "an item",    "the load",
-                                     "the delivery", "stuff",      "the things", "the goods"};
+inline constexpr sv cargo_words[] = {
+    "it",           "them",    "something",  "the package", "a package", "the parcel",
+    "a parcel",     "the box", "a box",      "the item",    "an item",   "the load",
+    "the delivery", "stuff",   "the things", "the goods",   "the drone", "the robot"};
 /// Verbs that take something at a place ("collect something from X"): with "from" and no
 /// "to" they are a goal at X.
 inline constexpr sv pickup_verbs[] = {"collect", "pick up", "grab", "fetch", "get", "take"};
@@ -290,7 +295,15 @@ inline constexpr sv avoid_verbs[] = {"avoid",
                                      "no flying into",
                                      "no flying over",
                                      "no contact with",
-                                     "ignore"};
+                                     "ignore",
+                                     "watch out for",
+                                     "look out for",
+                                     "be careful of",
+                                     "be careful around",
+                                     "beware of",
+                                     "mind",
+                                     "keep out of the way of",
+                                     "stay out of the way of"};
 /// Words that negate a motion verb into avoidance ("never enter", "do not go into").
 inline constexpr sv negations[] = {"never",
                                    "do not",
@@ -321,7 +334,8 @@ inline constexpr sv negations[] = {"never",
                                    "careful not to",
                                    "make sure not to",
                                    "make sure you do not",
-                                   "see that you do not"};
+                                   "see that you do not",
+                                   "try never to"};
 /// What follows a negation to make avoidance.
 inline constexpr sv negated_verbs[] = {
     "enter", "touch", "hit", "go into", "go in", "go inside", "go through", "go to", "fly into",
@@ -349,7 +363,8 @@ inline constexpr sv forbidden_words[] = {
     "not to be entered", "closed", "blocked", "restricted", "not permitted", "to avoid",
     // the passive negated ("the walls must not be touched": "must" is filler)
     "not be touched", "not be entered", "not be hit", "never be touched", "never be entered",
-    "not to be touched", "be left alone", "not be crossed"};
+    "not to be touched", "be left alone", "not be crossed", "not to be hit", "is not to be touched",
+    "are not to be touched", "are not to be entered"};
 /// After "stay there": to the end of the flight.
 inline constexpr sv until_end[] = {"until the end",
                                    "till the end",
@@ -416,7 +431,11 @@ inline constexpr sv stay_verbs[] = {"stay in",
                                     "operate in",
                                     "operate within",
                                     "are confined to",
-                                    "stay"};
+                                    "stay",
+                                    "you are confined to",
+                                    "keep it in",
+                                    "keep it inside",
+                                    "keep it within"};
 /// Verbs of leaving that, negated, mean containment ("never leave X").
 inline constexpr sv leave_verbs[] = {
     "leave",         "exit",       "go outside", "go outside of", "fly outside", "fly outside of",
@@ -767,6 +786,11 @@ inline constexpr sv choice_quantifiers[] = {"any of the", "any one of the",
 inline constexpr sv all_quantifiers[] = {
     "all the", "all of the", "all",          "every",          "each",   "each of the", "both the",
     "both",    "any",        "every single", "each and every", "all of", "any other"};
+/// Words that say what every one of a group is ("all the landing pads", "every coloured
+/// room"), read so only before a plural the scene names and only where its names do not use them.
+inline constexpr sv group_modifiers[] = {"landing",  "coloured",  "colored", "colourful",
+                                         "numbered", "lettered",  "marked",  "different",
+                                         "various",  "individual"};
 /// Words for "in the order said" and "in any order".
 inline constexpr sv in_order[] = {"in this order",       "in that order",      "in order",
                                   "one after the other", "one after another",  "in sequence",

@@ -145,8 +145,8 @@ inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
 /// bounds a stay from above, which no dropped word may turn into a minimum.
 inline std::vector<english::token> after_deadline(std::vector<english::token> t) {
   static constexpr std::string_view tails[] = {
-      "flat",        "tops",          "max",     "maximum",   "at most",
-      "at the most", "at the latest", "or less", "or sooner", "or earlier"};
+      "flat",          "tops",   "max",       "maximum", "at most",   "at the most",
+      "at the latest", "latest", "at latest", "or less", "or sooner", "or earlier"};
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (t[i - 1].kind != english::token_kind::word || !english::reader::time_unit(t[i - 1].text))
       continue;
@@ -222,6 +222,11 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       t.push_back(std::move(p));
     } else if (x.kind == token_kind::other && (x.text == "&" || x.text == "+")) {
       t.push_back(word_like(x, "and"));
+    } else if (x.kind == token_kind::other && x.text == "/" && i > 0 && i + 1 < in.size() &&
+               in[i - 1].kind == token_kind::word && in[i + 1].kind == token_kind::word &&
+               in[i + 1].text != "s" && in[i + 1].text != "h" && in[i + 1].text != "sec") {
+      // "pad a / pad f", "red/blue room": a choice (not "m/s", not "1/2")
+      t.push_back(word_like(x, "or"));
     } else if ((x.text == "-" || x.text == "=") && i + 1 < in.size() &&
                in[i + 1].kind == token_kind::other && in[i + 1].text == ">") {
       // "key -> chest", "a => b": an order
