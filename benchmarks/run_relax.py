@@ -118,16 +118,30 @@ def measure(tool, m, limit):
             "complete": complete, "first_offer_seconds": first,
             "to_first_offer": (before + first) if (first is not None and before is not None)
             else None, "planning_seconds": before, "wall": wall,
-            "relaxations_seconds": d.get("relaxations_seconds")}
+            "relaxations_seconds": d.get("relaxations_seconds"),
+            # From the command's start to the search's end (a proof's time, for no offer).
+            "to_end": (before + d["relaxations_seconds"]) if (
+                before is not None and d.get("relaxations_seconds") is not None) else None,
+            "limit": limit}
+
+
+def within(r):
+    """An offer or a proof (complete, no offer), known (the search ended: what the person is
+    shown) by the time limit from the command's start."""
+    limit = r.get("limit", 10.0)
+    if r["offers"] == 0 and r["complete"] is not True:
+        return False
+    return r.get("to_end") is not None and r["to_end"] <= limit
 
 
 def table(rows):
     lines = ["| set | members | the task as given: infeasible / other | with a verified offer | "
              "none, proven / none, undecided | time to first offer from the command: median / "
-             "worst [s] | from the search's start: median / worst [s] | wall: worst [s] | "
+             "worst [s] | from the search's start: median / worst [s] | the offers (or the proof) "
+             "known, from the command: median / worst [s] | wall: worst [s] | "
              "a safety rule changed beside an offer without | first offer in the command's "
-             "words |",
-             "|---|---:|---|---:|---|---|---|---:|---:|---:|"]
+             "words | an offer or a proof within the limit |",
+             "|---|---:|---|---:|---|---|---|---|---:|---:|---:|---:|"]
     for name in ("specs", "specs_undecided", "words", "all"):
         rs = [r for r in rows if name == "all" or r["set"] == name]
         if not rs:
@@ -139,15 +153,18 @@ def table(rows):
         t = sorted(r["to_first_offer"] for r in offered if r["to_first_offer"] is not None)
         s = sorted(r["first_offer_seconds"] for r in offered
                    if r["first_offer_seconds"] is not None)
+        e = sorted(r["to_end"] for r in rs if r.get("to_end") is not None)
 
         def mw(v):
             return "%.2f / %.2f" % (statistics.median(v), v[-1]) if v else "- / -"
         mixed = sum(bool(r.get("safety_mixed")) for r in rs)
         worded = sum(bool(r.get("first_words")) for r in offered)
-        lines.append("| %s | %d | %d / %d | %d | %d / %d | %s | %s | %.1f | %d | %s |" % (
-            name, len(rs), inf, len(rs) - inf, len(offered), proven, undecided, mw(t), mw(s),
+        lines.append("| %s | %d | %d / %d | %d | %d / %d | %s | %s | %s | %.1f | %d | %s | %d of %d |"
+                     % (name, len(rs), inf, len(rs) - inf, len(offered), proven, undecided, mw(t),
+                        mw(s), mw(e),
             max(r["wall"] for r in rs), mixed,
-            "%d of %d" % (worded, len(offered)) if name in ("words", "all") else "-"))
+            "%d of %d" % (worded, len(offered)) if name in ("words", "all") else "-",
+            sum(within(r) for r in rs), len(rs)))
     return "\n".join(lines)
 
 

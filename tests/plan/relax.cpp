@@ -342,6 +342,34 @@ BOOST_AUTO_TEST_CASE(an_undecided_task_gets_offers_said_to_be_for_an_undecided_o
              rr.text);
 }
 
+BOOST_AUTO_TEST_CASE(the_first_plan_search_leaves_the_offers_their_share_of_the_limit) {
+  // Offers within the user's limit: the planner sharing with them gives up its search for a
+  // first plan at 1 - undecided_share of the limit (options::first_plan_by), and an undecided
+  // spec's offers get what is left of the limit, not a share on top of it.
+  vp::options o;
+  o.time_limit = 8;
+  const vp::options shared = vp::sharing_with_relaxations(o);
+  BOOST_TEST(shared.first_plan_by == 4.0);
+  BOOST_TEST(shared.diagnosis_time_limit == 4.0);
+  vp::result limit;
+  limit.status = vp::status::limit;
+  limit.stats.seconds = 4.25;
+  BOOST_TEST(vp::relaxation_budget(shared, limit) == 3.75);
+  // Not timed: with no time for a first plan, a feasible spec ends undecided, said so; a spec
+  // proven infeasible without a solver (a too short deadline) stays infeasible; with the
+  // patient limit's share it is planned as before.
+  const stl::formula f = parse("F[0,30] inside(a)");
+  vp::options none = patient();
+  none.first_plan_by = 0;
+  const vp::result r = vp::solve(room(), f, none);
+  BOOST_TEST((r.status == vp::status::limit), r.message);
+  BOOST_TEST(r.message.find("the rest is kept for the relaxations") != std::string::npos,
+             r.message);
+  BOOST_TEST((vp::solve(room(), parse("F[0,4] inside(a)"), none).status == vp::status::infeasible));
+  BOOST_TEST((vp::solve(room(), f, vp::sharing_with_relaxations(patient())).status ==
+              vp::status::satisfied));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace plan_relax_test

@@ -9,6 +9,13 @@
   relax_conversation  the REPL with a scripted person: `y` flies the first offer (its path
                       shown, the flight simulated), a number picks another, `n` goes back to
                       the command
+  relax_proof         a spec with no offer of any kind (three goals in an order and with
+                      deadlines no flight meets, even with one change): `solve` says so, the
+                      search complete (a proof), though the diagnosis is not
+
+Every line of the diagnosis is printed once (counted in the output of each), and every run
+whose outcome is checked has a 600 s limit (a loaded sanitizer build is slow; the searches
+here end long before it).
 
 usage: relax_cli.py --tool PATH --group NAME
 """
@@ -29,6 +36,16 @@ COMMAND = "Go to the goal in the first 2 seconds."
 COMMAND2 = "Go to the goal in the first 2 seconds and avoid obstacle1."
 HEADER = "The nearest tasks that can be flown:"
 DIAGNOSIS = "cannot be met even on its own"
+LIMIT = ["--time-limit", "600"]
+# benchmarks/specs' reach_avoid/order3_deadline: the goal by 7.7 s (it is 7.5 m away at 0.5 m/s:
+# 15 s), the north-east corner after it by 16.1 s and the south-east one after that by 24.5 s
+# (7 m further: 14 s). Every deadline at the horizon, or any two goals dropped, still leaves
+# the corners 14 s apart after the goal or the corner at 10 s at the earliest.
+ORDER3 = ("F[0s,8.16667s] inside(goal) & (!(x >= 3.5 & y >= 3.5) U[0s,8.16667s] inside(goal)) & "
+          "F[0s,16.3333s] (x >= 3.5 & y >= 3.5) & (!(x >= 3.5 & y <= -3.5) U[0s,16.3333s] "
+          "(x >= 3.5 & y >= 3.5)) & F[0s,24.5s] (x >= 3.5 & y <= -3.5) & "
+          + " & ".join("G[0s,24.5s] outside(obstacle%d)" % i for i in range(1, 8)))
+NONE = "No relaxation of the kinds tried"
 
 
 run = run_vernacopter
@@ -51,6 +68,22 @@ def check_words(offer):
               "--json: %s s is read as the offer's step %d, and a second less is not" % (said, step))
 
 
+def check_once(out, text, what):
+    """Each line of the diagnosis `text` is in `out` exactly once."""
+    lines = [x.strip() for x in (text or "").splitlines() if x.strip()]
+    check(len(lines) >= 3, "%s: the diagnosis has its lines (%d)" % (what, len(lines)))
+    counts = {x: out.count(x) for x in lines}
+    check(all(c == 1 for c in counts.values()),
+          "%s: every line of the diagnosis once %s" % (what, [c for c in counts.values()]))
+
+
+def diagnosis_of(j):
+    """The diagnosis in `plan`'s --json: the attempt's message after its first line (the
+    planner's reason, "no plan satisfies the specification", which each status line repeats)."""
+    message = ((j.get("attempts") or [{}])[0]).get("message", "")
+    return message.split("\n", 1)[1] if "\n" in message else ""
+
+
 def as_json(p):
     try:
         return json.loads(p.stdout)
@@ -61,7 +94,7 @@ def as_json(p):
 
 
 def group_solve(tool):
-    base = ["solve", "--scenario", "reach_avoid", "--quiet"]
+    base = ["solve", "--scenario", "reach_avoid", "--quiet"] + LIMIT
     p = run(tool, base + [SPEC])
     check(p.returncode == 1 and "status: infeasible" in p.stdout, "text: infeasible, exit 1")
     check(p.stdout.count(HEADER) == 1, "text: the offers once (%d)" % p.stdout.count(HEADER))
@@ -69,6 +102,7 @@ def group_solve(tool):
           "text: the diagnosis once (%d)" % p.stdout.count(DIAGNOSIS))
     check("1. reach goal by " in p.stdout, "text: the first offer is a later deadline, in words")
     j = as_json(run(tool, base + ["--json", SPEC]))
+    check_once(p.stdout, (j.get("diagnosis") or {}).get("text"), "text")
     offers = j.get("relaxations") or []
     check(j.get("status") == "infeasible" and len(offers) >= 1, "--json: infeasible with offers")
     check(all(o.get("robustness") is not None and o["robustness"] >= 0 for o in offers),
@@ -92,8 +126,10 @@ def group_solve(tool):
 
 
 def group_plan(tool):
-    base = ["plan", "--scenario", "reach_avoid", "--backend", "offline", "--one-shot", COMMAND]
+    base = ["plan", "--scenario", "reach_avoid", "--backend", "offline"] + LIMIT + [
+        "--one-shot", COMMAND]
     p = run(tool, base)
+    text = p.stdout
     check(p.returncode == 1 and "status: infeasible" in p.stdout, "text: infeasible, exit 1")
     check(p.stdout.count(HEADER) == 1, "text: the offers once (%d)" % p.stdout.count(HEADER))
     check(p.stdout.count(DIAGNOSIS) == 1,
@@ -111,6 +147,9 @@ def group_plan(tool):
     check_words(offers[0] if offers else {})
     check(p.stderr.count(HEADER) == 1, "--json: the progress shows the offers once")
     check(j.get("first_offer_seconds") is not None, "--json: the time to the first offer")
+    message = diagnosis_of(j)
+    check_once(text, message, "text")
+    check_once(p.stderr, message, "--json's progress")
     p = run(tool, base + ["--json", "--relax"])
     j = as_json(p)
     check(p.returncode == 1, "--relax: exit 1")
@@ -125,10 +164,16 @@ def group_plan(tool):
 
 
 def group_conversation(tool):
-    base = ["plan", "--scenario", "reach_avoid", "--backend", "offline", "--simulate"]
+    base = ["plan", "--scenario", "reach_avoid", "--backend", "offline"] + LIMIT + ["--simulate"]
     # y: the first offer is flown.
     p = run(tool, base + ["--json"], stdin=COMMAND2 + "\ny\nquit\n")
     j = as_json(p)
+    message = diagnosis_of(j)
+    check_once(p.stderr, message, "y, --json's progress")
+    t = run(tool, base, stdin=COMMAND2 + "\ny\nquit\n")
+    check(t.returncode == 1 and "status: relaxed" in t.stdout and "flying offer 1:" in t.stdout,
+          "y, text: the first offer flown, status relaxed, exit 1")
+    check_once(t.stdout, message, "y, text")
     check(p.returncode == 1, "y: exit 1 (a relaxation is not the task as given)")
     check("fly offer 1? [y / n / a number" in p.stderr, "y: the person is asked")
     check("offer 1, the path (top view" in p.stderr and "|" in p.stderr, "y: each offer's path is shown, a top view and in words")
@@ -161,13 +206,27 @@ def group_conversation(tool):
     check(first is not None and "reach goal by" in first, "the first offer in words: " + str(first))
 
 
+def group_proof(tool):
+    base = ["solve", "--scenario", "reach_avoid", "--quiet"] + LIMIT
+    p = run(tool, base + ["--json", ORDER3])
+    j = as_json(p)
+    check(p.returncode == 1 and j.get("status") == "infeasible", "--json: infeasible, exit 1")
+    check(j.get("relaxations") == [], "--json: no offer (%s)" % [
+        o.get("description") for o in j.get("relaxations") or []])
+    check(j.get("relaxations_complete") is True,
+          "--json: the search is complete: a proof that no offer of the kinds exists")
+    t = run(tool, base + [ORDER3])
+    check(t.stdout.count(NONE) == 1, "text: no offer of the kinds tried, said once")
+    check_once(t.stdout, (j.get("diagnosis") or {}).get("text"), "text")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--tool", required=True)
     ap.add_argument("--group", required=True)
     a = ap.parse_args()
     {"relax_solve": group_solve, "relax_plan": group_plan,
-     "relax_conversation": group_conversation}[a.group](a.tool)
+     "relax_conversation": group_conversation, "relax_proof": group_proof}[a.group](a.tool)
     return finish()
 
 

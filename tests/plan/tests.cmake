@@ -91,7 +91,7 @@ endif()
 # Issue 28: the ranked relaxations of a command without a plan (solve, plan one-shot, the
 # conversation with a scripted person).
 if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
-  foreach(group relax_solve relax_plan relax_conversation)
+  foreach(group relax_solve relax_plan relax_conversation relax_proof)
     add_test(NAME tool_${group}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan/relax_cli.py
                      --tool $<TARGET_FILE:vernacopter_cli> --group ${group})

@@ -176,7 +176,8 @@ int run(std::span<const std::string> argv) {
     opt.verbosity = 1;
     opt.log = &std::cout;
   }
-  plan::result r = plan::solve(sc, f, plan::sharing_with_relaxations(opt));
+  const plan::options shared = plan::sharing_with_relaxations(opt);
+  plan::result r = plan::solve(sc, f, shared);
   // No plan: the nearest tasks that have one (plan/relax.hpp), in the time left.
   std::optional<plan::relaxation_report> offers;
   // Undecided (limit) too: the offers then say that the task as given may have a plan.
@@ -185,8 +186,8 @@ int run(std::span<const std::string> argv) {
     ro.verbosity = 0;
     offers =
         plan::relaxations(sc, f, ro,
-                          {plan::relaxation_budget(opt, r), r.diagnosis ? &*r.diagnosis : nullptr,
-                           r.status == plan::status::limit});
+                          {plan::relaxation_budget(shared, r),
+                           r.diagnosis ? &*r.diagnosis : nullptr, r.status == plan::status::limit});
     out["relaxations"] = cli::to_json(*offers, sc);
     out["relaxations_complete"] = offers->complete;
     out["first_offer_seconds"] = cli::num(offers->first_offer_seconds);

@@ -65,6 +65,7 @@
 #include "../model/double_integrator.hpp"
 #include "../stl/measure.hpp"
 #include "../stl/robustness.hpp"
+#include "../text/number.hpp"
 #include "choices.hpp"
 #include "conflict.hpp"
 #include "diagnose.hpp"
@@ -326,14 +327,20 @@ inline milp::result solve_model(const scenario& s, const normal_form& spec, cons
     if (!o.stop_when_stale || !std::isfinite(last)) return milp::inf;
     return std::max(1.5 * last, last + o.stale_seconds) - w.elapsed();
   };
-  auto remaining = [&] { return std::min(w.remaining(), std::max(stale_left(), o.stale_seconds)); };
+  std::optional<lazy_outcome> first;
+  // No plan yet: the search ends at options::first_plan_by (the rest is the caller's).
+  auto planned = [&] { return first.has_value() || std::isfinite(stats.first_plan_seconds); };
+  auto plan_end = [&] { return planned() ? w.limit : std::min(w.limit, o.first_plan_by); };
+  auto remaining = [&] {
+    return std::min({w.remaining(), std::max(stale_left(), o.stale_seconds),
+                     std::max(0.0, plan_end() - w.elapsed())});
+  };
   auto stale = [&] {
     const bool yes = stale_left() <= 0 && w.remaining() > 0;
     stats.stopped_stale = stats.stopped_stale || yes;
     return yes;
   };
   const lazy_context ctx{s, o, mo, remaining, [&] { return w.elapsed(); }, stats, stale};
-  std::optional<lazy_outcome> first;
   // The routes to a first plan below search stronger specs up to a time `until`: their
   // bounds and their infeasibility prove nothing here.
   auto context_until = [&](double until) {
@@ -383,10 +390,10 @@ inline milp::result solve_model(const scenario& s, const normal_form& spec, cons
     const std::vector<stl::formula> choices = fixed_choices(s, lean, o.tuning);
     for (std::size_t i = 0; i < choices.size() && !first; ++i)
       first_plan_of(normal_form(choices[i]),
-                    w.elapsed() + o.tuning.choices_share * w.remaining() /
-                                      static_cast<double>(choices.size() - i),
+                    std::min(plan_end(), w.elapsed() + o.tuning.choices_share * w.remaining() /
+                                                           static_cast<double>(choices.size() - i)),
                     true);
-    if (!first) first_plan_of(lean, w.limit, false);
+    if (!first) first_plan_of(lean, plan_end(), false);
   }
   if (!split.lazy.empty() && !(first && o.first_plan_only)) {
     lazy_outcome out = lazy_search(ctx, split, first ? &*first : nullptr, o.first_plan_only);
@@ -425,7 +432,7 @@ inline milp::result solve_model(const scenario& s, const normal_form& spec, cons
     }
     // Otherwise (tolerances at a face, say) the full model is solved from scratch below.
   }
-  if (!solved && w.remaining() <= 0) {
+  if (!solved && (w.remaining() <= 0 || (!planned() && w.elapsed() >= o.first_plan_by))) {
     mr.status = milp::status::limit;  // the lazy rounds took it all: no second model to presolve
     solved = true;
   }
@@ -443,6 +450,11 @@ inline milp::result solve_model(const scenario& s, const normal_form& spec, cons
       stats.stopped_stale = false;  // the lazy rounds' stop, if any: this search decides now
       mo.stop_when = proof_stop(o, w, stats, lazy_lower, start_cost);
     }
+    if (!planned() && std::isfinite(o.first_plan_by))
+      mo.stop_when = [&w, &o, inner = mo.stop_when](const milp::progress& pr) {
+        if (!std::isfinite(pr.incumbent) && w.elapsed() >= o.first_plan_by) return true;
+        return inner && inner(pr);
+      };
     const double start = w.elapsed();
     mr = milp::solve(p.model, mo);
     if (!std::isfinite(stats.first_plan_seconds))
@@ -485,6 +497,7 @@ inline relaxation_verdict first_plan_verdict(const scenario& s, const stl::formu
   sub.time_limit = seconds;
   sub.verbosity = 0;
   sub.on_progress = nullptr;  // the caller's progress is of its own solve
+  sub.first_plan_by = std::numeric_limits<double>::infinity();
   switch (plan::solve(s, f, sub).status) {
     case status::satisfied:
       return relaxation_verdict::feasible;
@@ -524,7 +537,13 @@ inline bool plan_found(const milp::result& mr, const scenario& s, const stl::for
       return false;
     case milp::status::limit:
       r.status = status::limit;
-      r.message = "no plan found within the time limit of " + std::to_string(o.time_limit) + " s";
+      r.message =
+          o.first_plan_by < o.time_limit
+              ? "no plan found within " + text::format_fixed(o.first_plan_by, 1) +
+                    " s, the first plan's share of the time limit of " +
+                    text::format_fixed(o.time_limit, 1) +
+                    " s (the rest is kept for the relaxations)"
+              : "no plan found within the time limit of " + std::to_string(o.time_limit) + " s";
       return false;
     case milp::status::unbounded:
     case milp::status::error:
@@ -773,6 +792,7 @@ inline result retry_without_margin(const scenario& s, const stl::formula& spec, 
   else
     o0.margin = o0.cushion = 0.0;
   o0.time_limit = o.time_limit - spent;
+  o0.first_plan_by = o.first_plan_by - spent;
   o0.diagnose = false;  // below, in the time the retry leaves
   const stopwatch w{o0.time_limit};
   result r;
@@ -828,10 +848,16 @@ inline result retry_without_margin(const scenario& s, const stl::formula& spec, 
 /// A spec that holds only with robustness 0 (none keeps options::margin) is retried with
 /// margin 0 rather than reported infeasible; result::message then says so.
 inline result solve(const scenario& s, const stl::formula& spec, const options& o) {
-  if (o.largest_margin) return largest_margin(s, spec, o, o.time_limit);
+  // The largest-margin search has first plans in it at every step: not held to first_plan_by.
+  auto any_time = [&o] {
+    options a = o;
+    a.first_plan_by = std::numeric_limits<double>::infinity();
+    return a;
+  };
+  if (o.largest_margin) return largest_margin(s, spec, any_time(), o.time_limit);
   const detail::stopwatch w{o.time_limit};
   // A margin: planned if it can be, else at the largest one the scene allows, said so.
-  if (o.margin > 0 && o.margin_fallback) return largest_margin(s, spec, o, o.time_limit);
+  if (o.margin > 0 && o.margin_fallback) return largest_margin(s, spec, any_time(), o.time_limit);
   result r;
   r.dt = s.dt;
   r.steps = s.steps();

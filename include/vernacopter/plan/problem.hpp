@@ -116,6 +116,12 @@ struct options {
   /// most this many seconds in total, and (in plan::solve) no more than is left of time_limit.
   bool diagnose = true;
   double diagnosis_time_limit = 10.0;
+  /// Seconds from the start of the solve by which the search of the full spec must have found
+  /// a first plan (or proven that none exists); if not, the solve ends there with status
+  /// limit. A caller that offers relaxations of a spec without a plan (relax.hpp) keeps the
+  /// rest of time_limit for them. Infinity: time_limit alone. Honoured by the search of the
+  /// spec at margin 0 (planner.hpp's solve_model), not by the largest-margin search.
+  double first_plan_by = std::numeric_limits<double>::infinity();
   /// Solver log: 0 silent, 1 a line about every second (to `log`, std::clog when null).
   int verbosity = 0;
   std::ostream* log = nullptr;

@@ -37,14 +37,17 @@
 /// before the next solve (detail::least).
 ///
 /// An undecided spec (the planner's status limit: no plan found, none proven impossible) gets
-/// offers too, its budget undecided_share of the limit after the planner's (relaxation_budget),
-/// and their text says that the task as given was not decided (relax_means::undecided).
+/// offers too, in the undecided_share of the limit that the planner's search for a first plan
+/// leaves (sharing_with_relaxations, relaxation_budget), and their text says that the task as
+/// given was not decided (relax_means::undecided).
 ///
 /// Time: one budget (relax_means::seconds, at most options::time_limit), shared with the
 /// diagnosis when none is given (it then gets half). Each plan gets at most what is left; a
 /// check that ends undecided counts as "no" (the offer found may then be larger than the
 /// least, never unverified) and makes the report incomplete. `complete` with no offer is a
-/// proof that none of the kinds above exists.
+/// proof that none of the kinds above exists. An incomplete diagnosis does not make the report
+/// incomplete: the search then covers every conjunct (its changes, each dropped, every pair of
+/// goals dropped, the safety rules dropped), and its own checks decide.
 
 #include <algorithm>
 #include <chrono>
@@ -100,6 +103,8 @@ struct relaxation_report {
   bool complete = true;
   int plans = 0;  ///< plans tried
   double seconds = 0;
+  /// From the search's start to its first verified plan of the first offer (which the
+  /// bisection may then make smaller); seconds is when all offers are known.
   double first_offer_seconds = std::numeric_limits<double>::quiet_NaN();
   /// The task as given was undecided, not proven impossible (relax_means::undecided).
   bool undecided = false;
@@ -140,20 +145,24 @@ struct relax_means {
 /// The share of the time limit the offers for an undecided spec get (see relaxation_budget).
 inline constexpr double undecided_share = 0.5;
 
-/// What a relaxation search may spend after `r`, the planner's answer to the spec: what r
-/// left of o's time limit (the planner's diagnosis spent its share of it already). An
-/// undecided spec (status limit) spent the whole limit searching; its offers get
-/// undecided_share of the limit after it, the share an infeasible spec's diagnosis may take,
-/// rather than the whole search being cut short for every spec that might end undecided.
+/// What a relaxation search may spend after `r`, the planner's answer to the spec, planned with
+/// `o`: what r left of o's time limit (the planner's diagnosis spent its share of it already).
+/// An undecided spec (status limit) planned with o.first_plan_by (sharing_with_relaxations) gave
+/// up at it, and its offers get the rest of the limit; one planned without it (or by the
+/// largest-margin search, which does not honour it) spent the whole limit, and its offers get
+/// undecided_share of the limit after it.
 inline double relaxation_budget(const options& o, const result& r) {
-  if (r.status == status::limit) return undecided_share * o.time_limit;
+  if (r.status == status::limit && !(o.first_plan_by < o.time_limit))
+    return undecided_share * o.time_limit;
   return std::max(0.0, o.time_limit - r.stats.seconds);
 }
 
-/// o with the diagnosis held to half the time limit, so that the relaxations that follow it
-/// have time left (relaxation_budget).
+/// o with the diagnosis held to half the time limit and the search for a first plan to
+/// 1 - undecided_share of it, so that the relaxations that follow (of an infeasible or an
+/// undecided spec) have time left within the limit (relaxation_budget).
 inline options sharing_with_relaxations(options o) {
   o.diagnosis_time_limit = std::min(o.diagnosis_time_limit, 0.5 * o.time_limit);
+  o.first_plan_by = std::min(o.first_plan_by, (1 - undecided_share) * o.time_limit);
   return o;
 }
 
@@ -244,11 +253,25 @@ class verifier {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
   double left() const { return budget_ - elapsed(); }
+  /// Whether a check that only makes an offer smaller (the bisection after its first plan) is
+  /// worth starting: not in the last tenth of the budget (at most 1 s), where a loaded machine
+  /// lets it end undecided and past the limit.
+  bool room_to_refine() const { return left() >= std::min(1.0, 0.1 * budget_); }
+  /// The time the search first held a verified plan of a relaxation it offers (least() then
+  /// makes it smaller): the first offer could be made there.
+  void offered() {
+    if (std::isnan(first_offer_at)) first_offer_at = elapsed();
+  }
+  double first_offer_at = std::numeric_limits<double>::quiet_NaN();
   /// A verified plan of f, or nothing (no plan, or none decided in the time).
   /// `part`: the share of the time left this plan may take at most (at least 1 s).
+  /// Once an offer exists, a check starts only with room_to_refine(): the offers found are
+  /// shown within the budget rather than one more found past it.
   std::optional<result> verify(const stl::formula& f, double part = 0.34) {
-    const double l = left();
-    if (l <= 0.02) {
+    // What a solve may overrun its limit by on a loaded machine (0.3 s seen at load 8) is kept
+    // back, so that the search ends within the budget.
+    const double l = left() - std::min(0.25, 0.05 * budget_);
+    if (l <= 0.02 || (!std::isnan(first_offer_at) && !room_to_refine())) {
       complete = false;
       return std::nullopt;
     }
@@ -258,6 +281,7 @@ class verifier {
     sub.verbosity = 0;
     sub.log = nullptr;
     sub.on_progress = nullptr;
+    sub.first_plan_by = std::numeric_limits<double>::infinity();
     sub.time_limit = std::min({l, o_.time_limit, std::max(1.0, part * l)});
     ++plans;
     result r = plan::solve(s_, f, sub);
@@ -299,6 +323,7 @@ std::optional<std::pair<int, result>> least(verifier& v, int lo, int hi, Make ma
   if (hi <= lo) return std::nullopt;
   std::optional<std::pair<int, result>> best;
   auto take = [&](int k, result r) {
+    v.offered();
     int a = lo, b = k;  // make(b) holds on r's path, make(a) is not known to
     while (b - a > 1) {
       const int mid = a + (b - a) / 2;
@@ -320,6 +345,10 @@ std::optional<std::pair<int, result>> least(verifier& v, int lo, int hi, Make ma
     take(hi, std::move(*r));
   }
   while (hi - lo > 1) {
+    if (!v.room_to_refine()) {  // the offer stands, maybe not the least
+      v.complete = false;
+      break;
+    }
     const int mid = lo + (hi - lo) / 2;
     if (auto r = v.verify(make(mid)))
       take(mid, std::move(*r));
@@ -423,13 +452,16 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
   } else {
     d = detail::diagnose_within(s, spec, o, 0.5 * budget);
   }
-  if (!d.complete) rep.complete = false;
+  // An incomplete diagnosis names a conflict that may not be minimal and culprits that may be
+  // missing: the search below then covers every conjunct (its changes, each one dropped, every
+  // pair dropped, the safety rules dropped), so that its own checks decide `complete`.
   std::vector<std::size_t> members = d.conflict;
   if (members.empty())
     for (std::size_t i = 0; i < n; ++i) members.push_back(i);
 
   auto found = [&](relaxation r) {
-    if (rep.offers.empty()) rep.first_offer_seconds = v.elapsed();
+    if (rep.offers.empty())
+      rep.first_offer_seconds = std::isnan(v.first_offer_at) ? v.elapsed() : v.first_offer_at;
     rep.offers.push_back(std::move(r));
   };
   auto hint_for = [&](std::size_t i) -> std::optional<int> {
@@ -703,7 +735,11 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
     found(std::move(x));
   };
   std::vector<std::size_t> culprits = d.culprits;
-  if (n > 1 && culprits.empty() && !d.complete) culprits = members;  // undecided: try each
+  if (!d.complete) {  // each conjunct, the conflict's members first
+    culprits = members;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::find(culprits.begin(), culprits.end(), i) == culprits.end()) culprits.push_back(i);
+  }
   if (n == 1) culprits.clear();  // dropping the only conjunct is no task
   for (std::size_t i : culprits)
     if (!detail::is_safety(parts[i], s)) drop(i, false);
@@ -717,8 +753,13 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
           std::find(goals.begin(), goals.end(), i) == goals.end())
         goals.push_back(i);
     int tries = 0;
+    constexpr int most_pairs = 24;
+    // Not every pair tried: no proof that none helps.
+    if (goals.size() * (goals.size() - 1) / 2 > static_cast<std::size_t>(most_pairs))
+      rep.complete = false;
     for (std::size_t a = 0; a < goals.size() && rep.offers.empty(); ++a)
-      for (std::size_t b = a + 1; b < goals.size() && rep.offers.empty() && tries < 24; ++b) {
+      for (std::size_t b = a + 1; b < goals.size() && rep.offers.empty() && tries < most_pairs;
+           ++b) {
         ++tries;
         const std::size_t i = std::min(goals[a], goals[b]), j = std::max(goals[a], goals[b]);
         std::vector<stl::formula> rest;
@@ -738,9 +779,22 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
         found(std::move(x));
       }
   }
-  if (rep.offers.empty())
+  if (rep.offers.empty()) {
+    std::vector<std::size_t> safety;
     for (std::size_t i : culprits)
-      if (detail::is_safety(parts[i], s)) drop(i, true);
+      if (detail::is_safety(parts[i], s)) safety.push_back(i);
+    // Several: with all of them dropped and still no plan, none dropped alone helps (one
+    // check for what would take one each).
+    bool any = safety.size() == 1;
+    if (safety.size() > 1) {
+      std::vector<stl::formula> rest;
+      for (std::size_t k = 0; k < n; ++k)
+        if (std::find(safety.begin(), safety.end(), k) == safety.end()) rest.push_back(parts[k]);
+      any = rest.empty() || v.verify(stl::conjunction(rest)).has_value();
+    }
+    if (any)
+      for (std::size_t i : safety) drop(i, true);
+  }
 
   detail::rank(rep.offers);
   rep.complete = rep.complete && v.complete;
