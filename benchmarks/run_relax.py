@@ -125,11 +125,17 @@ def measure(tool, m, limit):
             "limit": limit}
 
 
+def proof(r):
+    """No offer, and a search that covered every kind: a proof that none exists (a command the
+    translator refused, say, has neither)."""
+    return r["complete"] is True and r["status"] in ("infeasible", "limit")
+
+
 def within(r):
     """An offer or a proof (complete, no offer), known (the search ended: what the person is
     shown) by the time limit from the command's start."""
     limit = r.get("limit", 10.0)
-    if r["offers"] == 0 and r["complete"] is not True:
+    if r["offers"] == 0 and not proof(r):
         return False
     return r.get("to_end") is not None and r["to_end"] <= limit
 
@@ -148,8 +154,8 @@ def table(rows):
             continue
         inf = sum(r["status"] == "infeasible" for r in rs)
         offered = [r for r in rs if r["offers"] > 0]
-        proven = sum(r["offers"] == 0 and r["complete"] is True for r in rs)
-        undecided = sum(r["offers"] == 0 and r["complete"] is not True for r in rs)
+        proven = sum(r["offers"] == 0 and proof(r) for r in rs)
+        undecided = sum(r["offers"] == 0 and not proof(r) for r in rs)
         t = sorted(r["to_first_offer"] for r in offered if r["to_first_offer"] is not None)
         s = sorted(r["first_offer_seconds"] for r in offered
                    if r["first_offer_seconds"] is not None)
