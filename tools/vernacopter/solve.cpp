@@ -66,7 +66,9 @@ options:
                        first plan usually comes much sooner, the rest of the time improves it
                        and its bound (the gap) until neither improves (no better plan and no
                        gap a tenth smaller in the last third of the elapsed time, nor for
-                       2 s), when the command returns early
+                       2 s), when the command returns early. No first plan by half of it:
+                       the search gives up (status limit) and the rest goes to the offered
+                       relaxations, so that they come within the limit
   --first-plan         stop at the first plan (then polish it)
   --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
   --margin M           every predicate holds with robustness >= M metres (goals shrunk by M,
