@@ -282,11 +282,14 @@ class verifier {
     sub.log = nullptr;
     sub.on_progress = nullptr;
     sub.first_plan_by = std::numeric_limits<double>::infinity();
-    sub.time_limit = std::min({l, o_.time_limit, std::max(1.0, part * l)});
+    sub.time_limit = std::min({l, o_.time_limit, std::max(1.0, std::max(part, part_floor) * l)});
     ++plans;
     result r = plan::solve(s_, f, sub);
     if (r.status == status::satisfied) return r;
-    if (r.status != status::infeasible && r.status != status::invalid_spec) complete = false;
+    if (r.status != status::infeasible && r.status != status::invalid_spec) {
+      complete = false;
+      ++undecided;
+    }
     return std::nullopt;
   }
   /// Whether f holds on r's path as the planner verifies it; sets r's robustness figures to
@@ -304,6 +307,9 @@ class verifier {
   }
   bool complete = true;
   int plans = 0;
+  int undecided = 0;  ///< checks that ended without a plan or a proof
+  /// The least share of the time left a check gets (the second pass of relaxations(): all).
+  double part_floor = 0;
 
  private:
   const scenario& s_;
@@ -479,6 +485,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
   std::stable_partition(order.begin(), order.end(),
                         [&](std::size_t i) { return hint_for(i).has_value(); });
   bool window_offer = false;
+  bool second_pass = false;
   std::vector<bool> ended(n, false);  // window ends searched (with their group)
   auto try_changes = [&](std::size_t i) {
     const stl::formula& c = parts[i];
@@ -495,7 +502,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
         return stl::conjunction(out);
       };
       for (std::size_t j : group) ended[j] = true;
-      std::optional<int> hint = hint_for(i);
+      std::optional<int> hint = second_pass ? std::nullopt : hint_for(i);
       int lo = *end;
       // Below a complete diagnosis's fix the conflict alone fails, so the whole spec does
       // (the fix was found with the conflict's other windows as given: not a bound when one
@@ -658,7 +665,16 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
       }
     }
   };
-  for (std::size_t i : order) try_changes(i);
+  // The conjuncts whose changes gave no offer with a check undecided in its share of the time
+  // (the first plan of a late deadline is slow on a loaded machine): tried again at the end.
+  std::vector<std::size_t> retry;
+  auto try_once = [&](std::size_t i) {
+    const std::size_t offers = rep.offers.size();
+    const int undecided = v.undecided;
+    try_changes(i);
+    if (rep.offers.size() == offers && v.undecided > undecided) retry.push_back(i);
+  };
+  for (std::size_t i : order) try_once(i);
   // No change of the conflict's members helps. A conflict proven infeasible stays so whatever
   // the other conjuncts, but the spec may hold another one (`F[0,b] ψ` alone may be one and
   // `φ U[0,b] ψ` another; the diagnosis names one): the joint change below is then over every
@@ -667,7 +683,7 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
   const bool widened = rep.offers.empty() && members.size() < n;
   if (widened && (!d.complete || m.undecided))
     for (std::size_t i = 0; i < n; ++i)
-      if (std::find(members.begin(), members.end(), i) == members.end()) try_changes(i);
+      if (std::find(members.begin(), members.end(), i) == members.end()) try_once(i);
 
   // Several deadlines at once, when no single window change works.
   std::vector<std::size_t> windowed;
@@ -794,6 +810,15 @@ inline relaxation_report relaxations(const scenario& s, const stl::formula& spec
     }
     if (any)
       for (std::size_t i : safety) drop(i, true);
+  }
+
+  // Second pass: the changes cut short above, each check now given all the time left (a drop
+  // found meanwhile is ranked after any change found here).
+  if (!retry.empty()) {
+    second_pass = true;
+    v.part_floor = 1.0;
+    std::fill(ended.begin(), ended.end(), false);
+    for (std::size_t i : retry) try_changes(i);
   }
 
   detail::rank(rep.offers);
