@@ -44,7 +44,11 @@
 /// Time: one budget (relax_means::seconds, at most options::time_limit), shared with the
 /// diagnosis when none is given (it then gets half). Each plan gets at most what is left; a
 /// check that ends undecided counts as "no" (the offer found may then be larger than the
-/// least, never unverified) and makes the report incomplete. `complete` with no offer is a
+/// least, never unverified) and makes the report incomplete; a conjunct whose changes gave no
+/// offer with a check undecided is tried again once all kinds are through, each check then
+/// given all the time left. Once an offer exists, a check starts only with a tenth of the
+/// budget (at most 1 s) left, and each keeps 0.25 s back for a solve's overrun, so that the
+/// offers are shown within the budget. `complete` with no offer is a
 /// proof that none of the kinds above exists. An incomplete diagnosis does not make the report
 /// incomplete: the search then covers every conjunct (its changes, each dropped, every pair of
 /// goals dropped, the safety rules dropped), and its own checks decide.
