@@ -61,7 +61,8 @@ struct when {
   bool hold = false;   ///< the whole window, not some time in it ("at 35 s", "from A to B")
   /// said as "between A and B": with "be in / be at", a moment in it (unless "the whole time")
   bool between = false;
-  bool whole = false;  ///< "the whole time", "throughout": the whole window
+  bool whole = false;   ///< "the whole time", "throughout": the whole window
+  bool by_end = false;  ///< said "by the end (of the flight)": with "be at X", at the end
 };
 
 struct goal {
@@ -78,7 +79,8 @@ struct avoidance {
   std::optional<std::size_t> until;  ///< the object whose reaching ends it
   when until_window;                 ///< when that is to happen (the goal's own window)
   word_span where;
-  double margin = -1;  ///< "keep 1 m from X": the box grown by it; -1: the tolerance
+  double margin = -1;   ///< "keep 1 m from X": the box grown by it; -1: the tolerance
+  bool not_in = false;  ///< "reach X after T, not before": not inside X (a goal), not kept clear
 };
 struct containment {
   std::size_t object = 0;
@@ -141,6 +143,7 @@ class parser {
       if (!sentence()) break;
     }
     if (out_.error.empty()) unordered_pass();
+    if (out_.error.empty()) back_to_start();
     return std::move(out_);
   }
 
@@ -165,6 +168,18 @@ class parser {
            i, true);
       return;
     }
+  }
+  /// "visit the red room, then return to the corridor (where you started), be there at the
+  /// end": a place the drone starts in, held at the end, comes after the other goals by being
+  /// the end; "not before them" cannot hold (it is there at take-off) and is not meant.
+  void back_to_start() {
+    auto& w = out_.what;
+    const auto& st = s_.start;
+    std::erase_if(w.order, [&](const std::pair<std::size_t, std::size_t>& e) {
+      const goal& b = w.goals[e.second];
+      return b.at_end && b.places.size() == 1 &&
+             s_.objects[b.places[0]].box.contains(st[0], st[1], st[2]);
+    });
   }
   /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`: a
   /// phrase of the table read from a start before `i` that ends at it. Takes nothing.
@@ -266,11 +281,33 @@ class parser {
   // ---- places ----------------------------------------------------------------------------
   /// The placeholder next, taken; refuses a reference that names no single object.
   const reference* place() {
-    if (!placeholder()) return nullptr;
-    const reference& r = refs_[static_cast<std::size_t>(at()->value)];
-    ++pos_;
-    return &r;
+    const reference* r = here();
+    if (r) pos_ += here_len_;
+    return r;
   }
+  /// The reference of the placeholder next (not taken), or null.
+  const reference* here() {
+    demonstrated_ = false;
+    here_len_ = 1;
+    // "go to floor 2, then stay on that floor": a demonstrative picks the one place of the
+    // goal said last among those its noun could mean
+    if ((word("that") || word("this")) && placeholder(1) && last_goals_.size() == 1 &&
+        out_.what.goals[last_goals_[0]].places.size() == 1) {
+      const reference& r = refs_[static_cast<std::size_t>(at(1)->value)];
+      const std::size_t o = out_.what.goals[last_goals_[0]].places[0];
+      if (std::find(r.objects.begin(), r.objects.end(), o) != r.objects.end()) {
+        demonstrative_ = reference{{o}, false, false, false, "", false, r.begin, r.end};
+        demonstrated_ = true;
+        here_len_ = 2;
+        return &demonstrative_;
+      }
+    }
+    if (!placeholder()) return nullptr;
+    return &refs_[static_cast<std::size_t>(at()->value)];
+  }
+  std::size_t here_len_ = 1;   ///< tokens here() read
+  reference demonstrative_;    ///< the place "that floor" picked (see here())
+  bool demonstrated_ = false;  ///< here() picked it so
   struct places {
     std::vector<std::vector<std::size_t>> items;  ///< each item: one object or a choice
     bool ordered = false;                         ///< "then" or "in this order"
@@ -625,6 +662,7 @@ class parser {
     const std::size_t save = pos_;
     if (any(lexicon::by_the_end) > 0) {
       w.given = true;  // the whole flight
+      w.by_end = true;
       return true;
     }
     // "at 35 s", "at t = 21 s": that moment
@@ -696,6 +734,16 @@ class parser {
       }
       pos_ = save;
     }
+    // "you have 20 seconds to reach the goal": a deadline said as the time given
+    if (any_of({"you have", "you have got", "you get", "you only have", "you have only"})) {
+      if (auto d = duration(); d && word("to")) {
+        ++pos_;
+        w.hi = *d;
+        w.given = true;
+        return true;
+      }
+      pos_ = save;
+    }
     if (any(lexicon::deadline_words) > 0) {
       if (word("the") && !word("first", 1)) {
         // "by the 20 second mark"
@@ -718,6 +766,9 @@ class parser {
                 "of the flight",
                 "or less",
                 "at the latest",
+                "at the very latest",
+                "latest",
+                "or earlier",
                 "at most",
                 "or sooner",
                 "from the start",
@@ -819,18 +870,31 @@ class parser {
     return any_time;
   }
   /// "and stay there for T", "for T" after a goal: the dwell, or 0.
+  /// How long a stay lasts: "5 s", "3 seconds or more"; "for 5" after a time said with its
+  /// unit ("within 20 seconds and then wait there for 5") is in that unit.
+  std::optional<double> stay_length() {
+    auto d = duration();
+    if (!d) d = number_in_last_unit();
+    if (d) any_of({"or more", "or longer", "at least", "minimum", "at a minimum"});
+    return d;
+  }
   double dwell() {
     const std::size_t save = pos_;
     if (punct(",")) ++pos_;
     if (word("and") || word("then")) ++pos_;
     if (word("then")) ++pos_;
+    // "and do not leave (it) until the flight is over": there to the end
+    if (const std::size_t s1 = pos_;
+        any(lexicon::negations) > 0 && (any(lexicon::leave_verbs) > 0 || any_of({"come out"}))) {
+      any_of({"it", "there", "of it", "from there"});
+      if (any(lexicon::until_end) > 0) return -1;
+      pos_ = s1;
+    }
     if (any(lexicon::dwell_verbs) > 0) {
       const bool there = any(lexicon::there_words) > 0;
       if (there && (any(lexicon::until_end) > 0 || sentence_end() || punct(","))) return -1;
       any_of({"for at least", "for", "at least", "for a minimum of", "for about"});
-      if (auto d = duration()) {
-        return *d;
-      }
+      if (auto d = stay_length()) return *d;
     }
     pos_ = save;
     if (any_of({"for at least", "for", "for a minimum of"}))
@@ -917,9 +981,15 @@ class parser {
   bool adjacent_ = false;  ///< this clause follows the one before with no word between
   /// "stay in the corridor for 20 s, then ...": what follows "then" starts after it.
   std::optional<double> not_before_;
+  bool unsourced_cargo_ = false;  ///< the latest motion verb carried a thing from nowhere said
+  bool entering_ = false;         ///< the latest motion verb was "enter" ("enter X by the door")
+  bool stative_ = false;          ///< ... was "be at", "i need the drone at": a state, no motion
   bool motion_verb() {
     const std::size_t save = pos_;
+    unsourced_cargo_ = false;
+    stative_ = word("be") || word("i");
     landing = word("land") || word("landing");
+    entering_ = word("enter") || word("entering");
     gerund_ = at() && at()->text.size() > 4 && at()->text.ends_with("ing");
     if (any(lexicon::motion_verbs, true) > 0 || any(lexicon::pass_verbs, true) > 0) {
       // "go get the key", "go and check on X": the second verb says the same motion
@@ -929,8 +999,16 @@ class parser {
       }
       // "bring it to the chest", "take a box over to X": the thing carried, before a particle
       if (const std::size_t s2 = pos_; any(lexicon::cargo_words) > 0) {
+        // A thing named for the first time ("the box", not "it") is carried from somewhere
+        // no word says: where it is picked up is asked ("bring the box from X to Y")
+        const bool named = t_[pos_ - 1].text != "it" && t_[pos_ - 1].text != "them";
         any_of({"back", "over", "up", "down", "straight", "directly"});
+        const std::size_t s3 = pos_;
         if (any(lexicon::particles) == 0) pos_ = s2;
+        // ... but "pick something up at X" says where it is taken
+        for (std::size_t k = s3; k < pos_ && named; ++k)
+          unsourced_cargo_ = unsourced_cargo_ || t_[k].text == "to" || t_[k].text == "into" ||
+                             t_[k].text == "onto" || t_[k].text == "towards";
         return true;
       }
       any_of({"back", "again", "over", "up", "down", "straight", "directly", "first", "on",
@@ -999,8 +1077,12 @@ class parser {
     if (any(lexicon::from_verbs) > 0 && (carried_thing(), word("from"))) {
       from = true;
     } else if (pos_ = save; motion_verb()) {
+      if (unsourced_cargo_)
+        return fail("carry it from where? (say 'bring it from X to Y')", save, true);
       // "fly to Y using X": a gerund right after a goal could be a stop or a later goal
-      if (adjacent_ && gerund_)
+      // "go to Y, visiting X": a participle after a goal is a circumstance of it, not a
+      // next goal: on the way or after is asked (a verb of passing is read as a stop before)
+      if (gerund_ && (adjacent_ || (prev_goal_ && !after && !and_sequence_)))
         return fail("a verb ending in -ing right after a goal: a stop on the way, or after it?",
                     save, true);
       after = after || and_sequence_;
@@ -1148,7 +1230,9 @@ class parser {
       const std::size_t s2 = pos_;
       if (punct(",")) ++pos_;
       if (word("and")) ++pos_;
-      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0) {
+      // "enter the red room by the red door": with a verb of entering, "by" is the way in
+      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0 ||
+          (entering_ && word("by") && placeholder(1) && (++pos_, true))) {
         via = goal_places();
         if (!via) {
           if (!out_.error.empty()) return false;
@@ -1241,6 +1325,12 @@ class parser {
       }
     }
     bool to_end = false;
+    // "be sitting on pad a by the time the flight ends": a state said by "be" at the end of
+    // the flight is the state the flight ends in ("reach X by the end" is any time)
+    if (stative_ && w.by_end && w.lo == 0 && !w.hi && d == 0 && !via) {
+      to_end = true;
+      w = when{};
+    }
     if (const std::size_t s7 = pos_; d == 0 && !w.given) {
       if (punct(",")) ++pos_;
       if (any(lexicon::at_the_end) > 0)
@@ -1265,6 +1355,11 @@ class parser {
       const std::size_t s4 = pos_;
       if (times(after_stay) && after_stay.given)
         return fail("a time after a stay: is it for arriving or for leaving?", s4, true);
+    }
+    if (p->ordered) {  // "X then Y then Z, in that order": the order said again
+      const std::size_t s3 = pos_;
+      if (punct(",")) ++pos_;
+      if (any(lexicon::in_order) == 0) pos_ = s3;
     }
     if (!p->ordered && !p->choice) {
       const std::size_t s3 = pos_;
@@ -1416,6 +1511,8 @@ class parser {
     pos_ = s1;
     if (any_of({"not before", "only after", "not until", "not before you have",
                 "only once you have", "only once", "only when you have"})) {
+      if (event_before(gs)) return;
+      if (!out_.error.empty()) return;
       motion_verb();
       any_of({"you", "you have", "you got", "you get", "you reach", "reaching", "visiting",
               "getting", "got", "visited", "reached", "been to"});
@@ -1428,10 +1525,30 @@ class parser {
     }
     pos_ = s1;
     if (any(lexicon::after_words) > 0) {
+      if (event_before(gs) || !out_.error.empty()) return;
       motion_verb();
       if (order_against(gs, false) || !out_.error.empty()) return;
     }
     pos_ = save;
+  }
+  /// "pad e, but only after you grab the badge": an event said with its subject, a goal before
+  /// the goals `gs`; false (nothing taken) when no subject and event come next.
+  bool event_before(const std::vector<std::size_t>& gs) {
+    const std::size_t save = pos_;
+    const bool subject_said = pos_ > 0 && t_[pos_ - 1].kind == token_kind::word &&
+                              (t_[pos_ - 1].text == "you" || t_[pos_ - 1].text == "have" ||
+                               t_[pos_ - 1].text == "has");  // "after you have" was one phrase
+    if (!(subject_said || word("you") || word("we") || (word("the") && word("drone", 1))) ||
+        word("it"))  // "once you have it go to Y": "it" is the goal said, not a subject
+      return false;
+    auto e = event();
+    if (!e) return (pos_ = save, false);
+    for (auto g : gs)  // "X, once you have it ...": the goal itself, read by the next clause
+      for (auto p : out_.what.goals[g].places)
+        if (p == *e) return (pos_ = save, false);
+    auto first = add_goal({*e}, when{}, 0, {t_[save].begin, t_[pos_ - 1].end});
+    for (auto g : gs) order(first, g);
+    return true;
   }
 
   /// The places next as goals ordered after (`later`) or before the goals `gs`; false (and
@@ -1725,7 +1842,9 @@ class parser {
       pos_ = save;
       return false;
     }
+    one_place_ = true;  // "within 1 m of X, then Y": one place, the order read after
     auto p = goal_places();
+    one_place_ = false;
     if (!p || p->items.size() != 1 || p->items[0].size() != 1)
       return out_.error.empty() ? fail("within that distance of which place?", save, true) : false;
     any_of({"at some point", "at some time", "once"});
@@ -1744,8 +1863,21 @@ class parser {
     g.dwell = stay;
     g.where = p.where;
     out_.what.goals.push_back(std::move(g));
-    place_goals({out_.what.goals.size() - 1}, after || and_sequence_);
+    const std::size_t near = out_.what.goals.size() - 1;
+    place_goals({near}, after || and_sequence_);
     goal_clause_last_ = true;
+    // "pass within 1 m of X on your way to Y": a stop before Y
+    if (const std::size_t s1 = pos_;
+        any(lexicon::on_the_way) > 0 || any_of({"on the way to", "on your way to"})) {
+      auto q = goal_places();
+      if (!q || q->choice)
+        return out_.error.empty() ? fail("on the way to where?", s1, true) : false;
+      when w;
+      times(w);
+      std::vector<std::size_t> later = goals_of(*q, w, 0);
+      for (auto l : later) order(near, l);
+      last_goals_ = later;
+    }
     return true;
   }
   void add_avoid(const std::vector<std::size_t>& objs, const when& w,
@@ -1799,8 +1931,32 @@ class parser {
       if (out_.error.empty()) pos_ = save;
       return std::nullopt;
     }
-    any_of({"first", "is reached", "has been reached", "is visited", "has been visited", "up",
-            "in hand", "with you", "on board"});
+    // the passive, in any tense: "till the key is picked up", "the key's been picked up"
+    any_of({"first",
+            "is reached",
+            "has been reached",
+            "is visited",
+            "has been visited",
+            "up",
+            "in hand",
+            "with you",
+            "on board",
+            "is picked up",
+            "has been picked up",
+            "is been picked up",
+            "been picked up",
+            "is collected",
+            "has been collected",
+            "is been collected",
+            "is taken",
+            "has been taken",
+            "is grabbed",
+            "has been grabbed",
+            "is fetched",
+            "has been fetched",
+            "is in hand",
+            "is been reached",
+            "is been visited"});
     return p->items[0][0];
   }
 
@@ -1857,8 +2013,10 @@ class parser {
       }
     } else if (word("without")) {
       ++pos_;
+      // "without ever entering X": "ever" stretches it over the whole flight, not the way
+      const bool ever = any_of({"ever", "once", "at any point", "at any time"});
       if (any(lexicon::negated_verbs, true) > 0) ok = true;
-      to_goal = true;
+      to_goal = !ever;
     } else if (any_of({"collisions with", "collision with", "no collisions with",
                        "no collision with", "contact with", "no contact with", "crashing into",
                        "touching", "entering"})) {
@@ -1914,7 +2072,8 @@ class parser {
       if (punct(",")) ++pos_;
       if (any_of({"on the way to", "on your way to", "on its way to", "en route to",
                   "along the way to", "to reach", "to get to", "in order to reach",
-                  "in order to get to"})) {
+                  "in order to get to"}) ||
+          any(lexicon::on_the_way) > 0) {
         if (!event_into(until, s4)) return false;
       } else {
         pos_ = s4;
@@ -2026,6 +2185,10 @@ class parser {
     // "you may enter X (only) after / once you reach Y"
     std::optional<std::size_t> event_obj = after_goal;
     if (any(lexicon::permission_words) > 0) {
+      // "pick up the badge, you may then go through the gate": after the goal said last
+      if ((word("then") || t_[pos_ - 1].text == "then") && !event_obj && !last_goals_.empty() &&
+          out_.what.goals[last_goals_.back()].places.size() == 1)
+        event_obj = out_.what.goals[last_goals_.back()].places[0];
       any_of({"only", "then", "now", "also"});
       if (any(lexicon::negated_verbs) > 0 || any(lexicon::motion_verbs) > 0 ||
           any(lexicon::particles) > 0) {
@@ -2136,6 +2299,7 @@ class parser {
       if (any(lexicon::leave_verbs, true) > 0) ok = true;
     } else if (word("without")) {
       ++pos_;
+      any_of({"ever", "once", "at any point", "at any time"});
       if (any(lexicon::leave_verbs, true) > 0) ok = true;
     } else if (any(lexicon::stay_verbs, true) > 0) {
       ok = true;
@@ -2147,12 +2311,31 @@ class parser {
     const bool be_verb = t_[save].kind == token_kind::word && t_[save].text == "be";
     const std::size_t at_place = pos_;
     any(lexicon::locatives);
-    const reference* r = placeholder() ? &refs_[static_cast<std::size_t>(at()->value)] : nullptr;
+    const reference* r = here();
     if (!r) {
       pos_ = save;
       return false;
     }
-    ++pos_;
+    pos_ += here_len_;
+    // "go to floor 2, then stay on that floor until the end": the goal said last, held
+    if (demonstrated_) {
+      if (any(lexicon::until_end) > 0) {
+        goal& g = out_.what.goals[last_goals_[0]];
+        if (g.window.given || g.dwell > 0 || g.near >= 0)
+          return fail("there until the end, and a time of its own?", save, true);
+        g.at_end = true;
+        return true;
+      }
+      any_of({"for at least", "for", "for a minimum of"});
+      if (auto d = stay_length()) {  // "... then stay in that room for 5 s"
+        goal& g = out_.what.goals[last_goals_[0]];
+        if (g.dwell > 0 || g.at_end || g.near >= 0)
+          return fail("a stay there with two times", save);
+        g.dwell = *d;
+        return true;
+      }
+      return fail("stay there for how long?", save, true);
+    }
     std::vector<std::size_t> objs = r->objects;
     // "the room you start in", "your starting floor": the one the start lies in.
     if (any_of({"you start in", "you are in", "you start on", "you are on", "you begin in",
@@ -2249,7 +2432,15 @@ class parser {
     }
     any_of({"is", "must stay", "must be", "stays", "should stay", "should be", "remains", "always",
             "must remain", "stay", "remain", "be"});
-    if (!verb && !negated && !limit_last_) {
+    // "stay in the hall and below 3 m": the verb of the containment before
+    auto bound_next = [&] {
+      const std::size_t s0 = pos_;
+      const bool yes = (any(lexicon::upper_words) > 0 || any(lexicon::lower_words) > 0) &&
+                       length_with_unit().has_value();
+      pos_ = s0;
+      return yes;
+    };
+    if (!verb && !negated && !limit_last_ && !(restriction_last_ && bound_next())) {
       pos_ = save;
       return false;
     }
@@ -2349,6 +2540,7 @@ class parser {
       // "spend 5 s in X" (a dwell), "spend the last 4 seconds (of the flight) inside X"
       when w = lead;
       double d = 0;
+      any_of({"at least", "a minimum of", "no less than", "not less than"});
       if (auto t = duration()) {
         d = *t;
       } else {
@@ -2378,6 +2570,14 @@ class parser {
     }
     if (any(lexicon::dwell_verbs) == 0) return false;
     if (any(lexicon::there_words) > 0) {
+      // "then stay on that floor until the end": the goal said last, held at the end
+      if (any(lexicon::until_end) > 0 && last_goals_.size() == 1) {
+        goal& g = out_.what.goals[last_goals_[0]];
+        if (g.window.given || g.dwell > 0 || g.places.size() != 1 || g.near >= 0)
+          return fail("there until the end, and a time of its own?", save, true);
+        g.at_end = true;
+        return true;
+      }
       if (when h; time_words(h) && h.hold && !last_goals_.empty()) {
         goal& g = out_.what.goals[last_goals_.back()];
         if (g.window.given || g.dwell > 0) return fail("a stay there with two times", save);
@@ -2385,7 +2585,7 @@ class parser {
         return true;
       }
       any_of({"for at least", "for", "for a minimum of"});
-      auto d = duration();
+      auto d = stay_length();
       if (!d || last_goals_.empty()) {
         pos_ = save;
         return false;
@@ -2461,6 +2661,10 @@ class parser {
       }
       const std::size_t clause_start = pos_;
       if ((any(lexicon::then_words) > 0 || any(lexicon::first_words) > 0) && sentence_end()) {
+        // "avoid X until you reach Y, afterwards it does not matter": the end said again
+        if (!out_.what.avoid.empty() && out_.what.avoid.back().until &&
+            release(out_.what.avoid.back().until, false))
+          continue;
         return fail("an order word with nothing after it", clause_start);
       }
       pos_ = clause_start;
@@ -2492,6 +2696,17 @@ class parser {
           if (p && !p->choice) {
             when w;
             times(w);
+            // "go to Y after you have picked up X": said last, X comes before the goals of the
+            // clause before (never an unordered goal)
+            if (sentence_end()) {
+              if (last_goals_.empty()) return fail("after that, what?", s, true);
+              const auto later = last_goals_;
+              std::vector<std::size_t> gs = goals_of(*p, w, 0);
+              for (auto g : gs)
+                for (auto l : later)
+                  if (!out_.what.goals[l].at_end) order(g, l);
+              continue;
+            }
             std::vector<std::size_t> gs = goals_of(*p, w, 0);
             place_goals(gs, after);
             after = true;
@@ -2502,12 +2717,40 @@ class parser {
           if (!out_.error.empty()) return false;
         }
         pos_ = s;
-        if (any_of({"after that", "after this", "then", "once there", "afterwards",
-                    "only after that", "only after this", "only afterwards", "only then",
-                    "only once there", "only once that is done"}) &&
-            !last_goals_.empty())
+        if (any_of({"after that",
+                    "after this",
+                    "then",
+                    "once there",
+                    "afterwards",
+                    "only after that",
+                    "only after this",
+                    "only afterwards",
+                    "only then",
+                    "only once there",
+                    "only once that is done",
+                    "once you are there",
+                    "once you get there",
+                    "when you get there",
+                    "when you are there",
+                    "once you have got there",
+                    "once you arrive",
+                    "once you have arrived",
+                    "after you get there",
+                    "once you reach it",
+                    "once you have reached it",
+                    "after you have got it",
+                    "once you have got it",
+                    "once you have it",
+                    "after you have it",
+                    "after getting it",
+                    "once you got it",
+                    "after you got it",
+                    "when you have it",
+                    "when you have got it"}) &&
+            !last_goals_.empty()) {
           after_goal = out_.what.goals[last_goals_.back()].places[0];
-        else if (pos_ > s && !out_.what.avoid.empty() && out_.what.avoid.back().until)
+          after = true;  // "go to X, once you have it go to Y": Y after X
+        } else if (pos_ > s && !out_.what.avoid.empty() && out_.what.avoid.back().until)
           after_goal = out_.what.avoid.back().until;  // "avoid X until you have Y, after that"
         else if (pos_ > s && !out_.what.stay.empty() && out_.what.stay.back().until)
           after_goal = out_.what.stay.back().until;
@@ -2529,7 +2772,9 @@ class parser {
         const std::size_t s = pos_;
         if ((any(lexicon::before_words) > 0 ||
              any_of({"on the way to", "on your way to", "en route to", "along the way to",
-                     "on its way to", "on the way over to", "on your way over to"})) &&
+                     "on its way to", "on the way over to", "on your way over to",
+                     "on the way up to", "on your way up to", "on the way down to",
+                     "on your way down to"})) &&
             placeholder()) {
           auto p = goal_places();
           if (p && !p->choice) {
@@ -2612,6 +2857,18 @@ class parser {
         }
         pos_ = s;
       }
+      // "first you go and get the key", "you are confined to the corridor": a subject before
+      // a verb of the grammar says nothing more ("you may", "you are not to" keep theirs)
+      if (const std::size_t s0 = pos_;
+          any(lexicon::negations) == 0 && (pos_ = s0, true) && any_of({"you", "the drone", "we"})) {
+        const std::size_t s1 = pos_;
+        const bool verb = any(lexicon::motion_verbs) > 0 || any(lexicon::avoid_verbs) > 0 ||
+                          any(lexicon::stay_verbs) > 0 || any(lexicon::dwell_verbs) > 0 ||
+                          any(lexicon::negations) > 0;
+        pos_ = verb ? s1 : s0;
+      } else {
+        pos_ = s0;
+      }
       if (remark()) continue;
       // "take off, go to X": every flight starts so; said alone before a clause, it says nothing
       if (const std::size_t s0 = pos_;
@@ -2660,6 +2917,7 @@ class parser {
             "the whole flight' or 'avoid X on the way to Y')",
             words_start, true);
       avoid_while_ = false;
+      prev_avoid_ = {n_avoid, out_.what.avoid.size()};
       avoid_last_ = out_.what.avoid.size() > n_avoid && out_.what.goals.size() == n_goal &&
                     !out_.what.avoid.back().until && !out_.what.avoid.back().window.given;
       restriction_last_ = out_.what.goals.size() == n_goal && out_.what.avoid.size() == n_avoid &&
@@ -2792,6 +3050,26 @@ class parser {
     if (n != 1 || w.goals.size() != goals_of_clause) return std::nullopt;
     return end;
   }
+  /// The avoidances [first, second) the clause before added.
+  std::pair<std::size_t, std::size_t> prev_avoid_{0, 0};
+  /// "stay away from the shelves, half a metre at least": a distance said alone after an
+  /// avoidance is its margin.
+  bool distance_apposition() {
+    const std::size_t save = pos_;
+    const auto [b, e] = prev_avoid_;
+    if (b >= e || e != out_.what.avoid.size()) return false;
+    any_of({"at least", "a minimum of", "no less than", "by at least", "by"});
+    auto d = length_with_unit();
+    if (!d) return (pos_ = save, false);
+    any_of({"at least", "minimum", "at a minimum", "or more", "of clearance", "clearance", "away",
+            "clear", "of space", "at all times"});
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    for (std::size_t k = b; k < e; ++k)
+      if (out_.what.avoid[k].margin >= 0 || out_.what.avoid[k].until)
+        return fail("which distance holds?", save, true);
+    for (std::size_t k = b; k < e; ++k) out_.what.avoid[k].margin = *d;
+    return true;
+  }
   bool restriction_last_ = false;  ///< the clause before only kept a place or a limit
   bool avoid_last_ = false;        ///< the clause before only avoided, for the whole flight
   bool avoid_while_ = false;       ///< ... and "while" came after it
@@ -2831,9 +3109,17 @@ class parser {
     };
     if (try_rule([&] { return permission_clause(after_goal); })) return true;
     if (!out_.error.empty()) return false;
+    if (try_rule([&] { return not_before_clause(); })) return true;
+    if (!out_.error.empty()) return false;
+    if (try_rule([&] { return release_clause(after_goal); })) return true;
+    if (!out_.error.empty()) return false;
+    if (try_rule([&] { return ignore_clause(); })) return true;
+    if (!out_.error.empty()) return false;
     if (try_rule([&] { return finish_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return shared_deadline_clause(); })) return true;
+    if (!out_.error.empty()) return false;
+    if (!lead.given && try_rule([&] { return distance_apposition(); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return clearance_clause(lead); }))
       return after ? refuse_then_rule(n_avoid) : true;
@@ -2842,8 +3128,9 @@ class parser {
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return limit_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
+    const std::size_t n_stay = out_.what.stay.size();
     if (try_rule([&] { return stay_clause(lead); }))
-      return after ? refuse_then_rule(n_avoid) : true;
+      return after && out_.what.stay.size() > n_stay ? refuse_then_rule(n_avoid) : true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return avoid_clause(lead); }))
       return after ? refuse_then_rule(n_avoid) : true;
@@ -2889,11 +3176,14 @@ class parser {
     one_place_ = false;
     if (!p || p->items.size() != 1) return out_.error.empty() ? (pos_ = save, false) : false;
     if (role && !holds(role, p->items[0])) return (pos_ = save, false);
+    const std::size_t save_is = pos_;
     if (!before && any(lexicon::copula_goal_after) == 0) {
       // "the chest is your target"
       if (word("is") && any_of({"is your", "is the", "is our", "is my"}) && role_of(0) &&
           holds(role_of(0), p->items[0])) {
         ++pos_;
+      } else if (pos_ = save_is, word("is") && role_of(1) && holds(role_of(1), p->items[0])) {
+        pos_ += 2;  // "pad f is the target": "the" went into the role's words
       } else {
         pos_ = save;
         return false;
@@ -2905,6 +3195,104 @@ class parser {
     place_goals({g}, after || and_sequence_);
     goal_clause_last_ = true;
     return out_.error.empty();
+  }
+  /// Every restriction said so far ends when `e` is reached: those that end then already say
+  /// it again; with `lift`, one with no window or event of its own is made to end then. False
+  /// (nothing changed) when there is none, or one that ends otherwise.
+  bool release(std::optional<std::size_t> e, bool lift) {
+    if (!e) return false;
+    auto& w = out_.what;
+    if (w.avoid.empty() && w.stay.empty() && w.limits.empty()) return false;
+    auto fits = [&](const auto& r) { return r.until ? *r.until == *e : lift && !r.window.given; };
+    for (const auto& a : w.avoid)
+      if (!fits(a) || (!a.until && a.margin >= 0)) return false;
+    for (const auto& c : w.stay)
+      if (!fits(c)) return false;
+    for (const auto& l : w.limits)
+      if (!fits(l)) return false;
+    for (auto& a : w.avoid) a.until = e;
+    for (auto& c : w.stay) c.until = e;
+    for (auto& l : w.limits) l.until = e;
+    return true;
+  }
+  /// "get to the goal after 15 s, not before": the goal said last is kept out of until its
+  /// window opens (not only reached in it).
+  bool not_before_clause() {
+    const std::size_t save = pos_;
+    if (!prev_goal_ || last_goals_.size() != 1) return false;
+    if (!any_of({"not before", "not before that", "not before then", "not earlier", "no earlier",
+                 "not any earlier", "not any sooner", "not sooner", "no sooner"}))
+      return false;
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    const goal& g = out_.what.goals[last_goals_[0]];
+    if (g.places.size() != 1 || g.at_end || g.window.hold || g.window.lo <= 0 || g.near >= 0)
+      return fail("not before when?", save, true);
+    when w;
+    w.lo = 0;
+    w.hi = g.window.lo;
+    w.given = true;
+    out_.what.avoid.push_back(
+        {g.places[0], w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, -1, true});
+    return true;
+  }
+  /// The event that ends the restriction said last, if it has one.
+  std::optional<std::size_t> last_until() const {
+    const auto& w = out_.what;
+    word_span best{};
+    std::optional<std::size_t> e;
+    auto take = [&](const auto& r) {
+      if (r.where.begin >= best.begin) best = r.where, e = r.until;
+    };
+    for (const auto& a : w.avoid) take(a);
+    for (const auto& c : w.stay) take(c);
+    for (const auto& l : w.limits) take(l);
+    return e;
+  }
+  /// "after that you can go anywhere", "once there, do what you like": a release naming no
+  /// place ends every restriction said before at the event; "then you may climb" only where
+  /// they end then already. Anything else is asked.
+  bool release_clause(std::optional<std::size_t> after_goal) {
+    const std::size_t save = pos_;
+    const bool any_way = any(lexicon::release_words) > 0;
+    if (!any_way && any(lexicon::release_again_words) == 0) return false;
+    any_of({"you like", "you want", "after that", "afterwards", "then"});
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    if (!after_goal) after_goal = last_until();
+    if (!release(after_goal, any_way))
+      return fail("free after what? (say 'avoid X until you reach Y')", save, true);
+    return true;
+  }
+  /// "you can ignore obstacle 3": an avoidance of it said before, for the whole flight, is
+  /// lifted (nothing is asked of it either way); "the others you can ignore" after an
+  /// avoidance of some of a group asks nothing of the rest.
+  bool ignore_clause() {
+    const std::size_t save = pos_;
+    if (any(lexicon::rest_words) > 0) {
+      any(lexicon::permission_words);
+      if (any(lexicon::ignore_words) > 0 ||
+          any_of({"do not matter", "does not matter", "are fine"})) {
+        if (!(sentence_end() || punct(",") || word("and") || word("but")))
+          return (pos_ = save, false);
+        if (out_.what.avoid.empty()) return fail("the others than what?", save, true);
+        return true;
+      }
+      return (pos_ = save, false);
+    }
+    if (any(lexicon::ignore_words) == 0) return false;
+    auto objs = object_list();
+    if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
+    if (!(sentence_end() || punct(",") || word("and") || word("but"))) return (pos_ = save, false);
+    auto& av = out_.what.avoid;
+    for (auto o : *objs)
+      for (const auto& a : av)
+        if (a.object == o && (a.until || a.window.given || a.margin >= 0))
+          return fail("avoid it or ignore it?", save, true);
+    av.erase(std::remove_if(av.begin(), av.end(),
+                            [&](const avoidance& a) {
+                              return std::find(objs->begin(), objs->end(), a.object) != objs->end();
+                            }),
+             av.end());
+    return true;
   }
   /// "X, then avoid Y": a restriction that starts at an event is not read.
   bool refuse_then_rule(std::size_t) {
