@@ -65,7 +65,9 @@ options:
                        first plan usually comes much sooner, the rest of the time improves it
                        and its bound (the gap) until neither improves (no better plan and no
                        gap a tenth smaller in the last third of the elapsed time, nor for
-                       2 s), when the command returns early
+                       2 s), when the command returns early. No first plan by half of it:
+                       the search gives up (status limit) and the rest goes to the offered
+                       relaxations, so that they come within the limit
   --first-plan         stop at the first plan (then polish it)
   --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
   --margin M           every predicate holds with robustness >= M metres (goals shrunk by M,
@@ -175,7 +177,8 @@ int run(std::span<const std::string> argv) {
     opt.verbosity = 1;
     opt.log = &std::cout;
   }
-  plan::result r = plan::solve(sc, f, plan::sharing_with_relaxations(opt));
+  const plan::options shared = plan::sharing_with_relaxations(opt);
+  plan::result r = plan::solve(sc, f, shared);
   // No plan: the nearest tasks that have one (plan/relax.hpp), in the time left.
   std::optional<plan::relaxation_report> offers;
   // Undecided (limit) too: the offers then say that the task as given may have a plan.
@@ -184,8 +187,8 @@ int run(std::span<const std::string> argv) {
     ro.verbosity = 0;
     offers =
         plan::relaxations(sc, f, ro,
-                          {plan::relaxation_budget(opt, r), r.diagnosis ? &*r.diagnosis : nullptr,
-                           r.status == plan::status::limit});
+                          {plan::relaxation_budget(shared, r),
+                           r.diagnosis ? &*r.diagnosis : nullptr, r.status == plan::status::limit});
     out["relaxations"] = plan::to_json(*offers, sc);
     out["relaxations_complete"] = offers->complete;
     out["first_offer_seconds"] = cli::num(offers->first_offer_seconds);
