@@ -17,12 +17,17 @@ search included), and for --replan the replans (taken, too late for their deadli
 median and 95th percentile of the replans' wall-clock planner time. The replan times of each
 scene, over all its replans, are printed below the table.
 
+--jobs N flies N flights at once (each scene and level's first --margin auto flight alone
+first, so that the calibration is written to the cache once; the rows are then written as the
+flights end). Wall-clock plan and replan times then include the waits for a core.
+
 usage: benchmarks/run_gusts.py [--vernacopter BIN] [--seeds N] [--levels mild,moderate,strong]
-                               [--time-limit S] [--margins 0,auto,replan]
+                               [--time-limit S] [--margins 0,auto,replan] [--jobs N]
                                [--scenes reach_avoid,treasure_hunt,depot] [--out FILE]
        benchmarks/run_gusts.py --table-only FILE
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import pathlib
@@ -104,6 +109,11 @@ def table(rows):
         k = (r["scene"], r["level"], r["margin_option"])
         if k not in keys:
             keys.append(k)
+    # Scenes as they first come, levels mild to strong, the margins in the suite's order.
+    scene_order = list(dict.fromkeys(r["scene"] for r in rows))
+    modes = ["0", "auto", "replan", "replan0"]
+    keys.sort(key=lambda k: (scene_order.index(k[0]), list(LEVELS).index(k[1]),
+                             modes.index(k[2]) if k[2] in modes else len(modes), k[2]))
     for k in keys:
         rs = [r for r in rows if (r["scene"], r["level"], r["margin_option"]) == k]
         flown = [r for r in rs if r.get("flown_robustness") is not None]
@@ -145,6 +155,7 @@ def main():
     ap.add_argument("--time-limit", type=float, default=30, help="simulate's --time-limit")
     ap.add_argument("--out", default="gusts.jsonl")
     ap.add_argument("--cache", default=None, help="the --margin-cache file (default: a new one)")
+    ap.add_argument("--jobs", type=int, default=1, help="flights at once")
     ap.add_argument("--table-only", metavar="FILE")
     a = ap.parse_args()
     if a.table_only:
@@ -155,25 +166,46 @@ def main():
     sc = scenes()
     rows = []
     t0 = time.monotonic()
+    margins = a.margins.split(",")
+    tasks = [(name, level, seed, margin) for name in a.scenes.split(",")
+             for level in a.levels.split(",") for seed in range(1, a.seeds + 1)
+             for margin in margins]  # side by side, seed by seed
+    # The first flight of each scene and level that calibrates, flown before the others.
+    first = {}
+    for t in tasks:
+        if t[3] in ("auto", "replan", "replan0"):
+            first.setdefault(t[:2], t)
+
+    def one(t):
+        name, level, seed, margin = t
+        scene, spec = sc[name]
+        d = fly(a.vernacopter, scene, spec, level, seed, margin, cache, a.time_limit)
+        row = {"scene": name, "level": level, "seed": seed, "margin_option": margin}
+        for k in ("status", "message", "robustness", "margin", "margin_auto",
+                  "flown_robustness", "flown_collision_free",
+                  "flight_satisfies_spec", "within_allowance", "max_tracking_error",
+                  "solve_seconds", "exit", "wall", "replans",
+                  "replans_taken", "replans_late", "replan_margin"):
+            row[k] = d.get(k)
+        return row
+
     with open(a.out, "w") as f:
-        for name in a.scenes.split(","):
-            scene, spec = sc[name]
-            for level in a.levels.split(","):
-                for seed in range(1, a.seeds + 1):
-                    for margin in a.margins.split(","):  # side by side, seed by seed
-                        d = fly(a.vernacopter, scene, spec, level, seed, margin, cache, a.time_limit)
-                        row = {"scene": name, "level": level, "seed": seed,
-                               "margin_option": margin}
-                        for k in ("status", "message", "robustness", "margin", "margin_auto",
-                                  "flown_robustness", "flown_collision_free",
-                                  "flight_satisfies_spec", "within_allowance", "max_tracking_error",
-                                  "solve_seconds", "exit", "wall", "replans",
-                                  "replans_taken", "replans_late", "replan_margin"):
-                            row[k] = d.get(k)
-                        rows.append(row)
-                        f.write(json.dumps(row) + "\n")
-                        f.flush()
-                print(f"{name} {level}: done at {time.monotonic() - t0:.0f} s", file=sys.stderr)
+        def record(row):
+            rows.append(row)
+            f.write(json.dumps(row) + "\n")
+            f.flush()
+            if len(rows) % 50 == 0:
+                print(f"{len(rows)} of {len(tasks)} flights at {time.monotonic() - t0:.0f} s",
+                      file=sys.stderr)
+        for t in first.values():
+            record(one(t))
+        rest = [t for t in tasks if t not in first.values()]
+        with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
+            for row in pool.map(one, rest):
+                record(row)
+        print(f"done at {time.monotonic() - t0:.0f} s", file=sys.stderr)
+    key = {t: i for i, t in enumerate(tasks)}
+    rows.sort(key=lambda r: key[(r["scene"], r["level"], r["seed"], r["margin_option"])])
     print(f"calibration cache: {cache}", file=sys.stderr)
     print(table(rows))
 

@@ -83,6 +83,8 @@ options:
                        plan's sample period (wall clock) keeps the old plan
   --replan-deadline S  the wall-clock seconds a replan may take (default: the plan's sample
                        period, dt / time scale)
+  --replan-search S    the wall-clock seconds a replan's search may take (default 0.2, at most
+                       three quarters of the deadline)
   --slack M            how far below zero the flown robustness of a conjunct may go before it
                        is a broken promise (default 0: the flight judged as strictly as the
                        plan; the spec's 0.1 m box tolerance is reported as its own allowance)
@@ -178,7 +180,7 @@ int run(std::span<const std::string> argv) {
            "--time-scale",     "--smoothing", "--physics-hz",   "--control-hz",
            "--hover",          "--slack",     "--csv",          "--svg",
            "--html",           "--margin",    "--margin-cache", "--robustness-weight",
-           "--replan-deadline"}));
+           "--replan-deadline", "--replan-search"}));
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -189,6 +191,7 @@ int run(std::span<const std::string> argv) {
   sim::options so;
   cli::margin_choice margin;
   double replan_deadline = std::numeric_limits<double>::infinity();  // infinite: dt / time scale
+  double replan_search = sim::replan_options{}.search_seconds;
   if (auto why = cli::read_margin(a, margin, true, {cli::margin_choice::automatic, 0}))
     return usage(*why);
   cli::apply_margin(margin, popt);
@@ -233,6 +236,9 @@ int run(std::span<const std::string> argv) {
       return usage("--hover must be between 0 and 3600 s");
     replan_deadline = a.number("--replan-deadline", replan_deadline);
     if (!(replan_deadline > 0)) return usage("--replan-deadline must be positive");
+    replan_search = a.number("--replan-search", replan_search);
+    if (!(replan_search > 0) || replan_search > 3600)
+      return usage("--replan-search must be between 0 and 3600 s");
     so.robustness_slack = a.number("--slack", so.robustness_slack);
     if (!(so.robustness_slack >= 0)) return usage("--slack must be >= 0");
   } catch (const std::invalid_argument& e) {
@@ -300,7 +306,8 @@ int run(std::span<const std::string> argv) {
     replan_margin = cli::resolve_auto_margin(sc, so, a.value("--margin-cache")).metres;
   const sim::flight fl =
       replan ? sim::simulate_replanning(
-                   sc, r, f, so, cli::replan_options_of(popt, replan_margin, replan_deadline))
+                   sc, r, f, so, cli::replan_options_of(popt, replan_margin, replan_deadline,
+                                                        replan_search))
              : sim::simulate(sc, r, f, so);
   const double compute =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -26,7 +26,8 @@
 /// The replan (plan::replan: the flown past fixed, the previous plan's choices first, the
 /// future at the margin asked where the past caps the whole formula's) is timed in wall clock.
 /// The simulated flight waits for it (the physics does not advance while the planner runs; its
-/// search is given three quarters of the deadline), and the answer is taken only if it came
+/// search is given replan_options::search_seconds, at most three quarters of the deadline),
+/// and the answer is taken only if it came
 /// within the deadline (by default the plan's sample period in flight time, dt / time_scale:
 /// the new plan is needed before the next sample), is verified (ρ ≥ 0), and predicts a
 /// robustness at least the old plan's prediction — or one within 1 mm of it (the cushions
@@ -57,6 +58,13 @@ struct replan_options {
   double threshold = std::numeric_limits<double>::quiet_NaN();
   /// Wall-clock seconds a replan may take; NaN: dt / time_scale.
   double deadline = std::numeric_limits<double>::quiet_NaN();
+  /// Wall-clock seconds the replan's search may take (capped at ¾ of the deadline). A replan
+  /// is needed at once: the previous plan's choices answer within tens of milliseconds, and
+  /// the planner itself (route 2 of plan/replan.hpp), when those fail, rarely finds a plan
+  /// from a gust-pushed state in the time a sample leaves (treasure hunt: 0 of 221 taken
+  /// at 0.7 s, benchmarks/README.md). 0.2 s leaves 50 ms of the 250 ms a replan may take
+  /// (issue 29) for the model build and the verification.
+  double search_seconds = 0.2;
   /// The planner's options for the replans (margin and fixed past are set per replan); its
   /// time_limit is capped at the deadline.
   plan::options planner{};
@@ -73,6 +81,8 @@ inline flight simulate_replanning(const mission::scenario& sc, const plan::resul
     throw std::invalid_argument("replan: the margin must be finite and >= 0");
   const double deadline = std::isnan(ro.deadline) ? plan.dt / o.time_scale : ro.deadline;
   if (!(deadline > 0)) throw std::invalid_argument("replan: the deadline must be positive");
+  if (!(ro.search_seconds > 0))
+    throw std::invalid_argument("replan: the search time must be positive");
   const Eigen::Index n = plan.states.cols();
   std::vector<double> times;
   for (Eigen::Index k = 0; k < n; ++k) times.push_back(static_cast<double>(k) * plan.dt);
@@ -119,9 +129,9 @@ inline flight simulate_replanning(const mission::scenario& sc, const plan::resul
       return std::nullopt;
     plan::options po = ro.planner;
     po.margin = ro.margin;
-    // The search gets three quarters of the deadline: the model build and the verification
-    // after it need the rest, so a search cut at its limit still answers in time.
-    po.time_limit = std::min(po.time_limit, 0.75 * deadline);
+    // The search gets at most three quarters of the deadline: the model build and the
+    // verification after it need the rest, so a search cut at its limit still answers in time.
+    po.time_limit = std::min({po.time_limit, ro.search_seconds, 0.75 * deadline});
     const auto t0 = clock::now();
     plan::replan_result rr = plan::replan(sc, spec, flown, current, po);
     e.seconds = std::chrono::duration<double>(clock::now() - t0).count();
