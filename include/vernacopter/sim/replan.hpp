@@ -59,11 +59,12 @@ struct replan_options {
   /// Wall-clock seconds a replan may take; NaN: dt / time_scale.
   double deadline = std::numeric_limits<double>::quiet_NaN();
   /// Wall-clock seconds the replan's search may take (capped at ¾ of the deadline). A replan
-  /// is needed at once: the previous plan's choices answer within tens of milliseconds, and
-  /// the planner itself (route 2 of plan/replan.hpp), when those fail, rarely finds a plan
-  /// from a gust-pushed state in the time a sample leaves (treasure hunt: 0 of 221 taken
-  /// at 0.7 s, benchmarks/README.md). 0.2 s leaves 50 ms of the 250 ms a replan may take
-  /// (issue 29) for the model build and the verification.
+  /// is needed at once: the previous plan's choices answer within tens of milliseconds on an
+  /// unloaded core, and the planner itself (route 2 of plan/replan.hpp), when those fail,
+  /// rarely finds a plan from a gust-pushed state in the time a sample leaves (treasure hunt:
+  /// none of 221 taken within 0.525 s, benchmarks/HISTORY.md; 10 seeds at the strong level
+  /// flew the same with 0.2 s). 0.2 s leaves 50 ms of the 250 ms a replan may take (issue 29)
+  /// for the model build and the verification.
   double search_seconds = 0.2;
   /// The planner's options for the replans (margin and fixed past are set per replan); its
   /// time_limit is capped at the deadline.
