@@ -236,6 +236,45 @@ BOOST_AUTO_TEST_CASE(feed_forward_tracks_a_ramp_closer) {
   BOOST_TEST(lag[1] < 0.02);
 }
 
+BOOST_AUTO_TEST_CASE(the_observer_reads_the_wind_and_holds_the_drone_in_a_gust) {
+  // Hovering at the origin in a steady 2 m/s wind along x: the external force is the drag,
+  // (Σ rotor speeds in rad/s)·drag_xy·2 N against the wind's direction reversed, i.e. along +x
+  // (airframe.hpp); at hover the four rotors turn at hover_rpm. Then a "1 − cosine" gust of
+  // 8 m/s over 1.5 s: the observer (0.2 s) keeps the drone within half of the plain loop's push.
+  const sim::airframe a = sim::crazyflie_2x();
+  const double drag = 4 * a.hover_rpm() * 2 * std::numbers::pi / 60 * a.drag_xy * 2.0;
+  double push[2];
+  for (int on = 0; on < 2; ++on) {
+    sim::quad_state s = sim::hovering_at(a, {0, 0, 1});
+    sim::pid_controller c(a, sim::dsl_pid_gains(), true, on ? 0.2 : 0.0);
+    sim::rotor_speeds cmd = s.rpm;
+    for (int i = 0; i < 240 * 20; ++i) {
+      if (i % 5 == 0) cmd = c.update(sim::measure(s), {{0, 0, 1}}, control_dt);
+      sim::step(a, s, cmd, physics_dt, vec3(2, 0, 0));
+    }
+    if (on) {
+      BOOST_TEST_MESSAGE("observer: " << c.estimated_disturbance().transpose() << " N, drag "
+                                      << drag << " N");
+      BOOST_TEST(c.estimated_disturbance().x() == drag, boost::test_tools::tolerance(0.1));
+      BOOST_TEST(std::abs(c.estimated_disturbance().y()) < 0.05 * drag);
+    } else {
+      BOOST_TEST(c.estimated_disturbance().norm() == 0);
+    }
+    double worst = 0;
+    for (int i = 0; i < 240 * 4; ++i) {
+      const double t = i * physics_dt;
+      const double gust = t < 1.5 ? 8 * 0.5 * (1 - std::cos(2 * std::numbers::pi * t / 1.5)) : 0;
+      if (i % 5 == 0) cmd = c.update(sim::measure(s), {{0, 0, 1}}, control_dt);
+      sim::step(a, s, cmd, physics_dt, vec3(2, gust, 0));
+      worst = std::max(worst, std::abs(s.p.y()));
+    }
+    push[on] = worst;
+  }
+  BOOST_TEST_MESSAGE("8 m/s gust: pushed " << push[0] << " m without the observer, " << push[1]
+                                           << " m with it");
+  BOOST_TEST(push[1] < 0.5 * push[0]);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(reference)

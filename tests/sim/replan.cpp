@@ -162,6 +162,7 @@ BOOST_AUTO_TEST_CASE(a_gusty_flight_keeps_its_spec_when_it_replans) {
   sim::replan_options ro;
   ro.margin = 0.15;   // about the calibrated margin of this level (benchmarks/README.md)
   ro.deadline = 1e6;  // no wall-clock verdict in a test (ASan, a loaded machine)
+  ro.search_seconds = 60;
   ro.planner.time_limit = 60;
   for (std::uint64_t seed : {1, 2}) {
     air.disturb.seed = seed;

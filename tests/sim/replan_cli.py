@@ -3,7 +3,7 @@
 spec open loop (exit 1, flown robustness < 0) and keeps it when it replans in the air; the JSON
 lists every replan (sample, time, why, planner seconds, taken or late) and the monitor's
 interval per plan sample, which holds the flown robustness; the text report says the replans;
-a bad --replan-deadline is exit 2 naming the option.
+a bad --replan-deadline, --replan-search or --observer is exit 2 naming the option.
 
 usage: replan_cli.py --tool PATH --work DIR
 """
@@ -41,7 +41,9 @@ def main():
           % d.get("flown_robustness"))
     check("replans" not in d, "open loop: no replans field")
 
-    p = run(a.tool, base + ["--json", "--replan", "--replan-deadline", "60", spec])
+    # A generous search too (the default 0.2 s could cut the replans of a loaded machine).
+    generous = ["--replan-deadline", "60", "--replan-search", "45"]
+    p = run(a.tool, base + ["--json", "--replan"] + generous + [spec])
     d = js(p)
     check(p.returncode == 0 and d.get("flight_satisfies_spec") is True,
           "--replan: the flight satisfies its spec (exit %d, flown robustness %s)"
@@ -70,7 +72,7 @@ def main():
     check(mon and mon[-1][0] is not None and abs(mon[-1][0] - rho) < 1e-9,
           "--replan: the last interval is exact")
 
-    p = run(a.tool, base + ["--replan", "--replan-deadline", "60", "--quiet", spec])
+    p = run(a.tool, base + ["--replan"] + generous + ["--quiet", spec])
     check(p.returncode == 0 and "replans: " in p.stdout and "taken" in p.stdout
           and "the flight satisfies the specification" in p.stdout,
           "--replan: the text report says the replans")
@@ -78,6 +80,11 @@ def main():
     p = run(a.tool, base + ["--replan", "--replan-deadline", "0", spec])
     check(p.returncode == 2 and "--replan-deadline" in p.stderr,
           "--replan-deadline 0: exit 2 naming the option")
+    p = run(a.tool, base + ["--replan", "--replan-search", "0", spec])
+    check(p.returncode == 2 and "--replan-search" in p.stderr,
+          "--replan-search 0: exit 2 naming the option")
+    p = run(a.tool, base + ["--observer", "-1", spec])
+    check(p.returncode == 2 and "--observer" in p.stderr, "--observer -1: exit 2 naming the option")
     return finish()
 
 

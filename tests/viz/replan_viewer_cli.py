@@ -36,7 +36,7 @@ def main():
     spec = open(os.path.join(here, "..", "data", "specs", "reach_avoid_gpt4o.txt")).read()
     p = run(a.tool, ["simulate", "--scenario", "reach_avoid", "--first-plan", "--json",
                      "--time-limit", "120", "--margin", "0", "--replan", "--replan-deadline",
-                     "1000", "--gusts", "0.3,5", "--noise", "0.005", "--seed", "1",
+                     "1000", "--replan-search", "750", "--gusts", "0.3,5", "--noise", "0.005", "--seed", "1",
                      "--margin-cache", os.path.join(a.work, "margins.json"), "--html", html,
                      spec], timeout=900)
     d = js(p)

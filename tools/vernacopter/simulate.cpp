@@ -69,6 +69,9 @@ options:
   --noise S            sensor noise: S m on positions and S m/s on velocities (std. dev.)
   --seed N             seed of the random gusts and the noise (default 1)
   --no-feed-forward    position targets only, as the original VernaCopter flies
+  --observer TAU       a disturbance observer in the position loop: the external force
+                       (gusts through drag) estimated from the measured velocity, low-passed
+                       with time constant TAU s, subtracted from the force asked (default 0: off)
   --time-scale K       play the plan K times faster (the original: 5.6)
   --smoothing W        reference corner smoothing window, s (default 0.25; 0: none)
   --physics-hz F       physics rate (default 240)
@@ -174,13 +177,29 @@ int run(std::span<const std::string> argv) {
   cli::args a(
       argv,
       {"--seconds", "--json", "--help", "--first-plan", "--quiet", "--no-feed-forward", "--replan"},
-      cli::with_export_options(
-          {"--scenario",       "--reply",     "--time-limit",   "--wind",
-           "--gust",           "--gusts",     "--noise",        "--seed",
-           "--time-scale",     "--smoothing", "--physics-hz",   "--control-hz",
-           "--hover",          "--slack",     "--csv",          "--svg",
-           "--html",           "--margin",    "--margin-cache", "--robustness-weight",
-           "--replan-deadline", "--replan-search"}));
+      cli::with_export_options({"--scenario",
+                                "--reply",
+                                "--time-limit",
+                                "--wind",
+                                "--gust",
+                                "--gusts",
+                                "--noise",
+                                "--seed",
+                                "--time-scale",
+                                "--smoothing",
+                                "--physics-hz",
+                                "--control-hz",
+                                "--hover",
+                                "--slack",
+                                "--csv",
+                                "--svg",
+                                "--html",
+                                "--margin",
+                                "--margin-cache",
+                                "--robustness-weight",
+                                "--replan-deadline",
+                                "--replan-search",
+                                "--observer"}));
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -220,6 +239,9 @@ int run(std::span<const std::string> argv) {
       return usage("--seed must be a whole number >= 0");
     so.disturb.seed = static_cast<std::uint64_t>(seed);
     so.feed_forward = !a.flag("--no-feed-forward");
+    so.observer_seconds = a.number("--observer", 0.0);
+    if (!(so.observer_seconds >= 0) || so.observer_seconds > 60)
+      return usage("--observer must be between 0 and 60 s");
     so.time_scale = a.number("--time-scale", 1.0);
     if (!(so.time_scale > 0)) return usage("--time-scale must be positive");
     so.smoothing = a.number("--smoothing", so.smoothing);
@@ -306,8 +328,8 @@ int run(std::span<const std::string> argv) {
     replan_margin = cli::resolve_auto_margin(sc, so, a.value("--margin-cache")).metres;
   const sim::flight fl =
       replan ? sim::simulate_replanning(
-                   sc, r, f, so, cli::replan_options_of(popt, replan_margin, replan_deadline,
-                                                        replan_search))
+                   sc, r, f, so,
+                   cli::replan_options_of(popt, replan_margin, replan_deadline, replan_search))
              : sim::simulate(sc, r, f, so);
   const double compute =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

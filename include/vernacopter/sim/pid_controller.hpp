@@ -19,6 +19,14 @@
 ///  4. mixing: PWMᵢ = PWM(thrust) + Mᵢ·τ, clamped to [20000, 65535], rpmᵢ = 0.2685·PWMᵢ + 4070.3,
 ///     where PWM(thrust) inverts that map for four equal rotors.
 ///
+/// Optional (off by default, not DSLPIDControl's): a disturbance observer. A gust pushes
+/// through drag for a second or two, too short for the integral term (0.05 N per m·s) and long
+/// enough to move the drone 0.1 to 0.3 m off the plan. The observer estimates the external force
+/// as m·(Δv_measured/dt) minus the force the rotors applied since the last update (the thrust
+/// of the rpm commanded, along the body z axis, less the weight), low-passed with time constant
+/// `observer_seconds` against the sensor noise, clamped to half the weight per axis, and
+/// subtracts it from the force asked.
+///
 /// The defaults are DSLPIDControl's published gains for the Crazyflie 2.x. The rate term
 /// differentiates the attitude between updates, as DSLPIDControl does: the mean body rate over
 /// the last control interval, log(R_prevᵀR)/dt (DSLPIDControl differences roll-pitch-yaw
@@ -37,6 +45,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "airframe.hpp"
 #include "quadrotor.hpp"
@@ -86,16 +95,22 @@ inline measurement measure(const quad_state& s) {
 class pid_controller {
  public:
   explicit pid_controller(const airframe& a, const pid_gains& g = dsl_pid_gains(),
-                          bool feed_forward = true)
-      : frame_(a), gains_(g), feed_forward_(feed_forward) {
+                          bool feed_forward = true, double observer_seconds = 0)
+      : frame_(a), gains_(g), feed_forward_(feed_forward), observer_(observer_seconds) {
     check(a);
+    if (!(observer_seconds >= 0) || !std::isfinite(observer_seconds))
+      throw std::invalid_argument("pid controller: the observer time constant must be >= 0");
   }
 
   void reset() {
     int_p_.setZero();
     int_r_.setZero();
     last_q_.reset();
+    last_v_.reset();
+    disturbance_.setZero();
   }
+  /// The observer's estimate of the external force (world frame, N; zero when it is off).
+  const vec3& estimated_disturbance() const { return disturbance_; }
   bool feed_forward() const { return feed_forward_; }
   const vec3& position_integral() const { return int_p_; }
   /// The force the position loop asked for at the last update (world frame, N).
@@ -112,6 +127,16 @@ class pid_controller {
     vec3 F = g.p_force.cwiseProduct(e_p) + g.i_force.cwiseProduct(int_p_) +
              g.d_force.cwiseProduct(e_v) + vec3(0, 0, frame_.weight());
     if (feed_forward_) F += frame_.mass * r.a;
+    if (observer_ > 0) {
+      if (last_v_) {
+        const vec3 push = frame_.mass * (m.v - *last_v_) / dt - applied_ + vec3(0, 0, frame_.weight());
+        disturbance_ += (dt / (observer_ + dt)) * (push - disturbance_);
+        const vec3 bound = vec3::Constant(0.5 * frame_.weight());
+        disturbance_ = disturbance_.cwiseMax(-bound).cwiseMin(bound);
+      }
+      last_v_ = m.v;
+      F -= disturbance_;
+    }
     last_force_ = F;
     // 2. thrust along the current body z, desired attitude from the force direction
     const double thrust = std::max(0.0, F.dot(R.col(2)));
@@ -150,6 +175,11 @@ class pid_controller {
                      g.min_pwm, g.max_pwm);
       rpm[i] = g.pwm_to_rpm_scale * pwm + g.pwm_to_rpm_offset;
     }
+    if (observer_ > 0) {  // what the rotors will push with until the next update
+      double sum = 0;
+      for (int i = 0; i < 4; ++i) sum += rpm[i] * rpm[i];
+      applied_ = frame_.kf * sum * R.col(2);
+    }
     return rpm;
   }
 
@@ -157,7 +187,11 @@ class pid_controller {
   airframe frame_;
   pid_gains gains_;
   bool feed_forward_;
+  double observer_;  ///< s, the disturbance observer's time constant; 0: off
   vec3 int_p_ = vec3::Zero();
+  vec3 disturbance_ = vec3::Zero();
+  vec3 applied_ = vec3::Zero();  ///< the rotors' force of the last command, world frame
+  std::optional<vec3> last_v_;
   vec3 int_r_ = vec3::Zero();
   vec3 last_force_ = vec3::Zero();
   std::optional<Eigen::Quaterniond> last_q_;

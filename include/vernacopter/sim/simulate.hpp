@@ -79,6 +79,8 @@ struct options {
   double physics_hz = 240;     ///< RK4 steps per second
   double control_hz = 48;      ///< controller updates per second; physics_hz must be a multiple
   bool feed_forward = true;    ///< the plan's velocity and acceleration into the position loop
+  /// s, the time constant of the controller's disturbance observer (pid_controller.hpp); 0: off
+  double observer_seconds = 0;
   double smoothing = 0.25;     ///< s, the reference's moving-average width (reference.hpp)
   double time_scale = 1.0;     ///< plan seconds per flight second (the original: 5.6)
   double hover_seconds = 2.0;  ///< after the last sample
@@ -404,7 +406,7 @@ inline flight fly(const mission::scenario& sc, const std::vector<double>& times,
   out.allowance = o.allowance;
   disturbance_source dist(o.disturb, duration);
   out.gusts = dist.gusts();
-  pid_controller ctrl(o.frame, o.gains, o.feed_forward);
+  pid_controller ctrl(o.frame, o.gains, o.feed_forward, o.observer_seconds);
   quad_state s = hovering_at(o.frame, positions.col(0));
   s.v = start_velocity;
   rotor_speeds cmd = s.rpm;
