@@ -69,6 +69,9 @@ options:
   --noise S            sensor noise: S m on positions and S m/s on velocities (std. dev.)
   --seed N             seed of the random gusts and the noise (default 1)
   --no-feed-forward    position targets only, as the original VernaCopter flies
+  --observer TAU       a disturbance observer in the position loop: the external force
+                       (gusts through drag) estimated from the measured velocity, low-passed
+                       with time constant TAU s, subtracted from the force asked (default 0: off)
   --time-scale K       play the plan K times faster (the original: 5.6)
   --smoothing W        reference corner smoothing window, s (default 0.25; 0: none)
   --physics-hz F       physics rate (default 240)
@@ -83,6 +86,8 @@ options:
                        plan's sample period (wall clock) keeps the old plan
   --replan-deadline S  the wall-clock seconds a replan may take (default: the plan's sample
                        period, dt / time scale)
+  --replan-search S    the wall-clock seconds a replan's search may take (default 0.2, at most
+                       three quarters of the deadline)
   --slack M            how far below zero the flown robustness of a conjunct may go before it
                        is a broken promise (default 0: the flight judged as strictly as the
                        plan; the spec's 0.1 m box tolerance is reported as its own allowance)
@@ -172,13 +177,29 @@ int run(std::span<const std::string> argv) {
   cli::args a(
       argv,
       {"--seconds", "--json", "--help", "--first-plan", "--quiet", "--no-feed-forward", "--replan"},
-      cli::with_export_options(
-          {"--scenario",       "--reply",     "--time-limit",   "--wind",
-           "--gust",           "--gusts",     "--noise",        "--seed",
-           "--time-scale",     "--smoothing", "--physics-hz",   "--control-hz",
-           "--hover",          "--slack",     "--csv",          "--svg",
-           "--html",           "--margin",    "--margin-cache", "--robustness-weight",
-           "--replan-deadline"}));
+      cli::with_export_options({"--scenario",
+                                "--reply",
+                                "--time-limit",
+                                "--wind",
+                                "--gust",
+                                "--gusts",
+                                "--noise",
+                                "--seed",
+                                "--time-scale",
+                                "--smoothing",
+                                "--physics-hz",
+                                "--control-hz",
+                                "--hover",
+                                "--slack",
+                                "--csv",
+                                "--svg",
+                                "--html",
+                                "--margin",
+                                "--margin-cache",
+                                "--robustness-weight",
+                                "--replan-deadline",
+                                "--replan-search",
+                                "--observer"}));
   if (a.flag("--help")) {
     std::cout << help_text;
     return cli::exit_ok;
@@ -189,6 +210,7 @@ int run(std::span<const std::string> argv) {
   sim::options so;
   cli::margin_choice margin;
   double replan_deadline = std::numeric_limits<double>::infinity();  // infinite: dt / time scale
+  double replan_search = sim::replan_options{}.search_seconds;
   if (auto why = cli::read_margin(a, margin, true, {cli::margin_choice::automatic, 0}))
     return usage(*why);
   cli::apply_margin(margin, popt);
@@ -217,6 +239,9 @@ int run(std::span<const std::string> argv) {
       return usage("--seed must be a whole number >= 0");
     so.disturb.seed = static_cast<std::uint64_t>(seed);
     so.feed_forward = !a.flag("--no-feed-forward");
+    so.observer_seconds = a.number("--observer", 0.0);
+    if (!(so.observer_seconds >= 0) || so.observer_seconds > 60)
+      return usage("--observer must be between 0 and 60 s");
     so.time_scale = a.number("--time-scale", 1.0);
     if (!(so.time_scale > 0)) return usage("--time-scale must be positive");
     so.smoothing = a.number("--smoothing", so.smoothing);
@@ -233,6 +258,9 @@ int run(std::span<const std::string> argv) {
       return usage("--hover must be between 0 and 3600 s");
     replan_deadline = a.number("--replan-deadline", replan_deadline);
     if (!(replan_deadline > 0)) return usage("--replan-deadline must be positive");
+    replan_search = a.number("--replan-search", replan_search);
+    if (!(replan_search > 0) || replan_search > 3600)
+      return usage("--replan-search must be between 0 and 3600 s");
     so.robustness_slack = a.number("--slack", so.robustness_slack);
     if (!(so.robustness_slack >= 0)) return usage("--slack must be >= 0");
   } catch (const std::invalid_argument& e) {
@@ -300,7 +328,8 @@ int run(std::span<const std::string> argv) {
     replan_margin = cli::resolve_auto_margin(sc, so, a.value("--margin-cache")).metres;
   const sim::flight fl =
       replan ? sim::simulate_replanning(
-                   sc, r, f, so, cli::replan_options_of(popt, replan_margin, replan_deadline))
+                   sc, r, f, so,
+                   cli::replan_options_of(popt, replan_margin, replan_deadline, replan_search))
              : sim::simulate(sc, r, f, so);
   const double compute =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
