@@ -425,6 +425,10 @@ class parser {
         pos_ = save;
         break;
       }
+      if (sep_then && no_then_) {  // a list of stops ends at "then" (see no_then_)
+        pos_ = save;
+        break;
+      }
       if (sep_then && !saw_then) first_then = p.items.size();
       or_after_then |= sep_or && saw_then;
       saw_or |= sep_or;
@@ -1242,7 +1246,9 @@ class parser {
       // "enter the red room by the red door": with a verb of entering, "by" is the way in
       if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0 ||
           (entering_ && word("by") && placeholder(1) && (++pos_, true))) {
+        no_then_ = true;  // "go to A via B, then C": the "then" starts the next clause
         via = goal_places();
+        no_then_ = false;
         if (!via) {
           if (!out_.error.empty()) return false;
           pos_ = s2;
@@ -1296,7 +1302,11 @@ class parser {
       if (punct(",")) ++pos_;
       if (word("and")) ++pos_;
       std::optional<places> more;
-      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0) more = goal_places();
+      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0) {
+        no_then_ = true;
+        more = goal_places();
+        no_then_ = false;
+      }
       if (more && !more->choice) {
         via->items.insert(via->items.end(), more->items.begin(), more->items.end());
       } else {
@@ -1383,8 +1393,10 @@ class parser {
     }
     // "be at X between A and B" is a moment in the window: every writer of the sets meant that
     // (seven rows over three sets); "the whole time between" says the other.
+    // "go to A, then C via B": a way said after an ordered list is the way to its last place
+    const bool via_last = via && !via_first && p->ordered && p->items.size() > 1;
     std::vector<std::size_t> stops;
-    if (via) {
+    if (via && !via_last) {
       stops = goals_of(*via, via_window, 0);
       place_goals(stops, after);
     }
@@ -1404,8 +1416,9 @@ class parser {
     std::vector<std::size_t> gs;
     if (p->ordered) {
       for (std::size_t i = 0; i < p->items.size(); ++i) {
+        if (via_last && i + 1 == p->items.size()) place_goals(goals_of(*via, via_window, 0), true);
         auto g = add_goal(p->items[i], w, i + 1 == p->items.size() ? d : 0.0, p->where);
-        place_goals({g}, i > 0 || after || via.has_value());
+        place_goals({g}, i > 0 || after || (via.has_value() && !via_last));
         gs.push_back(g);
       }
     } else {
@@ -1884,6 +1897,7 @@ class parser {
   }
 
   bool one_place_ = false;  ///< goal_places reads one place only
+  bool no_then_ = false;    ///< goal_places stops at "then" (a list of stops on the way)
   /// The event after "until": "you reach X", "X is reached", "you have X".
   std::optional<std::size_t> event() {
     const std::size_t save = pos_;
