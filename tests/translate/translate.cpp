@@ -50,15 +50,30 @@ std::vector<fs::path> set_files() {
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.99}, {"dev.tsv", 0.96},          {"dev2.tsv", 0.97}, {"dev3.tsv", 0.98},
-    {"dev4.tsv", 0.96},     {"dev5.tsv", 0.94},         {"dev6.tsv", 0.97}, {"families.tsv", 1.0},
-    {"dev7.tsv", 0.92},     {"families_words.tsv", 1.0}};
+    {"commands.tsv", 0.99},
+    {"dev.tsv", 0.96},
+    {"dev2.tsv", 0.97},
+    {"dev3.tsv", 0.98},
+    {"dev4.tsv", 0.96},
+    {"dev5.tsv", 0.94},
+    {"dev6.tsv", 0.97},
+    {"families.tsv", 1.0},
+    {"dev7.tsv", 0.92},
+    {"families_words.tsv", 1.0},
+    // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
+    {"heldback6.tsv", 0.50},
+    {"heldback7.tsv", 0.36},
+    {"heldback8.tsv", 0.72}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
-/// at row by row. A further wrong fails. None is tolerated now (dev7.tsv's 2 were taken to 0 by
-/// the round that read it).
-const std::map<std::string, int> wrong_known = {};
+/// at row by row. A further wrong fails. dev7.tsv's 2 were taken to 0 by the round that read
+/// it. heldback6.tsv to heldback8.tsv, blind sets by three writers, were measured once in
+/// aggregate on 2026-12-25 after the rounds h32g and h32t: 90 / 80 / 8 of 178, 62 / 105 / 3 of
+/// 170 and 125 / 41 / 6 of 172 (right / refused / wrong; a REFUSE row translated counts as a
+/// wrong), so 17 wrongs are known and none may be added.
+const std::map<std::string, int> wrong_known = {
+    {"heldback6.tsv", 8}, {"heldback7.tsv", 3}, {"heldback8.tsv", 6}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
