@@ -64,9 +64,10 @@ inline std::string calibration_key(const mission::scenario& sc, const sim::optio
   k << "v1 dt " << sc.dt << " N " << sc.steps() << " v " << sc.max_speed << " a "
     << sc.max_acceleration << " start " << sc.start[0] << ',' << sc.start[1] << ',' << sc.start[2]
     << " | hz " << o.physics_hz << '/' << o.control_hz << " ff " << o.feed_forward << " smooth "
-    << o.smoothing << " scale " << o.time_scale << (o.observer_seconds > 0 ? " observer " : "")
-    << (o.observer_seconds > 0 ? std::to_string(o.observer_seconds) : "") << " | wind " << d.wind.x() << ',' << d.wind.y()
-    << ',' << d.wind.z() << " gusts";
+    << o.smoothing << " scale " << o.time_scale;
+  // Keys of flights without the observer stay as they were before it existed.
+  if (o.observer_seconds > 0) k << " observer " << std::to_string(o.observer_seconds);
+  k << " | wind " << d.wind.x() << ',' << d.wind.y() << ',' << d.wind.z() << " gusts";
   for (const auto& g : d.gusts)
     k << ' ' << g.start << ',' << g.duration << ',' << g.velocity.x() << ',' << g.velocity.y()
       << ',' << g.velocity.z();

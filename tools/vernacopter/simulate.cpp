@@ -26,7 +26,7 @@
 #include "margin_option.hpp"
 #include "output.hpp"
 #include "planner_options.hpp"
-#include "replan_json.hpp"
+#include "replan_options.hpp"
 #include "spec_input.hpp"
 
 namespace simulate_command {

@@ -129,7 +129,8 @@ class pid_controller {
     if (feed_forward_) F += frame_.mass * r.a;
     if (observer_ > 0) {
       if (last_v_) {
-        const vec3 push = frame_.mass * (m.v - *last_v_) / dt - applied_ + vec3(0, 0, frame_.weight());
+        const vec3 push =
+            frame_.mass * (m.v - *last_v_) / dt - applied_ + vec3(0, 0, frame_.weight());
         disturbance_ += (dt / (observer_ + dt)) * (push - disturbance_);
         const vec3 bound = vec3::Constant(0.5 * frame_.weight());
         disturbance_ = disturbance_.cwiseMax(-bound).cwiseMin(bound);
@@ -175,11 +176,8 @@ class pid_controller {
                      g.min_pwm, g.max_pwm);
       rpm[i] = g.pwm_to_rpm_scale * pwm + g.pwm_to_rpm_offset;
     }
-    if (observer_ > 0) {  // what the rotors will push with until the next update
-      double sum = 0;
-      for (int i = 0; i < 4; ++i) sum += rpm[i] * rpm[i];
-      applied_ = frame_.kf * sum * R.col(2);
-    }
+    if (observer_ > 0)  // what the rotors will push with until the next update
+      applied_ = rotor_thrusts(frame_, rpm).sum() * R.col(2);
     return rpm;
   }
 

@@ -76,9 +76,9 @@ inline constexpr double max_tracking_error = 1e9;
 struct options {
   airframe frame = crazyflie_2x();
   pid_gains gains = dsl_pid_gains();
-  double physics_hz = 240;     ///< RK4 steps per second
-  double control_hz = 48;      ///< controller updates per second; physics_hz must be a multiple
-  bool feed_forward = true;    ///< the plan's velocity and acceleration into the position loop
+  double physics_hz = 240;   ///< RK4 steps per second
+  double control_hz = 48;    ///< controller updates per second; physics_hz must be a multiple
+  bool feed_forward = true;  ///< the plan's velocity and acceleration into the position loop
   /// s, the time constant of the controller's disturbance observer (pid_controller.hpp); 0: off
   double observer_seconds = 0;
   double smoothing = 0.25;     ///< s, the reference's moving-average width (reference.hpp)
