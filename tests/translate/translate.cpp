@@ -44,9 +44,9 @@ std::vector<fs::path> set_files() {
 /// not listed must still have no wrong translation. The held-back sets (heldback*.tsv: the
 /// grammar is never tuned on them) are measured in aggregate only, and their rows are never
 /// printed, so that nobody tunes on them from a test log; none may hold a wrong translation.
-/// dev3.tsv to dev7.tsv were the held-back heldback.tsv to heldback5.tsv (117/23/2, 104/44/4,
-/// 104/52/7, 152/22/1 and 121/62/2 at retirement), retired into development when their
-/// failures were seen.
+/// dev3.tsv to dev8.tsv were the held-back heldback.tsv to heldback5.tsv and heldback7.tsv
+/// (117/23/2, 104/44/4, 104/52/7, 152/22/1, 121/62/2 and 62/105/3 at retirement), retired into
+/// development when their failures were seen.
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
@@ -60,20 +60,20 @@ const std::map<std::string, double> floors = {
     {"families.tsv", 1.0},
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
+    {"dev8.tsv", 0.36},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
     {"heldback6.tsv", 0.50},
-    {"heldback7.tsv", 0.36},
     {"heldback8.tsv", 0.72}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
 /// at row by row. A further wrong fails. dev7.tsv's 2 were taken to 0 by the round that read
-/// it. heldback6.tsv to heldback8.tsv, blind sets by three writers, were measured once in
-/// aggregate on 2026-12-25 after the rounds h32g and h32t: 90 / 80 / 8 of 178, 62 / 105 / 3 of
-/// 170 and 125 / 41 / 6 of 172 (right / refused / wrong; a REFUSE row translated counts as a
-/// wrong), so 17 wrongs are known and none may be added.
+/// it. heldback6.tsv to heldback8.tsv (heldback7.tsv is dev8.tsv since), blind sets by three
+/// writers, were measured once in aggregate on 2026-12-25 after the rounds h32g and h32t: 90 / 80 /
+/// 8 of 178, 62 / 105 / 3 of 170 and 125 / 41 / 6 of 172 (right / refused / wrong; a REFUSE row
+/// translated counts as a wrong), so 17 wrongs are known and none may be added.
 const std::map<std::string, int> wrong_known = {
-    {"heldback6.tsv", 8}, {"heldback7.tsv", 3}, {"heldback8.tsv", 6}};
+    {"heldback6.tsv", 8}, {"dev8.tsv", 3}, {"heldback8.tsv", 6}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
