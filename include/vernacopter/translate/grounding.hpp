@@ -1321,7 +1321,7 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
   t = ordinal_lists(std::move(t), scene);
   lifted out;
   const object_parts_t parts = object_parts(s);
-  t = distribute(std::move(compounds(std::move(t), scene)), s, parts);
+  t = distribute(compounds(std::move(t), scene), s, parts);
   t = pronoun_one(std::move(t), s, parts);
   std::vector<std::size_t> owner;
   const mission::scenario aliases = alias_scene(s, owner);
