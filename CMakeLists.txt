@@ -48,6 +48,11 @@ endif()
 # Warnings for our own targets only; users of the installed headers choose their own.
 add_library(vernacopter_warnings INTERFACE)
 target_compile_options(vernacopter_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# CI's presets turn this on, so a new warning fails the run instead of scrolling past.
+option(VERNACOPTER_WARNINGS_AS_ERRORS "Compile our own targets with -Werror" OFF)
+if(VERNACOPTER_WARNINGS_AS_ERRORS)
+  target_compile_options(vernacopter_warnings INTERFACE -Werror)
+endif()
 
 set(VERNACOPTER_SHARE_DIR "${PROJECT_SOURCE_DIR}/share")
 

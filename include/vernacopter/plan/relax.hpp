@@ -242,6 +242,8 @@ inline stl::formula loosened(const stl::formula& c, double delta, int face) {
 inline std::string limit_words(const stl::predicate& p) {
   static constexpr const char* axes[] = {"x", "y", "z", "vx", "vy", "vz"};
   const int i = p.axis();
+  // Limits are single-axis by construction; a general predicate has no axis word to give.
+  if (i < 0) return "a linear limit";
   const double v = p.offset() / p.coefficient(i);
   std::string name = i == 2 ? "altitude" : axes[i];
   return name + (p.coefficient(i) > 0 ? " at least " : " at most ") + metres(v) +
