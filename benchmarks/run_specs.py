@@ -66,12 +66,14 @@ def ours(binary, scene, spec, limit, extra):
             "culprits": diag.get("culprits"), "message": (d.get("message") or "")[:300]}
 
 
-def highs_native(binary, mps, limit):
+def highs_native(binary, mps, limit, extra_options=""):
     with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as f:
-        f.write("threads = 1\nmip_rel_gap = 1e-4\n")
+        f.write("threads = 1\nmip_rel_gap = 1e-4\n" + extra_options)
         opts = f.name
+    c0 = children_cpu()
     out, wall = run([binary, "--model_file", mps, "--time_limit", str(limit),
                      "--options_file", opts], limit + 60, cwd=tempfile.gettempdir())  # its Highs.log
+    cpu = children_cpu() - c0
     os.unlink(opts)
     first = None
     for line in out.splitlines():
@@ -92,7 +94,13 @@ def highs_native(binary, mps, limit):
     status = m.group(1).strip() if m else "?"
     m = re.search(r"Primal bound\s+(\S+)", out)
     obj = float(m.group(1)) if m and m.group(1) not in ("inf", "-inf") else None
-    return {"status": status, "first": first, "objective": obj, "wall": wall}
+    return {"status": status, "first": first, "objective": obj, "wall": wall, "cpu": cpu}
+
+
+def highs_first_cpu(binary, mps, limit):
+    """CPU seconds of a HiGHS process that stops at its first incumbent (the same one-thread
+    search, so the same incumbent): the counterpart of ours' --first-plan process CPU."""
+    return highs_native(binary, mps, limit, "mip_max_improving_sols = 1\n")["cpu"]
 
 
 def highs_npm(lp, limit):
@@ -164,6 +172,22 @@ def family_group(f):
     return "infeasible" if f in ("deadline_short", "goal_in_obstacle") else f
 
 
+def no_later(r):
+    """(wall, CPU): is ours' first verified plan no later than HiGHS's first incumbent? Wall:
+    the planner's first_plan_seconds against the time on HiGHS's log line; CPU: our
+    --first-plan process against a HiGHS process stopped at its first incumbent (None if not
+    measured). None, None without a HiGHS run."""
+    h, fp = r.get("highs"), r["first_plan"]
+    if not h:
+        return None, None
+    if fp["status"] != "satisfied" or fp["first"] is None:
+        return False, False
+    if h.get("first") is None:
+        return True, True
+    cpu = h.get("first_cpu")
+    return fp["first"] <= h["first"], (fp["cpu"] <= cpu if cpu is not None else None)
+
+
 def tables(rows, before=None):
     bmap = {r["id"]: r for r in (before or [])}
     print("| member | verdict | ours first plan [s] (CPU) | ours status | default run: L1, returns at [s] "
@@ -186,8 +210,9 @@ def tables(rows, before=None):
           "| HiGHS first plan < 2 s / any | cbc any | infeasible: proven / culprits named / "
           "returned by 1.05 x limit | unknown | default run: before the limit / at it, the plan "
           "improving / at it, the gap shrinking / at it, stale (a late stop); median [s] | "
-          "default run's L1 against HiGHS's: within 1 % or better / worse / HiGHS none |")
-    print("|---|---:|---:|---|---|---|---|---|---|---|---|")
+          "default run's L1 against HiGHS's: within 1 % or better / worse / HiGHS none | "
+          "first plan no later than HiGHS's incumbent: k of n, wall / CPU |")
+    print("|---|---:|---:|---|---|---|---|---|---|---|---|---|")
     groups = {}
     for r in rows:
         groups.setdefault(family_group(r["family"]), []).append(r)
@@ -231,6 +256,8 @@ def tables(rows, before=None):
                 better += 1
             else:
                 worse += 1
+        nl = [no_later(r) for r in feas]
+        count = lambda xs: (f"{sum(xs)} of {len(xs)}" if xs and None not in xs else "-")
         print(f"| {g} | {len(rs)} | {len(feas)} | {sum(t < 2 for t in times)} / "
               f"{sum(t < 10 for t in times)} / {fmt(times[-1]) if times else '-'} | "
               f"{sum(t < 2 for t in cpus)} / {fmt(cpus[-1]) if cpus else '-'} | "
@@ -239,7 +266,17 @@ def tables(rows, before=None):
               f"{', '.join(unknown) if unknown else '-'} | {len(early)} / {improving} / "
               f"{len(late) - improving - late_stale} / {late_stale}; "
               f"{fmt(med[len(med) // 2]) if med else '-'} | "
-              f"{better} / {worse} / {none} |")
+              f"{better} / {worse} / {none} | "
+              f"{count([w for w, _ in nl])} / {count([c for _, c in nl])} |")
+    print()
+    print("HiGHS's first incumbent sooner than ours' first plan (wall [s] ours / HiGHS; "
+          "CPU [s] ours / HiGHS, * where HiGHS is sooner):")
+    for r in rows:
+        w, c = no_later(r)
+        if r["verdict"] == "feasible" and (w is False or c is False):
+            fp, h = r["first_plan"], r["highs"]
+            print(f"- {r['id']}: wall {fmt(fp['first'])} / {fmt(h.get('first'))}{'' if w else ' *'}; "
+                  f"CPU {fmt(fp['cpu'])} / {fmt(h.get('first_cpu'))}{' *' if c is False else ''}")
 
 
 def main():
@@ -249,6 +286,7 @@ def main():
     ap.add_argument("--highs", default="/work/highs-src/build/bin/highs")
     ap.add_argument("--no-others", action="store_true", help="only the bundled solver")
     ap.add_argument("--no-final", action="store_true", help="no default (improving) run")
+    ap.add_argument("--no-cbc", action="store_true", help="no cbc run (HiGHS still runs)")
     ap.add_argument("--filter", default="")
     ap.add_argument("--exclude", default=None, help="skip members whose id contains this")
     ap.add_argument("--out", default="specs_results.jsonl")
@@ -275,7 +313,9 @@ def main():
             if not a.no_others and os.path.exists(mps):
                 r["highs"] = highs_native(a.highs, mps, a.time_limit) if native else highs_npm(lp, a.time_limit)
                 r["highs"]["build"] = "native" if native else "npm"
-                if shutil.which("cbc"):
+                if native and r["highs"]["first"] is not None:
+                    r["highs"]["first_cpu"] = highs_first_cpu(a.highs, mps, a.time_limit)
+                if not a.no_cbc and shutil.which("cbc"):
                     r["cbc"] = cbc(mps, a.time_limit)
             r["verdict"] = verdict(r)
             rows.append(r)
