@@ -5,12 +5,14 @@ For every member: `vernacopter solve --first-plan` (first verified plan: its tim
 CPU seconds of the process), the default run (`--no-polish`, so that its cost is the MILP's L1
 effort, comparable to the other solvers' objective; when it returns and why), and HiGHS
 (native binary if given, else the npm WebAssembly build) and cbc on the very model the planner
-builds (`--export-mps`), each with the same time limit. Writes one JSON line per member to
---out and prints the tables of benchmarks/README.md (--table-only FILE [FILE2] prints them
-from saved results, FILE2 being the baseline to compare with).
+builds (`--export-mps`), each with the same time limit; native HiGHS also once stopped at its
+first incumbent, for its CPU seconds to it (with --no-final only that run). Writes one JSON
+line per member to --out and prints the tables of benchmarks/README.md (--table-only FILE
+[FILE2] prints them from saved results, FILE2 being the baseline to compare with).
 
 usage: benchmarks/run_specs.py [--vernacopter BIN] [--time-limit S] [--highs BIN] [--no-others]
-                               [--filter SUBSTRING] [--exclude SUBSTRING] [--out FILE]
+                               [--no-final] [--no-cbc] [--filter SUBSTRING]
+                               [--exclude SUBSTRING] [--out FILE]
        benchmarks/run_specs.py --table-only AFTER.jsonl [BEFORE.jsonl]
 """
 import argparse
@@ -97,10 +99,11 @@ def highs_native(binary, mps, limit, extra_options=""):
     return {"status": status, "first": first, "objective": obj, "wall": wall, "cpu": cpu}
 
 
-def highs_first_cpu(binary, mps, limit):
-    """CPU seconds of a HiGHS process that stops at its first incumbent (the same one-thread
-    search, so the same incumbent): the counterpart of ours' --first-plan process CPU."""
-    return highs_native(binary, mps, limit, "mip_max_improving_sols = 1\n")["cpu"]
+def highs_first(binary, mps, limit):
+    """HiGHS stopped at its first incumbent (the same one-thread search as highs_native's, so
+    the same incumbent): its cpu, that of the whole process, is the counterpart of ours'
+    --first-plan process CPU."""
+    return highs_native(binary, mps, limit, "mip_max_improving_sols = 1\n")
 
 
 def highs_npm(lp, limit):
@@ -285,7 +288,8 @@ def main():
     ap.add_argument("--time-limit", type=float, default=10)
     ap.add_argument("--highs", default="/work/highs-src/build/bin/highs")
     ap.add_argument("--no-others", action="store_true", help="only the bundled solver")
-    ap.add_argument("--no-final", action="store_true", help="no default (improving) run")
+    ap.add_argument("--no-final", action="store_true",
+                    help="no default (improving) run; native HiGHS then stops at its first incumbent")
     ap.add_argument("--no-cbc", action="store_true", help="no cbc run (HiGHS still runs)")
     ap.add_argument("--filter", default="")
     ap.add_argument("--exclude", default=None, help="skip members whose id contains this")
@@ -311,10 +315,15 @@ def main():
             if not a.no_final and r["first_plan"]["status"] not in ("invalid_spec", "crash"):
                 r["final"] = ours(a.vernacopter, m["scene"], m["spec"], a.time_limit, ["--no-polish"])
             if not a.no_others and os.path.exists(mps):
-                r["highs"] = highs_native(a.highs, mps, a.time_limit) if native else highs_npm(lp, a.time_limit)
+                if native and a.no_final:  # no default run to compare L1 with: stop at the first
+                    r["highs"] = dict(highs_first(a.highs, mps, a.time_limit), stopped_at_first=True)
+                else:
+                    r["highs"] = highs_native(a.highs, mps, a.time_limit) if native else highs_npm(lp, a.time_limit)
+                    if native and r["highs"]["first"] is not None:
+                        r["highs"]["first_cpu"] = highs_first(a.highs, mps, a.time_limit)["cpu"]
+                if r["highs"].get("stopped_at_first") and r["highs"]["first"] is not None:
+                    r["highs"]["first_cpu"] = r["highs"]["cpu"]
                 r["highs"]["build"] = "native" if native else "npm"
-                if native and r["highs"]["first"] is not None:
-                    r["highs"]["first_cpu"] = highs_first_cpu(a.highs, mps, a.time_limit)
                 if not a.no_cbc and shutil.which("cbc"):
                     r["cbc"] = cbc(mps, a.time_limit)
             r["verdict"] = verdict(r)

@@ -6,8 +6,8 @@ several --vernacopter are given); prints the medians, wall and CPU.
 
 Ours: `solve --first-plan --no-polish --json` (no export in the timed run, so that its CPU is
 the plan's); wall is its first_plan_seconds, CPU the process's. HiGHS (one thread,
-mip_rel_gap as run_specs.py): wall is the time on its first incumbent's log line, CPU that of
-a process stopped at that incumbent (mip_max_improving_sols = 1).
+mip_rel_gap as run_specs.py, stopped at its first incumbent by mip_max_improving_sols = 1):
+wall is the time on that incumbent's log line, CPU the process's.
 
 usage: benchmarks/specs/first_vs_highs.py [--vernacopter BIN ...] [--highs BIN] [--rounds 3]
                                           [--member ID ...] [--no-paper]
@@ -21,7 +21,7 @@ import tempfile
 
 here = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(here.parent))
-from run_specs import fmt, highs_first_cpu, highs_native, members, ours, root  # noqa: E402
+from run_specs import fmt, highs_first, members, ours, root  # noqa: E402
 
 paper = [("reach_avoid_gpt4o", "reach_avoid"), ("treasure_hunt_gpt4o", "treasure_hunt"),
          ("treasure_hunt_until", "treasure_hunt")]
@@ -59,10 +59,9 @@ def main():
                 ok = r["status"] == "satisfied" and r["first"] is not None
                 w[j].append(r["first"] if ok else float("inf"))
                 c[j].append(r["cpu"] if ok else float("inf"))
-            h = highs_native(a.highs, mps, a.time_limit)
+            h = highs_first(a.highs, mps, a.time_limit)
             w[-1].append(h["first"] if h["first"] is not None else float("inf"))
-            c[-1].append(highs_first_cpu(a.highs, mps, a.time_limit) if h["first"] is not None
-                         else float("inf"))
+            c[-1].append(h["cpu"] if h["first"] is not None else float("inf"))
             print(f"{name} round {k + 1}: " + "; ".join(
                 f"{fmt(x[-1])} / {fmt(y[-1])}" for x, y in zip(w, c)), file=sys.stderr)
         med = lambda xs: fmt(statistics.median(xs))
