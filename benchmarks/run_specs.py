@@ -179,7 +179,8 @@ def no_later(r):
     """(wall, CPU): is ours' first verified plan no later than HiGHS's first incumbent? Wall:
     the planner's first_plan_seconds against the time on HiGHS's log line; CPU: our
     --first-plan process against a HiGHS process stopped at its first incumbent (None if not
-    measured). None, None without a HiGHS run."""
+    measured). A plan of ours and none of HiGHS within the limit counts as no later. None, None
+    without a HiGHS run."""
     h, fp = r.get("highs"), r["first_plan"]
     if not h:
         return None, None
@@ -260,7 +261,7 @@ def tables(rows, before=None):
             else:
                 worse += 1
         nl = [no_later(r) for r in feas]
-        count = lambda xs: (f"{sum(xs)} of {len(xs)}" if xs and None not in xs else "-")
+        count = lambda xs: f"{sum(xs)} of {len(xs)}" if None not in xs else "-"
         print(f"| {g} | {len(rs)} | {len(feas)} | {sum(t < 2 for t in times)} / "
               f"{sum(t < 10 for t in times)} / {fmt(times[-1]) if times else '-'} | "
               f"{sum(t < 2 for t in cpus)} / {fmt(cpus[-1]) if cpus else '-'} | "
