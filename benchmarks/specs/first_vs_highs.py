@@ -42,7 +42,8 @@ def main():
     by_id = {m["id"]: m for m in members("")}
     for i in a.member:
         if i not in by_id:
-            sys.exit(f"first_vs_highs.py: no member {i!r} in members.tsv")
+            print(f"first_vs_highs.py: no member {i!r} in members.tsv", file=sys.stderr)
+            sys.exit(2)
         cases.append((i, by_id[i]["scene"], by_id[i]["spec"]))
     mps = os.path.join(tempfile.mkdtemp(), "m.mps")
     print("| spec | " + " | ".join(f"ours{k} first plan: wall / CPU [s]" for k in range(len(bins)))
