@@ -96,13 +96,16 @@ def highs_native(binary, mps, limit, extra_options=""):
     status = m.group(1).strip() if m else "?"
     m = re.search(r"Primal bound\s+(\S+)", out)
     obj = float(m.group(1)) if m and m.group(1) not in ("inf", "-inf") else None
+    if status == "Solution limit reached" and first is not None:  # stopped at it: the report's
+        m = re.search(r"^\s*Timing\s+([0-9.]+)", out, re.M)  # total, to 0.01 s (the log line: 0.1 s)
+        first = float(m.group(1)) if m else first
     return {"status": status, "first": first, "objective": obj, "wall": wall, "cpu": cpu}
 
 
 def highs_first(binary, mps, limit):
     """HiGHS stopped at its first incumbent (the same one-thread search as highs_native's, so
     the same incumbent): its cpu, that of the whole process, is the counterpart of ours'
-    --first-plan process CPU."""
+    --first-plan process CPU; its first, the solving report's total time."""
     return highs_native(binary, mps, limit, "mip_max_improving_sols = 1\n")
 
 
