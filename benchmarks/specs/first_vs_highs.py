@@ -46,6 +46,9 @@ def main():
             sys.exit(2)
         cases.append((i, by_id[i]["scene"], by_id[i]["spec"]))
     mps = os.path.join(tempfile.mkdtemp(), "m.mps")
+    for k, b in enumerate(bins):
+        print(f"ours{k}: {b}" + (" (HiGHS runs on its model)" if k == 0 else ""))
+    print()
     print("| spec | " + " | ".join(f"ours{k} first plan: wall / CPU [s]" for k in range(len(bins)))
           + " | HiGHS first incumbent: wall / CPU [s] | runs |")
     print("|---|" + "---|" * (len(bins) + 2))
