@@ -6,6 +6,12 @@
 //
 //   bench_plan --benchmark_filter=encoding      sizes only (fast)
 //   bench_plan                                  sizes, first plan, default 10 s plan
+//
+// The alarm: after the runs, each paper spec's first plan (the median of its repetitions) is
+// held against the figures recorded in benchmarks/plan_first_plans.tsv (the one place they
+// are written; benchmarks/README.md cites it), and a line starting "WARNING" is printed for
+// one more than 25 % slower: by CPU seconds of the solve always, by wall clock only when the
+// load average is below 1.5 (under load the wall clock says more of the machine than of us).
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/mission/task_check.hpp>
 #include <vernacopter/plan/planner.hpp>
@@ -13,10 +19,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace plan = vernacopter::plan;
 namespace mission = vernacopter::mission;
@@ -74,17 +87,31 @@ void encoding(benchmark::State& state, const std::string& name, bool logarithmic
   state.counters["stlpy_binaries"] = stlpy_binaries(in.spec);
 }
 
+/// Per spec, each first-plan repetition's (wall seconds to the first plan, CPU seconds of
+/// the solve), for the alarm.
+std::map<std::string, std::vector<std::pair<double, double>>>& first_plans() {
+  static std::map<std::string, std::vector<std::pair<double, double>>> m;
+  return m;
+}
+
 void planning(benchmark::State& state, const std::string& name, bool first_plan_only) {
   const instance in = load(name);
   plan::options o;
   o.first_plan_only = first_plan_only;
   o.time_limit = first_plan_only ? 120 : 10;
   plan::result r;
+  double cpu = 0;
   for (auto _ : state) {
+    const std::clock_t c0 = std::clock();
     r = plan::solve(in.scenario, in.spec, o);
+    cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     benchmark::DoNotOptimize(r.states.data());  // a pointer: DoNotOptimize on a double lvalue
                                                 // garbles it with some benchmark versions
   }
+  state.counters["cpu_s"] = cpu;
+  if (first_plan_only)
+    first_plans()[name].emplace_back(
+        r.status == plan::status::satisfied ? r.stats.first_plan_seconds : 1e9, cpu);
   const auto t =
       r.has_plan() ? mission::check_tasks(r.path(), in.scenario) : mission::task_report{};
   state.counters["satisfied"] = r.status == plan::status::satisfied;
@@ -117,4 +144,63 @@ VERNACOPTER_PLAN_BENCH(reach_avoid_10s, "reach_avoid_gpt4o", false);
 VERNACOPTER_PLAN_BENCH(treasure_hunt_10s, "treasure_hunt_gpt4o", false);
 VERNACOPTER_PLAN_BENCH(treasure_hunt_until_10s, "treasure_hunt_until", false);
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The alarm (see the file comment). Returns the number of warnings.
+int first_plan_alarm() {
+  const fs::path file = source_dir / "benchmarks" / "plan_first_plans.tsv";
+  std::ifstream in(file);
+  if (!in) {
+    std::printf("WARNING: %s unreadable: no figures to hold the first plans against\n",
+                file.c_str());
+    return 1;
+  }
+  double load = -1;
+  getloadavg(&load, 1);
+  const bool judge_wall = load >= 0 && load < 1.5;
+  std::printf("\nFirst plans against %s (load average %.2f%s):\n", file.c_str(), load,
+              judge_wall ? "" : ", wall clock not judged");
+  int warnings = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::string spec;
+    double wall_rec = 0, cpu_rec = 0;
+    if (!(row >> spec >> wall_rec >> cpu_rec)) {
+      std::printf("WARNING: %s: a line that is not 'spec wall_s cpu_s ...': %s\n", file.c_str(),
+                  line.c_str());
+      ++warnings;
+      continue;
+    }
+    const auto it = first_plans().find(spec);
+    if (it == first_plans().end()) continue;  // not run (--benchmark_filter)
+    std::vector<double> wall, cpu;
+    for (const auto& [w, c] : it->second) wall.push_back(w), cpu.push_back(c);
+    const double w = median(wall), c = median(cpu);
+    const bool slow_cpu = c > 1.25 * cpu_rec, slow_wall = judge_wall && w > 1.25 * wall_rec;
+    std::printf("%s%s: first plan %.3g s wall (recorded %.3g), solve %.3g CPU s (recorded %.3g)",
+                slow_cpu || slow_wall ? "WARNING: first plan slower than recorded: " : "  ",
+                spec.c_str(), w, wall_rec, c, cpu_rec);
+    if (slow_cpu) std::printf(", CPU +%.0f %%", 100 * (c / cpu_rec - 1));
+    if (slow_wall) std::printf(", wall +%.0f %%", 100 * (w / wall_rec - 1));
+    std::printf("\n");
+    warnings += slow_cpu || slow_wall;
+  }
+  return warnings;
+}
+
 }  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  first_plan_alarm();  // a warning, not a failure: a benchmark, not a test
+  return 0;
+}

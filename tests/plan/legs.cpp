@@ -4,6 +4,9 @@
 #include <vernacopter/stl/parse.hpp>
 
 #include <boost/test/unit_test.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "../encode/cbc.hpp"
@@ -156,6 +159,62 @@ BOOST_AUTO_TEST_CASE(legs_plan_meets_every_goal_and_guard) {
     }
   BOOST_TEST(stats.lazy_rounds > 0);
   BOOST_TEST(std::isnan(stats.first_plan_seconds));  // a leg's plan is not the spec's
+}
+
+BOOST_AUTO_TEST_CASE(a_goal_the_waypoints_made_late_is_flown_to_without_them) {
+  // The paper's treasure hunt (GPT-4o's spec): the key within 30 steps, which the fastest
+  // path meets at step 29. Its two waypoints are each reached a step after the grid's time,
+  // and from the second the key cannot be reached by step 30; the leg straight from the one
+  // before does it (before that fallback: no plan from legs).
+  namespace fs = std::filesystem;
+  const vp::scenario s =
+      vp::load_scenario(fs::path(VERNACOPTER_SHARE_DIR) / "scenarios" / "treasure_hunt.json");
+  std::ifstream in(fs::path(VERNACOPTER_TEST_DATA_DIR) / "specs" / "treasure_hunt_gpt4o.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  const stl::formula f = stl::parse(text.str(), s.scene());
+  const vp::options o = first_plan();
+  vp::solver_stats stats;
+  vernacopter::milp::options mo;
+  const vp::detail::lazy_context c{s, o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
+  const auto out = vp::detail::legs_first_plan(c, f);
+  BOOST_REQUIRE(out.has_value());
+  BOOST_TEST(stl::robustness(f, out->best_states) >= 0.0);
+  auto split = vp::split_lazy(f);  // and safe on the segments
+  BOOST_TEST(vp::enforce_violations(split, out->best_states, 0.0, true, 0) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(a_stalled_round_hands_over_and_resumes_where_it_stopped) {
+  // A first-plan route's lazy search (the strengthened until) with a stall limit of 0 s: its
+  // first round is cut at once, and the search stops with its place in the resume slot, no
+  // plan and no verdict of infeasibility. Resumed, uncapped, it goes on from there to a plan
+  // that the evaluator accepts, in as many rounds as a search never cut plus the one cut.
+  const auto strong = vp::strengthen_untils(spec("(!inside(b) U[0s,20s] inside(a))"));
+  BOOST_REQUIRE(strong.has_value());
+  vp::options o = first_plan();
+  o.tuning.stall_seconds = 0;
+  o.tuning.stall_rounds = 0;
+  vernacopter::milp::options mo;
+  vp::solver_stats stats, plain_stats;
+  vp::detail::lazy_resume held;
+  vp::detail::lazy_context c{hall(), o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
+  c.resume = &held;
+  const auto split = vp::split_lazy(*strong);
+  const auto cut = vp::detail::lazy_search(c, split, nullptr, true);
+  BOOST_REQUIRE(held.pending);
+  BOOST_TEST(!held.capped);  // the next call is not cut
+  BOOST_TEST(cut.best_states.cols() == 0);
+  BOOST_REQUIRE(cut.terminal.has_value());
+  BOOST_TEST((cut.terminal->status == vernacopter::milp::status::limit));
+  const auto resumed = vp::detail::lazy_search(c, split, nullptr, true);
+  BOOST_TEST(!held.pending);
+  BOOST_REQUIRE(resumed.best_states.cols() == hall().steps() + 1);
+  BOOST_TEST(stl::robustness(*strong, resumed.best_states) >= 0.0);
+  const vp::detail::lazy_context plain{hall(),     o, mo, [] { return 60.0; }, [] { return 0.0; },
+                                       plain_stats};
+  const auto whole = vp::detail::lazy_search(plain, split, nullptr, true);
+  BOOST_REQUIRE(whole.best_states.cols() == hall().steps() + 1);
+  BOOST_TEST(stats.lazy_rounds == plain_stats.lazy_rounds + 1);
 }
 
 BOOST_AUTO_TEST_CASE(default_run_keeps_the_plan_it_returns) {

@@ -41,6 +41,15 @@ inline std::optional<std::vector<double>> complete(const problem& p, const Eigen
   return std::move(r.x);
 }
 
+/// Where a lazy search cut short by a stalled round stood (lazy_context::resume): its
+/// enforced steps and phase, from which a later call goes on where it stopped.
+struct lazy_resume {
+  bool pending = false;  ///< a search stopped here, to be resumed
+  bool capped = true;    ///< this search's rounds may be cut short (stall_limit)
+  lazy_split split;
+  bool samples_only = false;
+};
+
 /// What a lazy search needs from solve(): the scenario, options, the MILP options, the clock
 /// and the statistics to add to.
 struct lazy_context {
@@ -53,6 +62,15 @@ struct lazy_context {
   /// that improve it stop there. Null: never.
   std::function<bool()> stale = nullptr;
   bool is_stale() const { return stale && stale(); }
+  /// Non-null for a first-plan route (planner.hpp): with resume->capped, a round of the
+  /// any-plan phase that runs past stall_limit (tuning.hpp: stall_rounds times the longest
+  /// round before it, at least stall_seconds) has stalled; the search stops there and leaves
+  /// its place in *resume, so the other routes are tried before this one goes on.
+  lazy_resume* resume = nullptr;
+  double stall_limit(double longest_round) const {
+    if (!resume || !resume->capped) return milp::inf;
+    return std::max(o.tuning.stall_seconds, o.tuning.stall_rounds * longest_round);
+  }
   std::ostream& log() const { return o.log ? *o.log : std::clog; }
   /// The MILP options for the inner solves: no progress callback, no solver log.
   milp::options quiet() const {
@@ -191,6 +209,13 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
     out.best_cost = incumbent->best_cost;
     improving = true;
   }
+  if (c.resume && c.resume->pending) {  // on from where a stalled round stopped the search
+    split = std::move(c.resume->split);
+    samples_only = c.resume->samples_only;
+    lo.segment_safety = !samples_only;
+    c.resume->pending = false;
+  }
+  double longest_round = 0;  // of the any-plan phase, for the stall limit
   bool searched_near = false;
   for (;;) {
     if (c.remaining() <= 0) {  // a round's model takes seconds to build on large specs
@@ -216,10 +241,21 @@ inline lazy_outcome lazy_search(const lazy_context& c, lazy_split split,
       // A sample-safe round leaves time to repair what it finds.
       mlo.time_limit = samples_only ? 0.6 * c.remaining() : c.remaining();
     }
+    const double cap = improving ? milp::inf : c.stall_limit(longest_round);
+    const bool capped = cap < mlo.time_limit;
+    if (capped) mlo.time_limit = cap;
+    const double round_start = c.elapsed();
     const milp::result rr = milp::solve(q.model, mlo);
     c.count(rr);
+    longest_round = std::max(longest_round, c.elapsed() - round_start);
     if (std::isfinite(rr.bound)) out.lower = std::max(out.lower, rr.bound);
     if (!rr.has_solution()) {
+      if (capped && rr.status == milp::status::limit) {  // stalled: resumed later, uncapped
+        if (o.verbosity > 0)
+          c.log() << "lazy round " << c.stats.lazy_rounds << ": stalled (no plan in " << cap
+                  << " s), the next route first, " << c.elapsed() << " s\n";
+        *c.resume = {true, false, split, samples_only};
+      }
       if (!improving) out.terminal = rr;
       break;  // improving: out of time, keep the best path
     }

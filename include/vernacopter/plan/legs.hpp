@@ -171,6 +171,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
     // becomes short, nearly straight legs, each a round or two of the lazy search).
     const std::vector<int> way = grid.way_back(d, best);
     int done = 0;
+    std::vector<int> starts{t0};  // where the goal's legs began: its start, then each waypoint
     for (int w = stride; w + stride / 2 < static_cast<int>(way.size()); w += stride) {
       const auto p = grid.centre(way[static_cast<std::size_t>(w) - 1]);  // d = w
       const double r = grid.h;
@@ -186,6 +187,7 @@ inline std::optional<lazy_outcome> legs_first_plan(
         reached = leg(&near, t, t);
       if (!reached) break;  // straight to the goal then
       done = w;
+      starts.push_back(t0);
     }
     const int rest = std::max(1, d[static_cast<std::size_t>(best)] - done);
     const int from = std::max(goal->window.a, t0);
@@ -198,9 +200,19 @@ inline std::optional<lazy_outcome> legs_first_plan(
     for (int t = exact; t <= std::min(exact + 3, goal->window.b) && t > t0 && !reached; ++t)
       reached = leg(&goal->child, t, t);
     if (reached) continue;
-    if (t1 <= t0 || !(leg(&goal->child, from, t1) ||
-                      (t1 < goal->window.b && leg(&goal->child, from, goal->window.b))))
-      return std::nullopt;
+    if (t1 > t0 && (leg(&goal->child, from, t1) ||
+                    (t1 < goal->window.b && leg(&goal->child, from, goal->window.b))))
+      continue;
+    // Each waypoint is reached a step or so after the grid's time: on a tight deadline they
+    // add up to too late. Back to the waypoint before, straight to the goal in its window from
+    // there, down to the goal's own start (the key at step 29 of 30 in the treasure hunt).
+    starts.pop_back();
+    for (reached = false; !reached && !starts.empty(); starts.pop_back()) {
+      t0 = starts.back();
+      const int start = std::max(goal->window.a, t0);
+      reached = start <= goal->window.b && leg(&goal->child, start, goal->window.b);
+    }
+    if (!reached) return std::nullopt;
   }
   for (std::size_t i = 0; i < guards.size(); ++i)
     if (ended_by[i] == static_cast<int>(goals.size()) - 1)

@@ -47,6 +47,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -226,13 +227,17 @@ struct route_input {
   const std::vector<std::pair<stl::formula, stl::formula>>& untils;
   std::function<lazy_context(double share)> until;  ///< share 1: up to the end
   std::optional<stl::formula>& tried;  ///< the deadlines last searched (not searched again)
+  lazy_resume* resume = nullptr;       ///< the route's place if a stalled round stopped it
 };
 
 /// A stronger spec searched by lazy rounds (lazy.hpp) within `share`; its plan, if any.
 inline std::optional<lazy_outcome> stronger_first(const route_input& in, const stl::formula& strong,
                                                   double share, const char* what) {
-  const lazy_context c = in.until(share);
-  if (in.o.verbosity > 0) c.log() << "first plan with " << what << "\n";
+  lazy_context c = in.until(share);
+  c.resume = in.resume;
+  if (in.o.verbosity > 0)
+    c.log() << "first plan with " << what << (in.resume && in.resume->pending ? ", resumed" : "")
+            << "\n";
   lazy_outcome out = lazy_search(c, split_lazy(strong), nullptr, true);
   out.lower = -milp::inf;  // a stronger spec's bound and verdict say nothing of the spec
   out.terminal.reset();
@@ -259,7 +264,8 @@ inline std::optional<lazy_outcome> legs_route(const route_input& in, double shar
 inline std::optional<lazy_outcome> deadlines_first(const route_input& in,
                                                    const std::optional<stl::formula>& strong,
                                                    double share) {
-  if (!strong || (in.tried && *strong == *in.tried)) return std::nullopt;
+  const bool resumed = in.resume && in.resume->pending;
+  if (!strong || (in.tried && *strong == *in.tried && !resumed)) return std::nullopt;
   in.tried = strong;
   return stronger_first(in, *strong, share, "the untils given deadlines");
 }
@@ -289,7 +295,9 @@ struct first_plan_route {
   std::optional<lazy_outcome> (*run)(const route_input&, double share);
 };
 
-/// The routes solve_model walks, in order, until one finds a plan.
+/// The routes solve_model walks, in order, until one finds a plan; a route whose lazy round
+/// stalls (tuning.stall_rounds) hands over to the next and is resumed, uncapped, in a second
+/// walk over the stalled ones.
 inline constexpr first_plan_route first_plan_routes[] = {
     {&tuning::legs_share, legs_route},
     {&tuning::deadlines_share, deadlines_route},
@@ -362,22 +370,28 @@ inline milp::result solve_model(const scenario& s, const normal_form& spec, cons
               std::get_if<stl::nodes::until<stl::formula, stl::formula>>(&g.node().value))
         untils.emplace_back(u->left, u->right);
     std::optional<stl::formula> tried;
-    const route_input in{
-        s,
-        o,
-        f,
-        fixed_choice,
-        deadlines,
-        untils,
-        [&](double share) {
-          return context_until(share >= 1 ? end
-                                          : w.elapsed() + share * std::max(0.0, end - w.elapsed()));
-        },
-        tried};
-    for (const first_plan_route& r : first_plan_routes)
-      if (auto out = r.run(in, r.share ? o.tuning.*r.share : 1.0)) {
-        first = std::move(out);
-        return;
+    route_input in{s,
+                   o,
+                   f,
+                   fixed_choice,
+                   deadlines,
+                   untils,
+                   [&](double share) {
+                     return context_until(
+                         share >= 1 ? end : w.elapsed() + share * std::max(0.0, end - w.elapsed()));
+                   },
+                   tried};
+    constexpr std::size_t n = std::size(first_plan_routes);
+    std::array<lazy_resume, n> held{};  // each route's place, if a stalled round stopped it
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (pass == 1 && !held[i].pending) continue;
+        in.resume = &held[i];
+        const first_plan_route& r = first_plan_routes[i];
+        if (auto out = r.run(in, r.share ? o.tuning.*r.share : 1.0)) {
+          first = std::move(out);
+          return;
+        }
       }
   };
   if (lazy && seed) {

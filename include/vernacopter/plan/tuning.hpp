@@ -26,6 +26,12 @@ struct tuning {
   /// out leaves the rest of the time to the next.
   double legs_share = 0.5, deadlines_share = 0.6, wider_deadlines_share = 0.5,
          strengthened_share = 0.5;
+  /// A round of a route's lazy search that finds no plan in `stall_rounds` times its longest
+  /// round before, and in at least `stall_seconds`, has stalled (lazy_search.hpp): the route
+  /// hands over to the next and goes on, uncapped, only once the others have found nothing
+  /// (the until spec's deadlines stalled 2.2 s at round 12 where the strengthened untils
+  /// plan in 0.2 s).
+  double stall_rounds = 3.0, stall_seconds = 0.3;
   /// Of the time left, what the alternatives of a choice (choices.hpp) share, the i-th of n
   /// taking choices_share / (n − i) of what the earlier left; and what the margin-0 first
   /// plan of a plan at a margin may take (planner.hpp's first_plan_from_margin_zero).
