@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -28,7 +29,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace plan = vernacopter::plan;
@@ -87,10 +87,14 @@ void encoding(benchmark::State& state, const std::string& name, bool logarithmic
   state.counters["stlpy_binaries"] = stlpy_binaries(in.spec);
 }
 
-/// Per spec, each first-plan repetition's (wall seconds to the first plan, CPU seconds of
-/// the solve), for the alarm.
-std::map<std::string, std::vector<std::pair<double, double>>>& first_plans() {
-  static std::map<std::string, std::vector<std::pair<double, double>>> m;
+/// A first-plan repetition, for the alarm: wall seconds to the first plan, CPU seconds of the
+/// solve, and whether it returned a verified plan.
+struct first_plan_run {
+  double wall, cpu;
+  bool satisfied;
+};
+std::map<std::string, std::vector<first_plan_run>>& first_plans() {
+  static std::map<std::string, std::vector<first_plan_run>> m;
   return m;
 }
 
@@ -110,8 +114,8 @@ void planning(benchmark::State& state, const std::string& name, bool first_plan_
   }
   state.counters["cpu_s"] = cpu;
   if (first_plan_only)
-    first_plans()[name].emplace_back(
-        r.status == plan::status::satisfied ? r.stats.first_plan_seconds : 1e9, cpu);
+    first_plans()[name].push_back(
+        {r.stats.first_plan_seconds, cpu, r.status == plan::status::satisfied});
   const auto t =
       r.has_plan() ? mission::check_tasks(r.path(), in.scenario) : mission::task_report{};
   state.counters["satisfied"] = r.status == plan::status::satisfied;
@@ -169,20 +173,38 @@ int first_plan_alarm() {
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream row(line);
-    std::string spec;
-    double wall_rec = 0, cpu_rec = 0;
-    if (!(row >> spec >> wall_rec >> cpu_rec)) {
-      std::printf("WARNING: %s: a line that is not 'spec wall_s cpu_s ...': %s\n", file.c_str(),
-                  line.c_str());
+    std::string spec, wall_text, cpu_text;
+    row >> spec >> wall_text >> cpu_text;
+    // "-": not recorded (a wall-clock figure needs an idle machine), not judged.
+    auto figure = [](const std::string& t) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      return t == "-" ? std::nan("") : !t.empty() && *end == '\0' && v > 0 ? v : -1.0;
+    };
+    const double wall_rec = figure(wall_text), cpu_rec = figure(cpu_text);
+    if (spec.empty() || wall_rec < 0 || cpu_rec < 0) {
+      std::printf("WARNING: %s: a line that is not 'spec wall_s cpu_s' (numbers or -): %s\n",
+                  file.c_str(), line.c_str());
       ++warnings;
       continue;
     }
     const auto it = first_plans().find(spec);
     if (it == first_plans().end()) continue;  // not run (--benchmark_filter)
     std::vector<double> wall, cpu;
-    for (const auto& [w, c] : it->second) wall.push_back(w), cpu.push_back(c);
+    int failed = 0;
+    for (const first_plan_run& f : it->second) {
+      wall.push_back(f.wall), cpu.push_back(f.cpu);
+      failed += !f.satisfied;
+    }
     const double w = median(wall), c = median(cpu);
-    const bool slow_cpu = c > 1.25 * cpu_rec, slow_wall = judge_wall && w > 1.25 * wall_rec;
+    if (failed > 0) {
+      std::printf("WARNING: %s: no verified first plan in %d of %zu repetitions\n", spec.c_str(),
+                  failed, it->second.size());
+      ++warnings;
+      continue;
+    }
+    const bool slow_cpu = c > 1.25 * cpu_rec;  // false against a NaN (not recorded)
+    const bool slow_wall = judge_wall && w > 1.25 * wall_rec;
     std::printf("%s%s: first plan %.3g s wall (recorded %.3g), solve %.3g CPU s (recorded %.3g)",
                 slow_cpu || slow_wall ? "WARNING: first plan slower than recorded: " : "  ",
                 spec.c_str(), w, wall_rec, c, cpu_rec);

@@ -185,11 +185,13 @@ BOOST_AUTO_TEST_CASE(a_goal_the_waypoints_made_late_is_flown_to_without_them) {
 }
 
 BOOST_AUTO_TEST_CASE(a_stalled_round_hands_over_and_resumes_where_it_stopped) {
-  // A first-plan route's lazy search (the strengthened until) with a stall limit of 0 s: its
-  // first round is cut at once, and the search stops with its place in the resume slot, no
-  // plan and no verdict of infeasibility. Resumed, uncapped, it goes on from there to a plan
-  // that the evaluator accepts, in as many rounds as a search never cut plus the one cut.
-  const auto strong = vp::strengthen_untils(spec("(!inside(b) U[0s,20s] inside(a))"));
+  // A first-plan route's lazy search (the strengthened until; c lies beyond the wall, so the
+  // first round's path crosses it and a second round follows) with a stall limit of 0 s: the
+  // first round is never cut, the second is at once, and the search stops with its place in
+  // the resume slot, no plan and no verdict of infeasibility. Resumed, uncapped, it goes on
+  // from there to a plan that the evaluator accepts, in as many rounds as a search never cut
+  // plus the one cut.
+  const auto strong = vp::strengthen_untils(spec("(!inside(b) U[0s,20s] inside(c))"));
   BOOST_REQUIRE(strong.has_value());
   vp::options o = first_plan();
   o.tuning.stall_seconds = 0;
@@ -197,7 +199,9 @@ BOOST_AUTO_TEST_CASE(a_stalled_round_hands_over_and_resumes_where_it_stopped) {
   vernacopter::milp::options mo;
   vp::solver_stats stats, plain_stats;
   vp::detail::lazy_resume held;
-  vp::detail::lazy_context c{hall(), o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
+  // A clock that moves a second per reading: every round "takes" time.
+  vp::detail::lazy_context c{
+      hall(), o, mo, [] { return 60.0; }, [t = 0.0]() mutable { return t += 1.0; }, stats};
   c.resume = &held;
   const auto split = vp::split_lazy(*strong);
   const auto cut = vp::detail::lazy_search(c, split, nullptr, true);

@@ -65,10 +65,12 @@ struct lazy_context {
   /// Non-null for a first-plan route (planner.hpp): with resume->capped, a round of the
   /// any-plan phase that runs past stall_limit (tuning.hpp: stall_rounds times the longest
   /// round before it, at least stall_seconds) has stalled; the search stops there and leaves
-  /// its place in *resume, so the other routes are tried before this one goes on.
+  /// its place in *resume, so the other routes are tried before this one goes on. The first
+  /// round is never cut: nothing before it says how long a round takes (a wall-clock floor
+  /// alone cut the choice route's first round at a load of 12, for nothing).
   lazy_resume* resume = nullptr;
   double stall_limit(double longest_round) const {
-    if (!resume || !resume->capped) return milp::inf;
+    if (!resume || !resume->capped || !(longest_round > 0)) return milp::inf;
     return std::max(o.tuning.stall_seconds, o.tuning.stall_rounds * longest_round);
   }
   std::ostream& log() const { return o.log ? *o.log : std::clog; }
