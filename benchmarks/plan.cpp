@@ -205,9 +205,14 @@ int first_plan_alarm() {
     }
     const bool slow_cpu = c > 1.25 * cpu_rec;  // false against a NaN (not recorded)
     const bool slow_wall = judge_wall && w > 1.25 * wall_rec;
-    std::printf("%s%s: first plan %.3g s wall (recorded %.3g), solve %.3g CPU s (recorded %.3g)",
+    auto recorded = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", v);
+      return std::isnan(v) ? std::string("-") : std::string(b);
+    };
+    std::printf("%s%s: first plan %.3g s wall (recorded %s), solve %.3g CPU s (recorded %s)",
                 slow_cpu || slow_wall ? "WARNING: first plan slower than recorded: " : "  ",
-                spec.c_str(), w, wall_rec, c, cpu_rec);
+                spec.c_str(), w, recorded(wall_rec).c_str(), c, recorded(cpu_rec).c_str());
     if (slow_cpu) std::printf(", CPU +%.0f %%", 100 * (c / cpu_rec - 1));
     if (slow_wall) std::printf(", wall +%.0f %%", 100 * (w / wall_rec - 1));
     std::printf("\n");
