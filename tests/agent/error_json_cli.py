@@ -72,7 +72,7 @@ def group_errors_simulate(tool):
         (base + ["--seed", "1.5", SPEC], "--seed must be a whole number"),
         (base + ["--time-scale", "0", SPEC], "--time-scale must be positive"),
         (base + ["--smoothing", "-1", SPEC], "--smoothing must be >= 0"),
-        (base + ["--physics-hz", "0", SPEC], "--physics-hz and --control-hz must be positive"),
+        (base + ["--physics-hz", "0", SPEC], "--physics-hz must be above 0 and at most 100000 Hz, got '0'"),
         (base + ["--physics-hz", "240", "--control-hz", "50", SPEC], "whole multiple"),
         (base + ["--hover", "4000", SPEC], "--hover must be between 0 and 3600"),
         (base + ["--slack", "-1", SPEC], "--slack must be >= 0"),

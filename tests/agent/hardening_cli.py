@@ -196,7 +196,7 @@ def group_values(tool, work):
         (["--seed", "1e19"], "--seed must be a whole number from"),
         (["--syntax-rounds", "1e30"], "--syntax-rounds must be a whole number from 0 to 10000"),
         (["--max-nudges", "-1"], "--max-nudges must be a whole number from 0 to 10000"),
-        (["--timeout", "nan"], "--timeout must be a positive number of seconds"),
+        (["--timeout", "nan"], "--timeout must be positive (seconds; 1e9 or more, or inf, for no limit)"),
     ]
     for extra, message in bad:
         s.set_script([{"content": GOOD}])

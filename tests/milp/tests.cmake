@@ -56,7 +56,7 @@ if(VERNACOPTER_BUILD_TOOLS)
   # Messages that said something else than what happened.
   add_test(NAME tool_milp_gap_message
            COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
-                   "-DEXPECT_STDERR=^vernacopter milp: --gap must be non-negative\n$"
+                   "-DEXPECT_STDERR=^vernacopter milp: --gap must be >= 0, got '-1'\n$"
                    "-DARGS=milp|${milp_data}/knapsack.lp|--gap|-1" -P ${check_cli})
   add_test(NAME tool_milp_json_unreadable
            COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2 -DJSON_STATUS=error

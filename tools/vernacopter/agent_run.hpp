@@ -38,45 +38,103 @@
 
 namespace vernacopter::cli {
 
-/// The options of the loop and the backends, for the args scanner of a command that runs it.
-inline const std::set<std::string> loop_options = {
-    "--backend",         "--base-url",    "--model",   "--temperature", "--seed",
-    "--max-tokens",      "--timeout",     "--retries", "--checkers",    "--syntax-rounds",
-    "--semantic-rounds", "--max-nudges",  "--times",   "--prompts",     "--time-limit",
-    "--margin",          "--margin-cache"};
+/// The options of the backends (read by backend_choice, read_loop_options, read_http_options),
+/// with `vernacopter plan`'s help.
+inline const option_table backend_options = {
+    {"--backend", "B",
+     "offline, openai or replay; default openai when OPENAI_BASE_URL or\n"
+     "OPENAI_API_KEY is set, otherwise offline (the choice is printed)"},
+    {"--base-url", "U",
+     "OpenAI-compatible server (default $OPENAI_BASE_URL, else\n"
+     "https://api.openai.com/v1); the key is $OPENAI_API_KEY (optional)"},
+    {"--model", "M", "model name (default gpt-4o)"},
+    {"--temperature", "T", "sampling temperature (default 0.3)", between(0, 2)},
+    {"--seed", "N", "sampling seed, for servers that honour it (a 64-bit integer)",
+     whole(static_cast<double>(std::numeric_limits<long>::min()),
+           static_cast<double>(std::numeric_limits<long>::max()))},
+    {"--max-tokens", "N", "reply length limit (1 to 2147483647)",
+     whole(1, std::numeric_limits<int>::max())},
+    {"--timeout", "S", "seconds per HTTP request (default 120; 1e9 or more, or inf: none)",
+     positive({}, "seconds; 1e9 or more, or inf, for no limit")},
+    {"--retries", "N",
+     "HTTP tries per call (default 5): 429, 5xx and network errors are\n"
+     "retried after an exponential backoff with jitter, or the server's\n"
+     "Retry-After; each retry is logged on stderr",
+     whole(1, 100)},
+};
 
-inline std::set<std::string> with_loop_options(std::set<std::string> own) {
-  own.insert(loop_options.begin(), loop_options.end());
-  return own;
+/// The options of the loop (read_loop_options), with `vernacopter plan`'s help; --margin is
+/// each command's own (its default differs).
+inline const option_table loop_options = {
+    {"--checkers", "C",
+     "none, syntax, semantic or both (default both; with --backend replay the\n"
+     "recording's own)"},
+    {"--syntax-rounds", "N", "model rounds of the syntax checker (default 5, at most 10000)",
+     whole(0, 10000)},
+    {"--semantic-rounds", "N",
+     "rounds of the semantic checker before `rejected` (default 5, at most\n"
+     "10000)",
+     whole(0, 10000)},
+    {"--max-nudges", "N", "nudges for a reply without a specification (default 10, at most 10000)",
+     whole(0, 10000)},
+    {"--times", "U",
+     "how bare numbers in specifications read: seconds (default; our prompts\n"
+     "ask for seconds) or steps (default for replay and offline)"},
+    {"--prompts", "DIR", "prompt files (default: the installed share/vernacopter/prompts)"},
+    {"--time-limit", "S", "planner seconds per specification (default 10)", positive()},
+    {"--first-plan", "", "stop each planning at its first verified plan (then polish it)"},
+    {"--margin-cache", "FILE"},  // (in --margin's text)
+};
+
+/// `part` without its lines of --help: options a command takes and describes in its prose.
+inline option_table unlisted(std::span<const option> part) {
+  option_table t(part.begin(), part.end());
+  for (option& o : t) o.help = {};
+  return t;
 }
 
 /// --backend, or the default: replay when `replay_given`, openai when OPENAI_BASE_URL or
-/// OPENAI_API_KEY is set, otherwise offline; a default is printed on stderr.
-inline std::string backend_choice(std::string_view command, const args& a, bool replay_given) {
-  if (auto b = a.value("--backend")) return *b;
+/// OPENAI_API_KEY is set, otherwise offline; a default is printed on stderr. Nothing, with the
+/// usage error in `why`, for a name that is no backend.
+inline std::optional<agent::backend_kind> backend_choice(std::string_view command, const args& a,
+                                                         bool replay_given, std::string& why) {
+  using agent::backend_kind;
+  if (auto b = a.value("--backend")) {
+    const auto k = agent::parse_backend_kind(*b);
+    if (!k) why = text::unknown_name(agent::backend_kind_names, "--backend", *b);
+    return k;
+  }
   auto set = [](const char* name) {
     const char* v = std::getenv(name);
     return v && *v;  // an empty variable counts as unset
   };
   const bool have_env = set("OPENAI_BASE_URL") || set("OPENAI_API_KEY");
-  const std::string name = replay_given ? "replay" : have_env ? "openai" : "offline";
-  std::cerr << "vernacopter " << command << ": backend " << name
-            << (name == "replay"   ? " (--replay given)"
-                : name == "openai" ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
-                                   : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
+  const backend_kind k = replay_given ? backend_kind::replay
+                         : have_env   ? backend_kind::openai
+                                      : backend_kind::offline;
+  std::cerr << "vernacopter " << command << ": backend " << agent::to_string(k)
+            << (k == backend_kind::replay ? " (--replay given)"
+                : k == backend_kind::openai
+                    ? " (OPENAI_BASE_URL or OPENAI_API_KEY is set)"
+                    : " (neither OPENAI_BASE_URL nor OPENAI_API_KEY is set)")
             << '\n';
-  return name;
+  return k;
 }
 
-inline std::optional<std::string> check_backend_name(const std::string& name) {
-  if (!agent::parse_backend_kind(name))
-    return text::unknown_name(agent::backend_kind_names, "--backend", name);
-  return std::nullopt;
+/// How a run meets its person: eval's --mode and a record's configuration; a recording's mode
+/// (automatic or conversation, agent/replay.hpp) reads as one-shot unless it is conversation.
+enum class run_mode { one_shot, conversation };
+
+inline constexpr text::name_table<run_mode, 2> run_mode_names{
+    {{run_mode::one_shot, "one-shot"}, {run_mode::conversation, "conversation"}}};
+
+inline run_mode mode_of(const agent::transcript& t) {
+  return text::parse_name(run_mode_names, t.mode).value_or(run_mode::one_shot);
 }
 
 /// Fills `cfg` (all but the approach, the prompts and the log) from the options. With a
 /// `recording`, the checkers and the time unit default to the recording's.
-inline std::optional<std::string> read_loop_options(const args& a, const std::string& backend_name,
+inline std::optional<std::string> read_loop_options(const args& a, agent::backend_kind backend,
                                                     const agent::transcript* recording,
                                                     agent::run_config& cfg) {
   agent::checkers checkers = agent::checkers::both;
@@ -90,21 +148,23 @@ inline std::optional<std::string> read_loop_options(const args& a, const std::st
   cfg.syntax_checker = agent::asks_syntax(checkers);
   cfg.semantic_checker = agent::asks_semantic(checkers);
   // Every number that is sent or that a count is derived from is range-checked here.
+  // (the table above holds the ranges)
   try {
-    constexpr long long most_rounds = 10000;
     for (auto [flag, out] : {std::pair{"--syntax-rounds", &cfg.syntax_rounds},
                              std::pair{"--semantic-rounds", &cfg.semantic_rounds},
                              std::pair{"--max-nudges", &cfg.max_nudges}})
-      if (auto v = a.whole(flag, 0, most_rounds)) *out = static_cast<int>(*v);
-    if (auto s =
-            a.whole("--seed", std::numeric_limits<long>::min(), std::numeric_limits<long>::max()))
-      cfg.chat.seed = static_cast<long>(*s);
-    if (auto m = a.whole("--max-tokens", 1, std::numeric_limits<int>::max()))
-      cfg.chat.max_tokens = static_cast<int>(*m);
+      if (auto v = a.whole(flag)) *out = static_cast<int>(*v);
+    if (auto s = a.whole("--seed")) cfg.chat.seed = static_cast<long>(*s);
+    if (auto m = a.whole("--max-tokens")) cfg.chat.max_tokens = static_cast<int>(*m);
+    cfg.chat.temperature = a.number("--temperature", cfg.chat.temperature);
+    cfg.chat.timeout = a.number("--timeout", cfg.chat.timeout);
+    cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
-  std::string times = backend_name == "openai" ? "seconds" : "steps";
+  std::string times(agent::to_string(backend == agent::backend_kind::openai
+                                         ? agent::time_unit::seconds
+                                         : agent::time_unit::steps));
   if (recording) times = recording->times;
   if (auto t = a.value("--times")) times = *t;
   if (auto unit = agent::parse_time_unit(times))
@@ -112,20 +172,12 @@ inline std::optional<std::string> read_loop_options(const args& a, const std::st
   else
     return text::unknown_name(agent::time_unit_names, "--times", times);
   cfg.chat.model = a.value("--model").value_or(cfg.chat.model);
-  cfg.chat.temperature = a.number("--temperature", cfg.chat.temperature);
-  if (!(cfg.chat.temperature >= 0 && cfg.chat.temperature <= 2))
-    return "--temperature must be between 0 and 2";
-  cfg.chat.timeout = a.number("--timeout", cfg.chat.timeout);
-  if (!(cfg.chat.timeout > 0))
-    return "--timeout must be a positive number of seconds (1e9 or more, or inf, for no limit)";
-  cfg.planner.time_limit = a.number("--time-limit", cfg.planner.time_limit);
-  if (!(cfg.planner.time_limit > 0)) return "--time-limit must be positive";
   cfg.planner.first_plan_only = a.flag("--first-plan");
   // --margin auto is resolved per scenario by the caller (resolve_loop_margin).
   margin_choice margin;
   if (auto why = read_margin(a, margin, true)) return why;
   if (margin.how != margin_choice::automatic) apply_margin(margin, cfg.planner);
-  if (a.value("--base-url") && backend_name != "openai")
+  if (a.value("--base-url") && backend != agent::backend_kind::openai)
     return "--base-url goes with --backend openai";
   return std::nullopt;
 }
@@ -155,25 +207,26 @@ inline std::optional<std::string> read_http_options(const args& a, http_options&
   h.max_tries = oc.max_tries;
 #endif
   if (auto u = a.value("--base-url")) h.base_url = *u;
-  const double tries = a.number("--retries", h.max_tries);
-  if (!(tries >= 1 && tries <= 100) || tries != static_cast<double>(static_cast<int>(tries)))
-    return "--retries must be a whole number from 1 to 100";
-  h.max_tries = static_cast<int>(tries);
+  try {
+    h.max_tries = static_cast<int>(a.whole("--retries").value_or(h.max_tries));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
   return std::nullopt;
 }
 
 /// The backend a run talks to; backend_error (with what to check) when it cannot be made.
 /// `recording` is needed for replay.
-inline std::unique_ptr<agent::backend> make_backend(const std::string& name,
+inline std::unique_ptr<agent::backend> make_backend(agent::backend_kind kind,
                                                     const mission::scenario& sc,
                                                     const agent::run_config& cfg,
                                                     const http_options& http,
                                                     const agent::transcript* recording) {
-  if (name == "replay") {
+  if (kind == agent::backend_kind::replay) {
     if (!recording) throw agent::backend_error("--backend replay needs --replay FILE");
     return std::make_unique<agent::replay_backend>(*recording);
   }
-  if (name == "openai") {
+  if (kind == agent::backend_kind::openai) {
 #ifdef VERNACOPTER_AGENT_HTTP
     agent::openai_config oc;
     oc.base_url = http.base_url;
@@ -196,7 +249,7 @@ inline std::unique_ptr<agent::backend> make_backend(const std::string& name,
 /// The command a recording's run starts from: its first words for a one-shot recording, none
 /// for a conversation (which is replayed turn by turn).
 inline std::optional<std::string> recorded_command(const agent::transcript& t) {
-  if (t.mode == "conversation") return std::nullopt;
+  if (mode_of(t) == run_mode::conversation) return std::nullopt;
   return t.first_command();
 }
 

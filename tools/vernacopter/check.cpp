@@ -28,7 +28,7 @@ namespace cli = vernacopter::cli;
 namespace stl = vernacopter::stl;
 namespace mission = vernacopter::mission;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter check --scenario NAME_OR_FILE [--seconds] [--json] (SPEC | --reply FILE | -)
 
 Parses a Signal Temporal Logic specification against the objects of a scenario, as the planner
@@ -50,27 +50,34 @@ numbers seconds too. Every part of the specification needs a temporal operator, 
 may exceed the scenario's horizon N = floor(horizon_s / dt).
 
 options:
-  --scenario S   a scenario name (reach_avoid, treasure_hunt: files shipped in
-                 share/vernacopter/scenarios; VERNACOPTER_SCENARIO_PATH adds directories)
-                 or a scenario JSON file
-  --seconds      bare numbers in time windows are seconds
-  --json         print one JSON object instead:
-                   {"ok": true, "formula": "...", "horizon": N}
-                   {"ok": false, "error": {"line": L, "column": C, "message": "...",
-                    "found": "...", "expected": "...", "suggestions": [...]}}
-                 with --reply also "spec" (the extracted text); line and column are 0 when the
-                 reply holds no specification
-  --reply FILE   the specification is the one in this chat reply
-  --help         this text
+)";
 
+const cli::option_table options = {
+    {"--scenario", "S",
+     "a scenario name (reach_avoid, treasure_hunt: files shipped in\n"
+     "share/vernacopter/scenarios; VERNACOPTER_SCENARIO_PATH adds directories)\n"
+     "or a scenario JSON file"},
+    {"--seconds", "", "bare numbers in time windows are seconds"},
+    {"--json", "",
+     "print one JSON object instead:\n"
+     "  {\"ok\": true, \"formula\": \"...\", \"horizon\": N}\n"
+     "  {\"ok\": false, \"error\": {\"line\": L, \"column\": C, \"message\": \"...\",\n"
+     "   \"found\": \"...\", \"expected\": \"...\", \"suggestions\": [...]}}\n"
+     "with --reply also \"spec\" (the extracted text); line and column are 0 when the\n"
+     "reply holds no specification"},
+    {"--reply", "FILE", "the specification is the one in this chat reply"},
+    {"--help", "", "this text"},
+};
+
+constexpr const char* help_tail = R"(
 exit status: 0 a valid specification; 1 an invalid one (or a reply without one); 2 bad usage,
 an unknown or malformed scenario, or a file that cannot be read.
 )";
 
 int run(std::span<const std::string> argv) {
-  cli::args a(argv, {"--seconds", "--json", "--help"}, {"--scenario", "--reply"});
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail, 17);
     return cli::exit_ok;
   }
   const auto in = cli::read_command_input("check", a);

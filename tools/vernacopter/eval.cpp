@@ -48,7 +48,7 @@ namespace ev = vernacopter::eval;
 namespace io = vernacopter::io;
 namespace fs = std::filesystem;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter eval --scenario NAME_OR_FILE[,...] [--trials N] [options]
        vernacopter eval --replay CORPUS.jsonl [--scenario NAME,...] [options]
        vernacopter eval merge DIR... --out DIR    (see vernacopter eval merge --help)
@@ -68,30 +68,48 @@ DIR/paths-SCENE.svg (every path over the scene's top view, one panel per approac
 trials marked), DIR/bars.svg and DIR/report.html (all of it on one self-contained page).
 
 options:
-  --scenario S[,S...]  scenario names or files (with --replay: only the recordings of these)
-  --trials N           trials per scene and approach (default 50); with --replay, the first N
-                       recordings (default all)
-  --approach A[,A]     vernacopter and/or conventional (default vernacopter)
-  --mode M             one-shot (default); conversation only with --replay (a recorded person)
-  --command TEXT       the command of every trial (default: each scene's own)
-  --replay CORPUS      evaluate the recordings of this file instead of calling a model (a
-                       bare name is an installed corpus: vernacopter-transcripts)
-  --jobs J             trials run in parallel threads (default 1); records are the same
-  --out DIR            where the records and the report go (default eval-out); one run at a
-                       time (DIR/eval.lock): a second is refused, naming the first
-  --resume             continue DIR/trials.jsonl: trials already recorded are skipped; a
-                       record of another configuration (options, --simulate, --seed, the
-                       scenario or prompt files' contents) is refused, naming what differs
-  --shard K/N          run only shard K of N: trial i of the trial list (0-based, in the
-                       order scene, approach, number) when i mod N = K-1; the shards of one N
-                       are disjoint and cover every trial. DIR/shard.json records the shard
-                       and the trial list; `vernacopter eval merge` joins the shards' DIRs
-  --simulate           fly every planned path and report the flown checks too
-  --first-plan         stop each planning at its first verified plan (then polish it)
-  --json               print the aggregates as one JSON object instead of the tables
-  --quiet              no progress line
-  --help               this text
-and the options of `vernacopter plan` for the loop and the backend: --backend, --base-url,
+)";
+
+const cli::option_table options = cli::joined({
+    cli::option_table{
+        {"--scenario", "S[,S...]",
+         "scenario names or files (with --replay: only the recordings of these)"},
+        {"--trials", "N",
+         "trials per scene and approach (default 50); with --replay, the first N\n"
+         "recordings (default all)",
+         cli::whole(1, 1e6)},
+        {"--approach", "A[,A]", "vernacopter and/or conventional (default vernacopter)"},
+        {"--mode", "M", "one-shot (default); conversation only with --replay (a recorded person)"},
+        {"--command", "TEXT", "the command of every trial (default: each scene's own)"},
+        {"--replay", "CORPUS",
+         "evaluate the recordings of this file instead of calling a model (a\n"
+         "bare name is an installed corpus: vernacopter-transcripts)"},
+        {"--jobs", "J", "trials run in parallel threads (default 1); records are the same",
+         cli::whole(1, 256)},
+        {"--out", "DIR",
+         "where the records and the report go (default eval-out); one run at a\n"
+         "time (DIR/eval.lock): a second is refused, naming the first"},
+        {"--resume", "",
+         "continue DIR/trials.jsonl: trials already recorded are skipped; a\n"
+         "record of another configuration (options, --simulate, --seed, the\n"
+         "scenario or prompt files' contents) is refused, naming what differs"},
+        {"--shard", "K/N",
+         "run only shard K of N: trial i of the trial list (0-based, in the\n"
+         "order scene, approach, number) when i mod N = K-1; the shards of one N\n"
+         "are disjoint and cover every trial. DIR/shard.json records the shard\n"
+         "and the trial list; `vernacopter eval merge` joins the shards' DIRs"},
+        {"--simulate", "", "fly every planned path and report the flown checks too"},
+        {"--first-plan", "", "stop each planning at its first verified plan (then polish it)"},
+        {"--json", "", "print the aggregates as one JSON object instead of the tables"},
+        {"--quiet", "", "no progress line"},
+        {"--help", "", "this text"},
+        {"--margin", "M"},  // (the loop's options are in the text after the table)
+    },
+    cli::unlisted(cli::backend_options),
+    cli::unlisted(cli::loop_options),  // (its --first-plan is listed above)
+});
+
+constexpr const char* help_tail = R"(and the options of `vernacopter plan` for the loop and the backend: --backend, --base-url,
 --model, --temperature, --seed (trial k is sent seed+k, default 0+k, which must fit in a
 64-bit integer), --max-tokens,
 --timeout, --retries, --checkers, --syntax-rounds, --semantic-rounds, --max-nudges, --times,
@@ -157,7 +175,7 @@ std::optional<std::string> take_dir(const fs::path& out_dir, std::span<const std
   return lock.acquire(out_dir, who);
 }
 
-constexpr const char* merge_help_text =
+constexpr const char* merge_help_head =
     R"(usage: vernacopter eval merge DIR... --out DIR [--scenario S[,S...]] [--json] [--quiet]
 
 Merges the directories of a sharded evaluation (`vernacopter eval --shard K/N --out DIR`, one
@@ -174,12 +192,18 @@ trials that no directory holds are reported as missing (a resume of the merged d
 the evaluation's options, `vernacopter eval ... --resume --out DIR`, runs them).
 
 options:
-  --out DIR            where the merged records and the report go (must not hold trials yet)
-  --scenario S[,S...]  the scenario files of scenes not installed by name (for their pictures)
-  --json               print the aggregates as one JSON object instead of the tables
-  --quiet              no summary line on standard error
-  --help               this text
+)";
 
+const cli::option_table merge_options = {
+    {"--out", "DIR", "where the merged records and the report go (must not hold trials yet)"},
+    {"--scenario", "S[,S...]",
+     "the scenario files of scenes not installed by name (for their pictures)"},
+    {"--json", "", "print the aggregates as one JSON object instead of the tables"},
+    {"--quiet", "", "no summary line on standard error"},
+    {"--help", "", "this text"},
+};
+
+constexpr const char* merge_help_tail = R"(
 exit status: 0 every trial of the evaluation is merged; 1 trials or shards are missing (the
 report of those merged is written); 2 bad usage, a directory that is not a shard, shards of
 different evaluations or counts, a record that is not its shard's, or a file that cannot be
@@ -187,9 +211,9 @@ read or written.
 )";
 
 int merge(std::span<const std::string> argv) {
-  cli::args a(argv, {"--json", "--help", "--quiet"}, {"--out", "--scenario"});
+  cli::args a(argv, merge_options);
   if (a.flag("--help")) {
-    std::cout << merge_help_text;
+    std::cout << cli::help_text(merge_help_head, merge_options, merge_help_tail);
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) { return cli::usage_error("eval merge", why); };
@@ -263,11 +287,9 @@ int merge(std::span<const std::string> argv) {
 
 int run(std::span<const std::string> argv) {
   if (!argv.empty() && argv.front() == "merge") return merge(argv.subspan(1));
-  cli::args a(argv, {"--json", "--help", "--first-plan", "--quiet", "--simulate", "--resume"},
-              cli::with_loop_options({"--scenario", "--trials", "--approach", "--mode", "--command",
-                                      "--replay", "--jobs", "--out", "--shard"}));
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail);
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) { return cli::usage_error("eval", why); };
@@ -282,37 +304,51 @@ int run(std::span<const std::string> argv) {
       return cli::report_error("eval", e.what());
     }
   }
-  const std::string backend_name = cli::backend_choice("eval", a, replay_file.has_value());
-  if (auto why = cli::check_backend_name(backend_name)) return usage(*why);
-  if (backend_name == "replay" && !replay_file)
+  std::string why_not;
+  const auto chosen = cli::backend_choice("eval", a, replay_file.has_value(), why_not);
+  if (!chosen) return usage(why_not);
+  const agent::backend_kind backend = *chosen;
+  const std::string backend_name(agent::to_string(backend));
+  const bool openai = backend == agent::backend_kind::openai;
+  if (backend == agent::backend_kind::replay && !replay_file)
     return usage("--backend replay needs --replay FILE");
-  if (backend_name != "replay" && replay_file) return usage("--replay goes with --backend replay");
+  if (backend != agent::backend_kind::replay && replay_file)
+    return usage("--replay goes with --backend replay");
 
   std::vector<agent::approach> approaches;
-  for (const auto& n : split_list(a.value("--approach").value_or("vernacopter"))) {
+  for (const auto& n :
+       split_list(a.value("--approach")
+                      .value_or(std::string(agent::to_string(agent::approach::vernacopter))))) {
     auto ap = agent::parse_approach(n);
-    if (!ap) return usage("--approach takes vernacopter and/or conventional, not '" + n + "'");
+    if (!ap)
+      return usage("--approach takes " +
+                   vernacopter::text::joined_names(agent::approach_names, " and/or ") + ", not '" +
+                   n + "'");
     if (std::find(approaches.begin(), approaches.end(), *ap) == approaches.end())
       approaches.push_back(*ap);
   }
-  const std::string mode = a.value("--mode").value_or(replay_file ? "" : "one-shot");
-  if (!mode.empty() && mode != "one-shot" && mode != "conversation")
-    return usage("--mode must be one-shot or conversation");
-  if (mode == "conversation" && !replay_file)
+  // No --mode with --replay: the recordings of both modes.
+  std::optional<cli::run_mode> mode;
+  if (auto m = a.value("--mode")) {
+    mode = vernacopter::text::parse_name(cli::run_mode_names, *m);
+    if (!mode) return usage(vernacopter::text::unknown_name(cli::run_mode_names, "--mode", *m));
+  } else if (!replay_file) {
+    mode = cli::run_mode::one_shot;
+  }
+  if (mode == cli::run_mode::conversation && !replay_file)
     return usage(
         "--mode conversation needs a person: only recorded conversations (--replay) "
         "can be evaluated");
   std::optional<int> trials_arg;
-  if (a.value("--trials")) {
-    const double n = a.number("--trials", 0);
-    if (!(n >= 1 && n <= 1e6) || n != static_cast<double>(static_cast<int>(n)))
-      return usage("--trials must be a whole number from 1 to 1000000");
-    trials_arg = static_cast<int>(n);
+  int jobs = 1;
+  long base_seed = 0;
+  try {  // (the table holds the ranges; read_loop_options checks the range of --seed too)
+    if (auto n = a.whole("--trials")) trials_arg = static_cast<int>(*n);
+    jobs = static_cast<int>(a.whole("--jobs").value_or(1));
+    base_seed = static_cast<long>(a.whole("--seed").value_or(0));
+  } catch (const std::invalid_argument& e) {
+    return usage(e.what());
   }
-  const double jobs_v = a.number("--jobs", 1);
-  if (!(jobs_v >= 1 && jobs_v <= 256) || jobs_v != static_cast<double>(static_cast<int>(jobs_v)))
-    return usage("--jobs must be a whole number from 1 to 256");
-  const int jobs = static_cast<int>(jobs_v);
   ev::shard shard_arg;
   const bool sharded = a.value("--shard").has_value();
   if (sharded) {
@@ -322,15 +358,7 @@ int run(std::span<const std::string> argv) {
     shard_arg = *s;
   }
   // Trial k is sent seed+k: the last trial's seed must fit too (checked once the trials are
-  // known); read_loop_options checks the range of --seed itself.
-  long base_seed = 0;
-  try {
-    base_seed = static_cast<long>(
-        a.whole("--seed", std::numeric_limits<long>::min(), std::numeric_limits<long>::max())
-            .value_or(0));
-  } catch (const std::invalid_argument& e) {
-    return usage(e.what());
-  }
+  // known).
   auto seeds_fit = [&](long last) {  // the highest trial number k, before seed+k is computed
     return base_seed <= std::numeric_limits<long>::max() - last;
   };
@@ -341,7 +369,7 @@ int run(std::span<const std::string> argv) {
                  ", which must be at most " + std::to_string(std::numeric_limits<long>::max()));
   };
   cli::http_options http;
-  if (backend_name == "openai")
+  if (openai)
     if (auto why = cli::read_http_options(a, http)) return usage(*why);
 
   // The scenes, loaded once each (by name or file, as given or as recorded), with their
@@ -384,7 +412,7 @@ int run(std::span<const std::string> argv) {
   auto config_for = [&](std::size_t scene, const agent::transcript* recording,
                         agent::approach ap) -> std::optional<agent::run_config> {
     agent::run_config cfg;
-    if (auto why = cli::read_loop_options(a, backend_name, recording, cfg)) {
+    if (auto why = cli::read_loop_options(a, backend, recording, cfg)) {
       usage(*why);
       return std::nullopt;
     }
@@ -408,8 +436,8 @@ int run(std::span<const std::string> argv) {
   };
   const bool simulate = a.flag("--simulate");
   // The rest of the configuration a record carries: what the options above do not hold.
-  auto complete_config = [&](nlohmann::json& c, std::size_t scene, const std::string& mode_name) {
-    c["mode"] = mode_name;
+  auto complete_config = [&](nlohmann::json& c, std::size_t scene, cli::run_mode m) {
+    c["mode"] = std::string(vernacopter::text::name_of(cli::run_mode_names, m));
     c["simulate"] = simulate;
     c["seed"] = base_seed;
     c["scenario_hash"] = scene_hash[scene];
@@ -418,7 +446,7 @@ int run(std::span<const std::string> argv) {
 
   ev::trial_plan plan_list;
   std::vector<agent::transcript> recs;
-  const std::string base_url = backend_name == "openai" ? http.base_url : std::string();
+  const std::string base_url = openai ? http.base_url : std::string();
   if (replay_file) {
     try {
       recs = agent::read_transcripts(*replay_file);
@@ -432,8 +460,8 @@ int run(std::span<const std::string> argv) {
       return seed_error(static_cast<long>(recs.size() - 1));
     for (std::size_t k = 0; k < recs.size(); ++k) {
       const auto& t = recs[k];
-      const bool conversation = t.mode == "conversation";
-      if (!mode.empty() && conversation != (mode == "conversation")) continue;
+      const cli::run_mode recorded = cli::mode_of(t);
+      if (mode && recorded != *mode) continue;
       if (t.scenario.empty())
         return cli::report_error(
             "eval", *replay_file + ": transcript " + std::to_string(k) + " names no scenario");
@@ -450,7 +478,7 @@ int run(std::span<const std::string> argv) {
       g.recording = &t;
       g.config =
           ev::config_json(backend_name, g.cfg, g.command.value_or(""), *replay_file, base_url);
-      complete_config(g.config, *i, conversation ? "conversation" : "one-shot");
+      complete_config(g.config, *i, recorded);
       plan_list.add(std::move(g), scenes[*i].name,
                     std::string(agent::to_string(approaches.front())), static_cast<int>(k),
                     static_cast<int>(k), base_seed);
@@ -464,7 +492,7 @@ int run(std::span<const std::string> argv) {
     if (!seeds_fit(n)) return seed_error(n);
     for (std::size_t i : wanted)
       for (agent::approach ap : approaches) {
-        if (backend_name == "offline" && ap == agent::approach::conventional)
+        if (backend == agent::backend_kind::offline && ap == agent::approach::conventional)
           return usage(
               "the offline translator writes specifications, not waypoints; use --backend "
               "openai or replay for --approach conventional");
@@ -477,10 +505,10 @@ int run(std::span<const std::string> argv) {
         ev::trial_group g;
         g.scene = i;
         g.cfg = std::move(*cfg);
-        g.seed_per_trial = backend_name == "openai";
+        g.seed_per_trial = openai;
         g.command = command;
         g.config = ev::config_json(backend_name, g.cfg, command, "", base_url);
-        complete_config(g.config, i, "one-shot");
+        complete_config(g.config, i, cli::run_mode::one_shot);
         plan_list.add(std::move(g), scenes[i].name, std::string(agent::to_string(ap)), 1, n,
                       base_seed);
       }
@@ -533,7 +561,7 @@ int run(std::span<const std::string> argv) {
   }
 
   // What it will cost.
-  if (!quiet || backend_name == "openai") {
+  if (!quiet || openai) {
     std::cerr << "vernacopter eval: " << mine.size() << " trials"
               << (sharded ? " (shard " + ev::to_string(shard_arg) + " of " +
                                 std::to_string(plan_list.trials.size()) + ")"
@@ -541,7 +569,7 @@ int run(std::span<const std::string> argv) {
               << ", " << (mine.size() - todo.size()) << " already recorded, " << todo.size()
               << " to run with " << jobs << (jobs == 1 ? " job" : " jobs") << '\n';
   }
-  if (backend_name == "openai" && !todo.empty()) {
+  if (openai && !todo.empty()) {
     long most = 0;
     for (const ev::planned_trial* p : todo)
       most += agent::max_one_shot_calls(plan_list.groups[p->group].cfg);
@@ -562,8 +590,8 @@ int run(std::span<const std::string> argv) {
     agent::run_config cfg = g.cfg;
     cfg.prompts = scene_prompts.at(g.scene);
     if (g.seed_per_trial) cfg.chat.seed = p.seed;
-    auto backend = cli::make_backend(backend_name, sc, cfg, http, g.recording);
-    auto r = cli::run_unattended(cfg, *backend, sc, g.command);
+    auto chat = cli::make_backend(backend, sc, cfg, http, g.recording);
+    auto r = cli::run_unattended(cfg, *chat, sc, g.command);
     if (!r) throw std::runtime_error("trial " + std::to_string(p.key.number) + " has no command");
     const agent::run_record& rec = *r;
     if (rec.backend_failed) {

@@ -21,7 +21,7 @@ namespace cli = vernacopter::cli;
 namespace mission = vernacopter::mission;
 namespace io = vernacopter::io;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter export --format FORMAT --from RESULT.json [--out FILE] [options]
 
 Writes a planned path for a flight stack. RESULT.json is what `vernacopter solve` or `plan`
@@ -45,16 +45,22 @@ timing only as holds and mean leg speeds, which the output says too. docs/export
 details.
 
 options:
-  --format F           crazyswarm, setpoints or qgc-plan
-  --from FILE          the JSON of solve, plan or simulate (`-`: standard input)
-  --out FILE           where the export goes (default: standard output)
-  --rate HZ            setpoints per second (default 100)
-  --origin LAT,LON,ALT where the scenario's (0, 0, 0) is: degrees and metres above mean sea
-                       level (qgc-plan; x is east, y north, z up)
-  --tolerance M        qgc-plan: how far a leg may pass from the path's waypoints (default
-                       0.01 m)
-  --help               this text
+)";
 
+const cli::option_table options = cli::joined({
+    cli::option_table{
+        {"--format", "F", "crazyswarm, setpoints or qgc-plan"},
+        {"--from", "FILE", "the JSON of solve, plan or simulate (`-`: standard input)"},
+        {"--out", "FILE", "where the export goes (default: standard output)"},
+    },
+    cli::format_options,
+    cli::option_table{
+        {"--help", "", "this text"},
+        {"--export", "FORMAT:FILE"},  // (solve's, plan's and simulate's: refused, pointing there)
+    },
+});
+
+constexpr const char* help_tail = R"(
 exit status: 0 written; 2 bad usage, a file that cannot be read or written, or a result
 without a path.
 )";
@@ -98,9 +104,9 @@ std::vector<vernacopter::exports::vec3> velocities_of(const nlohmann::json& j,
 }
 
 int run(std::span<const std::string> argv) {
-  cli::args a(argv, {"--help"}, cli::with_export_options({"--format", "--from", "--out"}));
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail);
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) { return cli::usage_error("export", why); };

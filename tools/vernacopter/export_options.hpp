@@ -5,7 +5,6 @@
 
 #include <iostream>
 #include <optional>
-#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -26,14 +25,18 @@
 
 namespace vernacopter::cli {
 
-/// The options of the exports, for the args scanner of a command that exports.
-inline const std::set<std::string> export_options = {"--export", "--rate", "--origin",
-                                                     "--tolerance"};
-
-inline std::set<std::string> with_export_options(std::set<std::string> own) {
-  own.insert(export_options.begin(), export_options.end());
-  return own;
-}
+/// The options of an export's format (read_export_options), with `vernacopter export`'s help;
+/// the commands with --export FORMAT:FILE take them unlisted (their --export names them).
+inline const option_table format_options = {
+    {"--rate", "HZ", "setpoints per second (default 100)", range{0, 10000, true, false, " Hz", {}}},
+    {"--origin", "LAT,LON,ALT",
+     "where the scenario's (0, 0, 0) is: degrees and metres above mean sea\n"
+     "level (qgc-plan; x is east, y north, z up)"},
+    {"--tolerance", "M",
+     "qgc-plan: how far a leg may pass from the path's waypoints (default\n"
+     "0.01 m)",
+     between(0, 100, " m")},
+};
 
 struct export_request {
   exports::format format = exports::format::crazyswarm;
@@ -52,29 +55,16 @@ inline std::optional<std::string> read_export_options(const args& a, std::string
   const auto f = exports::parse_format(format_name);
   if (!f) return text::unknown_name(exports::format_names, "the export format", format_name);
   r.format = *f;
-  r.rate = a.number("--rate", r.rate);
-  if (!(r.rate > 0 && r.rate <= 10000))
-    return "--rate must be a number of Hz from above 0 to 10000";
-  r.tolerance = a.number("--tolerance", r.tolerance);
-  if (!(r.tolerance >= 0 && r.tolerance <= 100))
-    return "--tolerance must be a number of metres from 0 to 100";
-  if (auto o = a.value("--origin")) {
-    double v[3];
-    std::size_t at = 0;
-    for (int i = 0; i < 3; ++i) {
-      const std::size_t comma = i < 2 ? o->find(',', at) : o->size();
-      if (comma == std::string::npos) return "--origin takes LAT,LON,ALT, not '" + *o + "'";
-      const std::string part = o->substr(at, comma - at);
-      std::size_t used = 0;
-      try {
-        v[i] = std::stod(part, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (part.empty() || used != part.size())
-        return "--origin takes three numbers LAT,LON,ALT, not '" + *o + "'";
-      at = comma + 1;
-    }
+  std::optional<std::vector<double>> o;
+  try {
+    r.rate = a.number("--rate", r.rate);
+    r.tolerance = a.number("--tolerance", r.tolerance);
+    o = a.numbers("--origin", 3);  // LAT,LON,ALT
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  if (o) {
+    const auto& v = *o;
     r.origin = exports::geo_origin{v[0], v[1], v[2]};
     if (auto why = exports::origin_problem(*r.origin); !why.empty()) return "--origin: " + why;
   }

@@ -22,7 +22,7 @@ namespace milp_command {
 namespace milp = vernacopter::milp;
 namespace cli = vernacopter::cli;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter milp FILE.mps|FILE.lp [options]
 
 Solves a mixed-integer (or linear, or convex quadratic) model file with the bundled solver and
@@ -31,19 +31,27 @@ free or fixed MPS (.mps) or CPLEX LP (.lp), at most 128 MiB; objective and matri
 must be finite and at most 1e15 in magnitude.
 
 options:
-  --time-limit S   stop after S seconds (wall clock); default: none (so is 1e9 or more)
-  --gap G          stop when the relative gap is at most G; default: 1e-4
-  --feasibility    stop at the first feasible solution
-  --cuts FAMILIES  root cut families, any of g (Gomory mixed-integer), m (mixed-integer
-                   rounding), c (knapsack cover), p (probing on binaries: fixings, bounds,
-                   implied-bound cuts), or none; default: gmc
-  --solution OUT   write the solution, one `name value` line per column, to OUT
-  --json           print one JSON object: status (optimal|feasible|infeasible|unbounded|limit|
-                   error), objective, bound, gap, nodes, seconds, first_incumbent_seconds,
-                   message; numbers that do not exist are null
-  --verbose        print the solver's progress log to stderr
-  --help           this text
+)";
 
+const cli::option_table options = {
+    {"--time-limit", "S", "stop after S seconds (wall clock); default: none (so is 1e9 or more)",
+     cli::positive()},
+    {"--gap", "G", "stop when the relative gap is at most G; default: 1e-4", cli::at_least(0)},
+    {"--feasibility", "", "stop at the first feasible solution"},
+    {"--cuts", "FAMILIES",
+     "root cut families, any of g (Gomory mixed-integer), m (mixed-integer\n"
+     "rounding), c (knapsack cover), p (probing on binaries: fixings, bounds,\n"
+     "implied-bound cuts), or none; default: gmc"},
+    {"--solution", "OUT", "write the solution, one `name value` line per column, to OUT"},
+    {"--json", "",
+     "print one JSON object: status (optimal|feasible|infeasible|unbounded|limit|\n"
+     "error), objective, bound, gap, nodes, seconds, first_incumbent_seconds,\n"
+     "message; numbers that do not exist are null"},
+    {"--verbose", "", "print the solver's progress log to stderr"},
+    {"--help", "", "this text"},
+};
+
+constexpr const char* help_tail = R"(
 exit status: 0 optimal or feasible (a solution exists); 1 infeasible, unbounded, or a limit
 without a solution; 2 a file that cannot be read (the message names the line), bad options, or
 a solver error.
@@ -54,10 +62,9 @@ std::string number_text(double v) {
 }
 
 int run(std::span<const std::string> argv) {
-  cli::args a(argv, {"--feasibility", "--json", "--verbose", "--help"},
-              {"--time-limit", "--gap", "--solution", "--cuts"});
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail, 19);
     return cli::exit_ok;
   }
   if (a.positional().size() != 1) {
@@ -66,11 +73,8 @@ int run(std::span<const std::string> argv) {
   const std::string file = a.positional()[0];
 
   milp::options opt;
-  opt.time_limit = a.number("--time-limit", opt.time_limit);
+  opt.time_limit = a.number("--time-limit", opt.time_limit);  // (ranges: the table's)
   opt.relative_gap = a.number("--gap", opt.relative_gap);
-  // Each option blames itself only (--gap -1 named --time-limit too).
-  if (!(opt.time_limit > 0)) return cli::report_error("milp", "--time-limit must be positive");
-  if (!(opt.relative_gap >= 0)) return cli::report_error("milp", "--gap must be non-negative");
   opt.feasibility_only = a.flag("--feasibility");
   if (auto c = a.value("--cuts")) {
     opt.cuts = *c == "none" ? "" : *c;

@@ -29,6 +29,7 @@
 #include "command.hpp"
 #include "corpus_dirs.hpp"
 #include "export_options.hpp"
+#include "flight_labels.hpp"
 #include "output.hpp"
 #include "prompt_dirs.hpp"
 #include "report_error.hpp"
@@ -43,7 +44,7 @@ namespace viz = vernacopter::viz;
 namespace sim = vernacopter::sim;
 namespace stl = vernacopter::stl;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter plan --scenario NAME_OR_FILE [--one-shot TEXT] [options]
 
 Plans a drone flight from a command in words. A planning assistant (a chat model, a recorded
@@ -56,61 +57,60 @@ type to the assistant, accept or reject each planned path (y/n), `quit` to end; 
 segment is kept and the next one starts where it ends.
 
 options:
-  --scenario S         a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file
-                       (with --backend replay: defaults to the recording's)
-  --one-shot TEXT      plan this command once, without a conversation
-  --backend B          offline, openai or replay; default openai when OPENAI_BASE_URL or
-                       OPENAI_API_KEY is set, otherwise offline (the choice is printed)
-  --base-url U         OpenAI-compatible server (default $OPENAI_BASE_URL, else
-                       https://api.openai.com/v1); the key is $OPENAI_API_KEY (optional)
-  --model M            model name (default gpt-4o)
-  --temperature T      sampling temperature (default 0.3)
-  --seed N             sampling seed, for servers that honour it (a 64-bit integer)
-  --max-tokens N       reply length limit (1 to 2147483647)
-  --timeout S          seconds per HTTP request (default 120; 1e9 or more, or inf: none)
-  --retries N          HTTP tries per call (default 5): 429, 5xx and network errors are
-                       retried after an exponential backoff with jitter, or the server's
-                       Retry-After; each retry is logged on stderr
-  --replay FILE        transcript file (JSON lines) for --backend replay, or the name of an
-                       installed one: vernacopter-transcripts (the 67 recorded GPT runs)
-  --replay-index K     which transcript of the file (default 0)
-  --checkers C         none, syntax, semantic or both (default both; with --backend replay the
-                       recording's own)
-  --approach A         vernacopter (STL, default) or conventional (the model lists waypoints;
-                       waypoints that leave the workspace or break the speed or acceleration
-                       limits end infeasible, not goal-reaching, and say which)
-  --syntax-rounds N    model rounds of the syntax checker (default 5, at most 10000)
-  --semantic-rounds N  rounds of the semantic checker before `rejected` (default 5, at most
-                       10000)
-  --max-nudges N       nudges for a reply without a specification (default 10, at most 10000)
-  --times U            how bare numbers in specifications read: seconds (default; our prompts
-                       ask for seconds) or steps (default for replay and offline)
-  --prompts DIR        prompt files (default: the installed share/vernacopter/prompts)
-  --time-limit S       planner seconds per specification (default 10)
-  --first-plan         stop each planning at its first verified plan (then polish it)
-  --margin M           every predicate of the plan holds with robustness >= M metres; `auto`
-                       (the default): the margin the (calm-air) flight of --simulate needs,
-                       calibrated once per scenario and cached (--margin-cache FILE, default
-                       ~/.cache/vernacopter/margins.json); `max`: the largest the scene
-                       allows; `0`: none. A scene too tight for M plans at the largest
-                       margin it allows, and says so
-  --relax              when the command has no plan, fly the first of the offered
-                       relaxations (the run ends `relaxed`, exit status 1); without it the
-                       offers are printed (and in the conversation, asked: y flies the
-                       first, a number another, n goes back to the command)
-  --transcript-out F   append the run's record to F (JSON lines; replayable)
-  --svg F              plot the final path (top and side views)
-  --export FORMAT:FILE also write the final path for a flight stack: crazyswarm, setpoints or
-                       qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)
-  --simulate           fly the final path (a Crazyflie model under cascaded PID, as
-                       `vernacopter simulate`) and judge the flight like the plan
-  --html F             write a self-contained 3-D viewer of that flight (implies --simulate)
-  --flight-svg F       plot the planned and flown paths and the tracking error (implies
-                       --simulate)
-  --json               print one JSON object (progress goes to standard error)
-  --quiet              no progress, only the summary
-  --help               this text
+)";
 
+const cli::option_table options = cli::joined({
+    cli::option_table{
+        {"--scenario", "S",
+         "a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file\n"
+         "(with --backend replay: defaults to the recording's)"},
+        {"--one-shot", "TEXT", "plan this command once, without a conversation"},
+    },
+    cli::backend_options,
+    cli::option_table{
+        {"--replay", "FILE",
+         "transcript file (JSON lines) for --backend replay, or the name of an\n"
+         "installed one: vernacopter-transcripts (the 67 recorded GPT runs)"},
+        {"--replay-index", "K", "which transcript of the file (default 0)", cli::whole(0, 9.3e18)},
+        {"--approach", "A",
+         "vernacopter (STL, default) or conventional (the model lists waypoints;\n"
+         "waypoints that leave the workspace or break the speed or acceleration\n"
+         "limits end infeasible, not goal-reaching, and say which)"},
+    },
+    cli::loop_options,
+    cli::option_table{
+        {"--margin", "M",
+         "every predicate of the plan holds with robustness >= M metres; `auto`\n"
+         "(the default): the margin the (calm-air) flight of --simulate needs,\n"
+         "calibrated once per scenario and cached (--margin-cache FILE, default\n"
+         "~/.cache/vernacopter/margins.json); `max`: the largest the scene\n"
+         "allows; `0`: none. A scene too tight for M plans at the largest\n"
+         "margin it allows, and says so"},
+        {"--relax", "",
+         "when the command has no plan, fly the first of the offered\n"
+         "relaxations (the run ends `relaxed`, exit status 1); without it the\n"
+         "offers are printed (and in the conversation, asked: y flies the\n"
+         "first, a number another, n goes back to the command)"},
+        {"--transcript-out", "F", "append the run's record to F (JSON lines; replayable)"},
+        {"--svg", "F", "plot the final path (top and side views)"},
+        {"--export", "FORMAT:FILE",
+         "also write the final path for a flight stack: crazyswarm, setpoints or\n"
+         "qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)"},
+        {"--simulate", "",
+         "fly the final path (a Crazyflie model under cascaded PID, as\n"
+         "`vernacopter simulate`) and judge the flight like the plan"},
+        {"--html", "F", "write a self-contained 3-D viewer of that flight (implies --simulate)"},
+        {"--flight-svg", "F",
+         "plot the planned and flown paths and the tracking error (implies\n"
+         "--simulate)"},
+        {"--json", "", "print one JSON object (progress goes to standard error)"},
+        {"--quiet", "", "no progress, only the summary"},
+        {"--help", "", "this text"},
+    },
+    cli::unlisted(cli::format_options),
+});
+
+constexpr const char* help_tail = R"(
 JSON fields: status (satisfied, infeasible, invalid_spec, limit, rejected, no_spec,
 transcript_exhausted, error, relaxed: an offered relaxation flown, never a success), reason, success, spec, formula, robustness, goal_reaching,
 collision_free, task_problems, llm_calls, syntax_rounds, semantic_rounds, nudges, repairs,
@@ -133,12 +133,9 @@ cannot be used (bad URL, refused key, a redirect, unreachable after retries, a r
 )";
 
 int run(std::span<const std::string> argv) {
-  cli::args a(argv, {"--json", "--help", "--first-plan", "--quiet", "--simulate", "--relax"},
-              cli::with_export_options(cli::with_loop_options(
-                  {"--scenario", "--one-shot", "--approach", "--replay", "--replay-index",
-                   "--transcript-out", "--svg", "--html", "--flight-svg"})));
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail);
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) { return cli::usage_error("plan", why); };
@@ -152,17 +149,18 @@ int run(std::span<const std::string> argv) {
   if (!export_error.empty()) return usage(export_error);
 
   // The backend.
-  const std::string backend_name = cli::backend_choice("plan", a, a.value("--replay").has_value());
-  if (auto why = cli::check_backend_name(backend_name)) return usage(*why);
+  std::string why_not;
+  const auto backend_kind =
+      cli::backend_choice("plan", a, a.value("--replay").has_value(), why_not);
+  if (!backend_kind) return usage(why_not);
 
   std::optional<agent::transcript> recording;
-  if (backend_name == "replay") {
+  if (*backend_kind == agent::backend_kind::replay) {
     const auto file = a.value("--replay");
     if (!file) return usage("--backend replay needs --replay FILE");
     std::size_t k = 0;
     try {
-      k = static_cast<std::size_t>(
-          a.whole("--replay-index", 0, std::numeric_limits<long long>::max()).value_or(0));
+      k = static_cast<std::size_t>(a.whole("--replay-index").value_or(0));
     } catch (const std::invalid_argument& e) {
       return usage(e.what());
     }
@@ -189,26 +187,28 @@ int run(std::span<const std::string> argv) {
 
   // The loop's configuration, the prompts and the backend, as `eval` runs each trial.
   agent::run_config cfg;
-  if (auto why = cli::read_loop_options(a, backend_name, recording ? &*recording : nullptr, cfg))
+  if (auto why = cli::read_loop_options(a, *backend_kind, recording ? &*recording : nullptr, cfg))
     return usage(*why);
   // The planner's margin: by default the one the flight needs (--margin auto).
   const auto automatic = cli::resolve_loop_margin(a, sc, cfg, {cli::margin_choice::automatic, 0});
   if (automatic && !quiet) shown << automatic->text() << '\n';
-  const std::string approach = a.value("--approach").value_or("vernacopter");
-  if (auto ap = agent::parse_approach(approach))
+  cfg.approach = agent::approach::vernacopter;
+  if (auto name = a.value("--approach")) {
+    const auto ap = agent::parse_approach(*name);
+    if (!ap)
+      return usage(vernacopter::text::unknown_name(agent::approach_names, "--approach", *name));
     cfg.approach = *ap;
-  else
-    return usage(vernacopter::text::unknown_name(agent::approach_names, "--approach", approach));
+  }
   if (!quiet) cfg.log = &shown;
   cfg.offer_relaxations = true;
   cfg.take_first_relaxation = a.flag("--relax");
   cli::http_options http;
-  if (backend_name == "openai")
+  if (*backend_kind == agent::backend_kind::openai)
     if (auto why = cli::read_http_options(a, http)) return usage(*why);
   std::unique_ptr<agent::backend> backend;
   try {
     cli::load_prompts_for(a, sc, cfg);
-    backend = cli::make_backend(backend_name, sc, cfg, http, recording ? &*recording : nullptr);
+    backend = cli::make_backend(*backend_kind, sc, cfg, http, recording ? &*recording : nullptr);
   } catch (const agent::prompt_error& e) {
     return cli::report_error("plan", e.what());
   } catch (const agent::backend_error& e) {
@@ -273,9 +273,7 @@ int run(std::span<const std::string> argv) {
     }
   }
   if (flight) {
-    viz::flight_labels labels;
-    labels.title = sc.title + " — flown, max tracking error " +
-                   cli::number(flight->error.max * 100, 3) + " cm";
+    const viz::flight_labels labels = cli::flight_labels_of(sc, *flight);
     files.write(a.value("--html"), "--html",
                 [&](const std::string& f) { viz::write_flight_html(f, sc, *flight, labels); });
     files.write(a.value("--flight-svg"), "--flight-svg",

@@ -22,6 +22,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "export_options.hpp"
+#include "flight_labels.hpp"
 #include "margin_auto.hpp"
 #include "margin_option.hpp"
 #include "output.hpp"
@@ -38,7 +39,7 @@ namespace mission = vernacopter::mission;
 namespace sim = vernacopter::sim;
 namespace viz = vernacopter::viz;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter simulate --scenario NAME_OR_FILE [options] (SPEC | --reply FILE | -)
 
 Plans the specification as `vernacopter solve` does, then flies the plan: a Crazyflie 2.x
@@ -50,57 +51,81 @@ collision-free on the flown path, and every promise of the plan the flight break
 and when.
 
 options:
-  --scenario S         a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file
-  --seconds            bare numbers in time windows are seconds
-  --reply FILE         take the specification from this chat reply (`-`: standard input)
-  --time-limit S       seconds for the MILP search (default 10)
-  --first-plan         stop the search at the first plan (then polish it)
-  --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
-  --margin M           the plan keeps robustness >= M metres on every predicate (a scene too
-                       tight for M is planned at the largest margin it allows, and says so);
-                       `max`: the largest margin the scene allows; `auto` (the default): the
-                       largest tracking error of calibration flights under these disturbances
-                       and rates, so that the flown path keeps robustness >= 0; `0`: none
-  --margin-cache FILE  where --margin auto caches its calibration (default
-                       $VERNACOPTER_CACHE_DIR/margins.json, else ~/.cache/vernacopter/margins.json)
-  --wind X,Y,Z         constant wind, m/s (world frame)
-  --gust T,D,X,Y,Z     a "1 - cosine" gust starting at T s, lasting D s, peak X,Y,Z m/s
-  --gusts RATE,SPEED   random horizontal gusts: RATE per second, SPEED m/s peak (seeded)
-  --noise S            sensor noise: S m on positions and S m/s on velocities (std. dev.)
-  --seed N             seed of the random gusts and the noise (default 1)
-  --no-feed-forward    position targets only, as the original VernaCopter flies
-  --observer TAU       a disturbance observer in the position loop: the external force
-                       (gusts through drag) estimated from the measured velocity, low-passed
-                       with time constant TAU s, subtracted from the force asked (default 0: off)
-  --time-scale K       play the plan K times faster (the original: 5.6)
-  --smoothing W        reference corner smoothing window, s (default 0.25; 0: none)
-  --physics-hz F       physics rate (default 240)
-  --control-hz F       controller rate (default 48; the physics rate must be a multiple)
-  --hover S            hover after the last sample, s (default 2)
-  --replan             replan in the air (sim/replan.hpp): the spec monitored on the flown
-                       samples, the rest of the plan re-solved from the flown state (the past
-                       fixed) when the predicted robustness falls below half the plan's or the
-                       tracking error passes its margin; the replans ask the margin asked
-                       (--margin M, auto's calibrated one, and the calibrated one for --margin
-                       0), capped by what the flown past allows; a replan slower than the
-                       plan's sample period (wall clock) keeps the old plan
-  --replan-deadline S  the wall-clock seconds a replan may take (default: the plan's sample
-                       period, dt / time scale)
-  --replan-search S    the wall-clock seconds a replan's search may take (default 0.2, at most
-                       three quarters of the deadline)
-  --slack M            how far below zero the flown robustness of a conjunct may go before it
-                       is a broken promise (default 0: the flight judged as strictly as the
-                       plan; the spec's 0.1 m box tolerance is reported as its own allowance)
-  --json               print one JSON object instead of text
-  --csv FILE           write the flight, one row per physics step
-  --svg FILE           write the planned and flown paths (top and side views) and the
-                       tracking error over time
-  --html FILE          write a self-contained 3-D viewer of the flight (no network needed)
-  --export FORMAT:FILE also write the planned path for a flight stack: crazyswarm, setpoints or
-                       qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)
-  --quiet              no solver progress lines
-  --help               this text
+)";
 
+const cli::option_table own_options = {
+    {"--scenario", "S", "a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file"},
+    {"--seconds", "", "bare numbers in time windows are seconds"},
+    {"--reply", "FILE", "take the specification from this chat reply (`-`: standard input)"},
+    {"--time-limit", "S", "seconds for the MILP search (default 10)", cli::positive()},
+    {"--first-plan", "", "stop the search at the first plan (then polish it)"},
+    {"--robustness-weight", "W",
+     "also maximise robustness, weighted W (0 to 1e15) against the L1 effort",
+     cli::robustness_weights},
+    {"--margin", "M",
+     "the plan keeps robustness >= M metres on every predicate (a scene too\n"
+     "tight for M is planned at the largest margin it allows, and says so);\n"
+     "`max`: the largest margin the scene allows; `auto` (the default): the\n"
+     "largest tracking error of calibration flights under these disturbances\n"
+     "and rates, so that the flown path keeps robustness >= 0; `0`: none"},
+    {"--margin-cache", "FILE",
+     "where --margin auto caches its calibration (default\n"
+     "$VERNACOPTER_CACHE_DIR/margins.json, else ~/.cache/vernacopter/margins.json)"},
+    {"--wind", "X,Y,Z", "constant wind, m/s (world frame)"},
+    {"--gust", "T,D,X,Y,Z", "a \"1 - cosine\" gust starting at T s, lasting D s, peak X,Y,Z m/s"},
+    {"--gusts", "RATE,SPEED", "random horizontal gusts: RATE per second, SPEED m/s peak (seeded)"},
+    {"--noise", "S", "sensor noise: S m on positions and S m/s on velocities (std. dev.)",
+     cli::at_least(0)},
+    {"--seed", "N", "seed of the random gusts and the noise (default 1)", cli::whole(0, 9e15)},
+    {"--no-feed-forward", "", "position targets only, as the original VernaCopter flies"},
+    {"--observer", "TAU",
+     "a disturbance observer in the position loop: the external force\n"
+     "(gusts through drag) estimated from the measured velocity, low-passed\n"
+     "with time constant TAU s, subtracted from the force asked (default 0: off)",
+     cli::between(0, 60, " s")},
+    {"--time-scale", "K", "play the plan K times faster (the original: 5.6)", cli::positive()},
+    {"--smoothing", "W", "reference corner smoothing window, s (default 0.25; 0: none)",
+     cli::at_least(0)},
+    {"--physics-hz", "F", "physics rate (default 240)", cli::range{0, 1e5, true, false, " Hz", {}}},
+    {"--control-hz", "F", "controller rate (default 48; the physics rate must be a multiple)",
+     cli::positive()},
+    {"--hover", "S", "hover after the last sample, s (default 2)", cli::between(0, 3600, " s")},
+    {"--replan", "",
+     "replan in the air (sim/replan.hpp): the spec monitored on the flown\n"
+     "samples, the rest of the plan re-solved from the flown state (the past\n"
+     "fixed) when the predicted robustness falls below half the plan's or the\n"
+     "tracking error passes its margin; the replans ask the margin asked\n"
+     "(--margin M, auto's calibrated one, and the calibrated one for --margin\n"
+     "0), capped by what the flown past allows; a replan slower than the\n"
+     "plan's sample period (wall clock) keeps the old plan"},
+    {"--replan-deadline", "S",
+     "the wall-clock seconds a replan may take (default: the plan's sample\n"
+     "period, dt / time scale)",
+     cli::positive()},
+    {"--replan-search", "S",
+     "the wall-clock seconds a replan's search may take (default 0.2, at most\n"
+     "three quarters of the deadline)",
+     cli::range{0, 3600, true, false, " s", {}}},
+    {"--slack", "M",
+     "how far below zero the flown robustness of a conjunct may go before it\n"
+     "is a broken promise (default 0: the flight judged as strictly as the\n"
+     "plan; the spec's 0.1 m box tolerance is reported as its own allowance)",
+     cli::at_least(0)},
+    {"--json", "", "print one JSON object instead of text"},
+    {"--csv", "FILE", "write the flight, one row per physics step"},
+    {"--svg", "FILE",
+     "write the planned and flown paths (top and side views) and the\n"
+     "tracking error over time"},
+    {"--html", "FILE", "write a self-contained 3-D viewer of the flight (no network needed)"},
+    {"--export", "FORMAT:FILE",
+     "also write the planned path for a flight stack: crazyswarm, setpoints or\n"
+     "qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)"},
+    {"--quiet", "", "no solver progress lines"},
+    {"--help", "", "this text"},
+};
+const cli::option_table options = cli::joined({own_options, cli::unlisted(cli::format_options)});
+
+constexpr const char* help_tail = R"(
 JSON fields: those of `vernacopter solve --json` for the plan (status: satisfied,
 infeasible, ...; message, spec, error, warnings, formula, horizon, robustness, goal_reaching,
 collision_free, task_problems, binaries, rows, columns, nodes, gap, first_plan_seconds,
@@ -132,30 +157,6 @@ output) that cannot be read or written.
 using cli::dump;
 using cli::number;
 
-/// "1,2.5,-3" → numbers; throws std::invalid_argument naming the option.
-std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t n) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw std::invalid_argument(option + " needs " + std::to_string(n) +
-                                  " comma-separated numbers, got '" + text + "'");
-    out.push_back(v);
-  }
-  if (out.size() != n)
-    throw std::invalid_argument(option + " needs " + std::to_string(n) +
-                                " comma-separated numbers, got '" + text + "'");
-  return out;
-}
-
 void write_csv(const std::string& file, const sim::flight& f) {
   vernacopter::io::output_file out(file);
   if (!out) throw std::runtime_error("cannot write " + file);
@@ -174,34 +175,9 @@ void write_csv(const std::string& file, const sim::flight& f) {
 }
 
 int run(std::span<const std::string> argv) {
-  cli::args a(
-      argv,
-      {"--seconds", "--json", "--help", "--first-plan", "--quiet", "--no-feed-forward", "--replan"},
-      cli::with_export_options({"--scenario",
-                                "--reply",
-                                "--time-limit",
-                                "--wind",
-                                "--gust",
-                                "--gusts",
-                                "--noise",
-                                "--seed",
-                                "--time-scale",
-                                "--smoothing",
-                                "--physics-hz",
-                                "--control-hz",
-                                "--hover",
-                                "--slack",
-                                "--csv",
-                                "--svg",
-                                "--html",
-                                "--margin",
-                                "--margin-cache",
-                                "--robustness-weight",
-                                "--replan-deadline",
-                                "--replan-search",
-                                "--observer"}));
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail);
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) { return cli::usage_error("simulate", why); };
@@ -215,54 +191,35 @@ int run(std::span<const std::string> argv) {
     return usage(*why);
   cli::apply_margin(margin, popt);
   try {
-    if (auto why = cli::read_planner_options(a, popt)) return usage(*why);
-    if (auto w = a.value("--wind")) {
-      const auto v = numbers("--wind", *w, 3);
-      so.disturb.wind = {v[0], v[1], v[2]};
-    }
-    if (auto g = a.value("--gust")) {
-      const auto v = numbers("--gust", *g, 5);
+    // (the table holds the ranges of the single numbers)
+    cli::read_planner_options(a, popt);
+    if (auto v = a.numbers("--wind", 3)) so.disturb.wind = {(*v)[0], (*v)[1], (*v)[2]};
+    if (auto g = a.numbers("--gust", 5)) {
+      const auto& v = *g;
       if (!(v[1] > 0)) return usage("--gust needs a positive duration");
       so.disturb.gusts.push_back({v[0], v[1], {v[2], v[3], v[4]}});
     }
-    if (auto g = a.value("--gusts")) {
-      const auto v = numbers("--gusts", *g, 2);
+    if (auto g = a.numbers("--gusts", 2)) {
+      const auto& v = *g;
       if (!(v[0] >= 0)) return usage("--gusts needs a rate >= 0");
       so.disturb.random_gust_rate = v[0];
       so.disturb.random_gust_speed = v[1];
     }
-    const double noise = a.number("--noise", 0.0);
-    if (!(noise >= 0)) return usage("--noise must be >= 0");
-    so.disturb.position_noise = so.disturb.velocity_noise = noise;
-    const double seed = a.number("--seed", 1.0);
-    if (!(seed >= 0) || seed != std::floor(seed) || seed > 9e15)
-      return usage("--seed must be a whole number >= 0");
-    so.disturb.seed = static_cast<std::uint64_t>(seed);
+    so.disturb.position_noise = so.disturb.velocity_noise = a.number("--noise", 0.0);
+    so.disturb.seed = static_cast<std::uint64_t>(a.whole("--seed").value_or(1));
     so.feed_forward = !a.flag("--no-feed-forward");
     so.observer_seconds = a.number("--observer", 0.0);
-    if (!(so.observer_seconds >= 0) || so.observer_seconds > 60)
-      return usage("--observer must be between 0 and 60 s");
     so.time_scale = a.number("--time-scale", 1.0);
-    if (!(so.time_scale > 0)) return usage("--time-scale must be positive");
     so.smoothing = a.number("--smoothing", so.smoothing);
-    if (!(so.smoothing >= 0)) return usage("--smoothing must be >= 0");
     so.physics_hz = a.number("--physics-hz", so.physics_hz);
     so.control_hz = a.number("--control-hz", so.control_hz);
-    if (!(so.physics_hz > 0) || !(so.control_hz > 0) || so.physics_hz > 1e5)
-      return usage("--physics-hz and --control-hz must be positive (physics at most 100 kHz)");
     const double ratio = so.physics_hz / so.control_hz;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
       return usage("--physics-hz must be a whole multiple of --control-hz");
     so.hover_seconds = a.number("--hover", so.hover_seconds);
-    if (!(so.hover_seconds >= 0) || so.hover_seconds > 3600)
-      return usage("--hover must be between 0 and 3600 s");
     replan_deadline = a.number("--replan-deadline", replan_deadline);
-    if (!(replan_deadline > 0)) return usage("--replan-deadline must be positive");
     replan_search = a.number("--replan-search", replan_search);
-    if (!(replan_search > 0) || replan_search > 3600)
-      return usage("--replan-search must be between 0 and 3600 s");
     so.robustness_slack = a.number("--slack", so.robustness_slack);
-    if (!(so.robustness_slack >= 0)) return usage("--slack must be >= 0");
   } catch (const std::invalid_argument& e) {
     return usage(e.what());
   }
@@ -341,10 +298,7 @@ int run(std::span<const std::string> argv) {
 
   // A file that cannot be written is exit 2, said on stderr and in the JSON; the result is
   // printed all the same.
-  viz::flight_labels labels;
-  char err[32];
-  std::snprintf(err, sizeof err, "%.1f cm", fl.error.max * 100);
-  labels.title = sc.title + " — flown, max tracking error " + err;
+  const viz::flight_labels labels = cli::flight_labels_of(sc, fl);
   cli::output_files files("simulate");
   files.write(a.value("--csv"), "--csv", [&](const std::string& f) { write_csv(f, fl); });
   files.write(a.value("--svg"), "--svg",

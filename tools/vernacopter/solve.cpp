@@ -39,7 +39,7 @@ namespace mission = vernacopter::mission;
 namespace milp = vernacopter::milp;
 namespace viz = vernacopter::viz;
 
-constexpr const char* help_text =
+constexpr const char* help_head =
     R"(usage: vernacopter solve --scenario NAME_OR_FILE [options] (SPEC | --reply FILE | -)
 
 Plans a drone trajectory that satisfies a Signal Temporal Logic specification in a scenario:
@@ -58,37 +58,50 @@ or the one inside a chat reply with --reply FILE. Syntax as for `vernacopter che
 steps unless suffixed with s, or --seconds.
 
 options:
-  --scenario S         a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file
-  --seconds            bare numbers in time windows are seconds
-  --reply FILE         take the specification from this chat reply (`-`: standard input)
-  --time-limit S       seconds for the MILP search (default 10; 1e9 or more: no limit); the
-                       first plan usually comes much sooner, the rest of the time improves it
-                       and its bound (the gap) until neither improves (no better plan and no
-                       gap a tenth smaller in the last third of the elapsed time, nor for
-                       2 s), when the command returns early. No first plan by half of it:
-                       the search gives up (status limit) and the rest goes to the offered
-                       relaxations, so that they come within the limit
-  --first-plan         stop at the first plan (then polish it)
-  --robustness-weight W  also maximise robustness, weighted W (0 to 1e15) against the L1 effort
-  --margin M           every predicate holds with robustness >= M metres (goals shrunk by M,
-                       avoided boxes grown by M; default 0); a scene too tight for M is planned
-                       at the largest margin it allows, and says so. `max`: the largest margin
-                       the scene allows (a bisection of first plans), with the bound it cannot
-                       exceed
-  --no-polish          keep the MILP's path (L1 effort) instead of the smoothed one
-  --json               print one JSON object instead of text
-  --out FILE           also write that JSON object to FILE
-  --svg FILE           write a plot of the scene and the path (top and side views)
-  --export FORMAT:FILE also write the planned path for a flight stack: crazyswarm, setpoints or
-                       qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)
-  --export-mps FILE    write the planning MILP as free MPS before solving
-  --export-lp FILE     write the planning MILP as CPLEX LP before solving
-  --relax              when no plan exists (or none was found in the time), fly the first of
-                       the offered relaxations: the result is `relaxed` (never `satisfied`)
-                       and the exit status 1
-  --quiet              no solver progress lines
-  --help               this text
+)";
 
+const cli::option_table own_options = {
+    {"--scenario", "S", "a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file"},
+    {"--seconds", "", "bare numbers in time windows are seconds"},
+    {"--reply", "FILE", "take the specification from this chat reply (`-`: standard input)"},
+    {"--time-limit", "S",
+     "seconds for the MILP search (default 10; 1e9 or more: no limit); the\n"
+     "first plan usually comes much sooner, the rest of the time improves it\n"
+     "and its bound (the gap) until neither improves (no better plan and no\n"
+     "gap a tenth smaller in the last third of the elapsed time, nor for\n"
+     "2 s), when the command returns early. No first plan by half of it:\n"
+     "the search gives up (status limit) and the rest goes to the offered\n"
+     "relaxations, so that they come within the limit",
+     cli::positive()},
+    {"--first-plan", "", "stop at the first plan (then polish it)"},
+    {"--robustness-weight", "W",
+     "also maximise robustness, weighted W (0 to 1e15) against the L1 effort",
+     cli::robustness_weights},
+    {"--margin", "M",
+     "every predicate holds with robustness >= M metres (goals shrunk by M,\n"
+     "avoided boxes grown by M; default 0); a scene too tight for M is planned\n"
+     "at the largest margin it allows, and says so. `max`: the largest margin\n"
+     "the scene allows (a bisection of first plans), with the bound it cannot\n"
+     "exceed"},
+    {"--no-polish", "", "keep the MILP's path (L1 effort) instead of the smoothed one"},
+    {"--json", "", "print one JSON object instead of text"},
+    {"--out", "FILE", "also write that JSON object to FILE"},
+    {"--svg", "FILE", "write a plot of the scene and the path (top and side views)"},
+    {"--export", "FORMAT:FILE",
+     "also write the planned path for a flight stack: crazyswarm, setpoints or\n"
+     "qgc-plan, with --rate, --origin, --tolerance (see vernacopter export --help)"},
+    {"--export-mps", "FILE", "write the planning MILP as free MPS before solving"},
+    {"--export-lp", "FILE", "write the planning MILP as CPLEX LP before solving"},
+    {"--relax", "",
+     "when no plan exists (or none was found in the time), fly the first of\n"
+     "the offered relaxations: the result is `relaxed` (never `satisfied`)\n"
+     "and the exit status 1"},
+    {"--quiet", "", "no solver progress lines"},
+    {"--help", "", "this text"},
+};
+const cli::option_table options = cli::joined({own_options, cli::unlisted(cli::format_options)});
+
+constexpr const char* help_tail = R"(
 JSON fields: status (satisfied, infeasible, limit, invalid_spec, unverified, error), message,
 formula, horizon, robustness, goal_reaching, collision_free, task_problems, binaries, rows,
 columns, nodes, gap, first_plan_seconds, solve_seconds, last_improvement_seconds,
@@ -106,17 +119,18 @@ cannot be read or written.
 )";
 
 int run(std::span<const std::string> argv) {
-  cli::args a(
-      argv, {"--seconds", "--json", "--help", "--first-plan", "--no-polish", "--quiet", "--relax"},
-      cli::with_export_options({"--scenario", "--reply", "--time-limit", "--out", "--svg",
-                                "--export-mps", "--export-lp", "--robustness-weight", "--margin"}));
+  cli::args a(argv, options);
   if (a.flag("--help")) {
-    std::cout << help_text;
+    std::cout << cli::help_text(help_head, options, help_tail);
     return cli::exit_ok;
   }
   auto usage = [](const std::string& why) { return cli::usage_error("solve", why); };
   plan::options opt;
-  if (auto why = cli::read_planner_options(a, opt)) return usage(*why);
+  try {
+    cli::read_planner_options(a, opt);
+  } catch (const std::invalid_argument& e) {
+    return usage(e.what());
+  }
   cli::margin_choice margin;
   if (auto why = cli::read_margin(a, margin, false)) return usage(*why);
   cli::apply_margin(margin, opt);

@@ -41,24 +41,31 @@ in the specification are seconds from take-off with an `s` suffix; it parses wit
 What it reads (from the translator's own tables, include/vernacopter/translate/lexicon.hpp):
 )";
 
-constexpr const char* help_tail = R"(
+constexpr const char* help_middle = R"(
 It refuses times beyond the horizon, unknown or ambiguous names, "near X" without a
 distance, contradictions it can see (a start inside what must be avoided, a goal beyond a
 limit), and any word it cannot place.
 
 options:
-  --scenario S   a scenario name (reach_avoid, treasure_hunt, warehouse, depot,
-                 office_building, four_rooms: files shipped in share/vernacopter/scenarios;
-                 VERNACOPTER_SCENARIO_PATH adds directories) or a scenario JSON file
-  --json         print one JSON object instead:
-                   {"refused": false, "spec": "...", "explanation": [...], "reason": "",
-                    "question": false, "unread": [], "text": "..."}
-                   {"refused": true, "spec": null, "reason": "...", "explanation": [],
-                    "question": true, "unread": [{"begin": B, "end": E, "words": "..."}],
-                    "text": "..."}
-                 (unread spans are byte offsets into COMMAND)
-  --help         this text
+)";
 
+const cli::option_table options = {
+    {"--scenario", "S",
+     "a scenario name (reach_avoid, treasure_hunt, warehouse, depot,\n"
+     "office_building, four_rooms: files shipped in share/vernacopter/scenarios;\n"
+     "VERNACOPTER_SCENARIO_PATH adds directories) or a scenario JSON file"},
+    {"--json", "",
+     "print one JSON object instead:\n"
+     "  {\"refused\": false, \"spec\": \"...\", \"explanation\": [...], \"reason\": \"\",\n"
+     "   \"question\": false, \"unread\": [], \"text\": \"...\"}\n"
+     "  {\"refused\": true, \"spec\": null, \"reason\": \"...\", \"explanation\": [],\n"
+     "   \"question\": true, \"unread\": [{\"begin\": B, \"end\": E, \"words\": \"...\"}],\n"
+     "   \"text\": \"...\"}\n"
+     "(unread spans are byte offsets into COMMAND)"},
+    {"--help", "", "this text"},
+};
+
+constexpr const char* help_tail = R"(
 exit status: 0 translated; 1 refused; 2 bad usage, an empty command, or an unknown or
 malformed scenario.
 )";
@@ -66,11 +73,11 @@ malformed scenario.
 std::string help_text() {
   std::string lines = tr::lexicon::phrasings(76), out = "  ";
   for (char c : lines) out += c == '\n' ? std::string("\n  ") : std::string(1, c);
-  return help_head + out + "\n" + help_tail;
+  return help_head + out + "\n" + cli::help_text(help_middle, options, help_tail, 17);
 }
 
 int run(std::span<const std::string> argv) {
-  cli::args a(argv, {"--json", "--help"}, {"--scenario"});
+  cli::args a(argv, options);
   if (a.flag("--help")) {
     std::cout << help_text();
     return cli::exit_ok;
