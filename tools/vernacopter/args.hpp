@@ -170,16 +170,9 @@ class args {
     bool ok = true;
     for (std::size_t at = 0; ok;) {
       const std::size_t comma = std::min(v->find(',', at), v->size());
-      const std::string item = v->substr(at, comma - at);
-      std::size_t used = 0;
-      double d = 0;
-      try {
-        d = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      ok = used != 0 && used == item.size() && std::isfinite(d);
-      out.push_back(d);
+      const auto d = to_number(v->substr(at, comma - at));
+      ok = d && std::isfinite(*d);
+      out.push_back(d.value_or(0));
       if (comma == v->size()) break;
       at = comma + 1;
     }
@@ -233,16 +226,18 @@ class args {
   /// `v` as a number; invalid_argument naming `key` for what is none (an empty value too: "needs
   /// a number", not a confusing range error later).
   static double parse(std::string_view key, const std::string& v) {
+    if (auto d = to_number(v)) return *d;
+    throw std::invalid_argument(std::string(key) + " needs a number, got '" + v + "'");
+  }
+  /// All of `v` as a number ("1e3", "inf"), or nothing.
+  static std::optional<double> to_number(const std::string& v) {
     std::size_t used = 0;
-    double d = 0;
     try {
-      d = std::stod(v, &used);
+      const double d = std::stod(v, &used);
+      if (used == v.size()) return d;
     } catch (const std::exception&) {
-      used = 0;
     }
-    if (used != v.size() || v.empty())
-      throw std::invalid_argument(std::string(key) + " needs a number, got '" + v + "'");
-    return d;
+    return std::nullopt;
   }
   const option* find(std::string_view key) const {
     for (const option& o : table_)
