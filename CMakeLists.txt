@@ -32,8 +32,10 @@ find_package(Boost 1.74 REQUIRED)
 add_library(vernacopter INTERFACE)
 add_library(vernacopter::vernacopter ALIAS vernacopter)
 target_compile_features(vernacopter INTERFACE cxx_std_20)
+include(cmake/vernacopterPages.cmake)
 target_include_directories(vernacopter INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${VERNACOPTER_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vernacopter INTERFACE Eigen3::Eigen Boost::headers)
 
@@ -109,10 +111,10 @@ if(VERNACOPTER_INSTALL)
   # One export set per dependency set: the package config loads a component's targets only
   # after finding what that component needs.
   install(TARGETS vernacopter EXPORT vernacopterTargets)
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/ ${VERNACOPTER_GENERATED_INCLUDE}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(DIRECTORY share/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
   install(EXPORT vernacopterTargets NAMESPACE vernacopter:: DESTINATION ${config_dir})
-  install(DIRECTORY share/vernacopter/prompts share/vernacopter/corpus
+  install(DIRECTORY share/vernacopter/prompts share/vernacopter/corpus share/vernacopter/pages
           DESTINATION ${CMAKE_INSTALL_DATADIR}/vernacopter)
   if(TARGET vernacopter_json)
     install(TARGETS vernacopter_json EXPORT vernacopterJsonTargets)

@@ -9,7 +9,7 @@ packages=(
   coinor-cbc glpk-utils doxygen
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/)
   chromium  # the flight viewer's browser test (tests/viz/browser_check.py)
-  nodejs  # the pages' scripts parse (tools/embed_assets.py --lint)
+  nodejs  # the pages' scripts parse (tools/lint_pages.py)
 )
 missing=()
 for p in "${packages[@]}"; do

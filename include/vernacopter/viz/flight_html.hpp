@@ -144,7 +144,7 @@ inline std::string render_flight_html(const mission::scenario& s, const sim::fli
        detail::xml_escape(title),
        "</title>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        "<style>\n",
-       pages::flight_css, "</style>\n</head>\n<body>\n<div id=\"wrap\">\n<header><h1>",
+       pages::page("flight.css"), "</style>\n</head>\n<body>\n<div id=\"wrap\">\n<header><h1>",
        detail::xml_escape(title), "</h1><div id=\"summary\">", detail::xml_escape(summary),
        "</div><div class=\"legend\"><span style=\"background:#1f5fbf\"></span>plan"
        "<span style=\"background:#d62728\"></span>flight<span style=\"background:#2ca02c\">"
@@ -158,7 +158,7 @@ inline std::string render_flight_html(const mission::scenario& s, const sim::fli
        "5×</option><option value=\"10\">10×</option></select></label><input id=\"slider\" "
        "type=\"range\" min=\"0\" value=\"0\"><span id=\"clock\"></span><span "
        "id=\"visiting\"></span><span id=\"replans\"></span></div>\n</div>\n<script>\n",
-       data, "</script>\n<script>\n", pages::flight_js, "</script>\n</body>\n</html>\n");
+       data, "</script>\n<script>\n", pages::page("flight.js"), "</script>\n</body>\n</html>\n");
   return out;
 }
 
