@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(every_page_file_is_given_as_it_is) {
     const std::string want = slurp(e.path());
     BOOST_TEST_CONTEXT(name) {
       BOOST_TEST(!want.empty());
-      BOOST_TEST(std::string(pages::page(name)) == want);        // embedded here (CMake)
+      BOOST_TEST(std::string(pages::page(name)) == want);               // embedded here (CMake)
       BOOST_TEST(pages::detail::read_file(share_pages, name) == want);  // the run-time reader
     }
     ++files;

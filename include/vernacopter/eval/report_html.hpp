@@ -36,8 +36,8 @@ inline std::string report_html(const std::string& title, const std::vector<table
                                const std::vector<std::string>& svgs, const std::string& note = "") {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
                     text::xml_escape(title) + "</title>\n<style>\n" +
-                    std::string(viz::pages::page("report.css")) + "</style>\n</head>\n<body>\n<h1>" +
-                    text::xml_escape(title) + "</h1>\n";
+                    std::string(viz::pages::page("report.css")) +
+                    "</style>\n</head>\n<body>\n<h1>" + text::xml_escape(title) + "</h1>\n";
   if (!note.empty()) out += "<p>" + text::xml_escape(note) + "</p>\n";
   out += text::html(layout(tables));
   for (const auto& s : svgs) out += "<figure>\n" + detail::inline_svg(s) + "</figure>\n";
