@@ -6,6 +6,12 @@
 #include <vernacopter/milp/solve.hpp>
 #include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl.hpp>
+#include <vernacopter/viz/page_assets.hpp>
+
+// The install carries the pages' scripts and styles embedded (cmake/vernacopterPages.cmake).
+#ifndef VERNACOPTER_PAGES_EMBEDDED
+#error "the installed include directory has no vernacopter/viz/page_assets_embedded.hpp"
+#endif
 
 using namespace vernacopter::stl;
 
@@ -40,6 +46,8 @@ Eigen::MatrixXd line(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int sam
 
 int main() {
   std::printf("spec: %s\n", to_string(spec).c_str());
+  expect("flight.js embedded (its first line)",
+         vernacopter::viz::pages::page("flight.js").rfind("// The flight viewer", 0), 0);
 
   // From (2, 2, 1) to the goal's centre: the wall (x ≤ 0.5) stays ≥ 1.4 + 0.1 away, and at
   // k = 35 the path is 0.4 inside every shrunk goal face, so ρ = 0.4 at every k.
