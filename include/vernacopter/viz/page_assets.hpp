@@ -36,8 +36,9 @@ namespace detail {
 /// Where the page files are read from when they are not embedded.
 inline std::filesystem::path files_dir() {
   if (const char* d = std::getenv("VERNACOPTER_PAGES_DIR"); d && *d) return d;
-  // include/vernacopter/viz/page_assets.hpp → share/vernacopter/pages
-  const std::filesystem::path here(__FILE__);
+  // include/vernacopter/viz/page_assets.hpp → share/vernacopter/pages (normal: the includer
+  // may have named it include/vernacopter/eval/../viz/page_assets.hpp)
+  const std::filesystem::path here = std::filesystem::path(__FILE__).lexically_normal();
   return here.parent_path().parent_path().parent_path().parent_path() / "share" / "vernacopter" /
          "pages";
 }
