@@ -1234,7 +1234,26 @@ class parser {
       return fail("a verb of motion without a place I know", save);
     }
     when w = lead;
-    times(w);
+    {
+      // "go to X, then Y in 15 s": a bare "in T" on a goal after another can count from
+      // take-off or from the goal before ("in 15 seconds' time"); asked ("within 15 s" and
+      // "then Y, all in 50 s" say which)
+      const std::size_t t0 = pos_;
+      const bool untimed_before =
+          (after || and_sequence_) && !last_goals_.empty() &&
+          std::none_of(last_goals_.begin(), last_goals_.end(),
+                       [&](std::size_t g) { return out_.what.goals[g].window.given; });
+      if (times(w) && (untimed_before || (p->ordered && p->items.size() > 1)) && !lead.given &&
+          t_[t0].kind == token_kind::word && t_[t0].text == "in" && t0 + 1 < t_.size() &&
+          !(t_[t0 + 1].kind == token_kind::word &&
+            (t_[t0 + 1].text == "under" || t_[t0 + 1].text == "less" || t_[t0 + 1].text == "the" ||
+             t_[t0 + 1].text == "no" || t_[t0 + 1].text == "not")) &&
+          w.hi && !w.hold)
+        return fail(
+            "in that time from take-off, or from the goal before? (say 'within T' for "
+            "from take-off, or 'and reach it T after that')",
+            t0, true);
+    }
     // stops on the way after the target: "go to Y via X and Z"
     std::optional<places> via;
     bool via_first = false;
@@ -1401,6 +1420,9 @@ class parser {
       place_goals(stops, after);
     }
     // "land on X" with no time: at the end of the flight ("and land there" too)
+    // "fly to X and Y and stay there": there is one of them, unless an order says the last
+    if (to_end && (p->choice || (p->items.size() > 1 && !p->ordered)))
+      return fail("stay at which one at the end? (say 'and finish at X')", save, true);
     if ((to_end || (landing && !w.given && d == 0)) && p->items.size() == 1 && !p->choice) {
       goal_clause_last_ = true;
       if (via) {
@@ -1417,7 +1439,9 @@ class parser {
     if (p->ordered) {
       for (std::size_t i = 0; i < p->items.size(); ++i) {
         if (via_last && i + 1 == p->items.size()) place_goals(goals_of(*via, via_window, 0), true);
-        auto g = add_goal(p->items[i], w, i + 1 == p->items.size() ? d : 0.0, p->where);
+        const bool last = i + 1 == p->items.size();
+        // "go to X, then Y and stay there": the last place at the end of the flight
+        auto g = add_goal(p->items[i], w, last ? d : 0.0, p->where, last && to_end);
         place_goals({g}, i > 0 || after || (via.has_value() && !via_last));
         gs.push_back(g);
       }
@@ -2214,8 +2238,13 @@ class parser {
           out_.what.goals[last_goals_.back()].places.size() == 1)
         event_obj = out_.what.goals[last_goals_.back()].places[0];
       any_of({"only", "then", "now", "also"});
+      const std::size_t verb_at = pos_;
       if (any(lexicon::negated_verbs) > 0 || any(lexicon::motion_verbs) > 0 ||
           any(lexicon::particles) > 0) {
+        // "after the door you can go to the chest": a verb of going to a place is a goal said
+        // politely or only a place allowed; unless it lifts a restriction said before, asked
+        const bool going_to = pos_ > verb_at && (t_[pos_ - 1].text == "to" || word("to") ||
+                                                 word("towards") || word("toward"));
         any(lexicon::particles);
         std::optional<std::vector<std::size_t>> objs;
         if ((word("it") || word("them")) && !out_.what.avoid.empty()) {
@@ -2259,6 +2288,15 @@ class parser {
                 a.until = event_obj;
                 lifted = true;
               }
+          const bool said_before =
+              std::any_of(out_.what.avoid.begin(), out_.what.avoid.end(), [&](const avoidance& a) {
+                return std::find(objs->begin(), objs->end(), a.object) != objs->end();
+              });
+          if (!lifted && !said_before && going_to)
+            return fail(
+                "a goal, or only allowed? (say 'then go to X' for a goal, or 'you may "
+                "enter X' for a permission)",
+                save, true);
           if (!lifted) add_avoid(*objs, when{}, event_obj, {t_[save].begin, t_[pos_ - 1].end});
           return true;
         }
