@@ -60,7 +60,7 @@ const std::map<std::string, double> floors = {
     {"families.tsv", 1.0},
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
-    {"dev8.tsv", 0.36},
+    {"dev8.tsv", 0.40},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
     {"heldback6.tsv", 0.50},
     {"heldback8.tsv", 0.72}};
@@ -68,12 +68,12 @@ const std::map<std::string, double> floors = {
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
 /// at row by row. A further wrong fails. dev7.tsv's 2 were taken to 0 by the round that read
-/// it. heldback6.tsv to heldback8.tsv (heldback7.tsv is dev8.tsv since), blind sets by three
-/// writers, were measured once in aggregate on 2026-12-25 after the rounds h32g and h32t: 90 / 80 /
-/// 8 of 178, 62 / 105 / 3 of 170 and 125 / 41 / 6 of 172 (right / refused / wrong; a REFUSE row
-/// translated counts as a wrong), so 17 wrongs are known and none may be added.
-const std::map<std::string, int> wrong_known = {
-    {"heldback6.tsv", 8}, {"dev8.tsv", 3}, {"heldback8.tsv", 6}};
+/// it, dev8.tsv's 3 by the structure round h33g. heldback6.tsv to heldback8.tsv (heldback7.tsv is
+/// dev8.tsv since), blind sets by three writers, were measured once in aggregate on 2026-12-25
+/// after the rounds h32g and h32t: 90 / 80 / 8 of 178, 62 / 105 / 3 of 170 and 125 / 41 / 6 of 172
+/// (right / refused / wrong; a REFUSE row translated counts as a wrong), so 17 wrongs are known and
+/// none may be added.
+const std::map<std::string, int> wrong_known = {{"heldback6.tsv", 8}, {"heldback8.tsv", 6}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

@@ -126,7 +126,12 @@ inline constexpr sv filler[] = {
     "whichever is closer", "whichever is nearer", "whichever is closest", "whichever is nearest",
     "the order does not matter to me", "order does not matter to me", "the order does not matter",
     "order does not matter", "the order is not important", "order is not important", "that is all",
-    "that is it", "i do not care"};
+    "that is it", "i do not care",
+    // a wish about the drone wrapped round the ask ("i need it to reach X"), a hedge said again
+    "i would like it to", "i need it to", "i want it to", "i would like to see it",
+    "i just want to see it", "i want to see it", "it does not really matter",
+    "does not really matter", "honestly", "whichever you can reach", "whichever you can get to",
+    "whichever one you can reach"};
 
 /// Requests that carry no meaning at the start of a sentence only ("can you go to X"): inside
 /// one they are a permission ("only then can you enter X").
@@ -747,7 +752,10 @@ inline constexpr sv release_words[] = {"you can go anywhere",
                                        "it is fine",
                                        "it is ok",
                                        "no more restrictions",
-                                       "no restrictions"};
+                                       "no restrictions",
+                                       "i do not really care what it does",
+                                       "i do not care where it goes",
+                                       "it can go anywhere"};
 /// Releases of one direction ("then you may climb"): read only where every restriction said
 /// before already ends at that event (they say it again).
 inline constexpr sv release_again_words[] = {
@@ -876,8 +884,12 @@ inline constexpr sv flight_words[] = {
     "the whole thing", "it"};
 /// A remark about a thing opens so ("its in the corner"); see clauses.hpp's remark().
 inline constexpr sv remark_openings[] = {
-    "its",       "it is",     "they are", "this is", "that is",  "which is",   "which are",
-    "these are", "those are", "it was",   "it sits", "they sit", "it is only", "its only"};
+    "its", "it is", "they are", "this is", "that is", "which is", "which are", "these are",
+    "those are", "it was", "it sits", "they sit", "it is only", "its only",
+    // context and reasons, said of someone else ("that is when the camera records", "we are
+    // testing the altimeter", "because the paint is wet"): the opening words are not asks
+    "that is when", "that is why", "that is how", "that is because", "which is when",
+    "which is why", "there is", "there are", "i am", "we are", "because", "since", "cause", "coz"};
 /// Words that make a would-be remark ask something of the drone (then it is read, not
 /// skipped), besides the grammar's verbs, negations and permissions.
 inline constexpr sv remark_asks[] = {
