@@ -69,9 +69,10 @@ options:
   --noise S            sensor noise: S m on positions and S m/s on velocities (std. dev.)
   --seed N             seed of the random gusts and the noise (default 1)
   --no-feed-forward    position targets only, as the original VernaCopter flies
-  --observer TAU       a disturbance observer in the position loop: the external force
+  --observer TAU       the disturbance observer in the position loop: the external force
                        (gusts through drag) estimated from the measured velocity, low-passed
-                       with time constant TAU s, subtracted from the force asked (default 0: off)
+                       with time constant TAU s, subtracted from the force asked (default 0.1;
+                       0: off, the DSLPIDControl loop alone)
   --time-scale K       play the plan K times faster (the original: 5.6)
   --smoothing W        reference corner smoothing window, s (default 0.25; 0: none)
   --physics-hz F       physics rate (default 240)
@@ -239,7 +240,7 @@ int run(std::span<const std::string> argv) {
       return usage("--seed must be a whole number >= 0");
     so.disturb.seed = static_cast<std::uint64_t>(seed);
     so.feed_forward = !a.flag("--no-feed-forward");
-    so.observer_seconds = a.number("--observer", 0.0);
+    so.observer_seconds = a.number("--observer", so.observer_seconds);
     if (!(so.observer_seconds >= 0) || so.observer_seconds > 60)
       return usage("--observer must be between 0 and 60 s");
     so.time_scale = a.number("--time-scale", 1.0);

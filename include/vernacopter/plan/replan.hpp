@@ -31,7 +31,13 @@
 ///     scenes);
 ///  2. the planner itself with the past fixed (plan::solve, first plan only, no diagnosis, no
 ///     largest-margin search), within what is left of options::time_limit; at zero margin if
-///     the margin leaves no plan.
+///     the margin leaves no plan. Its reach grid (the untils' deadlines, reach_grid.hpp) is
+///     a tenth as fine as a first plan's (replan_grid_cells): the deadlines come from the
+///     scene's start, the same for every replan, and the fine grid alone took 96 % of the
+///     depot's replans by this route (0.6 to 0.9 s against a 0.2 s search cap).
+/// A caller that takes a replan only if it beats the plan it flies (sim/replan.hpp) says what
+/// that takes (replan_need); the margins of either route that cannot reach it are not tried,
+/// and if none is left the replan answers at once (route "none", status limit).
 /// The answer is verified like every plan: ρ(spec, 0) on past + future by the robustness
 /// evaluator, satisfied only if ≥ 0.
 
@@ -51,9 +57,27 @@
 
 namespace vernacopter::plan {
 
+/// What a replan must reach to be of use: robustness ≥ `robustness`, or ≥ robustness − slack
+/// with a future that keeps more than `future_margin` (sim/replan.hpp takes a new plan on
+/// these terms). A margin the replan asks is what its plan keeps, so margins that cannot
+/// reach this are not tried. The default: any plan.
+struct replan_need {
+  double robustness = -std::numeric_limits<double>::infinity();
+  double slack = 0;
+  double future_margin = std::numeric_limits<double>::infinity();
+  /// A plan of robustness `rho` whose future keeps `future` meets the need.
+  bool met_by(double rho, double future) const {
+    return rho >= robustness || (rho >= robustness - slack && future > future_margin);
+  }
+};
+
+/// Reach-grid cells of the replans' planner route (tuning::grid_cells; see the file comment).
+constexpr double replan_grid_cells = 1.5e4;
+
 struct replan_result {
   result plan;  ///< samples 0..k are the flown ones
-  /// "choices" (route 1) or "planner" (route 2); empty when no route was tried.
+  /// "choices" (route 1), "planner" (route 2), "none" (no margin could meet the need);
+  /// empty when the past already decides.
   std::string route;
   /// The most any continuation of the flown past can reach (the monitor's upper bound).
   double past_bound = std::numeric_limits<double>::quiet_NaN();
@@ -143,10 +167,11 @@ inline double past_bound(const scenario& s, const stl::formula& spec,
 
 /// Re-solves `spec` from the last sample of `flown` (see the file comment) at o.margin;
 /// `previous` is the plan being flown (its point warm-starts route 1; any plan, or an empty
-/// result). Throws std::invalid_argument for a `flown` that is not 6 × (1..N+1) finite states.
+/// result); margins that cannot meet `need` are skipped. Throws std::invalid_argument for a
+/// `flown` that is not 6 × (1..N+1) finite states.
 inline replan_result replan(const scenario& s, const stl::formula& spec,
-                            const Eigen::MatrixXd& flown, const result& previous,
-                            const options& o) {
+                            const Eigen::MatrixXd& flown, const result& previous, const options& o,
+                            const replan_need& need = {}) {
   if (flown.rows() != 6 || flown.cols() < 1 || flown.cols() > s.steps() + 1 || !flown.allFinite())
     throw std::invalid_argument("replan: the flown past needs 6 rows of finite states, 1 to " +
                                 std::to_string(s.steps() + 1) + " samples");
@@ -193,6 +218,7 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
     for (double m : plain) ladder.emplace_back(m, m);
     for (const auto& [m, fm] : ladder) {
       if (w.remaining() <= 0) break;
+      if (!need.met_by(m, fm)) continue;  // its plan keeps m: of no use to the caller
       options om = base;
       om.margin = m;
       om.future_margin = fm;
@@ -211,9 +237,13 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
     }
   }
   // Route 2: the planner with the past fixed, at the margin, then at zero.
-  out.route = "planner";
+  base.tuning.grid_cells = std::min(base.tuning.grid_cells, replan_grid_cells);
+  bool planned = false;
   for (double m : {margin, 0.0}) {
     if (w.remaining() <= 0.01) break;
+    if (!need.met_by(m, m)) continue;
+    planned = true;
+    out.route = "planner";
     options om = base;
     om.margin = m;
     om.time_limit = w.remaining();
@@ -226,8 +256,16 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
     out.plan = std::move(r);
     if (ok || m == 0.0) break;
   }
-  if (out.plan.status == status::error && out.plan.message.empty())
+  if (!planned && w.remaining() > 0.01) {  // every margin left was below the need
+    const bool tried = out.choice_tries > 0;
+    out.route = tried ? "choices" : "none";
+    out.plan.status = status::limit;
+    out.plan.message = std::string(tried ? "no plan with the previous plan's choices, and " : "") +
+                       "no margin left to try keeps the robustness needed (" +
+                       std::to_string(need.robustness) + " m)";
+  } else if (out.plan.status == status::error && out.plan.message.empty()) {
     out.plan.status = status::limit, out.plan.message = "no time left to replan";
+  }
   return done();
 }
 

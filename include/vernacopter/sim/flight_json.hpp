@@ -67,7 +67,7 @@ inline void add_flight_details_json(nlohmann::json& j, const flight& f, double c
         {{"what", b.what}, {"t", b.t}, {"where", {b.where[0], b.where[1], b.where[2]}}});
 }
 
-/// replans ([{sample, t, why, seconds, deadline, taken, late, status, route, margin,
+/// replans ([{sample, t, why, seconds, cpu_seconds, deadline, taken, late, status, route, margin,
 /// future_margin, robustness, predicted}]), replans_taken, replans_late, replan_seconds_median,
 /// replan_seconds_max and monitor ([[lower, upper]] per plan sample; null for an infinite bound).
 inline void add_replan_json(nlohmann::json& out, const flight& f) {
@@ -80,6 +80,7 @@ inline void add_replan_json(nlohmann::json& out, const flight& f) {
                               {"t", e.t},
                               {"why", e.why},
                               {"seconds", e.seconds},
+                              {"cpu_seconds", num(e.cpu_seconds)},
                               {"deadline", e.deadline},
                               {"taken", e.taken},
                               {"late", e.late},

@@ -19,9 +19,10 @@
 ///  4. mixing: PWMᵢ = PWM(thrust) + Mᵢ·τ, clamped to [20000, 65535], rpmᵢ = 0.2685·PWMᵢ + 4070.3,
 ///     where PWM(thrust) inverts that map for four equal rotors.
 ///
-/// Optional (off by default, not DSLPIDControl's): a disturbance observer. A gust pushes
-/// through drag for a second or two, too short for the integral term (0.05 N per m·s) and long
-/// enough to move the drone 0.1 to 0.3 m off the plan. The observer estimates the external force
+/// Optional (not DSLPIDControl's; off in this class unless asked, on in sim::options' flights
+/// at 0.1 s): a disturbance observer. A gust pushes through drag for a second or two, too short
+/// for the integral term (0.05 N per m·s) and long enough to move the drone 0.1 to 0.3 m off
+/// the plan. The observer estimates the external force
 /// as m·(Δv_measured/dt) minus the force the rotors applied since the last update (the thrust
 /// of the rpm commanded, along the body z axis, less the weight), low-passed with time constant
 /// `observer_seconds` against the sensor noise, clamped to half the weight per axis, and

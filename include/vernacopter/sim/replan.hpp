@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -49,6 +50,15 @@
 #include "simulate.hpp"
 
 namespace vernacopter::sim {
+
+/// CPU seconds of the calling thread (the replans' own work, apart from the waits for a core
+/// that wall clock counts on a loaded machine); NaN where the clock is missing.
+inline double thread_cpu_seconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 struct replan_options {
   /// The margin the replans ask (plan::options::margin; the past may cap it: plan/replan.hpp).
@@ -133,22 +143,25 @@ inline flight simulate_replanning(const mission::scenario& sc, const plan::resul
     // The search gets at most three quarters of the deadline: the model build and the
     // verification after it need the rest, so a search cut at its limit still answers in time.
     po.time_limit = std::min({po.time_limit, ro.search_seconds, 0.75 * deadline});
+    // Better: a higher prediction, or (within the cushions the margin asked leaves under the
+    // past's cap) the same with a future kept further from the faces than the current one.
+    // (Taking every verified replan of the old plan's choices when the drone is off the plan,
+    // whatever its prediction, was measured worse: the plans slid down to margin 0.) The
+    // replanner does not try the margins that cannot be better.
+    const plan::replan_need need{predicted, past_limited,
+                                 future_margin + plan::detail::future_step};
     const auto t0 = clock::now();
-    plan::replan_result rr = plan::replan(sc, spec, flown, current, po);
+    const double cpu0 = thread_cpu_seconds();
+    plan::replan_result rr = plan::replan(sc, spec, flown, current, po, need);
     e.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    e.cpu_seconds = thread_cpu_seconds() - cpu0;
     e.status = std::string(plan::to_string(rr.plan.status));
     e.route = rr.route;
     e.margin = rr.plan.margin;
     e.robustness = rr.plan.robustness;
     e.future_margin = rr.future_margin;
     e.late = e.seconds > deadline;
-    // Better: a higher prediction, or (within the cushions the margin asked leaves under the
-    // past's cap) the same with a future kept further from the faces than the current one.
-    // (Taking every verified replan of the old plan's choices when the drone is off the plan,
-    // whatever its prediction, was measured worse: the plans slid down to margin 0.)
-    const bool better = rr.plan.robustness >= predicted ||
-                        (rr.plan.robustness >= predicted - past_limited &&
-                         rr.future_margin > future_margin + plan::detail::future_step);
+    const bool better = need.met_by(rr.plan.robustness, rr.future_margin);
     e.taken = !e.late && rr.plan.status == plan::status::satisfied && rr.plan.states.cols() == n &&
               rr.plan.robustness >= 0 && better;
     events.push_back(e);

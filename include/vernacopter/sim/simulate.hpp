@@ -79,8 +79,10 @@ struct options {
   double physics_hz = 240;   ///< RK4 steps per second
   double control_hz = 48;    ///< controller updates per second; physics_hz must be a multiple
   bool feed_forward = true;  ///< the plan's velocity and acceleration into the position loop
-  /// s, the time constant of the controller's disturbance observer (pid_controller.hpp); 0: off
-  double observer_seconds = 0;
+  /// s, the time constant of the controller's disturbance observer (pid_controller.hpp); 0: off.
+  /// On by default: at 0.1 s it halves the margin the strong gusts need (benchmarks/README.md,
+  /// "Margins and the gust suite").
+  double observer_seconds = 0.1;
   double smoothing = 0.25;     ///< s, the reference's moving-average width (reference.hpp)
   double time_scale = 1.0;     ///< plan seconds per flight second (the original: 5.6)
   double hover_seconds = 2.0;  ///< after the last sample
@@ -126,6 +128,7 @@ struct replan_event {
   double t = 0;              ///< s, flight time of the sample
   std::string why;           ///< "predicted robustness ... below ..." or "tracking error ..."
   double seconds = 0;        ///< wall-clock planner time
+  double cpu_seconds = 0;    ///< the planner's CPU time (its thread's)
   double deadline = 0;       ///< s, wall clock
   bool taken = false;        ///< the new plan is flown from this sample on
   bool late = false;         ///< it took longer than the deadline: the old plan kept
@@ -583,7 +586,9 @@ inline std::string flight::text() const {
              : e.status == "satisfied"
                  ? "no better (robustness " + metres(e.robustness) + " m, the old plan's " +
                        metres(e.predicted) + " m): the old plan kept"
-                 : "no plan (" + e.status + "): the old plan kept";
+             : e.route == "none" ? "skipped (no margin left to try beats the old plan's " +
+                                       metres(e.predicted) + " m): the old plan kept"
+                                 : "no plan (" + e.status + "): the old plan kept";
       out += '\n';
     }
   }
