@@ -137,11 +137,18 @@ def table(rows):
                    f"{statistics.median(times):.2f} / {max(times):.2f} | {replans} | {rtime} |")
     out.append("")
     for scene in dict.fromkeys(r["scene"] for r in rows):
-        rt = replan_times([r for r in rows if r["scene"] == scene])
+        rs = [r for r in rows if r["scene"] == scene]
+        rt = replan_times(rs)
         if rt:
+            # The planner thread's CPU time (sim/replan.hpp), where the binary records it: the
+            # replans' own work, without the waits for a core that wall clock counts.
+            cpu = [e["cpu_seconds"] for r in rs for e in (r.get("replans") or [])
+                   if e.get("cpu_seconds") is not None]
             out.append(f"- {scene}: {len(rt)} replans, planner time median "
                        f"{1000 * percentile(rt, 0.5):.1f} ms, 95th percentile "
-                       f"{1000 * percentile(rt, 0.95):.1f} ms, max {1000 * max(rt):.1f} ms")
+                       f"{1000 * percentile(rt, 0.95):.1f} ms, max {1000 * max(rt):.1f} ms"
+                       + (f"; CPU median {1000 * percentile(cpu, 0.5):.1f} ms, 95th percentile "
+                          f"{1000 * percentile(cpu, 0.95):.1f} ms" if cpu else ""))
     return "\n".join(out)
 
 
@@ -185,7 +192,7 @@ def main():
                   "flown_robustness", "flown_collision_free",
                   "flight_satisfies_spec", "within_allowance", "max_tracking_error",
                   "solve_seconds", "exit", "wall", "replans",
-                  "replans_taken", "replans_late", "replan_margin"):
+                  "replans_taken", "replans_late", "replan_margin", "broken_promises"):
             row[k] = d.get(k)
         return row
 

@@ -3,7 +3,8 @@
 // still reach its goal by the deadline (hand-computed in the empty room) gets a plan whose
 // robustness over past and future is at least the margin, one that cannot is told so; a gusty
 // flight that breaks its spec open loop at margin 0 satisfies it when it replans; a past that
-// caps the formula's robustness leaves the future's margin alone (hand-computed boxes).
+// caps the formula's robustness leaves the future's margin alone (hand-computed boxes); a
+// replan tries only the margins that can give the flight what it takes (replan_need).
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/plan/replan.hpp>
 #include <vernacopter/sim/replan.hpp>
@@ -128,6 +129,36 @@ BOOST_AUTO_TEST_CASE(a_past_that_broke_the_spec_is_told_without_a_solver) {
   BOOST_TEST(rr.route.empty());
   BOOST_CHECK_THROW(vp::replan(sc, f, Eigen::MatrixXd::Zero(3, 2), vp::result{}, o),
                     std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(a_replan_tries_only_the_margins_that_can_meet_the_need) {
+  // The terms on which sim/replan.hpp takes a replan, by hand: robustness >= 0.06, or >= 0.05
+  // (0.06 less the slack 0.01) with a future above 0.08.
+  const vp::replan_need need{0.06, 0.01, 0.08};
+  BOOST_TEST(need.met_by(0.06, 0.0));
+  BOOST_TEST(need.met_by(0.05, 0.09));
+  BOOST_TEST(!need.met_by(0.05, 0.08));
+  BOOST_TEST(!need.met_by(0.049, 1.0));
+  BOOST_TEST(vp::replan_need{}.met_by(0.0, 0.0));  // the default: any plan
+  // The room's pushed drone, asked 0.05 m: its ladder is 0.05, 0.025, 0 (no past cap).
+  const vp::scenario& sc = room::room();
+  const stl::formula f = room::parse("F[0,14] inside(a)");
+  const vp::result first = first_plan(sc, f);
+  // A need above every margin of the ladder: nothing tried, answered at once.
+  const vp::replan_result none =
+      vp::replan(sc, f, pushed_past(), first, at_margin(0.05), {0.3, 0.0, 1.0});
+  BOOST_TEST_MESSAGE(none.plan.message);
+  BOOST_TEST(none.route == "none");
+  BOOST_TEST((none.plan.status == vp::status::limit));
+  BOOST_TEST(none.choice_tries == 0);
+  BOOST_TEST(none.plan.stats.seconds < 1.0);  // no solver ran (generous for a sanitizer build)
+  // A need that the margin asked meets (0.025 and 0 do not): a plan at 0.05 m.
+  const vp::replan_result met =
+      vp::replan(sc, f, pushed_past(), first, at_margin(0.05), {0.04, 0.0, 1.0});
+  BOOST_TEST_MESSAGE(met.route << ": " << met.plan.message);
+  BOOST_REQUIRE((met.plan.status == vp::status::satisfied));
+  BOOST_TEST(met.plan.margin == 0.05);
+  BOOST_TEST(stl::robustness(f, met.plan.states) >= 0.05);
 }
 
 BOOST_AUTO_TEST_CASE(a_replan_from_a_prefix_keeps_the_past_on_reach_avoid) {

@@ -3,7 +3,8 @@
 spec open loop (exit 1, flown robustness < 0) and keeps it when it replans in the air; the JSON
 lists every replan (sample, time, why, planner seconds, taken or late) and the monitor's
 interval per plan sample, which holds the flown robustness; the text report says the replans;
-a bad --replan-deadline, --replan-search or --observer is exit 2 naming the option.
+the default disturbance observer's calibrated margin is below that of --observer 0; a bad
+--replan-deadline, --replan-search or --observer is exit 2 naming the option.
 
 usage: replan_cli.py --tool PATH --work DIR
 """
@@ -83,6 +84,17 @@ def main():
     p = run(a.tool, base + ["--replan", "--replan-search", "0", spec])
     check(p.returncode == 2 and "--replan-search" in p.stderr,
           "--replan-search 0: exit 2 naming the option")
+    # The disturbance observer is on by default (0.1 s): its calibrated margin is smaller than
+    # the DSL loop's alone (--observer 0), each calibrated under its own cache key.
+    auto = list(base) + ["--json"]
+    auto[auto.index("--margin") + 1] = "auto"
+    on = (js(run(a.tool, auto + [spec])).get("margin_auto") or {}).get("metres")
+    off_run = js(run(a.tool, auto + ["--observer", "0", spec]))
+    off = (off_run.get("margin_auto") or {}).get("metres")
+    check(on is not None and off is not None and 0 < on < off,
+          "the observer's calibrated margin %s m below --observer 0's %s m" % (on, off))
+    check((off_run.get("margin_auto") or {}).get("cached") is False,
+          "--observer 0: calibrated under its own key")
     p = run(a.tool, base + ["--observer", "-1", spec])
     check(p.returncode == 2 and "--observer" in p.stderr, "--observer -1: exit 2 naming the option")
     return finish()

@@ -158,6 +158,29 @@ BOOST_AUTO_TEST_CASE(gust_beyond_the_margin_is_a_broken_promise) {
   BOOST_TEST(calm.flown_tasks.collision_free);
 }
 
+BOOST_AUTO_TEST_CASE(the_observer_is_on_by_default_and_holds_the_plan_closer_in_gusts) {
+  // The strong level of the gust suite (benchmarks/run_gusts.py) on the reach-avoid plan,
+  // three seeds: the default flight (the observer at 0.1 s) strays less than the DSL loop
+  // alone, flight by flight (the calibration manoeuvre: 0.101 against 0.224 m).
+  BOOST_TEST(sim::options{}.observer_seconds == 0.1);
+  const planned& p = scene("reach_avoid");
+  sim::options o;
+  o.disturb.random_gust_rate = 0.5;
+  o.disturb.random_gust_speed = 8;
+  o.disturb.position_noise = o.disturb.velocity_noise = 0.01;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    o.disturb.seed = seed;
+    o.observer_seconds = sim::options{}.observer_seconds;
+    const sim::flight with = sim::simulate(p.sc, p.plan, p.spec, o);
+    o.observer_seconds = 0;
+    const sim::flight without = sim::simulate(p.sc, p.plan, p.spec, o);
+    BOOST_TEST_MESSAGE("seed " << seed << ": max tracking error " << with.error.max
+                               << " m with the observer, " << without.error.max << " m without");
+    BOOST_TEST(with.error.max < without.error.max);
+    BOOST_TEST(with.gusts.size() == without.gusts.size());  // the same air
+  }
+}
+
 BOOST_AUTO_TEST_CASE(noise_and_wind_are_seeded) {
   const planned& p = scene("reach_avoid");
   sim::options o;
