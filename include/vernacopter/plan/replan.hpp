@@ -76,8 +76,8 @@ constexpr double replan_grid_cells = 1.5e4;
 
 struct replan_result {
   result plan;  ///< samples 0..k are the flown ones
-  /// "choices" (route 1), "planner" (route 2), "none" (no margin could meet the need);
-  /// empty when the past already decides.
+  /// "choices" (route 1, or its margins alone tried), "planner" (route 2), "none" (nothing
+  /// tried: no margin could meet the need, or no time was left); empty when the past decides.
   std::string route;
   /// The most any continuation of the flown past can reach (the monitor's upper bound).
   double past_bound = std::numeric_limits<double>::quiet_NaN();
@@ -256,15 +256,15 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
     out.plan = std::move(r);
     if (ok || m == 0.0) break;
   }
-  if (!planned && w.remaining() > 0.01) {  // every margin left was below the need
+  if (!planned) {  // out of time, or every margin left below the need
     const bool tried = out.choice_tries > 0;
     out.route = tried ? "choices" : "none";
     out.plan.status = status::limit;
     out.plan.message = std::string(tried ? "no plan with the previous plan's choices, and " : "") +
-                       "no margin left to try keeps the robustness needed (" +
-                       std::to_string(need.robustness) + " m)";
-  } else if (out.plan.status == status::error && out.plan.message.empty()) {
-    out.plan.status = status::limit, out.plan.message = "no time left to replan";
+                       (w.remaining() <= 0.01 ? "no time left to replan"
+                                              : "no margin left to try keeps the robustness "
+                                                "needed (" +
+                                                    std::to_string(need.robustness) + " m)");
   }
   return done();
 }

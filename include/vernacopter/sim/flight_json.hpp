@@ -67,9 +67,10 @@ inline void add_flight_details_json(nlohmann::json& j, const flight& f, double c
         {{"what", b.what}, {"t", b.t}, {"where", {b.where[0], b.where[1], b.where[2]}}});
 }
 
-/// replans ([{sample, t, why, seconds, cpu_seconds, deadline, taken, late, status, route, margin,
-/// future_margin, robustness, predicted}]), replans_taken, replans_late, replan_seconds_median,
-/// replan_seconds_max and monitor ([[lower, upper]] per plan sample; null for an infinite bound).
+/// replans ([{sample, t, why, seconds, cpu_seconds, deadline, taken, late, status, route, message,
+/// margin, future_margin, robustness, predicted}]), replans_taken, replans_late,
+/// replan_seconds_median, replan_seconds_max and monitor ([[lower, upper]] per plan sample; null
+/// for an infinite bound).
 inline void add_replan_json(nlohmann::json& out, const flight& f) {
   using io::num;
   out["replans"] = nlohmann::json::array();
@@ -86,6 +87,7 @@ inline void add_replan_json(nlohmann::json& out, const flight& f) {
                               {"late", e.late},
                               {"status", e.status},
                               {"route", e.route},
+                              {"message", e.message},
                               {"margin", e.margin},
                               {"future_margin", e.future_margin},
                               {"robustness", num(e.robustness)},

@@ -157,6 +157,7 @@ inline flight simulate_replanning(const mission::scenario& sc, const plan::resul
     e.cpu_seconds = thread_cpu_seconds() - cpu0;
     e.status = std::string(plan::to_string(rr.plan.status));
     e.route = rr.route;
+    e.message = rr.plan.message.substr(0, rr.plan.message.find('\n'));
     e.margin = rr.plan.margin;
     e.robustness = rr.plan.robustness;
     e.future_margin = rr.future_margin;

@@ -134,6 +134,7 @@ struct replan_event {
   bool late = false;         ///< it took longer than the deadline: the old plan kept
   std::string status;        ///< the replan's plan::status
   std::string route;         ///< plan/replan.hpp's route
+  std::string message;       ///< the replan's plan::result::message, its first line
   double margin = 0;         ///< the margin the new plan keeps
   double future_margin = 0;  ///< the margin its future samples keep (≥ margin)
   double robustness = std::numeric_limits<double>::quiet_NaN();  ///< the new plan's, past included
@@ -586,8 +587,7 @@ inline std::string flight::text() const {
              : e.status == "satisfied"
                  ? "no better (robustness " + metres(e.robustness) + " m, the old plan's " +
                        metres(e.predicted) + " m): the old plan kept"
-             : e.route == "none" ? "skipped (no margin left to try beats the old plan's " +
-                                       metres(e.predicted) + " m): the old plan kept"
+             : e.route == "none" ? "skipped (" + e.message + "): the old plan kept"
                                  : "no plan (" + e.status + "): the old plan kept";
       out += '\n';
     }
