@@ -132,10 +132,17 @@ BOOST_AUTO_TEST_CASE(gust_beyond_the_margin_is_a_broken_promise) {
   sim::options o;
   o.robustness_slack = 0.1;  // the spec's box tolerance: the plan's margin is 0
   // 30 m/s against ~5.6 mN per m/s of drag and 0.4 N/m of position gain: ~0.3 m off the path
-  // (15 m/s moves the drone only ~0.12 m: the Crazyflie's drag is small).
+  // (15 m/s moves the drone only ~0.12 m: the Crazyflie's drag is small), for the DSL loop
+  // alone; the default disturbance observer holds the drone closer (below).
+  o.observer_seconds = 0;
   o.disturb.gusts.push_back({when - 1.5, 3.0, towards * 30.0});
   const sim::flight f = sim::simulate(p.sc, p.plan, p.spec, o);
   report("gust 30 m/s", f);
+  o.observer_seconds = sim::options{}.observer_seconds;
+  const sim::flight held = sim::simulate(p.sc, p.plan, p.spec, o);
+  report("gust 30 m/s, the observer on", held);
+  BOOST_TEST(held.error.max < f.error.max);
+  o.observer_seconds = 0;
   BOOST_TEST(!f.flown_tasks.collision_free);
   BOOST_TEST_REQUIRE(!f.kept_promises());
   bool named = false;

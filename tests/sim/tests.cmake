@@ -16,10 +16,12 @@ if(VERNACOPTER_BUILD_TOOLS)
   # over the default 10 s (wall clock); --first-plan returns as soon as there is one.
   set_tests_properties(tool_simulate_treasure_hunt PROPERTIES FIXTURES_SETUP flight_viewer
                        LABELS "tool;sim;pages")  # see tool_eval_offline
+  # --observer 0: the DSL loop alone is blown off the goal; the default observer holds the
+  # drone in the goal box under this wind (the spec's 0.1 m-shrunk goal is still missed).
   add_test(NAME tool_simulate_wind_breaks_promise
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vernacopter_cli> -DEXPECT_EXIT=1
                    -DJSON_STATUS=satisfied -DSTDIN=${specs}/reach_avoid_gpt4o.txt
-                   "-DARGS=simulate|--scenario|reach_avoid|--first-plan|--json|--margin|0|--wind|-40,0,0|-"
+                   "-DARGS=simulate|--scenario|reach_avoid|--first-plan|--json|--margin|0|--observer|0|--wind|-40,0,0|-"
                    "-DEXPECT_STDOUT=\"flown_goal_reaching\":false.*\"kept_promises\":false"
                    -P ${check_cli})
   add_test(NAME tool_simulate_bad_wind

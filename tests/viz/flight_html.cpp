@@ -113,6 +113,7 @@ BOOST_AUTO_TEST_CASE(door_before_key_is_a_broken_promise) {
   BOOST_TEST(calm.flown_tasks.goal_reaching);
   BOOST_TEST(calm.kept_promises());
   sim::options o;
+  o.observer_seconds = 0;  // the DSL loop alone: the default observer holds the drone off the door
   o.disturb.gusts.push_back({1, 3, {0, 40, 0}});
   const sim::flight g = sim::simulate(s, p, nullptr, o);
   BOOST_TEST(!g.flown_tasks.goal_reaching);
