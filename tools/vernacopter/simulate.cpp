@@ -79,9 +79,10 @@ const cli::option_table own_options = {
     {"--seed", "N", "seed of the random gusts and the noise (default 1)", cli::whole(0, 9e15)},
     {"--no-feed-forward", "", "position targets only, as the original VernaCopter flies"},
     {"--observer", "TAU",
-     "a disturbance observer in the position loop: the external force\n"
+     "the disturbance observer in the position loop: the external force\n"
      "(gusts through drag) estimated from the measured velocity, low-passed\n"
-     "with time constant TAU s, subtracted from the force asked (default 0: off)",
+     "with time constant TAU s, subtracted from the force asked (default 0.1;\n"
+     "0: off, the DSLPIDControl loop alone)",
      cli::between(0, 60, " s")},
     {"--time-scale", "K", "play the plan K times faster (the original: 5.6)", cli::positive()},
     {"--smoothing", "W", "reference corner smoothing window, s (default 0.25; 0: none)",
@@ -208,7 +209,7 @@ int run(std::span<const std::string> argv) {
     so.disturb.position_noise = so.disturb.velocity_noise = a.number("--noise", 0.0);
     so.disturb.seed = static_cast<std::uint64_t>(a.whole("--seed").value_or(1));
     so.feed_forward = !a.flag("--no-feed-forward");
-    so.observer_seconds = a.number("--observer", 0.0);
+    so.observer_seconds = a.number("--observer", so.observer_seconds);
     so.time_scale = a.number("--time-scale", 1.0);
     so.smoothing = a.number("--smoothing", so.smoothing);
     so.physics_hz = a.number("--physics-hz", so.physics_hz);
