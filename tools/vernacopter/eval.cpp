@@ -109,7 +109,8 @@ const cli::option_table options = cli::joined({
     cli::unlisted(cli::loop_options),  // (its --first-plan is listed above)
 });
 
-constexpr const char* help_tail = R"(and the options of `vernacopter plan` for the loop and the backend: --backend, --base-url,
+constexpr const char* help_tail =
+    R"(and the options of `vernacopter plan` for the loop and the backend: --backend, --base-url,
 --model, --temperature, --seed (trial k is sent seed+k, default 0+k, which must fit in a
 64-bit integer), --max-tokens,
 --timeout, --retries, --checkers, --syntax-rounds, --semantic-rounds, --max-nudges, --times,
