@@ -32,6 +32,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "../mission/scenario.hpp"
@@ -539,6 +540,10 @@ inline const vocabulary& lexicon_vocabulary() {
       for (std::string_view p : table) add_words(w, p, &out.pairs);
     };
     all(lexicon::filler);
+    all(lexicon::asides);
+    all(lexicon::approximations);
+    all(lexicon::approximation_tails);
+    all(lexicon::drone_objects);
     all(lexicon::closing_filler);
     all(lexicon::cargo_words);
     all(lexicon::pickup_verbs);
@@ -589,7 +594,8 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::copula_goal_before);
     all(lexicon::everything_in);
     all(lexicon::group_modifiers);
-    for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
+    for (std::string_view x :
+         {"half", "quarter", "mark", "time", "runs", "see", "find", "choose", "spend", "pass"})
       w.emplace(x);
     for (std::string_view x :
          {"the",        "and",        "of",        "with",     "seconds",    "second",
@@ -1310,6 +1316,27 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     if (!scene.count(a) && scene.count(b))
       for (auto& x : t)
         if (x.kind == token_kind::word && x.text == a) x.text = std::string(b);
+  // "north east", "north-east", "northeast" for "ne" and the like, in a scene whose names
+  // abbreviate them (NE_inside_wall)
+  for (auto [a, b, ab] :
+       {std::tuple<std::string_view, std::string_view, std::string_view>{"north", "east", "ne"},
+        {"north", "west", "nw"},
+        {"south", "east", "se"},
+        {"south", "west", "sw"}}) {
+    const std::string joined = std::string(a) + std::string(b);
+    if (!scene.count(ab) || scene.count(joined)) continue;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (t[k].kind != token_kind::word) continue;
+      if (t[k].text == joined) {
+        t[k].text = std::string(ab);
+      } else if (t[k].text == a && k + 1 < t.size() && t[k + 1].kind == token_kind::word &&
+                 t[k + 1].text == b) {
+        t[k].text = std::string(ab);
+        t[k].end = t[k + 1].end;
+        t.erase(t.begin() + static_cast<std::ptrdiff_t>(k + 1));
+      }
+    }
+  }
   // "the upstairs rooms", "both downstairs rooms": the plural narrowed by the floor, as the
   // grammar reads "the rooms upstairs"
   for (std::size_t k = 0; k + 1 < t.size(); ++k)

@@ -88,7 +88,11 @@ inline constexpr sv closing_filler[] = {"will do",
                                         "off you go",
                                         "any is fine",
                                         "whichever is fine",
-                                        "any one will do"};
+                                        "any one will do",
+                                        "though",
+                                        "whichever you can reach",
+                                        "whichever you can get to",
+                                        "whichever is reachable"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -126,8 +130,14 @@ inline constexpr sv filler[] = {
     "whichever is closer", "whichever is nearer", "whichever is closest", "whichever is nearest",
     "the order does not matter to me", "order does not matter to me", "the order does not matter",
     "order does not matter", "the order is not important", "order is not important", "that is all",
-    "that is it", "i do not care"};
+    "that is it", "i do not care",
+    // the drone spoken of as "it" in a request ("i would like it to hover at X")
+    "i would like it to", "i want it to", "i need it to", "i would like for it to", "make sure it",
+    "make sure that it", "the job is to", "the idea is to"};
 
+/// Asides that state nothing ("of course", "honestly", "really"), dropped before the filler is
+/// (so that "i really need you to" is "i need you to"): what they qualify is read.
+inline constexpr sv asides[] = {"of course", "honestly", "really", "today", "for now", "actually"};
 /// Requests that carry no meaning at the start of a sentence only ("can you go to X"): inside
 /// one they are a permission ("only then can you enter X").
 inline constexpr sv opening_filler[] = {"can you",          "could you",       "would you",
@@ -140,6 +150,17 @@ inline constexpr sv position_participles[] = {"sitting", "waiting",   "hovering"
                                               "resting", "perched",   "positioned", "located",
                                               "landed",  "stationed", "idling",     "floating"};
 inline constexpr sv position_particles[] = {"at", "on", "in", "inside", "over", "above", "back"};
+/// Words that only say a number is not exact ("for about 4 s", "around 2 m"), dropped before
+/// a number with its unit; and after a unit ("10 s or so", "2 m give or take").
+inline constexpr sv approximations[] = {"about",  "around", "roughly", "approximately",
+                                        "approx", "some",   "circa"};
+inline constexpr sv approximation_tails[] = {"or so", "ish", "or thereabouts", "give or take",
+                                             "more or less"};
+/// The drone as the object of a verb that asks something of it ("keep the drone at least 1 m
+/// from X", "never let it go above 4 m"): the verb reads as said of the drone itself.
+inline constexpr sv drone_objects[] = {
+    "it",         "the drone", "the robot",    "the uav",    "the quadcopter",
+    "the copter", "yourself",  "the aircraft", "your drone", "the vehicle"};
 /// Words a person calls the drone by, dropped with the comma after them at a sentence start.
 inline constexpr sv vocatives[] = {"robot",     "drone",     "copter",   "quadcopter",
                                    "uav",       "hey drone", "ok drone", "okay drone",
@@ -174,7 +195,9 @@ inline constexpr sv motion_verbs[] = {
     "i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in",
     "i need the drone on", "i want the drone on", "i need you at", "i want you at", "i need you in",
     "i want you in", "hit", "go open", "look in on", "have a look in", "take a look in", "look in",
-    "meet me at", "meet me in"};
+    "meet me at", "meet me in",
+    // a verb with the drone as its object ("send it to X", "make it to X"), and landing
+    "send it", "send the drone", "make it"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
 inline constexpr sv cargo_words[] = {
     "it",           "them",    "something",  "the package", "a package", "the parcel",
@@ -345,7 +368,8 @@ inline constexpr sv negated_verbs[] = {
     "intrude on", "reach", "land in", "land on", "go", "fly", "hit any", "touch any", "be in",
     "be inside", "step into", "move in", "through", "into", "use", "go past", "fly past", "clip",
     "graze", "scrape", "brush", "knock into", "smash into", "brush against", "go up to",
-    "go down to", "fly up to", "fly down to", "go onto", "go up into",
+    "go down to", "fly up to", "fly down to", "go onto", "go up into", "bump", "bump against",
+    "knock", "knock into", "scratch",
     // the past after "it would be great if it never ...": the same ask
     "bumped into", "touched", "hit any", "entered", "crashed into", "went into", "collided with",
     "flew into", "ran into"};
@@ -1060,6 +1084,10 @@ inline constexpr sv always_words[] = {"at all times",
                                       "in the meantime",
                                       "meanwhile",
                                       "while you are at it",
+                                      "while you do it",
+                                      "while you are doing it",
+                                      "while doing it",
+                                      "as you do it",
                                       "for the rest of the flight",
                                       "at every moment",
                                       "at any point",

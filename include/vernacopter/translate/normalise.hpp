@@ -117,10 +117,11 @@ inline bool than_meant(const std::vector<english::token>& in, std::size_t i) {
 /// negation, which is left for the grammar to refuse or read).
 inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
   static constexpr std::string_view phrases[] = {
-      "make sure that you are",   "make sure you are",     "make sure that the drone is",
-      "make sure the drone is",   "ensure that you are",   "ensure you are",
-      "ensure that the drone is", "ensure the drone is",   "be sure that you are",
-      "be sure you are",          "see to it that you are"};
+      "make sure that you are",   "make sure you are",      "make sure that the drone is",
+      "make sure the drone is",   "ensure that you are",    "ensure you are",
+      "ensure that the drone is", "ensure the drone is",    "be sure that you are",
+      "be sure you are",          "see to it that you are", "make sure it is",
+      "make sure that it is"};
   std::vector<english::token> out;
   out.reserve(t.size());
   for (std::size_t i = 0; i < t.size();) {
@@ -165,6 +166,102 @@ inline std::vector<english::token> after_deadline(std::vector<english::token> t)
               t.begin() + static_cast<std::ptrdiff_t>(i + k));
   }
   return t;
+}
+
+/// Whether a unit of time or length follows the number at `i` ("4 s", "two metres", "half a
+/// minute"): the amount an approximation word is said of.
+inline bool amount_at(const std::vector<english::token>& t, std::size_t i) {
+  english::reader r(t);
+  r.pos = i;
+  const bool number = r.number().has_value() || r.length_with_unit().has_value();
+  if (!number || r.pos == i) return false;
+  if (r.pos > i && t[r.pos - 1].kind == english::token_kind::word &&
+      english::reader::length_unit(t[r.pos - 1].text))
+    return true;
+  return r.done() ? false
+                  : r.at()->kind == english::token_kind::word &&
+                        (english::reader::time_unit(r.at()->text) ||
+                         english::reader::length_unit(r.at()->text));
+}
+
+/// Words that only say an amount is not exact, dropped: before a number with its unit ("for
+/// about 4 s", "around 2 m away"; "go around the pillar" keeps its word), and after a unit ("in
+/// 10 s or so", "2 m give or take"). The amount said is the one read.
+inline std::vector<english::token> approximate(std::vector<english::token> t) {
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i].kind == english::token_kind::word) {
+      bool approx = false;
+      for (auto a : lexicon::approximations) approx = approx || t[i].text == a;
+      if (approx && amount_at(t, i + 1)) continue;
+      if (!out.empty() && out.back().kind == english::token_kind::word &&
+          (english::reader::time_unit(out.back().text) ||
+           english::reader::length_unit(out.back().text))) {
+        std::size_t k = 0;
+        for (auto p : lexicon::approximation_tails) k = std::max(k, phrase_at(t, i, p));
+        if (k > 0) {
+          i += k - 1;
+          continue;
+        }
+      }
+    }
+    out.push_back(std::move(t[i]));
+  }
+  return out;
+}
+
+/// The drone as the object of "keep" ("keep the drone 1 m from X", "keep it under 2 m"), and
+/// "let it" after a negation ("never let it go above 4 m"): said of the drone itself ("keep 1
+/// m from X", "never go above 4 m"). And "go and see X" as "go see X" (a motion verb of two
+/// words said with "and" between them). Not "go and wait at X": "then wait at X for T" is not
+/// yet ordered after the goal before it (see the report of branch h33t).
+inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  auto object_at = [&](std::size_t i) {
+    std::size_t k = 0;
+    for (auto o : lexicon::drone_objects) k = std::max(k, phrase_at(t, i, o));
+    return k;
+  };
+  auto starts = [&](auto const& table, std::string_view first, std::string_view second) {
+    for (std::string_view v : table) {
+      const std::size_t sp = v.find(' ');
+      const std::string_view a = v.substr(0, sp);
+      if (second.empty() ? (a == first && sp == std::string_view::npos)
+                         : (a == first && sp != std::string_view::npos &&
+                            v.substr(sp + 1).substr(0, v.substr(sp + 1).find(' ')) == second))
+        return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (is_word(t, i, "keep"))
+      if (const std::size_t k = object_at(i + 1);
+          k > 0 && i + 1 + k < t.size() && t[i + 1 + k].kind != english::token_kind::punct) {
+        out.push_back(std::move(t[i]));
+        i += k;
+        continue;
+      }
+    if ((is_word(t, i, "let") || is_word(t, i, "allow")) && !out.empty() &&
+        (is_word(out, out.size() - 1, "never") || is_word(out, out.size() - 1, "not")))
+      if (const std::size_t k = object_at(i + 1); k > 0) {
+        i += k + (is_word(t, i + 1 + k, "to") ? 1 : 0);
+        continue;
+      }
+    if ((is_word(t, i, "go") || is_word(t, i, "come")) && is_word(t, i + 1, "and") &&
+        i + 2 < t.size() && t[i + 2].kind == english::token_kind::word) {
+      const std::string& w = t[i + 2].text;
+      const std::string_view go = t[i].text;
+      if (starts(lexicon::motion_verbs, go, w)) {  // "go and see X": "go see X"
+        out.push_back(std::move(t[i]));
+        ++i;
+        continue;
+      }
+    }
+    out.push_back(std::move(t[i]));
+  }
+  return out;
 }
 
 }  // namespace normalise_detail
@@ -251,7 +348,9 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     }
   }
   t = be_phrases(std::move(t));
+  t = approximate(std::move(t));
   t = after_deadline(std::move(t));
+  t = drone_verbs(std::move(t));
   // A particle after the thing moved goes back to its verb: "pick the key up" → "pick up the
   // key", "drop the box off at X" → "drop off the box at X".
   for (std::size_t i = 0; i + 2 < t.size(); ++i) {
@@ -269,8 +368,21 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
         break;
     }
   }
-  // Filler: dropped wherever it stands (the longest phrase first); a vocative ("robot,",
-  // "drone:") only at the start of a sentence.
+  // Asides, then filler: dropped wherever they stand (the longest phrase first); a vocative
+  // ("robot,", "drone:") only at the start of a sentence.
+  {
+    std::vector<english::token> kept;
+    kept.reserve(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      std::size_t k = 0;
+      for (auto f : lexicon::asides) k = std::max(k, phrase_at(t, i, f));
+      if (k > 0)
+        i += k - 1;
+      else
+        kept.push_back(std::move(t[i]));
+    }
+    t = std::move(kept);
+  }
   std::vector<english::token> out;
   out.reserve(t.size());
   for (std::size_t i = 0; i < t.size();) {
