@@ -544,6 +544,7 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::approximations);
     all(lexicon::approximation_tails);
     all(lexicon::drone_objects);
+    all(lexicon::intensifiers);
     all(lexicon::closing_filler);
     all(lexicon::cargo_words);
     all(lexicon::pickup_verbs);

@@ -137,7 +137,15 @@ inline constexpr sv filler[] = {
 
 /// Asides that state nothing ("of course", "honestly", "really"), dropped before the filler is
 /// (so that "i really need you to" is "i need you to"): what they qualify is read.
-inline constexpr sv asides[] = {"of course", "honestly", "really", "today", "for now", "actually"};
+inline constexpr sv asides[] = {"of course", "honestly", "really", "today", "for now",
+                                "actually",  "oh",       "um",     "uh",    "erm",
+                                "hmm",       "ah",       "at all"};
+/// Words that only make the next one stronger ("keep well clear of X", "stay safely below
+/// 3 m"), dropped before one of `intensified`.
+inline constexpr sv intensifiers[] = {"well", "safely", "comfortably"};
+inline constexpr sv intensified[] = {"clear", "away",   "below",   "above",  "under",
+                                     "over",  "out",    "outside", "inside", "within",
+                                     "off",   "beyond", "back",    "behind", "clear of"};
 /// Requests that carry no meaning at the start of a sentence only ("can you go to X"): inside
 /// one they are a permission ("only then can you enter X").
 inline constexpr sv opening_filler[] = {"can you",          "could you",       "would you",
@@ -194,8 +202,11 @@ inline constexpr sv motion_verbs[] = {
     // "i need the drone at X": the state wanted, as "be at X"
     "i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in",
     "i need the drone on", "i want the drone on", "i need you at", "i want you at", "i need you in",
-    "i want you in", "hit", "go open", "look in on", "have a look in", "take a look in", "look in",
-    "meet me at", "meet me in",
+    "i want you in", "i want it at", "i want it in", "i want it on", "i need it at", "i need it in",
+    "i need it on", "i would like it at", "i would like it in", "i would like it on",
+    "i would like the drone at", "i would like the drone in", "i would like the drone on", "hit",
+    "go open", "look in on", "have a look in", "take a look in", "look in", "meet me at",
+    "meet me in",
     // a verb with the drone as its object ("send it to X", "make it to X"), and landing
     "send it", "send the drone", "make it"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").

@@ -264,6 +264,93 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
   return out;
 }
 
+/// A verb in the third person after an adverb of frequency or a negation ("make sure it never
+/// flies above 5 m", "it should always stays"): the base form, as the grammar's tables spell
+/// it, when that is the first word of one of its verbs ("never flies" → "never fly").
+inline std::vector<english::token> third_person(std::vector<english::token> t) {
+  static const auto verbs = [] {
+    std::vector<std::string_view> out;
+    auto add = [&](const auto& table) {
+      for (std::string_view v : table) out.push_back(v.substr(0, v.find(' ')));
+    };
+    add(lexicon::motion_verbs);
+    add(lexicon::negated_verbs);
+    add(lexicon::avoid_verbs);
+    add(lexicon::stay_verbs);
+    add(lexicon::dwell_verbs);
+    add(lexicon::leave_verbs);
+    return out;
+  }();
+  auto known = [&](const std::string& v) {
+    return std::find(verbs.begin(), verbs.end(), v) != verbs.end();
+  };
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const std::string& w = t[i].text;
+    if (t[i].kind != english::token_kind::word || w.size() < 4 || w.back() != 's') continue;
+    if (!(is_word(t, i - 1, "never") || is_word(t, i - 1, "not") || is_word(t, i - 1, "always") ||
+          is_word(t, i - 1, "only") || is_word(t, i - 1, "ever")))
+      continue;
+    std::string base;
+    if (w.ends_with("ies") && known(w.substr(0, w.size() - 3) + "y"))
+      base = w.substr(0, w.size() - 3) + "y";  // flies
+    else if (w.ends_with("es") && known(w.substr(0, w.size() - 2)))
+      base = w.substr(0, w.size() - 2);  // goes, touches
+    else if (known(w.substr(0, w.size() - 1)))
+      base = w.substr(0, w.size() - 1);  // enters, leaves
+    if (!base.empty()) t[i].text = base;
+  }
+  return t;
+}
+
+/// Distances said as a gap: "keep 30 cm between the drone and X" ("keep 30 cm from X"), and
+/// a negated coming within one: "do not fly within 1 m of X", "never come within 2 m of X"
+/// ("keep 1 m from X").
+inline std::vector<english::token> distance_words(std::vector<english::token> t) {
+  using english::token_kind;
+  static constexpr std::string_view gap[] = {"between the drone and", "between you and",
+                                             "between it and", "between yourself and",
+                                             "between the robot and"};
+  static constexpr std::string_view negation[] = {"never", "not", "do not", "does not"};
+  static constexpr std::string_view approach[] = {"go",    "fly",   "come", "get",    "move",
+                                                  "drift", "stray", "pass", "travel", "wander"};
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (is_word(t, i, "between") && !out.empty() && out.back().kind == token_kind::word &&
+        english::reader::length_unit(out.back().text)) {
+      std::size_t k = 0;
+      for (auto g : gap) k = std::max(k, phrase_at(t, i, g));
+      if (k > 0) {
+        english::token from = word_like(t[i], "from");
+        from.end = t[i + k - 1].end;
+        out.push_back(std::move(from));
+        i += k - 1;
+        continue;
+      }
+    }
+    std::size_t n = 0;
+    for (auto g : negation) n = std::max(n, phrase_at(t, i, g));
+    if (n > 0 && i + n + 1 < t.size() && is_word(t, i + n + 1, "within")) {
+      bool verb = false;
+      for (auto a : approach) verb = verb || is_word(t, i + n, a);
+      english::reader r(t);
+      r.pos = i + n + 2;
+      if (verb && r.length_with_unit() && is_word(t, r.pos, "of")) {
+        english::token keep = word_like(t[i], "keep");
+        keep.end = t[i + n + 1].end;
+        out.push_back(std::move(keep));
+        for (std::size_t k = i + n + 2; k < r.pos; ++k) out.push_back(t[k]);
+        english::token from = word_like(t[r.pos], "from");
+        out.push_back(std::move(from));
+        i = r.pos;
+        continue;
+      }
+    }
+    out.push_back(std::move(t[i]));
+  }
+  return out;
+}
+
 }  // namespace normalise_detail
 
 /// The normalised tokens of a tokenized command (see the file comment).
@@ -376,6 +463,13 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     for (std::size_t i = 0; i < t.size(); ++i) {
       std::size_t k = 0;
       for (auto f : lexicon::asides) k = std::max(k, phrase_at(t, i, f));
+      // "at all" is an aside, "at all times" and "at all costs" are not
+      if (k > 0 && is_word(t, i, "at") &&
+          (is_word(t, i + k, "times") || is_word(t, i + k, "time") || is_word(t, i + k, "costs")))
+        k = 0;
+      for (auto f : lexicon::intensifiers)
+        if (k == 0 && is_word(t, i, f) && !kept.empty() && kept.back().kind == token_kind::word)
+          for (auto g : lexicon::intensified) k = phrase_at(t, i + 1, g) > 0 ? 1 : k;
       if (k > 0)
         i += k - 1;
       else
@@ -409,8 +503,14 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     }
     // The progressive of a verb of position after "be" says where, as "be" does ("be sitting
     // on pad a", "be hovering over the goal"): the participle is dropped.
+    // So after "i want it", "i need the drone" ("i want it parked at X").
+    const bool wanted = out.size() >= 2 && out.back().kind == token_kind::word &&
+                        (out.back().text == "it" || out.back().text == "drone") &&
+                        (out[out.size() - 2].text == "want" || out[out.size() - 2].text == "need" ||
+                         out[out.size() - 2].text == "like" || out[out.size() - 2].text == "the");
     if (t[i].kind == token_kind::word && !out.empty() && out.back().kind == token_kind::word &&
-        out.back().text == "be" && i + 1 < t.size() && t[i + 1].kind == token_kind::word &&
+        (out.back().text == "be" || wanted) && i + 1 < t.size() &&
+        t[i + 1].kind == token_kind::word &&
         std::find(std::begin(lexicon::position_participles),
                   std::end(lexicon::position_participles),
                   t[i].text) != std::end(lexicon::position_participles) &&
@@ -447,7 +547,7 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     out.push_back(t[i]);
     ++i;
   }
-  return out;
+  return distance_words(third_person(std::move(out)));
 }
 
 }  // namespace vernacopter::translate
