@@ -27,6 +27,7 @@
 /// candidates, never a guess.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <set>
@@ -545,6 +546,7 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::approximation_tails);
     all(lexicon::drone_objects);
     all(lexicon::intensifiers);
+    all(lexicon::labels);
     all(lexicon::closing_filler);
     all(lexicon::cargo_words);
     all(lexicon::pickup_verbs);
@@ -1338,6 +1340,38 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       }
     }
   }
+  // "the wall above the door" for above_door_wall: a name that starts with a preposition and
+  // ends in its head noun, said in the order of English (head, preposition, the rest)
+  for (const auto& o : s.objects) {
+    const auto p = name_parts(o.name);
+    if (p.size() < 3) continue;
+    bool prep = false;
+    for (std::string_view x : {"above", "below", "under", "behind", "beside", "over", "near", "by",
+                               "next", "beyond", "opposite"})
+      prep = prep || p[0] == x;
+    if (!prep) continue;
+    for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+      if (t[k].kind != token_kind::word || t[k].text != p.back() || t[k + 1].text != p[0]) continue;
+      std::size_t j = k + 2;
+      if (j < t.size() && t[j].kind == token_kind::word && t[j].text == "the") ++j;
+      bool same = true;
+      for (std::size_t m = 1; m + 1 < p.size(); ++m, ++j)
+        same = same && j < t.size() && t[j].kind == token_kind::word && t[j].text == p[m];
+      if (!same) continue;
+      const std::size_t b = t[k].begin, e = t[j - 1].end;
+      std::vector<english::token> named;
+      for (const auto& part : p) {
+        english::token w = t[k];
+        w.text = part;
+        w.begin = b;
+        w.end = e;
+        named.push_back(std::move(w));
+      }
+      t.erase(t.begin() + static_cast<std::ptrdiff_t>(k),
+              t.begin() + static_cast<std::ptrdiff_t>(j));
+      t.insert(t.begin() + static_cast<std::ptrdiff_t>(k), named.begin(), named.end());
+    }
+  }
   // "the upstairs rooms", "both downstairs rooms": the plural narrowed by the floor, as the
   // grammar reads "the rooms upstairs"
   for (std::size_t k = 0; k + 1 < t.size(); ++k)
@@ -1599,6 +1633,21 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     }
     push_placeholder(out, std::move(ref));
     i = j + len;
+    // "the table in there", "the middle walls on both sides": where the named thing is, said
+    // after a name that is already one thing or group, says no more (only at a clause's end)
+    {
+      static constexpr std::string_view where[] = {
+          "in there",      "over there",     "in here",     "out there",
+          "on both sides", "on either side", "either side", "on each side",
+          "both sides",    "at either end",  "at both ends"};
+      std::size_t k = 0;
+      for (std::string_view w : where) k = std::max(k, longest(t, i, std::array{w}));
+      const bool end =
+          i + k >= t.size() || t[i + k].kind == token_kind::punct ||
+          (t[i + k].kind == token_kind::word &&
+           (t[i + k].text == "and" || t[i + k].text == "then" || t[i + k].text == "but"));
+      if (k > 0 && end && out.refs.back().error.empty()) i += k;
+    }
     // "badge pickup", "pad c visit": a noun of the visit after the place says no more
     if (i < t.size() && t[i].kind == token_kind::word && !scene.count(t[i].text) &&
         (t[i].text == "pickup" || t[i].text == "collection" || t[i].text == "visit"))

@@ -133,7 +133,10 @@ inline constexpr sv filler[] = {
     "that is it", "i do not care",
     // the drone spoken of as "it" in a request ("i would like it to hover at X")
     "i would like it to", "i want it to", "i need it to", "i would like for it to", "make sure it",
-    "make sure that it", "the job is to", "the idea is to"};
+    "make sure that it", "the job is to", "the idea is to",
+    // the watcher's wish to see the drone do it ("i just want to see it get the key")
+    "i want to see it", "i would like to see it", "i want to see the drone",
+    "i would like to see the drone", "i need to see it", "let us see it"};
 
 /// Asides that state nothing ("of course", "honestly", "really"), dropped before the filler is
 /// (so that "i really need you to" is "i need you to"): what they qualify is read.
@@ -161,7 +164,7 @@ inline constexpr sv position_particles[] = {"at", "on", "in", "inside", "over", 
 /// Words that only say a number is not exact ("for about 4 s", "around 2 m"), dropped before
 /// a number with its unit; and after a unit ("10 s or so", "2 m give or take").
 inline constexpr sv approximations[] = {"about",  "around", "roughly", "approximately",
-                                        "approx", "some",   "circa"};
+                                        "approx", "some",   "circa",   "say"};
 inline constexpr sv approximation_tails[] = {"or so", "ish", "or thereabouts", "give or take",
                                              "more or less"};
 /// The drone as the object of a verb that asks something of it ("keep the drone at least 1 m
@@ -169,6 +172,14 @@ inline constexpr sv approximation_tails[] = {"or so", "ish", "or thereabouts", "
 inline constexpr sv drone_objects[] = {
     "it",         "the drone", "the robot",    "the uav",    "the quadcopter",
     "the copter", "yourself",  "the aircraft", "your drone", "the vehicle"};
+/// Labels that head a list of tasks ("patrol: pad b, then pad d", "inspection round: ..."),
+/// dropped with the colon after them at a sentence start (never without it: "patrol the
+/// corridor" is a verb).
+inline constexpr sv labels[] = {"patrol",       "task",     "tasks",      "mission",
+                                "plan",         "route",    "inspection", "inspection round",
+                                "round",        "job",      "test",       "sequence",
+                                "instructions", "the plan", "the route",  "the task",
+                                "the mission",  "step one"};
 /// Words a person calls the drone by, dropped with the comma after them at a sentence start.
 inline constexpr sv vocatives[] = {"robot",     "drone",     "copter",   "quadcopter",
                                    "uav",       "hey drone", "ok drone", "okay drone",

@@ -55,6 +55,7 @@ inline std::vector<std::string> spell_out(std::string_view w) {
   if (w.size() > 3 && w.ends_with("'ll")) return {std::string(w.substr(0, w.size() - 3)), "will"};
   if (w.size() > 3 && w.ends_with("'re")) return {std::string(w.substr(0, w.size() - 3)), "are"};
   if (w.size() > 3 && w.ends_with("'ve")) return {std::string(w.substr(0, w.size() - 3)), "have"};
+  if (w.size() > 2 && w.ends_with("'d")) return {std::string(w.substr(0, w.size() - 2)), "would"};
   return {};
 }
 
@@ -467,6 +468,12 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       if (k > 0 && is_word(t, i, "at") &&
           (is_word(t, i + k, "times") || is_word(t, i + k, "time") || is_word(t, i + k, "costs")))
         k = 0;
+      // "i just want you to", "we simply need to": the request the filler drops
+      if ((is_word(t, i, "just") || is_word(t, i, "simply") || is_word(t, i, "only")) &&
+          !kept.empty() &&
+          (is_word(kept, kept.size() - 1, "i") || is_word(kept, kept.size() - 1, "we")) &&
+          (is_word(t, i + 1, "want") || is_word(t, i + 1, "need") || is_word(t, i + 1, "would")))
+        k = 1;
       for (auto f : lexicon::intensifiers)
         if (k == 0 && is_word(t, i, f) && !kept.empty() && kept.back().kind == token_kind::word)
           for (auto g : lexicon::intensified) k = phrase_at(t, i + 1, g) > 0 ? 1 : k;
@@ -491,6 +498,11 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
         take = std::max(take, k);
     if (sentence_start)
       for (auto f : lexicon::opening_filler) take = std::max(take, phrase_at(t, i, f));
+    if (sentence_start)
+      for (auto v : lexicon::labels)
+        if (std::size_t k = phrase_at(t, i, v);
+            k > 0 && i + k < t.size() && t[i + k].kind == token_kind::punct && t[i + k].text == ",")
+          take = std::max(take, k + 1);
     if (sentence_start)
       for (auto v : lexicon::vocatives)
         if (std::size_t k = phrase_at(t, i, v); k > 0 && i + k < t.size()) {
