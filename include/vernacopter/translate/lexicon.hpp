@@ -136,7 +136,8 @@ inline constexpr sv filler[] = {
     "make sure that it", "the job is to", "the idea is to",
     // the watcher's wish to see the drone do it ("i just want to see it get the key")
     "i want to see it", "i would like to see it", "i want to see the drone",
-    "i would like to see the drone", "i need to see it", "let us see it"};
+    "i would like to see the drone", "i need to see it", "let us see it", "it has to",
+    "it needs to", "it will have to", "it is supposed to", "it ought to"};
 
 /// Asides that state nothing ("of course", "honestly", "really"), dropped before the filler is
 /// (so that "i really need you to" is "i need you to"): what they qualify is read.
@@ -175,11 +176,12 @@ inline constexpr sv drone_objects[] = {
 /// Labels that head a list of tasks ("patrol: pad b, then pad d", "inspection round: ..."),
 /// dropped with the colon after them at a sentence start (never without it: "patrol the
 /// corridor" is a verb).
-inline constexpr sv labels[] = {"patrol",       "task",     "tasks",      "mission",
-                                "plan",         "route",    "inspection", "inspection round",
-                                "round",        "job",      "test",       "sequence",
-                                "instructions", "the plan", "the route",  "the task",
-                                "the mission",  "step one"};
+inline constexpr sv labels[] = {"patrol",       "task",     "tasks",        "mission",
+                                "plan",         "route",    "inspection",   "inspection round",
+                                "round",        "job",      "test",         "sequence",
+                                "instructions", "the plan", "the route",    "the task",
+                                "the mission",  "step one", "patrol a bit", "a quick patrol",
+                                "a patrol"};
 /// Words a person calls the drone by, dropped with the comma after them at a sentence start.
 inline constexpr sv vocatives[] = {"robot",     "drone",     "copter",   "quadcopter",
                                    "uav",       "hey drone", "ok drone", "okay drone",

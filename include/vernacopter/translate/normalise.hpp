@@ -250,6 +250,21 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
         i += k + (is_word(t, i + 1 + k, "to") ? 1 : 0);
         continue;
       }
+    // "end the flight there", "finish the mission there": "end there" (the place said last)
+    if (!out.empty() && out.back().kind == english::token_kind::word) {
+      bool head = false;
+      const std::string two =
+          out.size() >= 2 ? out[out.size() - 2].text + " " + out.back().text : std::string();
+      for (std::string_view h : lexicon::finish_heads)
+        head = head || out.back().text == h || two == h;
+      std::size_t k = 0;
+      for (std::string_view f : lexicon::flight_words)
+        if (f != "it") k = std::max(k, phrase_at(t, i, f));
+      if (head && k > 0 && is_word(t, i + k, "there")) {
+        i += k - 1;
+        continue;
+      }
+    }
     if ((is_word(t, i, "go") || is_word(t, i, "come")) && is_word(t, i + 1, "and") &&
         i + 2 < t.size() && t[i + 2].kind == english::token_kind::word) {
       const std::string& w = t[i + 2].text;
@@ -500,9 +515,11 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
       for (auto f : lexicon::opening_filler) take = std::max(take, phrase_at(t, i, f));
     if (sentence_start)
       for (auto v : lexicon::labels)
-        if (std::size_t k = phrase_at(t, i, v);
-            k > 0 && i + k < t.size() && t[i + k].kind == token_kind::punct && t[i + k].text == ",")
-          take = std::max(take, k + 1);
+        if (std::size_t k = phrase_at(t, i, v); k > 0) {
+          if (is_word(t, i + k, "please")) ++k;  // "inspection round please:"
+          if (i + k < t.size() && t[i + k].kind == token_kind::punct && t[i + k].text == ",")
+            take = std::max(take, k + 1);
+        }
     if (sentence_start)
       for (auto v : lexicon::vocatives)
         if (std::size_t k = phrase_at(t, i, v); k > 0 && i + k < t.size()) {
