@@ -1372,6 +1372,44 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       t.insert(t.begin() + static_cast<std::ptrdiff_t>(k), named.begin(), named.end());
     }
   }
+  // "all the obstacles except number 7", "every shelf but 2": the number is one of the group
+  // named before ("except obstacle 7"; "except 3 and 7": "except obstacles 3 and 7")
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k].kind != token_kind::word) continue;
+    const auto one = singular_of(t[k].text);
+    const std::string head = one && scene.count(*one) ? *one : t[k].text;
+    const bool every = k > 0 && (t[k - 1].text == "every" || t[k - 1].text == "each");
+    if (!scene.count(head) || (head == t[k].text && !every)) continue;
+    std::size_t j = k + 1;
+    std::size_t but = 0;
+    for (std::string_view e :
+         {"except", "except for", "but not", "other than", "apart from", "excluding"})
+      but = std::max(but, longest(t, j, std::array{e}));
+    if (but == 0) continue;
+    j += but;
+    std::size_t marker = 0;
+    if (j < t.size() && t[j].kind == token_kind::word &&
+        (t[j].text == "number" || t[j].text == "no" || t[j].text == "num"))
+      marker = 1;
+    const std::size_t n = j + marker;
+    auto is_number = [&](std::size_t x) {
+      return x < t.size() &&
+             (t[x].kind == token_kind::number ||
+              (t[x].kind == token_kind::word && english::small_number_word(t[x].text)));
+    };
+    if (!is_number(n)) continue;
+    const bool list = n + 2 < t.size() && t[n + 1].kind == token_kind::word &&
+                      (t[n + 1].text == "and" || t[n + 1].text == "or") && is_number(n + 2);
+    english::token h = t[j];
+    h.kind = token_kind::word;
+    h.text = list ? head + "s" : head;
+    h.end = t[n].end;  // the number's words name it
+    if (!marker) h.begin = t[n].begin;
+    if (marker)
+      t[j] = std::move(h);
+    else
+      t.insert(t.begin() + static_cast<std::ptrdiff_t>(j), std::move(h));
+  }
   // "the upstairs rooms", "both downstairs rooms": the plural narrowed by the floor, as the
   // grammar reads "the rooms upstairs"
   for (std::size_t k = 0; k + 1 < t.size(); ++k)

@@ -92,7 +92,9 @@ inline constexpr sv closing_filler[] = {"will do",
                                         "though",
                                         "whichever you can reach",
                                         "whichever you can get to",
-                                        "whichever is reachable"};
+                                        "whichever is reachable",
+                                        "what it does",
+                                        "what you do"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -795,7 +797,13 @@ inline constexpr sv release_words[] = {"you can go anywhere",
                                        "it is fine",
                                        "it is ok",
                                        "no more restrictions",
-                                       "no restrictions"};
+                                       "no restrictions",
+                                       "it can go anywhere",
+                                       "it can do what it wants",
+                                       "it can do whatever it wants",
+                                       "it can do what it likes",
+                                       "it can do whatever it likes",
+                                       "do whatever"};
 /// Releases of one direction ("then you may climb"): read only where every restriction said
 /// before already ends at that event (they say it again).
 inline constexpr sv release_again_words[] = {
