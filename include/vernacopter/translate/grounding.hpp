@@ -27,11 +27,13 @@
 /// candidates, never a guess.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "../mission/scenario.hpp"
@@ -539,6 +541,12 @@ inline const vocabulary& lexicon_vocabulary() {
       for (std::string_view p : table) add_words(w, p, &out.pairs);
     };
     all(lexicon::filler);
+    all(lexicon::asides);
+    all(lexicon::approximations);
+    all(lexicon::approximation_tails);
+    all(lexicon::drone_objects);
+    all(lexicon::intensifiers);
+    all(lexicon::labels);
     all(lexicon::closing_filler);
     all(lexicon::cargo_words);
     all(lexicon::pickup_verbs);
@@ -589,7 +597,8 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::copula_goal_before);
     all(lexicon::everything_in);
     all(lexicon::group_modifiers);
-    for (std::string_view x : {"half", "quarter", "mark", "time", "runs", "see", "find", "choose"})
+    for (std::string_view x :
+         {"half", "quarter", "mark", "time", "runs", "see", "find", "choose", "spend", "pass"})
       w.emplace(x);
     for (std::string_view x :
          {"the",        "and",        "of",        "with",     "seconds",    "second",
@@ -1310,6 +1319,97 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     if (!scene.count(a) && scene.count(b))
       for (auto& x : t)
         if (x.kind == token_kind::word && x.text == a) x.text = std::string(b);
+  // "north east", "north-east", "northeast" for "ne" and the like, in a scene whose names
+  // abbreviate them (NE_inside_wall)
+  for (auto [a, b, ab] :
+       {std::tuple<std::string_view, std::string_view, std::string_view>{"north", "east", "ne"},
+        {"north", "west", "nw"},
+        {"south", "east", "se"},
+        {"south", "west", "sw"}}) {
+    const std::string joined = std::string(a) + std::string(b);
+    if (!scene.count(ab) || scene.count(joined)) continue;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (t[k].kind != token_kind::word) continue;
+      if (t[k].text == joined) {
+        t[k].text = std::string(ab);
+      } else if (t[k].text == a && k + 1 < t.size() && t[k + 1].kind == token_kind::word &&
+                 t[k + 1].text == b) {
+        t[k].text = std::string(ab);
+        t[k].end = t[k + 1].end;
+        t.erase(t.begin() + static_cast<std::ptrdiff_t>(k + 1));
+      }
+    }
+  }
+  // "the wall above the door" for above_door_wall: a name that starts with a preposition and
+  // ends in its head noun, said in the order of English (head, preposition, the rest)
+  for (const auto& o : s.objects) {
+    const auto p = name_parts(o.name);
+    if (p.size() < 3) continue;
+    bool prep = false;
+    for (std::string_view x : {"above", "below", "under", "behind", "beside", "over", "near", "by",
+                               "next", "beyond", "opposite"})
+      prep = prep || p[0] == x;
+    if (!prep) continue;
+    for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+      if (t[k].kind != token_kind::word || t[k].text != p.back() || t[k + 1].text != p[0]) continue;
+      std::size_t j = k + 2;
+      if (j < t.size() && t[j].kind == token_kind::word && t[j].text == "the") ++j;
+      bool same = true;
+      for (std::size_t m = 1; m + 1 < p.size(); ++m, ++j)
+        same = same && j < t.size() && t[j].kind == token_kind::word && t[j].text == p[m];
+      if (!same) continue;
+      const std::size_t b = t[k].begin, e = t[j - 1].end;
+      std::vector<english::token> named;
+      for (const auto& part : p) {
+        english::token w = t[k];
+        w.text = part;
+        w.begin = b;
+        w.end = e;
+        named.push_back(std::move(w));
+      }
+      t.erase(t.begin() + static_cast<std::ptrdiff_t>(k),
+              t.begin() + static_cast<std::ptrdiff_t>(j));
+      t.insert(t.begin() + static_cast<std::ptrdiff_t>(k), named.begin(), named.end());
+    }
+  }
+  // "all the obstacles except number 7", "every shelf but 2": the number is one of the group
+  // named before ("except obstacle 7"; "except 3 and 7": "except obstacles 3 and 7")
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k].kind != token_kind::word) continue;
+    const auto one = singular_of(t[k].text);
+    const std::string head = one && scene.count(*one) ? *one : t[k].text;
+    const bool every = k > 0 && (t[k - 1].text == "every" || t[k - 1].text == "each");
+    if (!scene.count(head) || (head == t[k].text && !every)) continue;
+    std::size_t j = k + 1;
+    std::size_t but = 0;
+    for (std::string_view e :
+         {"except", "except for", "but not", "other than", "apart from", "excluding"})
+      but = std::max(but, longest(t, j, std::array{e}));
+    if (but == 0) continue;
+    j += but;
+    std::size_t marker = 0;
+    if (j < t.size() && t[j].kind == token_kind::word &&
+        (t[j].text == "number" || t[j].text == "no" || t[j].text == "num"))
+      marker = 1;
+    const std::size_t n = j + marker;
+    auto is_number = [&](std::size_t x) {
+      return x < t.size() &&
+             (t[x].kind == token_kind::number ||
+              (t[x].kind == token_kind::word && english::small_number_word(t[x].text)));
+    };
+    if (!is_number(n)) continue;
+    const bool list = n + 2 < t.size() && t[n + 1].kind == token_kind::word &&
+                      (t[n + 1].text == "and" || t[n + 1].text == "or") && is_number(n + 2);
+    english::token h = t[j];
+    h.kind = token_kind::word;
+    h.text = list ? head + "s" : head;
+    h.end = t[n].end;  // the number's words name it
+    if (!marker) h.begin = t[n].begin;
+    if (marker)
+      t[j] = std::move(h);
+    else
+      t.insert(t.begin() + static_cast<std::ptrdiff_t>(j), std::move(h));
+  }
   // "the upstairs rooms", "both downstairs rooms": the plural narrowed by the floor, as the
   // grammar reads "the rooms upstairs"
   for (std::size_t k = 0; k + 1 < t.size(); ++k)
@@ -1571,6 +1671,21 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     }
     push_placeholder(out, std::move(ref));
     i = j + len;
+    // "the table in there", "the middle walls on both sides": where the named thing is, said
+    // after a name that is already one thing or group, says no more (only at a clause's end)
+    {
+      static constexpr std::string_view where[] = {
+          "in there",      "over there",     "in here",     "out there",
+          "on both sides", "on either side", "either side", "on each side",
+          "both sides",    "at either end",  "at both ends"};
+      std::size_t k = 0;
+      for (std::string_view w : where) k = std::max(k, longest(t, i, std::array{w}));
+      const bool end =
+          i + k >= t.size() || t[i + k].kind == token_kind::punct ||
+          (t[i + k].kind == token_kind::word &&
+           (t[i + k].text == "and" || t[i + k].text == "then" || t[i + k].text == "but"));
+      if (k > 0 && end && out.refs.back().error.empty()) i += k;
+    }
     // "badge pickup", "pad c visit": a noun of the visit after the place says no more
     if (i < t.size() && t[i].kind == token_kind::word && !scene.count(t[i].text) &&
         (t[i].text == "pickup" || t[i].text == "collection" || t[i].text == "visit"))

@@ -88,7 +88,13 @@ inline constexpr sv closing_filler[] = {"will do",
                                         "off you go",
                                         "any is fine",
                                         "whichever is fine",
-                                        "any one will do"};
+                                        "any one will do",
+                                        "though",
+                                        "whichever you can reach",
+                                        "whichever you can get to",
+                                        "whichever is reachable",
+                                        "what it does",
+                                        "what you do"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -131,8 +137,25 @@ inline constexpr sv filler[] = {
     "i would like it to", "i need it to", "i want it to", "i would like to see it",
     "i just want to see it", "i want to see it", "it does not really matter",
     "does not really matter", "honestly", "whichever you can reach", "whichever you can get to",
-    "whichever one you can reach"};
+    "whichever one you can reach",
+    // the drone spoken of as "it" in a request ("i would like it to hover at X")
+    "i would like for it to", "make sure it", "make sure that it", "the job is to",
+    "the idea is to",
+    // the watcher's wish to see the drone do it ("i just want to see it get the key")
+    "i want to see the drone", "i would like to see the drone", "i need to see it", "let us see it",
+    "it has to", "it needs to", "it will have to", "it is supposed to", "it ought to"};
 
+/// Asides that state nothing ("of course", "honestly", "really"), dropped before the filler is
+/// (so that "i really need you to" is "i need you to"): what they qualify is read.
+inline constexpr sv asides[] = {"of course", "honestly", "really", "today", "for now",
+                                "actually",  "oh",       "um",     "uh",    "erm",
+                                "hmm",       "ah",       "at all"};
+/// Words that only make the next one stronger ("keep well clear of X", "stay safely below
+/// 3 m"), dropped before one of `intensified`.
+inline constexpr sv intensifiers[] = {"well", "safely", "comfortably"};
+inline constexpr sv intensified[] = {"clear", "away",   "below",   "above",  "under",
+                                     "over",  "out",    "outside", "inside", "within",
+                                     "off",   "beyond", "back",    "behind", "clear of"};
 /// Requests that carry no meaning at the start of a sentence only ("can you go to X"): inside
 /// one they are a permission ("only then can you enter X").
 inline constexpr sv opening_filler[] = {"can you",          "could you",       "would you",
@@ -145,6 +168,26 @@ inline constexpr sv position_participles[] = {"sitting", "waiting",   "hovering"
                                               "resting", "perched",   "positioned", "located",
                                               "landed",  "stationed", "idling",     "floating"};
 inline constexpr sv position_particles[] = {"at", "on", "in", "inside", "over", "above", "back"};
+/// Words that only say a number is not exact ("for about 4 s", "around 2 m"), dropped before
+/// a number with its unit; and after a unit ("10 s or so", "2 m give or take").
+inline constexpr sv approximations[] = {"about",  "around", "roughly", "approximately",
+                                        "approx", "some",   "circa",   "say"};
+inline constexpr sv approximation_tails[] = {"or so", "ish", "or thereabouts", "give or take",
+                                             "more or less"};
+/// The drone as the object of a verb that asks something of it ("keep the drone at least 1 m
+/// from X", "never let it go above 4 m"): the verb reads as said of the drone itself.
+inline constexpr sv drone_objects[] = {
+    "it",         "the drone", "the robot",    "the uav",    "the quadcopter",
+    "the copter", "yourself",  "the aircraft", "your drone", "the vehicle"};
+/// Labels that head a list of tasks ("patrol: pad b, then pad d", "inspection round: ..."),
+/// dropped with the colon after them at a sentence start (never without it: "patrol the
+/// corridor" is a verb).
+inline constexpr sv labels[] = {"patrol",       "task",     "tasks",        "mission",
+                                "plan",         "route",    "inspection",   "inspection round",
+                                "round",        "job",      "test",         "sequence",
+                                "instructions", "the plan", "the route",    "the task",
+                                "the mission",  "step one", "patrol a bit", "a quick patrol",
+                                "a patrol"};
 /// Words a person calls the drone by, dropped with the comma after them at a sentence start.
 inline constexpr sv vocatives[] = {"robot",     "drone",     "copter",   "quadcopter",
                                    "uav",       "hey drone", "ok drone", "okay drone",
@@ -178,8 +221,13 @@ inline constexpr sv motion_verbs[] = {
     // "i need the drone at X": the state wanted, as "be at X"
     "i need the drone at", "i want the drone at", "i need the drone in", "i want the drone in",
     "i need the drone on", "i want the drone on", "i need you at", "i want you at", "i need you in",
-    "i want you in", "hit", "go open", "look in on", "have a look in", "take a look in", "look in",
-    "meet me at", "meet me in"};
+    "i want you in", "i want it at", "i want it in", "i want it on", "i need it at", "i need it in",
+    "i need it on", "i would like it at", "i would like it in", "i would like it on",
+    "i would like the drone at", "i would like the drone in", "i would like the drone on", "hit",
+    "go open", "look in on", "have a look in", "take a look in", "look in", "meet me at",
+    "meet me in",
+    // a verb with the drone as its object ("send it to X", "make it to X"), and landing
+    "send it", "send the drone", "make it"};
 /// The thing carried after a verb of carrying ("bring it to X", "take a box over to X").
 inline constexpr sv cargo_words[] = {
     "it",           "them",    "something",  "the package", "a package", "the parcel",
@@ -350,7 +398,8 @@ inline constexpr sv negated_verbs[] = {
     "intrude on", "reach", "land in", "land on", "go", "fly", "hit any", "touch any", "be in",
     "be inside", "step into", "move in", "through", "into", "use", "go past", "fly past", "clip",
     "graze", "scrape", "brush", "knock into", "smash into", "brush against", "go up to",
-    "go down to", "fly up to", "fly down to", "go onto", "go up into",
+    "go down to", "fly up to", "fly down to", "go onto", "go up into", "bump", "bump against",
+    "knock", "knock into", "scratch",
     // the past after "it would be great if it never ...": the same ask
     "bumped into", "touched", "hit any", "entered", "crashed into", "went into", "collided with",
     "flew into", "ran into"};
@@ -755,7 +804,12 @@ inline constexpr sv release_words[] = {"you can go anywhere",
                                        "no restrictions",
                                        "i do not really care what it does",
                                        "i do not care where it goes",
-                                       "it can go anywhere"};
+                                       "it can go anywhere",
+                                       "it can do what it wants",
+                                       "it can do whatever it wants",
+                                       "it can do what it likes",
+                                       "it can do whatever it likes",
+                                       "do whatever"};
 /// Releases of one direction ("then you may climb"): read only where every restriction said
 /// before already ends at that event (they say it again).
 inline constexpr sv release_again_words[] = {
@@ -1072,6 +1126,10 @@ inline constexpr sv always_words[] = {"at all times",
                                       "in the meantime",
                                       "meanwhile",
                                       "while you are at it",
+                                      "while you do it",
+                                      "while you are doing it",
+                                      "while doing it",
+                                      "as you do it",
                                       "for the rest of the flight",
                                       "at every moment",
                                       "at any point",

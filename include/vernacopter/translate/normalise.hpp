@@ -55,6 +55,7 @@ inline std::vector<std::string> spell_out(std::string_view w) {
   if (w.size() > 3 && w.ends_with("'ll")) return {std::string(w.substr(0, w.size() - 3)), "will"};
   if (w.size() > 3 && w.ends_with("'re")) return {std::string(w.substr(0, w.size() - 3)), "are"};
   if (w.size() > 3 && w.ends_with("'ve")) return {std::string(w.substr(0, w.size() - 3)), "have"};
+  if (w.size() > 2 && w.ends_with("'d")) return {std::string(w.substr(0, w.size() - 2)), "would"};
   return {};
 }
 
@@ -117,10 +118,11 @@ inline bool than_meant(const std::vector<english::token>& in, std::size_t i) {
 /// negation, which is left for the grammar to refuse or read).
 inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
   static constexpr std::string_view phrases[] = {
-      "make sure that you are",   "make sure you are",     "make sure that the drone is",
-      "make sure the drone is",   "ensure that you are",   "ensure you are",
-      "ensure that the drone is", "ensure the drone is",   "be sure that you are",
-      "be sure you are",          "see to it that you are"};
+      "make sure that you are",   "make sure you are",      "make sure that the drone is",
+      "make sure the drone is",   "ensure that you are",    "ensure you are",
+      "ensure that the drone is", "ensure the drone is",    "be sure that you are",
+      "be sure you are",          "see to it that you are", "make sure it is",
+      "make sure that it is"};
   std::vector<english::token> out;
   out.reserve(t.size());
   for (std::size_t i = 0; i < t.size();) {
@@ -165,6 +167,204 @@ inline std::vector<english::token> after_deadline(std::vector<english::token> t)
               t.begin() + static_cast<std::ptrdiff_t>(i + k));
   }
   return t;
+}
+
+/// Whether a unit of time or length follows the number at `i` ("4 s", "two metres", "half a
+/// minute"): the amount an approximation word is said of.
+inline bool amount_at(const std::vector<english::token>& t, std::size_t i) {
+  english::reader r(t);
+  r.pos = i;
+  const bool number = r.number().has_value() || r.length_with_unit().has_value();
+  if (!number || r.pos == i) return false;
+  if (r.pos > i && t[r.pos - 1].kind == english::token_kind::word &&
+      english::reader::length_unit(t[r.pos - 1].text))
+    return true;
+  return r.done() ? false
+                  : r.at()->kind == english::token_kind::word &&
+                        (english::reader::time_unit(r.at()->text) ||
+                         english::reader::length_unit(r.at()->text));
+}
+
+/// Words that only say an amount is not exact, dropped: before a number with its unit ("for
+/// about 4 s", "around 2 m away"; "go around the pillar" keeps its word), and after a unit ("in
+/// 10 s or so", "2 m give or take"). The amount said is the one read.
+inline std::vector<english::token> approximate(std::vector<english::token> t) {
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i].kind == english::token_kind::word) {
+      bool approx = false;
+      for (auto a : lexicon::approximations) approx = approx || t[i].text == a;
+      if (approx && amount_at(t, i + 1)) continue;
+      if (!out.empty() && out.back().kind == english::token_kind::word &&
+          (english::reader::time_unit(out.back().text) ||
+           english::reader::length_unit(out.back().text))) {
+        std::size_t k = 0;
+        for (auto p : lexicon::approximation_tails) k = std::max(k, phrase_at(t, i, p));
+        if (k > 0) {
+          i += k - 1;
+          continue;
+        }
+      }
+    }
+    out.push_back(std::move(t[i]));
+  }
+  return out;
+}
+
+/// The drone as the object of "keep" ("keep the drone 1 m from X", "keep it under 2 m"), and
+/// "let it" after a negation ("never let it go above 4 m"): said of the drone itself ("keep 1
+/// m from X", "never go above 4 m"). And "go and see X" as "go see X" (a motion verb of two
+/// words said with "and" between them). Not "go and wait at X": "then wait at X for T" is not
+/// yet ordered after the goal before it (see the report of branch h33t).
+inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  auto object_at = [&](std::size_t i) {
+    std::size_t k = 0;
+    for (auto o : lexicon::drone_objects) k = std::max(k, phrase_at(t, i, o));
+    return k;
+  };
+  auto starts = [&](auto const& table, std::string_view first, std::string_view second) {
+    for (std::string_view v : table) {
+      const std::size_t sp = v.find(' ');
+      const std::string_view a = v.substr(0, sp);
+      if (second.empty() ? (a == first && sp == std::string_view::npos)
+                         : (a == first && sp != std::string_view::npos &&
+                            v.substr(sp + 1).substr(0, v.substr(sp + 1).find(' ')) == second))
+        return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (is_word(t, i, "keep"))
+      if (const std::size_t k = object_at(i + 1);
+          k > 0 && i + 1 + k < t.size() && t[i + 1 + k].kind != english::token_kind::punct) {
+        out.push_back(std::move(t[i]));
+        i += k;
+        continue;
+      }
+    if ((is_word(t, i, "let") || is_word(t, i, "allow")) && !out.empty() &&
+        (is_word(out, out.size() - 1, "never") || is_word(out, out.size() - 1, "not")))
+      if (const std::size_t k = object_at(i + 1); k > 0) {
+        i += k + (is_word(t, i + 1 + k, "to") ? 1 : 0);
+        continue;
+      }
+    // "end the flight there", "finish the mission there": "end there" (the place said last)
+    if (!out.empty() && out.back().kind == english::token_kind::word) {
+      bool head = false;
+      const std::string two =
+          out.size() >= 2 ? out[out.size() - 2].text + " " + out.back().text : std::string();
+      for (std::string_view h : lexicon::finish_heads)
+        head = head || out.back().text == h || two == h;
+      std::size_t k = 0;
+      for (std::string_view f : lexicon::flight_words)
+        if (f != "it") k = std::max(k, phrase_at(t, i, f));
+      if (head && k > 0 && is_word(t, i + k, "there")) {
+        i += k - 1;
+        continue;
+      }
+    }
+    if ((is_word(t, i, "go") || is_word(t, i, "come")) && is_word(t, i + 1, "and") &&
+        i + 2 < t.size() && t[i + 2].kind == english::token_kind::word) {
+      const std::string& w = t[i + 2].text;
+      const std::string_view go = t[i].text;
+      if (starts(lexicon::motion_verbs, go, w)) {  // "go and see X": "go see X"
+        out.push_back(std::move(t[i]));
+        ++i;
+        continue;
+      }
+    }
+    out.push_back(std::move(t[i]));
+  }
+  return out;
+}
+
+/// A verb in the third person after an adverb of frequency or a negation ("make sure it never
+/// flies above 5 m", "it should always stays"): the base form, as the grammar's tables spell
+/// it, when that is the first word of one of its verbs ("never flies" → "never fly").
+inline std::vector<english::token> third_person(std::vector<english::token> t) {
+  static const auto verbs = [] {
+    std::vector<std::string_view> out;
+    auto add = [&](const auto& table) {
+      for (std::string_view v : table) out.push_back(v.substr(0, v.find(' ')));
+    };
+    add(lexicon::motion_verbs);
+    add(lexicon::negated_verbs);
+    add(lexicon::avoid_verbs);
+    add(lexicon::stay_verbs);
+    add(lexicon::dwell_verbs);
+    add(lexicon::leave_verbs);
+    return out;
+  }();
+  auto known = [&](const std::string& v) {
+    return std::find(verbs.begin(), verbs.end(), v) != verbs.end();
+  };
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const std::string& w = t[i].text;
+    if (t[i].kind != english::token_kind::word || w.size() < 4 || w.back() != 's') continue;
+    if (!(is_word(t, i - 1, "never") || is_word(t, i - 1, "not") || is_word(t, i - 1, "always") ||
+          is_word(t, i - 1, "only") || is_word(t, i - 1, "ever")))
+      continue;
+    std::string base;
+    if (w.ends_with("ies") && known(w.substr(0, w.size() - 3) + "y"))
+      base = w.substr(0, w.size() - 3) + "y";  // flies
+    else if (w.ends_with("es") && known(w.substr(0, w.size() - 2)))
+      base = w.substr(0, w.size() - 2);  // goes, touches
+    else if (known(w.substr(0, w.size() - 1)))
+      base = w.substr(0, w.size() - 1);  // enters, leaves
+    if (!base.empty()) t[i].text = base;
+  }
+  return t;
+}
+
+/// Distances said as a gap: "keep 30 cm between the drone and X" ("keep 30 cm from X"), and
+/// a negated coming within one: "do not fly within 1 m of X", "never come within 2 m of X"
+/// ("keep 1 m from X").
+inline std::vector<english::token> distance_words(std::vector<english::token> t) {
+  using english::token_kind;
+  static constexpr std::string_view gap[] = {"between the drone and", "between you and",
+                                             "between it and", "between yourself and",
+                                             "between the robot and"};
+  static constexpr std::string_view negation[] = {"never", "not", "do not", "does not"};
+  static constexpr std::string_view approach[] = {"go",    "fly",   "come", "get",    "move",
+                                                  "drift", "stray", "pass", "travel", "wander"};
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (is_word(t, i, "between") && !out.empty() && out.back().kind == token_kind::word &&
+        english::reader::length_unit(out.back().text)) {
+      std::size_t k = 0;
+      for (auto g : gap) k = std::max(k, phrase_at(t, i, g));
+      if (k > 0) {
+        english::token from = word_like(t[i], "from");
+        from.end = t[i + k - 1].end;
+        out.push_back(std::move(from));
+        i += k - 1;
+        continue;
+      }
+    }
+    std::size_t n = 0;
+    for (auto g : negation) n = std::max(n, phrase_at(t, i, g));
+    if (n > 0 && i + n + 1 < t.size() && is_word(t, i + n + 1, "within")) {
+      bool verb = false;
+      for (auto a : approach) verb = verb || is_word(t, i + n, a);
+      english::reader r(t);
+      r.pos = i + n + 2;
+      if (verb && r.length_with_unit() && is_word(t, r.pos, "of")) {
+        english::token keep = word_like(t[i], "keep");
+        keep.end = t[i + n + 1].end;
+        out.push_back(std::move(keep));
+        for (std::size_t k = i + n + 2; k < r.pos; ++k) out.push_back(t[k]);
+        english::token from = word_like(t[r.pos], "from");
+        out.push_back(std::move(from));
+        i = r.pos;
+        continue;
+      }
+    }
+    out.push_back(std::move(t[i]));
+  }
+  return out;
 }
 
 }  // namespace normalise_detail
@@ -251,7 +451,9 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     }
   }
   t = be_phrases(std::move(t));
+  t = approximate(std::move(t));
   t = after_deadline(std::move(t));
+  t = drone_verbs(std::move(t));
   // A particle after the thing moved goes back to its verb: "pick the key up" → "pick up the
   // key", "drop the box off at X" → "drop off the box at X".
   for (std::size_t i = 0; i + 2 < t.size(); ++i) {
@@ -269,8 +471,34 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
         break;
     }
   }
-  // Filler: dropped wherever it stands (the longest phrase first); a vocative ("robot,",
-  // "drone:") only at the start of a sentence.
+  // Asides, then filler: dropped wherever they stand (the longest phrase first); a vocative
+  // ("robot,", "drone:") only at the start of a sentence.
+  {
+    std::vector<english::token> kept;
+    kept.reserve(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      std::size_t k = 0;
+      for (auto f : lexicon::asides) k = std::max(k, phrase_at(t, i, f));
+      // "at all" is an aside, "at all times" and "at all costs" are not
+      if (k > 0 && is_word(t, i, "at") &&
+          (is_word(t, i + k, "times") || is_word(t, i + k, "time") || is_word(t, i + k, "costs")))
+        k = 0;
+      // "i just want you to", "we simply need to": the request the filler drops
+      if ((is_word(t, i, "just") || is_word(t, i, "simply") || is_word(t, i, "only")) &&
+          !kept.empty() &&
+          (is_word(kept, kept.size() - 1, "i") || is_word(kept, kept.size() - 1, "we")) &&
+          (is_word(t, i + 1, "want") || is_word(t, i + 1, "need") || is_word(t, i + 1, "would")))
+        k = 1;
+      for (auto f : lexicon::intensifiers)
+        if (k == 0 && is_word(t, i, f) && !kept.empty() && kept.back().kind == token_kind::word)
+          for (auto g : lexicon::intensified) k = phrase_at(t, i + 1, g) > 0 ? 1 : k;
+      if (k > 0)
+        i += k - 1;
+      else
+        kept.push_back(std::move(t[i]));
+    }
+    t = std::move(kept);
+  }
   std::vector<english::token> out;
   out.reserve(t.size());
   for (std::size_t i = 0; i < t.size();) {
@@ -286,6 +514,13 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     if (sentence_start)
       for (auto f : lexicon::opening_filler) take = std::max(take, phrase_at(t, i, f));
     if (sentence_start)
+      for (auto v : lexicon::labels)
+        if (std::size_t k = phrase_at(t, i, v); k > 0) {
+          if (is_word(t, i + k, "please")) ++k;  // "inspection round please:"
+          if (i + k < t.size() && t[i + k].kind == token_kind::punct && t[i + k].text == ",")
+            take = std::max(take, k + 1);
+        }
+    if (sentence_start)
       for (auto v : lexicon::vocatives)
         if (std::size_t k = phrase_at(t, i, v); k > 0 && i + k < t.size()) {
           const bool comma = t[i + k].kind == token_kind::punct && t[i + k].text == ",";
@@ -297,8 +532,14 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     }
     // The progressive of a verb of position after "be" says where, as "be" does ("be sitting
     // on pad a", "be hovering over the goal"): the participle is dropped.
+    // So after "i want it", "i need the drone" ("i want it parked at X").
+    const bool wanted = out.size() >= 2 && out.back().kind == token_kind::word &&
+                        (out.back().text == "it" || out.back().text == "drone") &&
+                        (out[out.size() - 2].text == "want" || out[out.size() - 2].text == "need" ||
+                         out[out.size() - 2].text == "like" || out[out.size() - 2].text == "the");
     if (t[i].kind == token_kind::word && !out.empty() && out.back().kind == token_kind::word &&
-        out.back().text == "be" && i + 1 < t.size() && t[i + 1].kind == token_kind::word &&
+        (out.back().text == "be" || wanted) && i + 1 < t.size() &&
+        t[i + 1].kind == token_kind::word &&
         std::find(std::begin(lexicon::position_participles),
                   std::end(lexicon::position_participles),
                   t[i].text) != std::end(lexicon::position_participles) &&
@@ -335,7 +576,7 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
     out.push_back(t[i]);
     ++i;
   }
-  return out;
+  return distance_words(third_person(std::move(out)));
 }
 
 }  // namespace vernacopter::translate
