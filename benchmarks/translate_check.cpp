@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
       detail = t.reason.substr(0, t.reason.find(" Phrasings"));
     } else {
       const stl::formula want = ts::intended(r, s);
-      const int bad = ts::sign_disagreements(want, *t.spec, random.at(r.scenario));
+      const int bad = ts::disagreements(want, *t.spec, s, random.at(r.scenario), r.intended,
+                                        t.spec_text, static_cast<unsigned>(r.line));
       bool ok = bad == 0;
       detail = t.spec_text;
       if (!ok) detail += "  [" + std::to_string(bad) + " random paths disagree]";

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -79,7 +80,8 @@ inline stl::formula intended(const row& r, const mission::scenario& s) {
 /// random travel times and pauses, plus a little noise. Such paths reach goals in every order
 /// and at every time, so specs that differ in meaning disagree on some of them.
 inline std::vector<Eigen::MatrixXd> random_paths(const mission::scenario& s, int count,
-                                                 unsigned seed) {
+                                                 unsigned seed,
+                                                 const std::vector<std::size_t>& focus = {}) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   const int n = s.steps();
@@ -96,7 +98,9 @@ inline std::vector<Eigen::MatrixXd> random_paths(const mission::scenario& s, int
     for (int i = 0; i < m; ++i) {
       Eigen::Vector3d p;
       const stl::box* b = &s.workspace;
-      if (!s.objects.empty() && u(rng) < 0.85)
+      if (!focus.empty() && u(rng) < 0.85)
+        b = &s.objects[focus[static_cast<std::size_t>(u(rng) * focus.size()) % focus.size()]].box;
+      else if (!s.objects.empty() && u(rng) < 0.85)
         b = &s.objects[static_cast<std::size_t>(u(rng) * s.objects.size()) % s.objects.size()].box;
       // Inside the box, mostly away from its faces (beyond the tolerance).
       for (int a = 0; a < 3; ++a) {
@@ -131,6 +135,23 @@ inline std::vector<Eigen::MatrixXd> random_paths(const mission::scenario& s, int
   return out;
 }
 
+/// The objects a spec text names (`inside(pad_b)`, `outside(crate, 0.3)`), by index.
+inline std::vector<std::size_t> named_objects(const mission::scenario& s,
+                                              const std::vector<std::string>& texts) {
+  auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const std::string& name = s.objects[i].name;
+    bool found = false;
+    for (const auto& t : texts)
+      for (auto at = t.find(name); !found && at != std::string::npos; at = t.find(name, at + 1))
+        found = (at == 0 || !word_char(t[at - 1])) &&
+                (at + name.size() == t.size() || !word_char(t[at + name.size()]));
+    if (found) out.push_back(i);
+  }
+  return out;
+}
+
 /// How many of `paths` the two formulas disagree on (robustness signs; a value within 1e-9 of
 /// zero, a tie on a face, counts as agreeing).
 inline int sign_disagreements(const stl::formula& f, const stl::formula& g,
@@ -141,6 +162,20 @@ inline int sign_disagreements(const stl::formula& f, const stl::formula& g,
     if (std::abs(a) < 1e-9 || std::abs(b) < 1e-9) continue;
     if ((a >= 0) != (b >= 0)) ++bad;
   }
+  return bad;
+}
+
+/// The judge of a translation: sign disagreements on the scene's random paths, plus on paths
+/// that go through the objects the two specs name, in every order and with every pause. A
+/// scene's own paths seldom visit two given pads, let alone in the wrong order with a long
+/// stay, so an order the translation dropped ("go to B, then hover at D for 10 s" read as two
+/// goals in any order) agreed with the intent on all of them.
+inline int disagreements(const stl::formula& want, const stl::formula& got,
+                         const mission::scenario& s, const std::vector<Eigen::MatrixXd>& paths,
+                         const std::string& want_text, const std::string& got_text, unsigned seed) {
+  int bad = sign_disagreements(want, got, paths);
+  const auto focus = named_objects(s, {want_text, got_text});
+  if (!focus.empty()) bad += sign_disagreements(want, got, random_paths(s, 200, seed, focus));
   return bad;
 }
 

@@ -2596,7 +2596,7 @@ class parser {
   }
 
   /// "hover in X for T", "wait at X for 5 s", "stay there for T".
-  bool dwell_clause(when lead) {
+  bool dwell_clause(bool after, when lead) {
     const std::size_t save = pos_;
     if (any_of({"spend", "pass"})) {
       // "spend 5 s in X" (a dwell), "spend the last 4 seconds (of the flight) inside X"
@@ -2626,7 +2626,7 @@ class parser {
       times(w);
       if (d > 0 && w.hold) return fail("a stay with two times", save, true);
       auto g = add_goal(p->items[0], w, d, p->where);
-      place_goals({g}, and_sequence_);
+      place_goals({g}, after || and_sequence_);
       goal_clause_last_ = true;
       return out_.error.empty();
     }
@@ -2666,7 +2666,7 @@ class parser {
     times(w);
     if (w.hold) {  // "hover in the goal from 20 s to 24 s", "... for the last 10 seconds"
       auto g = add_goal(p->items[0], w, 0, p->where);
-      place_goals({g}, and_sequence_);
+      place_goals({g}, after || and_sequence_);
       goal_clause_last_ = true;
       return true;
     }
@@ -2681,7 +2681,7 @@ class parser {
     }
     times(w);
     auto g = add_goal(p->items[0], w, *d, p->where);
-    place_goals({g}, false);
+    place_goals({g}, after || and_sequence_);  // "go to X, then hover at Y for T": Y after X
     return true;
   }
 
@@ -3200,7 +3200,7 @@ class parser {
     if (try_rule([&] { return passive_avoid(lead); }))
       return after ? refuse_then_rule(n_avoid) : true;
     if (!out_.error.empty()) return false;
-    if (try_rule([&] { return dwell_clause(lead); })) return true;
+    if (try_rule([&] { return dwell_clause(after, lead); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return copula_goal(after, lead); })) return true;
     if (!out_.error.empty()) return false;
