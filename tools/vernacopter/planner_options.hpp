@@ -17,6 +17,9 @@ namespace vernacopter::cli {
 /// milp::max_coefficient the solver's arithmetic breaks (1e308 once hung the simplex).
 inline const range robustness_weights =
     between(0, milp::max_coefficient, "", "larger weights break the solver's arithmetic");
+inline const option robustness_weight_option = {
+    "--robustness-weight", "W",
+    "also maximise robustness, weighted W (0 to 1e15) against the L1 effort", robustness_weights};
 
 /// Reads the options into `opt` (their ranges are the command's table's: --time-limit positive,
 /// --robustness-weight robustness_weights); std::invalid_argument naming the option otherwise.

@@ -54,14 +54,9 @@ options:
 )";
 
 const cli::option_table own_options = {
-    {"--scenario", "S", "a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file"},
-    {"--seconds", "", "bare numbers in time windows are seconds"},
-    {"--reply", "FILE", "take the specification from this chat reply (`-`: standard input)"},
     {"--time-limit", "S", "seconds for the MILP search (default 10)", cli::positive()},
     {"--first-plan", "", "stop the search at the first plan (then polish it)"},
-    {"--robustness-weight", "W",
-     "also maximise robustness, weighted W (0 to 1e15) against the L1 effort",
-     cli::robustness_weights},
+    cli::robustness_weight_option,
     {"--margin", "M",
      "the plan keeps robustness >= M metres on every predicate (a scene too\n"
      "tight for M is planned at the largest margin it allows, and says so);\n"
@@ -124,7 +119,8 @@ const cli::option_table own_options = {
     {"--quiet", "", "no solver progress lines"},
     {"--help", "", "this text"},
 };
-const cli::option_table options = cli::joined({own_options, cli::unlisted(cli::format_options)});
+const cli::option_table options =
+    cli::joined({cli::spec_input_options, own_options, cli::unlisted(cli::format_options)});
 
 constexpr const char* help_tail = R"(
 JSON fields: those of `vernacopter solve --json` for the plan (status: satisfied,

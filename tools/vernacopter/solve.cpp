@@ -61,9 +61,6 @@ options:
 )";
 
 const cli::option_table own_options = {
-    {"--scenario", "S", "a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file"},
-    {"--seconds", "", "bare numbers in time windows are seconds"},
-    {"--reply", "FILE", "take the specification from this chat reply (`-`: standard input)"},
     {"--time-limit", "S",
      "seconds for the MILP search (default 10; 1e9 or more: no limit); the\n"
      "first plan usually comes much sooner, the rest of the time improves it\n"
@@ -74,9 +71,7 @@ const cli::option_table own_options = {
      "relaxations, so that they come within the limit",
      cli::positive()},
     {"--first-plan", "", "stop at the first plan (then polish it)"},
-    {"--robustness-weight", "W",
-     "also maximise robustness, weighted W (0 to 1e15) against the L1 effort",
-     cli::robustness_weights},
+    cli::robustness_weight_option,
     {"--margin", "M",
      "every predicate holds with robustness >= M metres (goals shrunk by M,\n"
      "avoided boxes grown by M; default 0); a scene too tight for M is planned\n"
@@ -99,7 +94,8 @@ const cli::option_table own_options = {
     {"--quiet", "", "no solver progress lines"},
     {"--help", "", "this text"},
 };
-const cli::option_table options = cli::joined({own_options, cli::unlisted(cli::format_options)});
+const cli::option_table options =
+    cli::joined({cli::spec_input_options, own_options, cli::unlisted(cli::format_options)});
 
 constexpr const char* help_tail = R"(
 JSON fields: status (satisfied, infeasible, limit, invalid_spec, unverified, error), message,

@@ -31,6 +31,14 @@
 
 namespace vernacopter::cli {
 
+/// The options of the spec-taking commands that plan (`solve`, `simulate`): where the spec is
+/// planned and where it comes from.
+inline const option_table spec_input_options = {
+    {"--scenario", "S", "a scenario name (reach_avoid, treasure_hunt) or a scenario JSON file"},
+    {"--seconds", "", "bare numbers in time windows are seconds"},
+    {"--reply", "FILE", "take the specification from this chat reply (`-`: standard input)"},
+};
+
 /// The scenario `name_or_file` (a name in scenario_dirs() or a file); the file's text goes to
 /// `contents` when given.
 inline std::optional<mission::scenario> load_scenario_arg(std::string_view command,
