@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "../stl/monitor.hpp"
+#include "../text/number.hpp"
 #include "planner.hpp"
 
 namespace vernacopter::plan {
@@ -264,7 +265,7 @@ inline replan_result replan(const scenario& s, const stl::formula& spec,
                        (w.remaining() <= 0.01 ? "no time left to replan"
                                               : "no margin left to try keeps the robustness "
                                                 "needed (" +
-                                                    std::to_string(need.robustness) + " m)");
+                                                    text::format_fixed(need.robustness, 3) + " m)");
   }
   return done();
 }
