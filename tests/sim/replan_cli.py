@@ -25,6 +25,8 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     cache = os.path.join(a.work, "margins.json")
+    if os.path.exists(cache):  # a rerun in the same build dir must calibrate afresh too
+        os.remove(cache)
     spec_file = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "specs",
                              "reach_avoid_gpt4o.txt")
     spec = open(spec_file).read()
