@@ -44,9 +44,9 @@ std::vector<fs::path> set_files() {
 /// not listed must still have no wrong translation. The held-back sets (heldback*.tsv: the
 /// grammar is never tuned on them) are measured in aggregate only, and their rows are never
 /// printed, so that nobody tunes on them from a test log; none may hold a wrong translation.
-/// dev3.tsv to dev8.tsv were the held-back heldback.tsv to heldback5.tsv and heldback7.tsv
-/// (117/23/2, 104/44/4, 104/52/7, 152/22/1, 121/62/2 and 62/105/3 at retirement), retired into
-/// development when their failures were seen.
+/// dev3.tsv to dev9.tsv were the held-back heldback.tsv to heldback5.tsv, heldback7.tsv and
+/// heldback6.tsv (117/23/2, 104/44/4, 104/52/7, 152/22/1, 121/62/2, 62/105/3 and 88/80/10 at
+/// retirement), retired into development when their failures were seen or had to be read.
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
@@ -61,8 +61,8 @@ const std::map<std::string, double> floors = {
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
     {"dev8.tsv", 0.55},
+    {"dev9.tsv", 0.49},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
-    {"heldback6.tsv", 0.49},
     {"heldback8.tsv", 0.72},
     {"heldback9.tsv", 0.50}};
 
@@ -79,8 +79,10 @@ const std::map<std::string, double> floors = {
 /// only the scene's random paths: tests/translate/set.hpp's `disagreements`). It found 26 wrong
 /// translations in the tuned sets that the random paths had passed (orders reversed or dropped, a
 /// list read as other rooms, stays rounded short); they are counted here, printed, and must go.
+/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both times) so
+/// that the rounds could read the terse operators' failures; its 10 wrongs are printed now.
 const std::map<std::string, int> wrong_known = {
-    {"heldback6.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
+    {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
     {"dev2.tsv", 4},       {"dev3.tsv", 2},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
     {"dev6.tsv", 6},       {"dev7.tsv", 1},      {"dev8.tsv", 4},      {"families.tsv", 1}};
 
