@@ -79,12 +79,15 @@ const std::map<std::string, double> floors = {
 /// only the scene's random paths: tests/translate/set.hpp's `disagreements`). It found 26 wrong
 /// translations in the tuned sets that the random paths had passed (orders reversed or dropped, a
 /// list read as other rooms, stays rounded short); they are counted here, printed, and must go.
-/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both times) so
-/// that the rounds could read the terse operators' failures; its 10 wrongs are printed now.
+/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both
+/// times) so that the rounds could read the terse operators' failures; its 10 wrongs are printed
+/// now. heldback10.tsv (h34w10, blind, 2c335c5) measured once in aggregate before the rounds that
+/// followed it: 66 / 100 / 3 of 169.
 const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
-    {"dev2.tsv", 4},       {"dev3.tsv", 2},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
-    {"dev6.tsv", 6},       {"dev7.tsv", 1},      {"dev8.tsv", 4},      {"families.tsv", 1}};
+    {"dev9.tsv", 10},    {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"heldback10.tsv", 3},
+    {"commands.tsv", 1}, {"dev2.tsv", 4},      {"dev3.tsv", 2},      {"dev4.tsv", 1},
+    {"dev5.tsv", 6},     {"dev6.tsv", 6},      {"dev7.tsv", 1},      {"dev8.tsv", 4},
+    {"families.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
