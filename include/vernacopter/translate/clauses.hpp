@@ -313,6 +313,10 @@ class parser {
     bool ordered = false;                         ///< "then" or "in this order"
     bool choice = false;
     word_span where;
+    /// With `ordered`, each item's step: "A and B, then C" is 0, 0, 1 (A and B in any order)
+    std::vector<std::size_t> stage;
+    bool group = false;        ///< a group word said them ("the rooms"): no order of its own
+    bool commas_only = false;  ///< several places joined by commas alone ("key, door, chest")
   };
   /// A list of places for goals: "X", "X and Y", "X or Y", "X then Y", "either X or Y",
   /// plurals ("the shelves": each one), choices ("any of the rooms": one of them).
@@ -326,7 +330,9 @@ class parser {
       return std::nullopt;
     }
     bool saw_and = false, saw_or = false, saw_then = false, or_after_then = false;
+    bool saw_and_word = false;   // "and" said, not only commas
     std::size_t first_then = 0;  // the items before the first "then"
+    std::size_t step = 0;        // "then"s so far
     reference narrowed;
     for (;;) {
       if (!r->error.empty()) {
@@ -376,12 +382,15 @@ class parser {
           pos_ = s0;
         }
       }
-      if (r->any && r->objects.size() > 1)
+      if (r->any && r->objects.size() > 1) {
         p.items.push_back(r->objects);
-      else if (r->plural || r->all)
+      } else if (r->plural || r->all) {
         for (auto o : r->objects) p.items.push_back({o});
-      else
+        p.group = p.group || r->objects.size() > 1;
+      } else {
         p.items.push_back(r->objects);
+      }
+      p.stage.resize(p.items.size(), step);
       p.where.end = r->end;
       {  // "where you started, in the corridor,": the same place said again
         const std::size_t s0 = pos_;
@@ -403,7 +412,7 @@ class parser {
       }
       if (one_place_) break;  // an event is one place ("till you have the key, then ...")
       const std::size_t save = pos_;
-      bool sep_or = false, sep_then = false;
+      bool sep_or = false, sep_then = false, sep_and_word = false;
       if (punct(",")) ++pos_;
       if (any(lexicon::or_words) > 0)
         sep_or = true;
@@ -412,6 +421,7 @@ class parser {
       else if (word("and")) {
         ++pos_;
         if (any(lexicon::then_words) > 0) sep_then = true;
+        sep_and_word = !sep_then;
       } else if (pos_ == save) {
         break;
       }
@@ -434,6 +444,8 @@ class parser {
       saw_or |= sep_or;
       saw_then |= sep_then;
       saw_and |= !sep_or && !sep_then;
+      saw_and_word |= sep_and_word;
+      if (sep_then) ++step;
       r = n;
     }
     p.where.begin = t_[start].begin;
@@ -447,6 +459,8 @@ class parser {
                    p.items.end());
       p.items = std::move(items);
       p.ordered = true;
+      p.stage.clear();
+      for (std::size_t i = 0; i < p.items.size(); ++i) p.stage.push_back(i);
       return p;
     }
     if (saw_or && (saw_and || saw_then)) {
@@ -460,6 +474,8 @@ class parser {
       p.choice = true;
     }
     p.ordered = saw_then;
+    if (!p.ordered) p.stage.assign(p.items.size(), 0);
+    p.commas_only = saw_and && !saw_and_word && !saw_then && !saw_or;
     return p;
   }
   /// "the rooms on the top floor", "one of the rooms upstairs": a group narrowed to the
@@ -1263,7 +1279,8 @@ class parser {
       if (punct(",")) ++pos_;
       if (word("and")) ++pos_;
       // "enter the red room by the red door": with a verb of entering, "by" is the way in
-      if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0 ||
+      const bool comma_alone = pos_ == s2 + 1 && t_[s2].kind == token_kind::punct;
+      if (any(lexicon::via_words) > 0 || pass_verb_next(comma_alone) ||
           (entering_ && word("by") && placeholder(1) && (++pos_, true))) {
         no_then_ = true;  // "go to A via B, then C": the "then" starts the next clause
         via = goal_places();
@@ -1399,17 +1416,51 @@ class parser {
       if (punct(",")) ++pos_;
       if (any(lexicon::in_order) == 0) pos_ = s3;
     }
+    bool any_order = false;
     if (!p->ordered && !p->choice) {
       const std::size_t s3 = pos_;
       if (punct(",")) ++pos_;
       if (any(lexicon::in_order) > 0) {
+        if (const std::size_t s4 = pos_; p->group && punct(",") && placeholder(1)) {
+          // "visit the rooms in this order: green, yellow, blue": the list after a group is
+          // the order (the scene's order of the group is not the speaker's)
+          ++pos_;
+          auto list = goal_places();
+          if (!out_.error.empty()) return false;
+          if (!list || list->choice || list->items.size() < 2)
+            return fail("in which order? (say 'X, then Y, then Z')", s3, true);
+          for (const auto& it : list->items)
+            for (auto o : it)
+              if (std::none_of(p->items.begin(), p->items.end(),
+                               [&](const std::vector<std::size_t>& x) {
+                                 return x.size() == 1 && x[0] == o;
+                               }))
+                return fail("'" + s_.objects[o].name + "' is not one of them", s4, true);
+          p = std::move(list);
+        }
         p->ordered = true;
+        p->stage.clear();
+        for (std::size_t i = 0; i < p->items.size(); ++i) p->stage.push_back(i);
       } else if (any(lexicon::any_order) > 0) {
+        any_order = true;
       } else {
         pos_ = s3;
       }
       times(w);
     }
+    // "go key, door, chest": a list said with commas alone reads as a route as often as a set
+    // (unless an order word after it says more: "pad a, pad b first")
+    const auto order_word_next = [&] {
+      const std::size_t k = punct(",") ? 1 : 0;
+      for (std::string_view x : {"first", "second", "last", "next", "then", "before", "after",
+                                 "beforehand", "afterwards", "later", "finally"})
+        if (word(x, k)) return true;
+      return false;
+    };
+    if (p->commas_only && !p->ordered && !any_order && p->items.size() > 1 && !order_word_next())
+      return fail(
+          "in this order, or in any order? (say 'X, then Y' or 'X and Y in any order')", save,
+          true);
     // "be at X between A and B" is a moment in the window: every writer of the sets meant that
     // (seven rows over three sets); "the whole time between" says the other.
     // "go to A, then C via B": a way said after an ordered list is the way to its last place
@@ -1437,20 +1488,29 @@ class parser {
     }
     std::vector<std::size_t> gs;
     if (p->ordered) {
-      for (std::size_t i = 0; i < p->items.size(); ++i) {
-        if (via_last && i + 1 == p->items.size()) place_goals(goals_of(*via, via_window, 0), true);
-        const bool last = i + 1 == p->items.size();
+      // step by step; the places of one step ("A and B, then C") in any order
+      const std::size_t n = p->items.size();
+      if ((to_end || d != 0) && n > 1 && p->stage[n - 2] == p->stage[n - 1])
+        return fail("stay at which one? (say 'and finish at X')", save, true);
+      for (std::size_t i = 0; i < n;) {
+        std::size_t j = i;
+        while (j < n && p->stage[j] == p->stage[i]) ++j;
+        const bool last = j == n;
+        if (via_last && last) place_goals(goals_of(*via, via_window, 0), true);
+        std::vector<std::size_t> step;
         // "go to X, then Y and stay there": the last place at the end of the flight
-        auto g = add_goal(p->items[i], w, last ? d : 0.0, p->where, last && to_end);
-        place_goals({g}, i > 0 || after || (via.has_value() && !via_last));
-        gs.push_back(g);
+        for (std::size_t k = i; k < j; ++k)
+          step.push_back(add_goal(p->items[k], w, last ? d : 0.0, p->where, last && to_end));
+        place_goals(step, i > 0 || after || (via.has_value() && !via_last));
+        gs.insert(gs.end(), step.begin(), step.end());
+        i = j;
       }
     } else {
       gs = goals_of(*p, w, d);
       place_goals(gs, after || via.has_value());
     }
     // "go to Y, but visit X first"; "go to Y before X"; "go to Y after X"
-    trailing_order(gs);
+    trailing_order(gs, stops);
     // "the charging pad first" after "go to the dropoff zone"; "chest second" after "key first"
     {
       const std::size_t s6 = pos_;
@@ -1506,8 +1566,22 @@ class parser {
     return out_.error.empty();
   }
 
-  /// "..., but (visit) X first", "before X", "after X" after a goal clause.
-  void trailing_order(const std::vector<std::size_t>& gs) {
+  /// A verb of passing next (taken). After a comma alone only its -ing form is a stop on the
+  /// way ("go to Y, passing X"): "get the key, go through the door" is a clause of its own
+  /// ("go to Y, and make sure to pass X" is still a stop).
+  bool pass_verb_next(bool separated) {
+    const std::size_t v = pos_;
+    if (any(lexicon::pass_verbs, true) == 0) return false;
+    if (!separated || t_[v].text.ends_with("ing")) return true;
+    pos_ = v;
+    return false;
+  }
+  /// "..., but (visit) X first", "before X", "after X" after a goal clause whose goals are
+  /// `later` and its stops on the way `stops`: what comes first comes before the stops too
+  /// ("reach Y through X after fetching Z": Z, X, Y).
+  void trailing_order(const std::vector<std::size_t>& later, const std::vector<std::size_t>& stops) {
+    std::vector<std::size_t> gs = later;
+    gs.insert(gs.end(), stops.begin(), stops.end());
     const std::size_t save = pos_;
     if (punct(",")) ++pos_;
     if (word("but") || word("and")) ++pos_;
@@ -1525,6 +1599,8 @@ class parser {
           for (auto& it : p->items) firsts.push_back(add_goal(it, w, 0, p->where));
           for (auto f : firsts)
             for (auto g : gs) order(f, g);
+          // "go to Z, but before that go through Y, and before that ...": before Y
+          if (before_that) last_goals_ = firsts;
           return;
         }
         if (!out_.error.empty()) return;
@@ -1567,7 +1643,7 @@ class parser {
     pos_ = s1;
     if (any(lexicon::before_words) > 0) {
       motion_verb();
-      if (order_against(gs, true) || !out_.error.empty()) return;
+      if (order_against(later, true) || !out_.error.empty()) return;
     }
     pos_ = s1;
     if (any(lexicon::after_words) > 0) {
@@ -2307,7 +2383,7 @@ class parser {
     return false;
   }
 
-  bool stay_clause(when lead) {
+  bool stay_clause(bool after, when lead) {
     const std::size_t save = pos_;
     // "do not change floors": stay on the floor it starts on
     auto all_floors = [&] {
@@ -2422,7 +2498,7 @@ class parser {
       // "be in the goal sometime after 16 s", "be in the goal by 19 s": a goal, not a stay
       if (!be_verb) return fail("staying somewhere 'sometime'?", save, true);
       auto g = add_goal({objs[0]}, w, 0, {t_[save].begin, t_[pos_ - 1].end});
-      place_goals({g}, and_sequence_);
+      place_goals({g}, after || and_sequence_);
       goal_clause_last_ = true;
       return out_.error.empty();
     }
@@ -2440,9 +2516,10 @@ class parser {
         not_before_ = d;
         return true;
       }
-      // Elsewhere: go there and stay ("stay on pad a for 3 s").
+      // Elsewhere: go there and stay ("stay on pad a for 3 s"); after "then", after the
+      // goals before ("go to pad e. then stay at pad b for 10 s")
       auto g = add_goal({objs[0]}, w, d, {t_[save].begin, t_[pos_ - 1].end});
-      place_goals({g}, and_sequence_);
+      place_goals({g}, after || and_sequence_);
       goal_clause_last_ = true;
       return true;
     }
@@ -3191,7 +3268,7 @@ class parser {
     if (try_rule([&] { return limit_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
     const std::size_t n_stay = out_.what.stay.size();
-    if (try_rule([&] { return stay_clause(lead); }))
+    if (try_rule([&] { return stay_clause(after, lead); }))
       return after && out_.what.stay.size() > n_stay ? refuse_then_rule(n_avoid) : true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return avoid_clause(lead); }))
