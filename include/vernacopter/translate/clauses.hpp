@@ -1458,9 +1458,8 @@ class parser {
       return false;
     };
     if (p->commas_only && !p->ordered && !any_order && p->items.size() > 1 && !order_word_next())
-      return fail(
-          "in this order, or in any order? (say 'X, then Y' or 'X and Y in any order')", save,
-          true);
+      return fail("in this order, or in any order? (say 'X, then Y' or 'X and Y in any order')",
+                  save, true);
     // "be at X between A and B" is a moment in the window: every writer of the sets meant that
     // (seven rows over three sets); "the whole time between" says the other.
     // "go to A, then C via B": a way said after an ordered list is the way to its last place
@@ -1579,7 +1578,8 @@ class parser {
   /// "..., but (visit) X first", "before X", "after X" after a goal clause whose goals are
   /// `later` and its stops on the way `stops`: what comes first comes before the stops too
   /// ("reach Y through X after fetching Z": Z, X, Y).
-  void trailing_order(const std::vector<std::size_t>& later, const std::vector<std::size_t>& stops) {
+  void trailing_order(const std::vector<std::size_t>& later,
+                      const std::vector<std::size_t>& stops) {
     std::vector<std::size_t> gs = later;
     gs.insert(gs.end(), stops.begin(), stops.end());
     const std::size_t save = pos_;
