@@ -82,14 +82,15 @@ const std::map<std::string, double> floors = {
 /// list read as other rooms, stays rounded short); they are counted here, printed, and must go.
 /// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both
 /// times) so that the rounds could read the terse operators' failures; its 10 wrongs are printed
-/// now. The order round h34o took dev2.tsv's 4 to 1, dev3.tsv's 2 to 1, dev6.tsv's 6 to 3 and
-/// families.tsv's 1 to 0 (steps "A and B, then C", a group's "in this order:" list, a verb of
-/// passing after a comma, "before that" chained, "then" before a stay; lists with commas alone
-/// and an unordered pass asked).
+/// now. The order round h34o took dev2.tsv's 4 to 0, dev3.tsv's 2 to 1, dev5.tsv's 6 to 5,
+/// dev6.tsv's 6 to 1, dev7.tsv's 1 and families.tsv's 1 to 0 (steps "A and B, then C", a
+/// group's "in this order:" list, a verb of passing after a comma, "before that" chained,
+/// "then" before a stay, a door named as a step only not entered; lists with commas alone and
+/// an unordered pass asked).
 const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
-    {"dev2.tsv", 1},  {"dev3.tsv", 1},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
-    {"dev6.tsv", 3},  {"dev7.tsv", 1},      {"dev8.tsv", 4}};
+    {"dev9.tsv", 10},    {"heldback8.tsv", 9}, {"heldback9.tsv", 7},
+    {"commands.tsv", 1}, {"dev3.tsv", 1},      {"dev4.tsv", 1},
+    {"dev5.tsv", 5},     {"dev6.tsv", 1},      {"dev8.tsv", 4}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

@@ -72,6 +72,9 @@ struct goal {
   bool at_end = false;  ///< inside at the last sample ("finish at X")
   word_span where;
   double near = -1;  ///< "within d m of X": the box grown by d (no tolerance); -1: the box
+  /// a door said with a verb of passing ("the badge before going through the gate"): kept
+  /// clear, not only not entered, until the goals ordered before it
+  bool passed = false;
 };
 struct avoidance {
   std::size_t object = 0;
@@ -144,6 +147,7 @@ class parser {
     }
     if (out_.error.empty()) unordered_pass();
     if (out_.error.empty()) back_to_start();
+    if (out_.error.empty()) doors_passed();
     return std::move(out_);
   }
 
@@ -180,6 +184,20 @@ class parser {
       return b.at_end && b.places.size() == 1 &&
              s_.objects[b.places[0]].box.contains(st[0], st[1], st[2]);
     });
+  }
+  /// A door goal said right after a verb of passing is `passed` ("get the badge before going
+  /// through the gate"); one named as a step ("badge -> gate -> pad f") is not.
+  void doors_passed() {
+    for (std::size_t i = 0; i < t_.size(); ++i) {
+      if (t_[i].kind != token_kind::placeholder) continue;
+      const auto& objs = refs_[static_cast<std::size_t>(t_[i].value)].objects;
+      if (objs.size() != 1 || s_.objects[objs[0]].role != mission::role::door) continue;
+      const bool through = i > 0 && t_[i - 1].kind == token_kind::word &&
+                           (t_[i - 1].text == "through" || t_[i - 1].text == "thru");
+      if (!through && !passed_before(i)) continue;
+      for (auto& g : out_.what.goals)
+        if (g.places == objs) g.passed = true;
+    }
   }
   /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`: a
   /// phrase of the table read from a start before `i` that ends at it. Takes nothing.

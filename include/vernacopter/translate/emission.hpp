@@ -170,13 +170,16 @@ inline emitted emit(const task& t, const mission::scenario& s,
     }
     int a = 0, b = 0;
     stl::formula f = body(gi, a, b);
+    // A door passed through is kept clear before ("going through the gate"); a door named as
+    // a step ("badge -> gate -> pad f") is only not entered, like any other place.
     std::vector<stl::formula> not_yet;
     for (auto p : gj.places)
-      not_yet.push_back(obj[p].role == mission::role::door
+      not_yet.push_back(obj[p].role == mission::role::door && gj.passed
                             ? stl::formula(stl::outside(obj[p].box, tolerance))
                             : stl::formula(!stl::formula(stl::inside(obj[p].box, tolerance))));
     parts.push_back(stl::until(stl::conjunction(not_yet), f, a, b));
-    e.sentences.push_back("Visit " + names(gi.places) + " before " + names(gj.places) + ".");
+    e.sentences.push_back("Visit " + names(gi.places) + " before " +
+                          (gj.passed ? "going through " : "") + names(gj.places) + ".");
   }
   for (const auto& av : t.avoid) {
     if (av.until) {
