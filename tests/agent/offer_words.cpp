@@ -1,6 +1,7 @@
 // translate/reword.hpp: an offer of plan/relax.hpp said in the command's own words, as the
 // agent loop shows it for the offline translator (the values below are worked out by hand
-// from the parser's rule: an end at t seconds is step floor(t / dt), a start ceil(t / dt)).
+// from the parser's rule: an F's end at t seconds is step floor(t / dt), its start
+// ceil(t / dt); a G's end ceil(t / dt), its start floor(t / dt).
 #include <vernacopter/stl/parse.hpp>
 #include <vernacopter/translate/reword.hpp>
 
@@ -78,6 +79,21 @@ BOOST_AUTO_TEST_CASE(two_deadlines_moved_together_are_two_phrases) {
   BOOST_TEST(w->now[0] == "in the first 7 seconds");
   BOOST_TEST(w->now[1] == "within 11 seconds");
   BOOST_TEST(w->command == "Reach a in the first 7 seconds, then b within 11 seconds.");
+}
+
+BOOST_AUTO_TEST_CASE(a_window_that_holds_is_matched_by_its_own_rounding) {
+  // dt 0.7: "for the first 10 seconds" is a G whose end covers 10 s, step 15 (14.29 rounded
+  // up), not 14; the offer's step 20 is 14 s exactly.
+  const auto w = tr::reword("Stay below 3 m for the first 10 seconds.", f("G[0,15] z <= 3"),
+                            f("G[0,20] z <= 3"), 0.7);
+  BOOST_REQUIRE(w.has_value());
+  BOOST_TEST(w->was[0] == "for the first 10 seconds");
+  BOOST_TEST(w->now[0] == "for the first 14 seconds");
+  // step 19 is 13.3 s, and 13 s (18.57 steps) rounds up to it: whole seconds suffice
+  const auto v = tr::reword("Stay below 3 m for the first 10 seconds.", f("G[0,15] z <= 3"),
+                            f("G[0,19] z <= 3"), 0.7);
+  BOOST_REQUIRE(v.has_value());
+  BOOST_TEST(v->now[0] == "for the first 13 seconds");
 }
 
 BOOST_AUTO_TEST_CASE(a_looser_limit_in_the_unit_written) {

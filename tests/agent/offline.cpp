@@ -188,10 +188,10 @@ BOOST_AUTO_TEST_CASE(numbers_units_and_names) {
   BOOST_TEST(spec("Go to the gate.", wh) == "F[0s,40s] inside(loading_gate)");
   BOOST_TEST(spec("Stay in the room.", wh) == "G[0s,40s] inside(warehouse)");
   BOOST_TEST(spec("Go to the pikcup zone.", wh) == "F[0s,40s] inside(pickup_zone)");  // a typo
-  // A stay is a window like any other: 5 s at dt = 0.8 s is 6 steps (4.8 s), and it ends by
-  // the end of the flight: arrival by 40 - 5 = 35 s, step 43 (34.4 s).
+  // A stay lasts at least what was said: 5 s at dt = 0.8 s is 6.25 steps, so 7 (5.6 s), and
+  // it ends by the end of the flight: arrival by 40 - 5 = 35 s, step 43 (34.4 s), 43 + 7 ≤ 50.
   BOOST_TEST(spec("Hover in the pickup zone for 5 seconds.", wh) ==
-             "F[0s,34.4s] G[0s,4.8s] inside(pickup_zone)");
+             "F[0s,34.4s] G[0s,5.6s] inside(pickup_zone)");
 }
 
 BOOST_AUTO_TEST_CASE(the_reply_reads_like_a_model_reply) {

@@ -226,6 +226,38 @@ BOOST_AUTO_TEST_CASE(seconds) {
   check_error("F[0, 70.7] inside(goal)", 1, 6, "the time 70.7 (step 101) is beyond", o);
 }
 
+// A window in seconds is put on the grid so that the sampled formula asks at least what the
+// seconds ask: F and U keep the samples inside their window, G and R take the samples that
+// cover theirs. dt = 0.7: 5 s is 7.14 steps, 10 s 14.29, 20 s 28.57, 1 s 1.43, 1.2 s 1.71.
+BOOST_AUTO_TEST_CASE(a_window_that_holds_covers_its_seconds) {
+  stl::parse_options o = steps35();
+  o.horizon = 100;
+  const formula g = stl::inside(goal), w = stl::outside(wall);
+  // "stay 5 s": steps 0 to 8 (5.6 s), never 0 to 7 (4.9 s, shorter than asked)
+  BOOST_TEST((parse("G[0s, 5s] inside(goal)", o) == stl::always(g, 0, 8)));
+  BOOST_TEST((parse("F[0s, 5s] inside(goal)", o) == stl::eventually(g, 0, 7)));
+  BOOST_TEST((parse("G[10s, 20s] inside(goal)", o) == stl::always(g, 14, 29)));
+  BOOST_TEST((parse("F[10s, 20s] inside(goal)", o) == stl::eventually(g, 15, 28)));
+  BOOST_TEST((parse("inside(goal).always(10s, 20s)", o) == stl::always(g, 14, 29)));
+  BOOST_TEST((parse("always(inside(goal), 10s, 20s)", o) == stl::always(g, 14, 29)));
+  BOOST_TEST((parse("outside(wall) U[10s, 20s] inside(goal)", o) == stl::until(w, g, 15, 28)));
+  BOOST_TEST((parse("outside(wall) R[10s, 20s] inside(goal)", o) == stl::release(w, g, 14, 29)));
+  // the stay nested in a reach: arrive from 40.6 s (step 58), stay 5.6 s (8 steps)
+  BOOST_TEST((parse("F[40s, 64s] G[0s, 5s] inside(goal)", o) ==
+              stl::eventually(stl::always(g, 0, 8), 58, 91)));
+  // on the grid the two agree: 7 s is step 10, 14 s step 20
+  BOOST_TEST((parse("G[7s, 14s] inside(goal)", o) == stl::always(g, 10, 20)));
+  BOOST_TEST((parse("F[7s, 14s] inside(goal)", o) == stl::eventually(g, 10, 20)));
+  // a span with no sample inside it is covered by the two around it
+  BOOST_TEST((parse("G[1s, 1.2s] inside(goal)", o) == stl::always(g, 1, 2)));
+  check_error("F[1s, 1.2s] inside(goal)", 1, 3, "covers steps 2 to 1, no sample", o);
+  // a covering end past the last sample (24.5 s, step 35) stops at it; further is an error
+  BOOST_TEST((parse("G[0s, 24.6s] inside(goal)") == stl::always(g, 0, 35)));
+  check_error("G[0s, 25.2s] inside(goal)", 1, 7, "the time 25.2s (step 36) is beyond the horizon");
+  // a stay of 5 s after a deadline of 20 s ends at step 28 + 8 = 36, past step 35
+  check_error("F[0s, 20s] G[0s, 5s] inside(goal)", 1, 1, "looks 36 steps ahead");
+}
+
 BOOST_AUTO_TEST_CASE(step_errors) {
   check_error("F[0, 4.5] inside(goal)", 1, 6, "not a whole number of steps");
   check_error("F[0, 36] inside(goal)", 1, 6, "beyond the horizon of 35 steps");

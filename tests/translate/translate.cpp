@@ -79,12 +79,13 @@ const std::map<std::string, double> floors = {
 /// only the scene's random paths: tests/translate/set.hpp's `disagreements`). It found 26 wrong
 /// translations in the tuned sets that the random paths had passed (orders reversed or dropped, a
 /// list read as other rooms, stays rounded short); they are counted here, printed, and must go.
-/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both times) so
-/// that the rounds could read the terse operators' failures; its 10 wrongs are printed now.
+/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both
+/// times) so that the rounds could read the terse operators' failures; its 10 wrongs are printed
+/// now.
 const std::map<std::string, int> wrong_known = {
     {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
-    {"dev2.tsv", 4},       {"dev3.tsv", 2},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
-    {"dev6.tsv", 6},       {"dev7.tsv", 1},      {"dev8.tsv", 4},      {"families.tsv", 1}};
+    {"dev2.tsv", 4},  {"dev3.tsv", 2},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
+    {"dev6.tsv", 6},  {"dev7.tsv", 1},      {"dev8.tsv", 4},      {"families.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
@@ -230,6 +231,66 @@ BOOST_AUTO_TEST_CASE(the_phrasings_are_written_from_the_tables) {
       b = e + 1;
     }
   }
+}
+
+// outside(X) (the box grown by the tolerance t) and !inside(X) (not in the box shrunk by it)
+// differ on the band of width 2t round X's faces: for a point whose signed distance to the box
+// is e (negative inside), outside(X) has robustness e − t and !inside(X) e + t. An order into
+// a place ("the key, then the door") says "not yet in it", !inside; only words that avoid the
+// door keep it clear. The judge's sign test sees the difference: it is one of meaning.
+BOOST_AUTO_TEST_CASE(an_order_into_a_door_is_not_yet_in_it_and_an_avoidance_keeps_it_clear) {
+  const auto& s = scenes().at("treasure_hunt");
+  const stl::box door = s.objects[2].box;  // x 0 to 0.5, y -2.5 to -1, z 0 to 2.5
+  BOOST_TEST_REQUIRE(s.objects[2].name == "door");
+  const stl::formula out(stl::outside(door, 0.1)), not_in(!stl::formula(stl::inside(door, 0.1)));
+  auto at = [](double x, double y, double z) {
+    Eigen::MatrixXd p = Eigen::MatrixXd::Zero(6, 1);
+    p(0, 0) = x;
+    p(1, 0) = y;
+    p(2, 0) = z;
+    return p;
+  };
+  // 0.05 m outside the face x = 0.5 (e = 0.05), 0.05 m inside it (e = −0.05), 0.3 m outside,
+  // and the middle of the door (nearest face 0.25 m away: e = −0.25)
+  BOOST_TEST(stl::robustness(out, at(0.55, -1.75, 1.25)) == -0.05,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(not_in, at(0.55, -1.75, 1.25)) == 0.15,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(out, at(0.45, -1.75, 1.25)) == -0.15,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(not_in, at(0.45, -1.75, 1.25)) == 0.05,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(out, at(0.8, -1.75, 1.25)) == 0.2, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(not_in, at(0.8, -1.75, 1.25)) == 0.4,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(out, at(0.25, -1.75, 1.25)) == -0.35,
+             boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(not_in, at(0.25, -1.75, 1.25)) == -0.15,
+             boost::test_tools::tolerance(1e-9));
+  // A flight that waits 0.05 m from the door's face, then goes to the key: "key, then door"
+  // allows it (the door not yet entered), "keep out of the door until the key" does not.
+  const int n = s.steps();
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(6, n + 1);
+  for (int k = 0; k <= n; ++k) {
+    const bool waiting = k < 10;
+    x(0, k) = waiting ? 0.55 : 4.25;
+    x(1, k) = waiting ? -1.75 : 4.25;
+    x(2, k) = waiting ? 1.25 : 1.5;
+  }
+  const stl::formula key(stl::inside(s.objects[0].box, 0.1));
+  BOOST_TEST_REQUIRE(s.objects[0].name == "door_key");
+  const stl::formula order = stl::until(not_in, key, 0, n), avoid = stl::until(out, key, 0, n);
+  BOOST_TEST(stl::robustness(order, x) == 0.15, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(stl::robustness(avoid, x) == -0.05, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(ts::sign_disagreements(order, avoid, {x}) == 1);
+  // What the translator writes for each.
+  const tr::translation o = tr::translate("get the key, then go through the door", s);
+  BOOST_TEST_REQUIRE(!o.refused);
+  BOOST_TEST(o.spec_text.find("!inside(door) U") != std::string::npos, o.spec_text);
+  BOOST_TEST(o.spec_text.find("outside(door)") == std::string::npos, o.spec_text);
+  const tr::translation a = tr::translate("stay out of the door until you have the key", s);
+  BOOST_TEST_REQUIRE(!a.refused);
+  BOOST_TEST(a.spec_text == "outside(door) U[0s,70s] inside(door_key)");
 }
 
 // Found by fuzz_translate: a refusal quoted "St<<<><<..." and the agent loop read "<>" in it

@@ -49,8 +49,11 @@
 ///   robustness margin; write both inequalities).
 /// - Times are steps by default; with `parse_options::seconds` bare numbers are seconds, and
 ///   a number with an `s` suffix (`30s`) always is. Seconds become steps with the scenario's
-///   `dt`: a window's start rounds up, its end down (a window that then holds no sample is an
-///   error). In steps, a time must be a whole number.
+///   `dt` so that the sampled formula asks at least what the seconds ask
+///   (`steps_of_seconds`): an F or U window keeps the samples inside it (start up, end
+///   down; one that then holds no sample is an error), a G or R window takes the samples
+///   that cover it (start down, end up, at most the horizon). In steps, a time must be a
+///   whole number.
 /// - `&` and `|` flatten as the builders do, so `parse(to_string(φ)) == φ`.
 ///
 /// Every rejection throws `parse_error` with line, column, the token found and what was
@@ -365,9 +368,9 @@ class parser {
                (op.text == "U" || op.text == "until" ? "until" : "release") +
                " needs a time window, e.g. " + std::string(op.text) + "[0, 10]",
            "'['");
-    const interval w = parse_window();
-    parsed rhs = parse_unary();
     const bool is_until = op.text == "U" || op.text == "until";
+    const interval w = parse_window(!is_until);
+    parsed rhs = parse_unary();
     parsed out = make_binary(is_until ? binary_kind::until : binary_kind::release, std::move(lhs),
                              std::move(rhs), w, op);
     if (at_binary_operator())
@@ -389,9 +392,9 @@ class parser {
     }
     if (at_prefix_temporal()) {
       const token op = take();
-      const interval w = parse_window();
-      parsed child = parse_unary();
       const bool is_always = op.text == "G" || op.text == "always";
+      const interval w = parse_window(is_always);
+      parsed child = parse_unary();
       return make_unary(is_always ? unary_kind::always : unary_kind::eventually, std::move(child),
                         w, op);
     }
@@ -426,7 +429,7 @@ class parser {
       take();
       const token open = expect(token_kind::lparen, "'('", "after ." + std::string(m.text));
       if (m.text == "always" || m.text == "eventually") {
-        const interval w = parse_times(open, token_kind::rparen);
+        const interval w = parse_times(open, token_kind::rparen, m.text == "always");
         p = make_unary(m.text == "always" ? unary_kind::always : unary_kind::eventually,
                        std::move(p), w, m);
       } else {
@@ -434,7 +437,7 @@ class parser {
         expect(token_kind::comma, "','",
                "and the start time after the other formula of ." + std::string(m.text) +
                    "(other, t1, t2)");
-        const interval w = parse_times(open, token_kind::rparen);
+        const interval w = parse_times(open, token_kind::rparen, m.text == "release");
         p = make_binary(m.text == "until" ? binary_kind::until : binary_kind::release, std::move(p),
                         std::move(other), w, m);
       }
@@ -730,7 +733,7 @@ class parser {
     if (fn.text == "always" || fn.text == "eventually") {
       expect(token_kind::comma, "','",
              "and the start time in " + std::string(fn.text) + "(formula, t1, t2)");
-      const interval w = parse_times(open, token_kind::rparen);
+      const interval w = parse_times(open, token_kind::rparen, fn.text == "always");
       return make_unary(fn.text == "always" ? unary_kind::always : unary_kind::eventually,
                         std::move(a), w, fn);
     }
@@ -739,26 +742,26 @@ class parser {
     parsed b = parse_formula();
     expect(token_kind::comma, "','",
            "and the start time in " + std::string(fn.text) + "(left, right, t1, t2)");
-    const interval w = parse_times(open, token_kind::rparen);
+    const interval w = parse_times(open, token_kind::rparen, fn.text == "release");
     return make_binary(fn.text == "until" ? binary_kind::until : binary_kind::release, std::move(a),
                        std::move(b), w, fn);
   }
 
   // ---- times -------------------------------------------------------------------------------
 
-  /// `[a, b]`.
-  interval parse_window() {
+  /// `[a, b]`; `every`: the window of G or R (see steps_of_seconds).
+  interval parse_window(bool every) {
     const token open = expect(token_kind::lbracket, "'['", "to start a time window");
-    return parse_times(open, token_kind::rbracket);
+    return parse_times(open, token_kind::rbracket, every);
   }
 
   /// `a, b` then the closing bracket of `open`.
-  interval parse_times(const token& open, token_kind closing) {
+  interval parse_times(const token& open, token_kind closing, bool every) {
     const token ta = peek();
-    const int a = parse_time(true);
+    const int a = parse_time(true, every);
     expect(token_kind::comma, "','", "between the start and end times");
     const token tb = peek();
-    const int b = parse_time(false);
+    const int b = parse_time(false, every);
     close(closing, open);
     if (a > b) {
       const bool converted = ta.seconds || tb.seconds || opt_.seconds;
@@ -774,8 +777,8 @@ class parser {
     return interval(a, b);
   }
 
-  /// One time, in steps: a window's start rounds up, its end down.
-  int parse_time(bool is_start) {
+  /// One time, in steps (see steps_of_seconds: `every` for the window of G or R).
+  int parse_time(bool is_start, bool every) {
     const char* which = is_start ? "start time" : "end time";
     if (at(token_kind::minus)) {
       const token m = take();
@@ -798,7 +801,11 @@ class parser {
              "the time " + std::string(t.text) +
                  " is in seconds, but no time step dt is known to convert it to steps",
              "a time in steps");
-      steps = steps_of_seconds(t.value, opt_.dt, is_start);
+      steps = steps_of_seconds(t.value, opt_.dt, is_start, every);
+      // A covering end past the last sample ends there: no sample lies after it.
+      if (every && !is_start && opt_.horizon >= 0 && steps > opt_.horizon &&
+          steps_of_seconds(t.value, opt_.dt, false) <= opt_.horizon)
+        steps = opt_.horizon;
     } else if (steps != std::floor(steps)) {
       fail(t,
            "the time " + std::string(t.text) +

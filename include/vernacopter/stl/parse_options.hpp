@@ -38,14 +38,22 @@ struct parse_options {
   int max_time = 1'000'000;
 };
 
-/// A time in seconds as the step the parser reads it as (dt > 0): a window's start rounds up,
-/// its end down; 7 s at dt = 0.7 is 10 steps although 7 / 0.7 is not exactly 10 in binary.
-/// Not range-checked (the parser checks the result against its limits).
-inline double steps_of_seconds(double seconds, double dt, bool is_start) {
+/// A time in seconds as the step the parser reads it as (dt > 0). A window is put on the
+/// sample grid so that the sampled formula asks at least what the seconds ask:
+/// - a window in which something must happen at some time (F, U: `every` false) keeps the
+///   samples inside it: its start rounds up, its end down. "Reach it by 20 s" at dt = 0.7 is
+///   by step 28 (19.6 s), "after 40 s" from step 58 (40.6 s);
+/// - a window in which something must hold at every time (G, R: `every` true) takes the
+///   samples that cover it: its start rounds down, its end up. "Stay 5 s", G[0s,5s], is steps
+///   0 to 8 (5.6 s), never 4.9 s; "avoid X for the first 20 s" holds to step 29 (20.3 s).
+/// Values within 1e-9 of a whole step are that step: 7 s at dt = 0.7 is 10 steps although
+/// 7 / 0.7 is not exactly 10 in binary. Not range-checked (the parser checks the result
+/// against its limits, and ends a covering window at the horizon).
+inline double steps_of_seconds(double seconds, double dt, bool is_start, bool every = false) {
   double steps = seconds / dt;
   const double r = std::round(steps);
   if (std::abs(steps - r) <= 1e-9 * std::max(1.0, std::abs(r))) steps = r;
-  return is_start ? std::ceil(steps) : std::floor(steps);
+  return is_start != every ? std::ceil(steps) : std::floor(steps);
 }
 
 }  // namespace vernacopter::stl

@@ -63,6 +63,8 @@ struct when {
   bool between = false;
   bool whole = false;   ///< "the whole time", "throughout": the whole window
   bool by_end = false;  ///< said "by the end (of the flight)": with "be at X", at the end
+  /// the end said with a word for an event's deadline ("within", "by", "in": event_deadline_words)
+  bool deadline = false;
 };
 
 struct goal {
@@ -754,12 +756,17 @@ class parser {
       }
       pos_ = save;
     }
-    if (any(lexicon::deadline_words) > 0) {
+    if (const std::size_t n = any(lexicon::deadline_words); n > 0) {
+      const std::size_t end = pos_;
+      pos_ = save;
+      const bool event = any(lexicon::event_deadline_words) == n;
+      pos_ = end;
       if (word("the") && !word("first", 1)) {
         // "by the 20 second mark"
         if (auto d = the_mark()) {
           w.hi = *d;
           w.given = true;
+          w.deadline = event;
           return true;
         }
         pos_ = save;
@@ -769,6 +776,7 @@ class parser {
       if (auto d = duration()) {
         w.hi = *d;
         w.given = true;
+        w.deadline = event;
         any_of({"into the flight",
                 "from now",
                 "from take off",
@@ -806,6 +814,7 @@ class parser {
       if (auto d = number_in_last_unit()) {
         w.hi = *d;
         w.given = true;
+        w.deadline = event;
         return true;
       }
       if (unitless_number() && !length_next())
@@ -994,9 +1003,11 @@ class parser {
   bool unsourced_cargo_ = false;  ///< the latest motion verb carried a thing from nowhere said
   bool entering_ = false;         ///< the latest motion verb was "enter" ("enter X by the door")
   bool stative_ = false;          ///< ... was "be at", "i need the drone at": a state, no motion
+  bool carrying_ = false;  ///< ... carried a thing ("bring it to X"): from where it was taken
   bool motion_verb() {
     const std::size_t save = pos_;
     unsourced_cargo_ = false;
+    carrying_ = false;
     stative_ = word("be") || word("i");
     landing = word("land") || word("landing");
     entering_ = word("enter") || word("entering");
@@ -1009,6 +1020,7 @@ class parser {
       }
       // "bring it to the chest", "take a box over to X": the thing carried, before a particle
       if (const std::size_t s2 = pos_; any(lexicon::cargo_words) > 0) {
+        carrying_ = true;
         // A thing named for the first time ("the box", not "it") is carried from somewhere
         // no word says: where it is picked up is asked ("bring the box from X to Y")
         // ("take the drone over to X": the drone carries itself)
@@ -1257,11 +1269,13 @@ class parser {
     // stops on the way after the target: "go to Y via X and Z"
     std::optional<places> via;
     bool via_first = false;
+    bool and_before_target = false;  // "X and to Y": an "and" before the place after the stop
     when via_window;
     {
       const std::size_t s2 = pos_;
       if (punct(",")) ++pos_;
-      if (word("and")) ++pos_;
+      and_before_target = word("and");
+      if (and_before_target) ++pos_;
       // "enter the red room by the red door": with a verb of entering, "by" is the way in
       if (any(lexicon::via_words) > 0 || any(lexicon::pass_verbs, true) > 0 ||
           (entering_ && word("by") && placeholder(1) && (++pos_, true))) {
@@ -1346,6 +1360,13 @@ class parser {
       if (items.empty()) via.reset();
     }
     times(w);
+    // "get to X within 30 s and to Y between 40 and 60 s": two places joined by "and", each
+    // with its own time, where a stop on the way would add an order the times do not say
+    if (via_first && and_before_target && via_window.given && w.given)
+      return fail(
+          "two places, each with its own time: one after the other, or each at its own time? "
+          "(say 'then' for an order, or say each place with its own verb)",
+          save, true);
     double d = 0;
     {
       // "and stay in it for the last 4 seconds": the goal held for that window
@@ -2969,10 +2990,20 @@ class parser {
       separated = false;
       const std::size_t n_avoid = out_.what.avoid.size(), n_stay = out_.what.stay.size(),
                         n_limit = out_.what.limits.size(), n_goal = out_.what.goals.size();
+      const auto frontier_before = frontier_;
+      const std::size_t n_order = out_.what.order.size();
+      carrying_ = false;
       if (!clause(after, lead, after_goal)) {
         if (out_.error.empty()) fail("words I cannot place", words_start);
         return false;
       }
+      // ("collect the keycard in 10 s and return it to the pad by 25 s": the thing carried
+      // says the order)
+      if (sequence && !after && !first_said_before && !carrying_)
+        untie_timed_clauses(last_before, n_goal, n_order, frontier_before);
+      if (out_.what.goals.size() == n_goal &&
+          !restriction_deadline(n_avoid, n_stay, n_limit, goal_before, last_before, words_start))
+        return false;
       if (avoid_while_ && out_.what.goals.size() > n_goal)
         return fail(
             "avoid it the whole flight, or only until you get there? (say 'avoid X for "
@@ -3017,6 +3048,80 @@ class parser {
       (void)last_before;
     }
     return true;
+  }
+
+  /// "goal, avoid all obstacles, within 20s": a deadline word ("within", "by", "in":
+  /// lexicon::event_deadline_words) places an event, and a restriction holds for a span ("for
+  /// the first 20 s", "before 20 s"), so a deadline said of the restrictions of a clause with no
+  /// goal (those added from the counts given) is the deadline of the one goal of the clause
+  /// before, when that goal has no time or stay of its own; else a question. False when refused.
+  bool restriction_deadline(std::size_t n_avoid, std::size_t n_stay, std::size_t n_limit,
+                            bool goal_before, const std::vector<std::size_t>& before,
+                            std::size_t from) {
+    auto& t = out_.what;
+    std::vector<when*> said;
+    auto take = [&](when& w) {
+      if (w.given && w.deadline && w.lo <= 0 && w.hi && !w.hold) said.push_back(&w);
+    };
+    for (std::size_t k = n_avoid; k < t.avoid.size(); ++k) take(t.avoid[k].window);
+    for (std::size_t k = n_stay; k < t.stay.size(); ++k) take(t.stay[k].window);
+    for (std::size_t k = n_limit; k < t.limits.size(); ++k) take(t.limits[k].window);
+    if (said.empty()) return true;
+    const double hi = *said.front()->hi;
+    bool one_time = true;
+    for (const when* w : said) one_time = one_time && *w->hi == hi;
+    if (one_time && goal_before && before.size() == 1) {
+      goal& g = t.goals[before[0]];
+      if (!g.window.given && !g.at_end && g.dwell == 0) {
+        g.window.hi = hi;
+        g.window.given = true;
+        g.window.deadline = true;
+        for (when* w : said) *w = when{};
+        return true;
+      }
+    }
+    return fail(
+        "a deadline ('within', 'by', 'in') is for reaching a place, and a restriction holds for "
+        "a time: is the time for a goal (say it after that goal), or for the first seconds of "
+        "the flight (say 'for the first ...')?",
+        from, true);
+  }
+
+  /// "be at X in the first 20 s and at Y between 30 and 50 s": "and" between two goal clauses
+  /// reads as a sequence, but where each clause says its own time the times say when, and
+  /// the "and" only joins them: the orders the "and" alone made (from the goals of the clause
+  /// before, `before`, to the goals added from `n_goal` on, among the orders from `n_order` on)
+  /// are taken back, and the frontier is the one before the clause with the new goals added.
+  void untie_timed_clauses(const std::vector<std::size_t>& before, std::size_t n_goal,
+                           std::size_t n_order, const std::vector<std::size_t>& frontier_before) {
+    auto& w = out_.what;
+    if (before.empty() || w.goals.size() == n_goal) return;
+    auto timed = [&](std::size_t g) {
+      return w.goals[g].window.given && !w.goals[g].at_end && !w.goals[g].window.by_end;
+    };
+    for (auto b : before)
+      if (!timed(b)) return;
+    for (std::size_t g = n_goal; g < w.goals.size(); ++g)
+      if (!timed(g)) return;
+    auto made_by_and = [&](const std::pair<std::size_t, std::size_t>& e) {
+      return std::find(before.begin(), before.end(), e.first) != before.end() && e.second >= n_goal;
+    };
+    // Orders the clause's own words made (within it) stay; only a tie from before goes.
+    std::vector<std::pair<std::size_t, std::size_t>> kept(
+        w.order.begin(), w.order.begin() + static_cast<std::ptrdiff_t>(n_order));
+    bool untied = false;
+    for (std::size_t k = n_order; k < w.order.size(); ++k) {
+      if (made_by_and(w.order[k]))
+        untied = true;
+      else
+        kept.push_back(w.order[k]);
+    }
+    if (!untied) return;
+    w.order = std::move(kept);
+    std::vector<std::size_t> f = frontier_before;
+    for (auto g : frontier_)
+      if (std::find(f.begin(), f.end(), g) == f.end()) f.push_back(g);
+    frontier_ = std::move(f);
   }
 
   /// The restrictions added since the counts given end when `e` is reached; false when

@@ -7,14 +7,19 @@
 /// - a goal: `F[a,b] inside(X)`, with a dwell of d steps `F[a,b] G[0,d] inside(X)` (b the
 ///   deadline for arriving, or N−d without one), a
 ///   choice `inside(X) | inside(Y)`; at the end of the flight `G[N,N] inside(X)`;
-/// - X before Y: `!inside(Y) U[window of X] inside(X)` (X's own F is implied), a door
-///   (role door) kept out of with `outside(Y)`;
+/// - X before Y: `!inside(Y) U[window of X] inside(X)` (X's own F is implied), whatever
+///   Y's role: not yet at Y is the negation of being at Y;
 /// - avoidance `G[a,b] outside(X)`, until an event `outside(X) U[0,N] inside(Y)`;
 /// - containment `G[a,b] inside(X)`; limits `G[a,b] z <= v`.
 ///
-/// Times are seconds from take-off: a window's start rounds up to a step, its end down; a
-/// dwell of T lasts at least T (its steps round up). A time past the horizon, or a window
-/// with no step, is an error (`emission_error`), not a clip.
+/// Times are seconds from take-off, put on the sample grid as the parser puts a spec's
+/// (stl::steps_of_seconds), so that the formula asks at least what the words ask: a window
+/// in which a place is reached (a deadline, a start: F, U) keeps the samples inside it, its
+/// start rounding up and its end down; a window in which something holds (a stay, an
+/// avoidance, a containment, a limit, a place held: G) takes the samples that cover it, its
+/// start rounding down and its end up (to the horizon at most), so that a dwell of T lasts at
+/// least T. A time past the horizon, or a window with no step, is an error
+/// (`emission_error`), not a clip.
 
 #include <cmath>
 #include <stdexcept>
@@ -24,6 +29,7 @@
 #include "../mission/scenario.hpp"
 #include "../stl/builders.hpp"
 #include "../stl/formula.hpp"
+#include "../stl/parse_options.hpp"
 #include "../text/number.hpp"
 #include "clauses.hpp"
 
@@ -34,13 +40,10 @@ class emission_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Seconds as a step: a window's start rounds up, its end down, after snapping values within
-/// 1e-9 of a whole step (as the parser does).
-inline long to_step(double seconds, double dt, bool is_start) {
-  double steps = seconds / dt;
-  const double r = std::round(steps);
-  if (std::abs(steps - r) <= 1e-9 * std::max(1.0, std::abs(r))) steps = r;
-  steps = is_start ? std::ceil(steps) : std::floor(steps);
+/// Seconds as a step, as the parser reads them (stl::steps_of_seconds; `every`: a window in
+/// which something holds).
+inline long to_step(double seconds, double dt, bool is_start, bool every = false) {
+  const double steps = stl::steps_of_seconds(seconds, dt, is_start, every);
   if (!(steps < 1e9)) return 1'000'000'000L;
   if (!(steps > -1e9)) return -1'000'000'000L;
   return static_cast<long>(steps);
@@ -56,13 +59,15 @@ namespace emission_detail {
 inline std::string secs(double v) {
   return text::format_number(std::round(v * 1e9) / 1e9);
 }
-inline std::string window_words(const when& w) {
+/// The window in words; `holds`: the window of a restriction, whose span from take-off is
+/// "for the first T seconds" ("within T" is a deadline, for reaching a place).
+inline std::string window_words(const when& w, bool holds = false) {
   if (!w.given) return "";
   if (w.hold && w.hi && *w.hi == w.lo) return " at " + secs(w.lo) + " seconds";
   if (w.hold && w.hi) return " from " + secs(w.lo) + " to " + secs(*w.hi) + " seconds";
   if (w.lo > 0 && w.hi) return " between " + secs(w.lo) + " and " + secs(*w.hi) + " seconds";
   if (w.lo > 0) return " after " + secs(w.lo) + " seconds";
-  if (w.hi) return " within " + secs(*w.hi) + " seconds";
+  if (w.hi) return (holds ? " for the first " : " within ") + secs(*w.hi) + " seconds";
   return "";
 }
 
@@ -75,15 +80,15 @@ inline emitted emit(const task& t, const mission::scenario& s,
   const int N = s.steps();
   const double dt = s.dt;
   const auto& obj = s.objects;
-  auto steps = [&](const when& w) {
+  auto steps = [&](const when& w, bool every = false) {
     if (w.hi && *w.hi > s.horizon_seconds + 1e-9)
       throw emission_error("a time of " + secs(*w.hi) + " s is past the end of the flight (" +
                            secs(s.horizon_seconds) + " s)");
     if (w.lo > s.horizon_seconds + 1e-9 || w.lo < -1e-9)
       throw emission_error("a time of " + secs(w.lo) + " s is outside the flight (0 to " +
                            secs(s.horizon_seconds) + " s)");
-    const long a = to_step(w.lo, dt, true);
-    const long b = w.hi ? to_step(*w.hi, dt, false) : N;
+    const long a = to_step(w.lo, dt, true, every);
+    const long b = w.hi ? std::min<long>(to_step(*w.hi, dt, false, every), N) : N;
     if (a > b) throw emission_error("a window with no sample in it");
     return std::pair<int, int>(static_cast<int>(a), static_cast<int>(b));
   };
@@ -111,8 +116,8 @@ inline emitted emit(const task& t, const mission::scenario& s,
   auto body = [&](const goal& g, int& a, int& b) {
     auto [lo, hi] = steps(g.window);
     // A deadline is for arriving; with none, the stay must end by the end of the flight. The
-    // stay is a window in seconds like any other: its end rounds down to a step.
-    const int d = static_cast<int>(to_step(g.dwell, dt, false));
+    // stay is a window in which the place holds: its end rounds up, so it lasts at least T.
+    const int d = static_cast<int>(to_step(g.dwell, dt, false, true));
     if (g.window.hi) {
       if (hi + d > N)
         throw emission_error("a stay of " + secs(g.dwell) + " s past the end of the flight");
@@ -138,7 +143,7 @@ inline emitted emit(const task& t, const mission::scenario& s,
     }
     if (g.window.hold) {  // the whole window
       if (has_next[i] || g.dwell > 0) throw emission_error("an order with a place held for a time");
-      auto [a, b] = steps(g.window);
+      auto [a, b] = steps(g.window, true);
       parts.push_back(stl::always(in(g.places), a, b));
       if (g.window.hi)
         e.sentences.push_back("Be at " + names(g.places) + window_words(g.window) + ".");
@@ -170,11 +175,11 @@ inline emitted emit(const task& t, const mission::scenario& s,
     }
     int a = 0, b = 0;
     stl::formula f = body(gi, a, b);
+    // Not yet at the later place: the negation of reaching it, whatever its role. A door is
+    // kept clear (`outside`, the box grown by the tolerance) only where words avoid it ("the
+    // door opens when you reach the key"): an order says nothing of the band round its faces.
     std::vector<stl::formula> not_yet;
-    for (auto p : gj.places)
-      not_yet.push_back(obj[p].role == mission::role::door
-                            ? stl::formula(stl::outside(obj[p].box, tolerance))
-                            : stl::formula(!stl::formula(stl::inside(obj[p].box, tolerance))));
+    for (auto p : gj.places) not_yet.push_back(!stl::formula(stl::inside(obj[p].box, tolerance)));
     parts.push_back(stl::until(stl::conjunction(not_yet), f, a, b));
     e.sentences.push_back("Visit " + names(gi.places) + " before " + names(gj.places) + ".");
   }
@@ -186,18 +191,21 @@ inline emitted emit(const task& t, const mission::scenario& s,
       e.sentences.push_back("Avoid " + obj[av.object].name + " until you reach " +
                             obj[*av.until].name + window_words(av.until_window) + ".");
     } else if (av.margin >= 0) {
-      auto [a, b] = steps(av.window);
+      auto [a, b] = steps(av.window, true);
       parts.push_back(stl::always(stl::formula(stl::outside(obj[av.object].box, av.margin)), a, b));
       e.sentences.push_back("Keep " + secs(av.margin) + " m away from " + obj[av.object].name +
-                            window_words(av.window) + ".");
+                            window_words(av.window, true) + ".");
     } else if (av.not_in) {
+      // "reach X after T, not before": not the hold of a span but the arrival kept out of the
+      // samples before the goal's window, which starts at T rounded up: its end rounds down
       auto [a, b] = steps(av.window);
       parts.push_back(stl::always(!stl::formula(stl::inside(obj[av.object].box, tolerance)), a, b));
-      e.sentences.push_back("Do not be in " + obj[av.object].name + window_words(av.window) + ".");
+      e.sentences.push_back("Do not be in " + obj[av.object].name + window_words(av.window, true) +
+                            ".");
     } else {
-      auto [a, b] = steps(av.window);
+      auto [a, b] = steps(av.window, true);
       parts.push_back(stl::always(stl::formula(stl::outside(obj[av.object].box, tolerance)), a, b));
-      e.sentences.push_back("Avoid " + obj[av.object].name + window_words(av.window) + ".");
+      e.sentences.push_back("Avoid " + obj[av.object].name + window_words(av.window, true) + ".");
     }
   }
   for (const auto& c : t.stay) {
@@ -208,9 +216,9 @@ inline emitted emit(const task& t, const mission::scenario& s,
                             obj[*c.until].name + ".");
       continue;
     }
-    auto [a, b] = steps(c.window);
+    auto [a, b] = steps(c.window, true);
     parts.push_back(stl::always(stl::formula(stl::inside(obj[c.object].box, tolerance)), a, b));
-    e.sentences.push_back("Stay in " + obj[c.object].name + window_words(c.window) + ".");
+    e.sentences.push_back("Stay in " + obj[c.object].name + window_words(c.window, true) + ".");
   }
   for (const auto& l : t.limits) {
     static constexpr const char* axes[] = {"x", "y", "the altitude"};
@@ -223,10 +231,10 @@ inline emitted emit(const task& t, const mission::scenario& s,
                             " m until you reach " + obj[*l.until].name + ".");
       continue;
     }
-    auto [a, b] = steps(l.window);
+    auto [a, b] = steps(l.window, true);
     parts.push_back(stl::always(bound, a, b));
     e.sentences.push_back(std::string("Keep ") + axes[l.axis] + (l.upper ? " below " : " above ") +
-                          secs(l.value) + " m" + window_words(l.window) + ".");
+                          secs(l.value) + " m" + window_words(l.window, true) + ".");
   }
   if (parts.empty()) throw emission_error("nothing to do: no goal, restriction or limit");
   e.formula = stl::conjunction(parts);

@@ -1086,6 +1086,24 @@ inline constexpr sv deadline_words[] = {"not after",
                                         "before the",
                                         "in the first",
                                         "up to"};
+/// The deadline words that place an event ("reach X within 20 s"), not a span a restriction
+/// could hold for ("avoid X for the first 20 s", "... before 20 s"): said of an avoidance, a
+/// containment or a limit, they are a goal's deadline or a question.
+inline constexpr sv event_deadline_words[] = {"within",
+                                              "by",
+                                              "in",
+                                              "in under",
+                                              "in less than",
+                                              "no later than",
+                                              "no later then",
+                                              "not later than",
+                                              "at the latest by",
+                                              "in at most",
+                                              "in no more than",
+                                              "inside of",
+                                              "not after",
+                                              "and not after",
+                                              "but not after"};
 inline constexpr sv start_words[] = {
     "after",          "no earlier than", "not before",   "not earlier than",
     "at least",       "later than",      "once",         "from",

@@ -10,12 +10,12 @@
 /// What an offer changes is read off the two formulas (the same tree with windows moved, or a
 /// one-component limit `z <= 3` moved; an offer that drops a conjunct has nothing to say). A
 /// window bound is matched to the durations of the command (words.hpp's tokens and durations)
-/// whose value the parser reads as that step (stl::steps_of_seconds: a start rounds up, an end
-/// down); a limit to the lengths written with a unit (m, cm, mm) of its value. Nothing is
-/// returned, and the offer keeps its own wording, when a value is given by more than one
-/// phrase, or when a part the offer keeps has the same value (the phrase may be that part's
-/// too), or when no value is said at all: never a guess. A changed value said by no phrase is
-/// left out (`all_said` false): the agent loop keeps such a rewording only when the offline
+/// whose value the parser reads as that step (stl::steps_of_seconds: an F's start rounds up,
+/// its end down, a G's the other way); a limit to the lengths written with a unit (m, cm, mm) of
+/// its value. Nothing is returned, and the offer keeps its own wording, when a value is given by
+/// more than one phrase, or when a part the offer keeps has the same value (the phrase may be that
+/// part's too), or when no value is said at all: never a guess. A changed value said by no phrase
+/// is left out (`all_said` false): the agent loop keeps such a rewording only when the offline
 /// translator, given the new command, writes the offer's formula.
 
 #include <algorithm>
@@ -58,15 +58,18 @@ enum class what { start, end, length };
 struct value {
   what kind = what::end;
   double v = 0;
+  bool every = false;  ///< a bound of a G or R window (stl::steps_of_seconds)
   bool operator==(const value& o) const {
-    return kind == o.kind && std::abs(v - o.v) <= 1e-9 * std::max(1.0, std::abs(v));
+    return kind == o.kind && every == o.every &&
+           std::abs(v - o.v) <= 1e-9 * std::max(1.0, std::abs(v));
   }
 };
 struct change {
   value from;
   double to = 0;
   bool operator==(const change& o) const {
-    return from == o.from && value{from.kind, to} == value{o.from.kind, o.to};
+    return from == o.from &&
+           value{from.kind, to, from.every} == value{o.from.kind, o.to, o.from.every};
   }
 };
 
@@ -83,15 +86,15 @@ inline bool moved(const stl::formula& a, const stl::formula& b, std::vector<chan
   const auto& x = a.node().value;
   const auto& y = b.node().value;
   if (x.index() != y.index()) return false;
-  auto note = [&](what k, double from, double to) {
-    if (value{k, from} == value{k, to})
-      kept.push_back({k, from});
+  auto note = [&](what k, double from, double to, bool every = false) {
+    if (value{k, from, every} == value{k, to, every})
+      kept.push_back({k, from, every});
     else
-      changed.push_back({{k, from}, to});
+      changed.push_back({{k, from, every}, to});
   };
-  auto window = [&](const stl::interval& p, const stl::interval& q) {
-    note(what::start, p.a, q.a);
-    note(what::end, p.b, q.b);
+  auto window = [&](const stl::interval& p, const stl::interval& q, bool every) {
+    note(what::start, p.a, q.a, every);
+    note(what::end, p.b, q.b, every);
   };
   return std::visit(
       [&](const auto& n) -> bool {
@@ -121,10 +124,11 @@ inline bool moved(const stl::formula& a, const stl::formula& b, std::vector<chan
           return true;
         } else if constexpr (std::is_same_v<N, stl::nodes::always<stl::formula>> ||
                              std::is_same_v<N, stl::nodes::eventually<stl::formula>>) {
-          window(n.window, m.window);
+          window(n.window, m.window, std::is_same_v<N, stl::nodes::always<stl::formula>>);
           return moved(n.child, m.child, changed, kept);
         } else {  // until, release
-          window(n.window, m.window);
+          window(n.window, m.window,
+                 std::is_same_v<N, stl::nodes::release<stl::formula, stl::formula>>);
           return moved(n.left, m.left, changed, kept) && moved(n.right, m.right, changed, kept);
         }
       },
@@ -184,13 +188,17 @@ inline std::string decimal(double v) {
 }
 
 /// The shortest decimal of seconds (whole, tenths, hundredths; `fewest` decimals at the least)
-/// the parser reads as step `to`, if one is.
-inline std::optional<std::string> seconds_text(int to, double dt, bool start, int fewest = 0) {
+/// the parser reads as step `to`, if one is (`every`: a bound of a G or R window).
+inline std::optional<std::string> seconds_text(int to, double dt, bool start, int fewest = 0,
+                                               bool every = false) {
   for (int digits = fewest; digits <= 2; ++digits) {
     const double scale = std::pow(10.0, digits), exact = to * dt * scale;
-    // An end rounds down: the least value at this precision that reaches `to`; a start up.
-    const double v = (start ? std::floor(exact + 1e-6) : std::ceil(exact - 1e-6)) / scale;
-    if (v >= 0 && stl::steps_of_seconds(v, dt, start) == to) return text::format_fixed(v, digits);
+    // A bound that rounds down (an F's end): the least value at this precision that reaches
+    // `to`; one that rounds up (an F's start, a G's end), the greatest.
+    const bool up = start != every;
+    const double v = (up ? std::floor(exact + 1e-6) : std::ceil(exact - 1e-6)) / scale;
+    if (v >= 0 && stl::steps_of_seconds(v, dt, start, every) == to)
+      return text::format_fixed(v, digits);
   }
   return std::nullopt;
 }
@@ -247,7 +255,7 @@ inline std::optional<reworded> reword(std::string_view command, const stl::formu
     const bool start = c.from.kind == what::start;
     const phrase* hit = nullptr;
     for (const auto& d : time ? ds : ls)
-      if (time ? stl::steps_of_seconds(d.v, dt, start) == c.from.v
+      if (time ? stl::steps_of_seconds(d.v, dt, start, c.from.every) == c.from.v
                : value{what::length, d.v} == c.from) {
         if (hit) return std::nullopt;  // more than once
         hit = &d;
@@ -259,7 +267,7 @@ inline std::optional<reworded> reword(std::string_view command, const stl::formu
     const english::token& unit_token = t[hit->last - 1];
     std::string now;
     if (time) {
-      const auto v = seconds_text(static_cast<int>(c.to), dt, start, digits);
+      const auto v = seconds_text(static_cast<int>(c.to), dt, start, digits, c.from.every);
       if (!v) return std::nullopt;
       // The unit as written when it is one word of seconds ("8 s", "8 seconds"); else seconds.
       std::string unit = *v == "1" ? "second" : "seconds";
