@@ -931,6 +931,7 @@ class parser {
         goal& old = out_.what.goals[g];
         if (old.places == places && !old.window.given && old.dwell == 0) {
           old.at_end = true;
+          reused_goal_ = true;
           return g;
         }
       }
@@ -942,11 +943,13 @@ class parser {
           if (w.given) {
             if (old.window.given) {
               fail("'" + s_.objects[places[0]].name + "' has two times; say one", 0);
+              reused_goal_ = true;
               return g;
             }
             old.window = w;
           }
           if (d > 0) old.dwell = d;
+          reused_goal_ = true;
           return g;
         }
       }
@@ -1003,11 +1006,11 @@ class parser {
   bool unsourced_cargo_ = false;  ///< the latest motion verb carried a thing from nowhere said
   bool entering_ = false;         ///< the latest motion verb was "enter" ("enter X by the door")
   bool stative_ = false;          ///< ... was "be at", "i need the drone at": a state, no motion
-  bool carrying_ = false;  ///< ... carried a thing ("bring it to X"): from where it was taken
+  bool carrying_ = false;     ///< ... carried a thing ("bring it to X"): from where it was taken
+  bool reused_goal_ = false;  ///< add_goal gave a goal said before (the same place again)
   bool motion_verb() {
     const std::size_t save = pos_;
     unsourced_cargo_ = false;
-    carrying_ = false;
     stative_ = word("be") || word("i");
     landing = word("land") || word("landing");
     entering_ = word("enter") || word("entering");
@@ -2992,14 +2995,15 @@ class parser {
                         n_limit = out_.what.limits.size(), n_goal = out_.what.goals.size();
       const auto frontier_before = frontier_;
       const std::size_t n_order = out_.what.order.size();
-      carrying_ = false;
+      carrying_ = reused_goal_ = false;
       if (!clause(after, lead, after_goal)) {
         if (out_.error.empty()) fail("words I cannot place", words_start);
         return false;
       }
-      // ("collect the keycard in 10 s and return it to the pad by 25 s": the thing carried
-      // says the order)
-      if (sequence && !after && !first_said_before && !carrying_)
+      // ("collect the keycard in 10 s and return it to the pad by 25 s": the thing carried,
+      // or a place of the clause before said again, says the order)
+      if (sequence && !after && !first_said_before && !carrying_ && !reused_goal_ &&
+          !carries_words(words_start))
         untie_timed_clauses(last_before, n_goal, n_order, frontier_before);
       if (out_.what.goals.size() == n_goal &&
           !restriction_deadline(n_avoid, n_stay, n_limit, goal_before, last_before, words_start))
@@ -3085,6 +3089,18 @@ class parser {
         "a time: is the time for a goal (say it after that goal), or for the first seconds of "
         "the flight (say 'for the first ...')?",
         from, true);
+  }
+
+  /// Whether the words from `from` to here carry a thing or come back with it ("return it to
+  /// the pad", "bring them"): a clause that does says its order by them.
+  bool carries_words(std::size_t from) const {
+    static constexpr std::string_view carry[] = {"it",      "them", "bring", "return", "carry",
+                                                 "deliver", "take", "drop",  "fetch",  "back"};
+    for (std::size_t k = from; k < pos_ && k < t_.size(); ++k)
+      if (t_[k].kind == token_kind::word &&
+          std::find(std::begin(carry), std::end(carry), t_[k].text) != std::end(carry))
+        return true;
+    return false;
   }
 
   /// "be at X in the first 20 s and at Y between 30 and 50 s": "and" between two goal clauses

@@ -109,6 +109,16 @@ inline emitted emit(const task& t, const mission::scenario& s,
     for (std::size_t i = 0; i < places.size(); ++i) out += (i ? " or " : "") + obj[places[i]].name;
     return out;
   };
+  // "go to X after T, not before" (clauses.hpp's not_before_clause): said with the goal it
+  // keeps back, so that the sentences read back as the same restriction
+  auto said_not_before = [&](const avoidance& av) {
+    if (!av.not_in || !av.window.hi) return false;
+    for (const goal& g : t.goals)
+      if (g.places.size() == 1 && g.places[0] == av.object && !g.at_end && !g.window.hold &&
+          g.window.lo > 0 && g.window.lo == *av.window.hi && g.near < 0)
+        return true;
+    return false;
+  };
   emitted e;
   std::vector<stl::formula> parts;
   std::vector<bool> has_next(t.goals.size(), false);
@@ -157,6 +167,12 @@ inline emitted emit(const task& t, const mission::scenario& s,
     std::string say = (g.near >= 0 ? "Go to within " + secs(g.near) + " m of " : "Go to ") +
                       names(g.places) + window_words(g.window);
     if (g.dwell > 0) say += " and stay there for " + secs(g.dwell) + " seconds";
+    for (const auto& av : t.avoid)
+      if (said_not_before(av) && g.places.size() == 1 && av.object == g.places[0] &&
+          g.window.lo == *av.window.hi) {
+        say += ", not before";
+        break;
+      }
     e.sentences.push_back(say + ".");
     if (!has_next[i]) parts.push_back(stl::eventually(f, a, b));
   }
@@ -196,12 +212,11 @@ inline emitted emit(const task& t, const mission::scenario& s,
       e.sentences.push_back("Keep " + secs(av.margin) + " m away from " + obj[av.object].name +
                             window_words(av.window, true) + ".");
     } else if (av.not_in) {
-      // "reach X after T, not before": not the hold of a span but the arrival kept out of the
-      // samples before the goal's window, which starts at T rounded up: its end rounds down
-      auto [a, b] = steps(av.window);
+      auto [a, b] = steps(av.window, true);
       parts.push_back(stl::always(!stl::formula(stl::inside(obj[av.object].box, tolerance)), a, b));
-      e.sentences.push_back("Do not be in " + obj[av.object].name + window_words(av.window, true) +
-                            ".");
+      if (!said_not_before(av))
+        e.sentences.push_back("Do not be in " + obj[av.object].name +
+                              window_words(av.window, true) + ".");
     } else {
       auto [a, b] = steps(av.window, true);
       parts.push_back(stl::always(stl::formula(stl::outside(obj[av.object].box, tolerance)), a, b));
