@@ -82,14 +82,14 @@ const std::map<std::string, double> floors = {
 /// list read as other rooms, stays rounded short); they are counted here, printed, and must go.
 /// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both
 /// times) so that the rounds could read the terse operators' failures; its 10 wrongs are printed
-/// now. The time round h34n took 11 of the 26 to right by general rules (a stay rounded short,
+/// now. The time round h34n took 12 of the 26 to right by general rules (a stay rounded short,
 /// orders read from two timed clauses, a deadline read as an avoidance's window, orders into a
-/// door written as avoidances of it): commands.tsv none left, dev2.tsv 3, dev3.tsv 1, dev5.tsv 4,
-/// dev6.tsv 3, dev8.tsv 1 (the order round's rows).
+/// door written as avoidances of it, dev7.tsv:139 among them): commands.tsv and dev7.tsv none
+/// left, dev2.tsv 3, dev3.tsv 1, dev5.tsv 4, dev6.tsv 3, dev8.tsv 1 (the order round's rows).
 const std::map<std::string, int> wrong_known = {
     {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"dev2.tsv", 3},
     {"dev3.tsv", 1},  {"dev4.tsv", 1},      {"dev5.tsv", 4},      {"dev6.tsv", 3},
-    {"dev7.tsv", 1},  {"dev8.tsv", 1},      {"families.tsv", 1}};
+    {"dev8.tsv", 1},  {"families.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
