@@ -144,6 +144,7 @@ class parser {
     }
     if (out_.error.empty()) unordered_pass();
     if (out_.error.empty()) back_to_start();
+    if (out_.error.empty()) timed_order();
     return std::move(out_);
   }
 
@@ -179,6 +180,26 @@ class parser {
       const goal& b = w.goals[e.second];
       return b.at_end && b.places.size() == 1 &&
              s_.objects[b.places[0]].box.contains(st[0], st[1], st[2]);
+    });
+  }
+  /// Orders that say nothing more than the goals do: places held at times that already follow
+  /// each other ("be in the blue room at 32 s and in the yellow room at 64 s": ordered by their
+  /// times, not by a "not before"), and a place before one inside it ("go upstairs and hover at
+  /// the printer": the floor is reached on reaching the printer, as a stop that holds the
+  /// target is).
+  void timed_order() {
+    auto& w = out_.what;
+    std::erase_if(w.order, [&](const std::pair<std::size_t, std::size_t>& e) {
+      const goal &ga = w.goals[e.first], &gb = w.goals[e.second];
+      const when &a = ga.window, &b = gb.window;
+      if (a.hold && b.hold && a.hi && !ga.at_end && !gb.at_end && *a.hi <= b.lo && ga.dwell == 0 &&
+          gb.dwell == 0)
+        return true;
+      return ga.places.size() == 1 && !a.given && ga.dwell == 0 && !ga.at_end && ga.near < 0 &&
+             gb.near < 0 && !gb.places.empty() &&
+             std::all_of(gb.places.begin(), gb.places.end(), [&](std::size_t p) {
+               return box_within(s_.objects[p].box, s_.objects[ga.places[0]].box);
+             });
     });
   }
   /// Whether a verb of passing ("pass through", "crossing") ends just before token `i`: a
@@ -230,6 +251,12 @@ class parser {
       std::size_t e = p.find(' ', b);
       if (e == std::string_view::npos) e = p.size();
       const std::string_view w = p.substr(b, e - b);
+      // Terse writers drop the article inside a phrase ("at end", "all time", "on way to"):
+      // a "the" that is not the phrase's last word may be missing.
+      if (w == "the" && e < p.size() && !word(w, k)) {
+        b = e + 1;
+        continue;
+      }
       if (!(word(w, k) || (ing && k == 0 && word(gerund(w), k)))) return false;
       ++k;
       b = e + 1;
@@ -425,6 +452,22 @@ class parser {
         pos_ = save;
         break;
       }
+      // "pickup zone, forklift clearance 1 m": after a bare comma an obstacle starts the next
+      // clause; no list of goals goes on with one
+      const bool bare_comma =
+          !sep_or && !sep_then && t_[save].kind == token_kind::punct && t_[save].text == "," &&
+          save + 1 < t_.size() &&
+          !(t_[save + 1].kind == token_kind::word && t_[save + 1].text == "and");
+      if (bare_comma && !n->objects.empty() && !r->objects.empty() &&
+          std::all_of(
+              n->objects.begin(), n->objects.end(),
+              [&](std::size_t o) { return s_.objects[o].role == mission::role::obstacle; }) &&
+          std::none_of(r->objects.begin(), r->objects.end(), [&](std::size_t o) {
+            return s_.objects[o].role == mission::role::obstacle;
+          })) {
+        pos_ = save;
+        break;
+      }
       if (sep_then && no_then_) {  // a list of stops ends at "then" (see no_then_)
         pos_ = save;
         break;
@@ -529,6 +572,14 @@ class parser {
       const bool joined = word("and") || word("or") || word("nor");
       if (joined) ++pos_;
       if (word("the") && placeholder(1)) ++pos_;
+      // After a bare comma, a place with a deadline after it is a goal ("keep out of the
+      // stairwell, vending machine within 25 s"): no restriction is said with "within".
+      if (comma && !joined && avoiding_ &&
+          (word("within", 1) || word("by", 1) || word("before", 1) || word("in", 1)) &&
+          timed_goal_next()) {
+        pos_ = save;
+        break;
+      }
       const reference* n = place();
       if (!n) {
         pos_ = save;
@@ -904,7 +955,10 @@ class parser {
       const bool there = any(lexicon::there_words) > 0;
       if (there && (any(lexicon::until_end) > 0 || sentence_end() || punct(","))) return -1;
       any_of({"for at least", "for", "at least", "for a minimum of", "for about"});
-      if (auto d = stay_length()) return *d;
+      if (auto d = stay_length()) {
+        if (!there) any(lexicon::there_words);  // "wait 5 s there"
+        return *d;
+      }
     }
     pos_ = save;
     if (any_of({"for at least", "for", "for a minimum of"}))
@@ -976,8 +1030,11 @@ class parser {
   /// Goals of a list of places: each item one goal; an ordered list chains them.
   std::vector<std::size_t> goals_of(const places& p, const when& w, double d) {
     std::vector<std::size_t> gs;
-    for (std::size_t i = 0; i < p.items.size(); ++i)
+    for (std::size_t i = 0; i < p.items.size(); ++i) {
       gs.push_back(add_goal(p.items[i], w, i + 1 == p.items.size() ? d : 0.0, p.where));
+      // "from X go to Y, then Z", "A or B, then the stairs up to C": the order of the list
+      if (p.ordered && i > 0) order(gs[i - 1], gs[i]);
+    }
     return gs;
   }
 
@@ -1148,6 +1205,22 @@ class parser {
       }
       auto b = goal_places();
       if (!b) return out_.error.empty() ? fail("where to?", pos_, true) : false;
+      // "from X to Y to Z": each "to" one more stop, in order
+      for (;;) {
+        const std::size_t s10 = pos_;
+        if (!any_of({"to", "then to", "and then to", "on to", "and on to"}) || !placeholder()) {
+          pos_ = s10;
+          break;
+        }
+        auto c = goal_places();
+        if (!c || c->choice || b->choice) {
+          if (!out_.error.empty()) return false;
+          pos_ = s10;
+          break;
+        }
+        b->items.insert(b->items.end(), c->items.begin(), c->items.end());
+        b->ordered = true;
+      }
       when w = lead;
       times(w);
       double d = dwell();
@@ -1600,8 +1673,9 @@ class parser {
   /// The places next as goals ordered after (`later`) or before the goals `gs`; false (and
   /// nothing taken) when no places come next.
   bool order_against(const std::vector<std::size_t>& gs, bool later) {
+    // "visit the badge before pad e or pad f": a choice is one goal, ordered as a whole
     auto p = goal_places();
-    if (!p || p->choice) return false;
+    if (!p) return false;
     for (auto& it : p->items) {
       auto other = add_goal(it, when{}, 0, p->where);
       for (auto g : gs) later ? order(g, other) : order(other, g);
@@ -1756,15 +1830,31 @@ class parser {
             "keep a gap of", "keep a safe distance of"});
     any_of({"at least", "a minimum of", "no less than", "a distance of", "a clearance of"});
     auto d = length_with_unit();
-    if (!d && pos_ > save && placeholder()) {
+    // "shelf 3 clearance 0.5 m", "crate and pillars 0.5 m clearance", "walls 0.2 m clear":
+    // with no verb, a word of clearance in the clause says the distance is a margin
+    auto clearance_ahead = [&] {
+      for (std::size_t k = pos_; k < t_.size() && t_[k].kind != token_kind::punct; ++k)
+        if (t_[k].kind == token_kind::word &&
+            (t_[k].text == "clearance" || t_[k].text == "clear" || t_[k].text == "margin"))
+          return true;
+      return false;
+    };
+    if (!d && placeholder() && (pos_ > save || clearance_ahead())) {
       // "keep obstacle 1 at least 0.8 m away (from you)": the place before the distance
+      const bool verb = pos_ > save;
       avoiding_ = true;
       auto objs = object_list();
       avoiding_ = false;
       if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
+      const bool word_before =
+          !verb && any_of({"clearance", "clearance of", "a clearance of", "margin", "with"});
       any_of({"at least", "a minimum of", "no less than"});
       auto d2 = length_with_unit();
-      if (!d2 || !any_of({"away", "clear", "off", "away from you", "from you", "from the drone"})) {
+      const bool word_after =
+          d2 &&
+          (verb ? any_of({"away", "clear", "off", "away from you", "from you", "from the drone"})
+                : any_of({"clear", "clearance", "of clearance", "margin", "away"}));
+      if (!d2 || !(word_after || word_before)) {
         pos_ = save;
         return false;
       }
@@ -1784,12 +1874,23 @@ class parser {
       pos_ = save;
       return false;
     }
+    avoiding_ = true;
     auto objs = object_list();
+    avoiding_ = false;
     if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
     when w = lead;
     times(w);
+    // "stay 1 m from the door until the key", "keep 2 m from X on the way to Y"
+    std::optional<std::size_t> until;
+    if (!restriction_event(until)) return false;
+    when event_window;
+    if (until) {
+      if (w.given) return fail("a window and an event for one restriction", save);
+      times(event_window);
+    }
     for (auto o : *objs)
-      out_.what.avoid.push_back({o, w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, *d});
+      out_.what.avoid.push_back(
+          {o, w, until, event_window, {t_[save].begin, t_[pos_ - 1].end}, *d});
     return true;
   }
   /// "..., all within 40 s", "both in 30 s", "you have a minute (for that)", "20 s max": one
@@ -2006,6 +2107,42 @@ class parser {
     pos_ = reset;
     return true;
   }
+  /// The event that ends a restriction, if one comes next ("until (you reach) Y", "on your
+  /// way to Y"), into `until`; false on an error.
+  bool restriction_event(std::optional<std::size_t>& until) {
+    {
+      const std::size_t s2 = pos_;
+      if (punct(",")) ++pos_;
+      if (any(lexicon::until_words) > 0) {
+        pos_ = s2;
+        if (punct(",")) ++pos_;
+        // re-take the longest until phrase, then the event's place
+        any(lexicon::until_words);
+        auto e = event();
+        if (!e) {
+          if (!out_.error.empty()) return false;
+          pos_ = s2;
+        } else {
+          until = e;
+        }
+      } else {
+        pos_ = s2;
+      }
+    }
+    if (!until) {  // "avoid X on your way to Y": until Y
+      const std::size_t s4 = pos_;
+      if (punct(",")) ++pos_;
+      if (any_of({"on the way to", "on your way to", "on its way to", "en route to",
+                  "along the way to", "to reach", "to get to", "in order to reach",
+                  "in order to get to"}) ||
+          any(lexicon::on_the_way) > 0) {
+        if (!event_into(until, s4)) return false;
+      } else {
+        pos_ = s4;
+      }
+    }
+    return true;
+  }
   bool avoiding_ = false;  ///< object_list reads the places of an avoidance
   bool avoid_clause(when lead) {
     const std::size_t save = pos_;
@@ -2096,37 +2233,7 @@ class parser {
     when w = lead;
     times(w);
     std::optional<std::size_t> until;
-    {
-      const std::size_t s2 = pos_;
-      if (punct(",")) ++pos_;
-      if (any(lexicon::until_words) > 0) {
-        pos_ = s2;
-        if (punct(",")) ++pos_;
-        // re-take the longest until phrase, then the event's place
-        any(lexicon::until_words);
-        auto e = event();
-        if (!e) {
-          if (!out_.error.empty()) return false;
-          pos_ = s2;
-        } else {
-          until = e;
-        }
-      } else {
-        pos_ = s2;
-      }
-    }
-    if (!until) {  // "avoid X on your way to Y": until Y
-      const std::size_t s4 = pos_;
-      if (punct(",")) ++pos_;
-      if (any_of({"on the way to", "on your way to", "on its way to", "en route to",
-                  "along the way to", "to reach", "to get to", "in order to reach",
-                  "in order to get to"}) ||
-          any(lexicon::on_the_way) > 0) {
-        if (!event_into(until, s4)) return false;
-      } else {
-        pos_ = s4;
-      }
-    }
+    if (!restriction_event(until)) return false;
     when event_window;  // "until you reach Y within 22 s": Y's window
     times(until ? event_window : w);
     {
@@ -2151,10 +2258,10 @@ class parser {
       }
       return true;
     }
-    if (margin >= 0) {
-      if (until) return fail("a distance and an event for one restriction", save);
+    if (margin >= 0) {  // "avoid X by 1 m until Y": the margin kept until the event
       for (auto o : *objs)
-        out_.what.avoid.push_back({o, w, {}, when{}, {t_[save].begin, t_[pos_ - 1].end}, margin});
+        out_.what.avoid.push_back(
+            {o, w, until, event_window, {t_[save].begin, t_[pos_ - 1].end}, margin});
       return true;
     }
     for (auto o : *objs)
@@ -2172,7 +2279,12 @@ class parser {
       return false;
     }
     any_of({"is", "are", "be", "must be", "should be", "remain", "remains", "stay", "stays"});
-    if (any(lexicon::forbidden_words) == 0) {
+    // "obst1, obst2 avoid", "walls avoid": the verb after its places, ending the clause
+    const std::size_t s0 = pos_;
+    const bool verb_after = any(lexicon::avoid_verbs) > 0 &&
+                            (sentence_end() || punct(",") || word("and") || word("then"));
+    if (!verb_after) pos_ = s0;
+    if (!verb_after && any(lexicon::forbidden_words) == 0) {
       pos_ = save;
       return false;
     }
@@ -2329,6 +2441,17 @@ class parser {
       return true;
     }
     pos_ = save;
+    // "hall only", "ground floor only:": the one place the drone starts in, never left
+    if (placeholder() && word("only", 1) && (sentence_end(2) || punct(",", 2) || punct(":", 2))) {
+      const reference& r = refs_[static_cast<std::size_t>(at()->value)];
+      const auto& st = s_.start;
+      if (r.error.empty() && r.objects.size() == 1 &&
+          s_.objects[r.objects[0]].box.contains(st[0], st[1], st[2])) {
+        pos_ += 2;
+        out_.what.stay.push_back({r.objects[0], lead, {t_[save].begin, t_[pos_ - 1].end}, {}});
+        return true;
+      }
+    }
     const bool everything =
         any(lexicon::everything_in) > 0 ||
         (word("do") && placeholder(1) && refs_[static_cast<std::size_t>(at(1)->value)].all &&
@@ -2485,12 +2608,30 @@ class parser {
       verb = true;
       any_of({"yourself", "it", "the drone"});
     }
-    if (any(lexicon::altitude_words) > 0) {
+    // "ceiling 5 m", "max height 2 m": the upper limit said as a noun
+    bool ceiling = false;
+    if (!verb && any_of({"ceiling", "ceiling of", "a ceiling of", "altitude ceiling", "max height",
+                         "max altitude", "maximum height", "maximum altitude", "height max",
+                         "altitude max", "max alt"})) {
+      const std::size_t s0 = pos_;
+      ceiling = length_with_unit().has_value();
+      pos_ = s0;
+      if (!ceiling) {
+        pos_ = save;
+        return false;
+      }
       verb = true;
+    }
+    bool axis_said = false;  // "keep z between 0.5 and 2.5": metres without the unit
+    if (ceiling) {
+    } else if (any(lexicon::altitude_words) > 0) {
+      verb = true;
+      axis_said = true;
     } else if (word("x") || word("y")) {
       axis = at()->text == "x" ? 0 : 1;
       ++pos_;
       verb = true;
+      axis_said = true;
     }
     any_of({"is", "must stay", "must be", "stays", "should stay", "should be", "remains", "always",
             "must remain", "stay", "remain", "be"});
@@ -2502,17 +2643,52 @@ class parser {
       pos_ = s0;
       return yes;
     };
-    if (!verb && !negated && !limit_last_ && !(restriction_last_ && bound_next())) {
+    // "below 2.5 m, pad c, pad a": a bound with its unit opening a sentence is a limit
+    const bool opens =
+        pos_ == 0 ||
+        (t_[pos_ - 1].kind == token_kind::punct &&
+         (t_[pos_ - 1].text == "." || t_[pos_ - 1].text == "\n" || t_[pos_ - 1].text == ";"));
+    if (!verb && !negated && !limit_last_ && !(restriction_last_ && bound_next()) &&
+        !(opens && bound_next())) {
       pos_ = save;
       return false;
     }
+    // A length: with its unit, or after "z", "x", "y", "the altitude" in metres without it
+    auto metres = [&]() -> std::optional<double> {
+      if (auto m = length_with_unit()) return m;
+      if (!axis_said) return std::nullopt;
+      english::reader r(t_);
+      r.pos = pos_;
+      auto v = r.length();
+      if (v) pos_ = r.pos;
+      return v;
+    };
     if (const std::size_t s1 = pos_; verb && !negated && word("between")) {
-      // "stay between half a metre and 2.5 m (high)": a floor and a ceiling
+      // "stay between half a metre and 2.5 m (high)": a floor and a ceiling; "between 0.4
+      // and 2 m": the unit said once, after the second
       ++pos_;
-      auto lo = length_with_unit();
+      auto lo = metres();
+      if (!lo) {
+        english::reader r(t_);
+        r.pos = pos_;
+        const auto n1 = r.number();
+        if (n1 && r.is_word("and")) {
+          ++r.pos;
+          const std::size_t s11 = r.pos;
+          const auto n2 = r.number();
+          const token* u = r.at();
+          const auto f = n2 && u && u->kind == token_kind::word
+                             ? english::reader::length_unit(u->text)
+                             : std::nullopt;
+          if (f) {
+            lo = *n1 * *f;
+            pos_ = s11 - 1;
+          }
+        }
+      }
       if (lo && word("and")) {
         ++pos_;
-        if (auto hi = length_with_unit(); hi && *lo < *hi) {
+        if (auto hi = metres(); hi && *lo < *hi) {
           any_of({"above the ground", "above ground", "off the ground", "of altitude", "altitude",
                   "high", "in altitude", "in height", "height", "up"});
           when w = lead;
@@ -2529,7 +2705,7 @@ class parser {
     // "exceed 3 m", "never exceed"
     bool upper;
     // "exceed 3 m" is "go above": negated ("never exceed") it is an upper limit.
-    if (any(lexicon::upper_words) > 0)
+    if (ceiling || any(lexicon::upper_words) > 0)
       upper = true;
     else if (any(lexicon::lower_words) > 0 || any_of({"exceed", "go over", "go beyond", "surpass"}))
       upper = false;
@@ -2655,8 +2831,18 @@ class parser {
       out_.what.goals[last_goals_.back()].dwell = *d;
       return true;
     }
+    // "stay 10 s at pad e", "hover 5 s blue room": the length said before the place
+    std::optional<double> before_place;
+    {
+      const std::size_t s0 = pos_;
+      any_of({"for at least", "for", "for a minimum of"});
+      before_place = duration();
+      if (!before_place) pos_ = s0;
+    }
     any_of({"in", "at", "inside", "over", "on", "above"});
+    one_place_ = before_place.has_value();  // "hover 4 s at X, then Y": the stay is at X
     auto p = goal_places();
+    one_place_ = false;
     if (!p || p->items.size() != 1) {
       if (!out_.error.empty()) return false;
       pos_ = save;
@@ -2664,16 +2850,20 @@ class parser {
     }
     when w = lead;
     times(w);
+    if (before_place) {
+      if (w.hold) return fail("a stay with two times", save, true);
+      auto g = add_goal(p->items[0], w, *before_place, p->where);
+      place_goals({g}, after || and_sequence_);
+      return true;
+    }
     if (w.hold) {  // "hover in the goal from 20 s to 24 s", "... for the last 10 seconds"
       auto g = add_goal(p->items[0], w, 0, p->where);
       place_goals({g}, after || and_sequence_);
       goal_clause_last_ = true;
       return true;
     }
-    if (!any_of({"for at least", "for", "for a minimum of"})) {
-      pos_ = save;
-      return false;
-    }
+    // "hover at the key 3 s": the length after the place, "for" left out
+    any_of({"for at least", "for", "for a minimum of"});
     auto d = duration();
     if (!d) {
       pos_ = save;
@@ -2961,8 +3151,8 @@ class parser {
       limit_last_ = limit_before;
       // After a goal clause a bare place is a goal again unless it is an obstacle ("go to pad
       // a, pad b"; "go to the goal, obstacle 3" stays unread).
-      elliptic_ok_ =
-          first_clause || after || first_said_before || (goal_before && !obstacle_next());
+      elliptic_ok_ = first_clause || after || first_said_before ||
+                     (goal_before && !obstacle_next()) || bare_goal_next();
       adjacent_ = !separated && !after;
       prev_goal_ = goal_before;
       goal_before_ = goal_before;
@@ -3019,6 +3209,25 @@ class parser {
     return true;
   }
 
+  /// Whether the places next are goals said bare after a restriction ("never above 3 m, pad b
+  /// and pad d", "avoid the forklift, dropoff"): none is an obstacle, and either the clause
+  /// before closed its places (a limit, a containment, a distance said) or each is a goal or
+  /// a key of the scene (no list of things to avoid goes on with those). Takes nothing.
+  bool bare_goal_next() {
+    if (!placeholder()) return false;
+    const reference& r = refs_[static_cast<std::size_t>(at()->value)];
+    if (!r.error.empty() || r.objects.empty()) return false;
+    bool goals = true;
+    for (auto o : r.objects) {
+      const auto role = s_.objects[o].role;
+      if (role == mission::role::obstacle) return false;
+      goals = goals && (role == mission::role::goal || role == mission::role::key);
+    }
+    const bool closed =
+        restriction_last_ || limit_last_ ||
+        (avoid_last_ && !out_.what.avoid.empty() && out_.what.avoid.back().margin >= 0);
+    return closed || goals;
+  }
   /// The restrictions added since the counts given end when `e` is reached; false when
   /// there is none, or one with a window, an event or a distance of its own.
   bool scope_to_event(std::size_t n_avoid, std::size_t n_stay, std::size_t n_limit, std::size_t e) {

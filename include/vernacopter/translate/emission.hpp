@@ -181,10 +181,13 @@ inline emitted emit(const task& t, const mission::scenario& s,
   for (const auto& av : t.avoid) {
     if (av.until) {
       auto [a, b] = steps(av.until_window);
-      parts.push_back(stl::until(stl::formula(stl::outside(obj[av.object].box, tolerance)),
+      const double m = av.margin >= 0 ? av.margin : tolerance;
+      parts.push_back(stl::until(stl::formula(stl::outside(obj[av.object].box, m)),
                                  stl::formula(stl::inside(obj[*av.until].box, tolerance)), a, b));
-      e.sentences.push_back("Avoid " + obj[av.object].name + " until you reach " +
-                            obj[*av.until].name + window_words(av.until_window) + ".");
+      e.sentences.push_back(
+          (av.margin >= 0 ? "Keep " + secs(av.margin) + " m away from " : std::string("Avoid ")) +
+          obj[av.object].name + " until you reach " + obj[*av.until].name +
+          window_words(av.until_window) + ".");
     } else if (av.margin >= 0) {
       auto [a, b] = steps(av.window);
       parts.push_back(stl::always(stl::formula(stl::outside(obj[av.object].box, av.margin)), a, b));

@@ -780,6 +780,34 @@ inline std::optional<std::string> spelled(const misspelling& m, const word_set& 
   return std::nullopt;
 }
 
+/// The scene word `w` abbreviates by its first letters ("obst" for obstacle, "obst1" for
+/// obstacle1, "recep" for reception), or nullopt: four letters or more, at least two short of
+/// the word, and the start of one scene word only and of no other word of the lexicon.
+inline std::optional<std::string> abbreviated(std::string_view w, std::string_view next,
+                                              const word_set& scene, const vocabulary& lex) {
+  std::size_t n = 0;
+  while (n < w.size() && w[n] >= 'a' && w[n] <= 'z') ++n;
+  for (std::size_t k = n; k < w.size(); ++k)
+    if (!english::detail::is_digit(w[k])) return std::nullopt;
+  if (n < 4) return std::nullopt;
+  const std::string_view head = w.substr(0, n);
+  std::optional<std::string> hit;
+  auto same = [](const std::string& a, const std::string& b) {
+    return a == b || a + "s" == b || b + "s" == a;
+  };
+  for (const auto& c : scene) {
+    if (c.size() < n + 2 || !c.starts_with(head)) continue;
+    if (hit && !same(*hit, c)) return std::nullopt;
+    if (!hit || c.size() < hit->size()) hit = c;
+  }
+  if (!hit) return std::nullopt;
+  for (const auto& c : lex.words)
+    if (c.starts_with(head) && !same(*hit, c)) return std::nullopt;
+  // "fork lift": the word after goes on with the name, which the grounding reads whole
+  if (n == w.size() && !next.empty() && hit->substr(n).starts_with(next)) return std::nullopt;
+  return *hit + std::string(w.substr(n));
+}
+
 /// Tokens from `i` on that spell one of `phrases` (the longest), or 0.
 template <class Table>
 std::size_t longest(const std::vector<english::token>& t, std::size_t i, const Table& phrases) {
@@ -1223,6 +1251,13 @@ inline std::vector<english::token> scene_spelling(std::vector<english::token> t,
       continue;
     }
     if (word_of_known(x.text, known_word)) {
+      out.push_back(std::move(x));
+      continue;
+    }
+    if (auto full = abbreviated(
+            x.text, i + 1 < t.size() && t[i + 1].kind == token_kind::word ? t[i + 1].text : "",
+            scene, lex)) {
+      x.text = *full;
       out.push_back(std::move(x));
       continue;
     }

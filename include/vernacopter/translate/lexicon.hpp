@@ -53,6 +53,11 @@ inline constexpr std::pair<sv, sv> contractions[] = {{"teh", "the"},
                                                      {"ur", "your"},
                                                      {"goto", "go to"},
                                                      {"thru", "through"},
+                                                     // a terse writer's abbreviations
+                                                     {"b4", "before"},
+                                                     {"bfr", "before"},
+                                                     {"untill", "until"},
+                                                     {"til", "till"},
                                                      {"o'clock", "o'clock"}};
 
 /// Remarks that carry no meaning at the end of a clause ("any spot in X will do"), dropped
@@ -94,7 +99,11 @@ inline constexpr sv closing_filler[] = {"will do",
                                         "whichever you can get to",
                                         "whichever is reachable",
                                         "what it does",
-                                        "what you do"};
+                                        "what you do",
+                                        "one of them is enough",
+                                        "one of them",
+                                        "one is enough",
+                                        "one of them will do"};
 /// Words and phrases that carry no meaning for the drone, dropped wherever they stand.
 inline constexpr sv filler[] = {
     "whichever is easier", "whichever you like", "your choice", "whichever you prefer",
@@ -295,7 +304,8 @@ inline constexpr sv pass_verbs[] = {"pass through", "go through",     "fly throu
                                     "cross",        "travel through", "move through", "go via",
                                     "fly via",      "pass by"};
 
-/// Verbs of avoidance (no negation needed).
+/// Verbs of avoidance (no negation needed); terse writers drop the preposition ("keep clear
+/// obstacle 5", "keep out obstacle 5", "clear of walls", "outside all walls").
 inline constexpr sv avoid_verbs[] = {"avoid",
                                      "stay away from",
                                      "stay out of",
@@ -356,7 +366,13 @@ inline constexpr sv avoid_verbs[] = {"avoid",
                                      "beware of",
                                      "mind",
                                      "keep out of the way of",
-                                     "stay out of the way of"};
+                                     "stay out of the way of",
+                                     "keep clear",
+                                     "stay clear",
+                                     "keep out",
+                                     "stay out",
+                                     "clear of",
+                                     "outside"};
 /// Words that negate a motion verb into avoidance ("never enter", "do not go into").
 inline constexpr sv negations[] = {"never",
                                    "do not",
@@ -859,6 +875,11 @@ inline constexpr sv in_order[] = {"in this order",       "in that order",      "
                                   "sequentially",        "in the order given", "in the given order",
                                   "in the order listed", "respectively",       "in turn"};
 inline constexpr sv any_order[] = {"in any order",
+                                   "either order",
+                                   "order free",
+                                   "no order",
+                                   "no particular order",
+                                   "any sequence",
                                    "in either order",
                                    "in whatever order",
                                    "in no particular order",
@@ -1136,14 +1157,16 @@ inline constexpr sv always_words[] = {"at all times",
                                       "at any moment"};
 
 /// Altitude and coordinate limits.
-inline constexpr sv upper_words[] = {
-    "below",           "under",   "beneath",      "lower than",    "underneath", "no higher than",
-    "not higher than", "at most", "no more than", "not more than", "less than",  "not above",
-    "not over",        "up to",   "a maximum of", "max",           "maximum"};
+inline constexpr sv upper_words[] = {"below", "under", "beneath", "lower than", "underneath",
+                                     "no higher than", "not higher than", "at most", "no more than",
+                                     "not more than", "less than", "not above", "not over", "up to",
+                                     "a maximum of", "max", "maximum",
+                                     // "do not go higher 2 m": "than" dropped
+                                     "lower"};
 inline constexpr sv lower_words[] = {"above",     "over",          "higher than",    "more than",
                                      "at least",  "no lower than", "not lower than", "not below",
                                      "not under", "no less than",  "a minimum of",   "min",
-                                     "minimum",   "greater than"};
+                                     "minimum",   "greater than",  "higher"};
 inline constexpr sv altitude_words[] = {"altitude",
                                         "height",
                                         "z",

@@ -382,6 +382,16 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
         t.push_back(word_like(x, "than"));
         continue;
       }
+      if (x.text == "w" && i + 2 < in.size() && in[i + 1].text == "/" && in[i + 1].begin == x.end &&
+          in[i + 2].kind == token_kind::word && in[i + 2].begin == in[i + 1].end &&
+          (in[i + 2].text == "o" || in[i + 2].text == "out")) {
+        // "w/o", "w/out": the abbreviation of "without"
+        english::token w = word_like(x, "without");
+        w.end = in[i + 2].end;
+        t.push_back(std::move(w));
+        i += 2;
+        continue;
+      }
       if (auto parts = spell_out(x.text); !parts.empty()) {
         for (auto& p : parts)
           if (!p.empty()) t.push_back(word_like(x, std::move(p)));
