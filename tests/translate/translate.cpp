@@ -61,7 +61,8 @@ const std::map<std::string, double> floors = {
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
     {"dev8.tsv", 0.55},
-    {"dev9.tsv", 0.49},
+    {"dev9.tsv", 0.83},
+    {"rules_terse.tsv", 1.0},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
     {"heldback8.tsv", 0.72},
     {"heldback9.tsv", 0.50}};
@@ -79,12 +80,15 @@ const std::map<std::string, double> floors = {
 /// only the scene's random paths: tests/translate/set.hpp's `disagreements`). It found 26 wrong
 /// translations in the tuned sets that the random paths had passed (orders reversed or dropped, a
 /// list read as other rooms, stays rounded short); they are counted here, printed, and must go.
-/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both times) so
-/// that the rounds could read the terse operators' failures; its 10 wrongs are printed now.
+/// heldback6.tsv was retired as dev9.tsv on the evening of 2026-12-25 (measured twice, 49 % both
+/// times) so that the rounds could read the terse operators' failures; its 10 wrongs are printed
+/// now. The terse round (h34c) took them to 3, three REFUSE rows whose goals the geometry makes
+/// unreachable (a way round walls too long for the deadline, racks or walls grown by a margin
+/// closing the aisle), which no check of the translator sees yet.
 const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
-    {"dev2.tsv", 4},       {"dev3.tsv", 2},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
-    {"dev6.tsv", 6},       {"dev7.tsv", 1},      {"dev8.tsv", 4},      {"families.tsv", 1}};
+    {"dev9.tsv", 3}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
+    {"dev2.tsv", 4}, {"dev3.tsv", 2},      {"dev4.tsv", 1},      {"dev5.tsv", 6},
+    {"dev6.tsv", 6}, {"dev7.tsv", 1},      {"dev8.tsv", 4},      {"families.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

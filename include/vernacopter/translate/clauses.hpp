@@ -1537,10 +1537,8 @@ class parser {
       }
       if (any_of({"first", "before that", "beforehand", "before it", "before this"}) &&
           (sentence_end() || punct(",") || word("and") || word("then"))) {
-        // The end of the flight is after every goal: "X at the end, Y before that" orders nothing.
-        others.erase(std::remove_if(others.begin(), others.end(),
-                                    [&](std::size_t b) { return out_.what.goals[b].at_end; }),
-                     others.end());
+        // "finish at X, Y first": Y before X, which is not entered before Y, as in "Y, then
+        // finish at X" (a finish where the drone starts is left unordered: back_to_start)
         if (others.empty() && !before_clause_.empty()) {
           goal_clause_last_ = true;
           return out_.error.empty();
