@@ -61,9 +61,10 @@ const std::map<std::string, double> floors = {
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
     {"dev8.tsv", 0.55},
-    {"dev9.tsv", 0.49},
+    {"dev9.tsv", 0.83},
     {"rules_order.tsv", 1.0},
     {"rules_times.tsv", 0.96},
+    {"rules_terse.tsv", 1.0},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
     {"heldback8.tsv", 0.72},
     {"heldback9.tsv", 0.50}};
@@ -86,11 +87,14 @@ const std::map<std::string, double> floors = {
 /// now. heldback10.tsv (h34w10, blind, 2c335c5) measured once in aggregate before the rounds that
 /// followed it: 66 / 100 / 3 of 169. The order round h34o (steps "A and B, then C", a group's
 /// "in this order:" list, a verb of passing after a comma, "before that" chained, "then" before
-/// a stay; lists with commas alone and an unordered pass asked) and the time round h34n (a stay
+/// a stay; lists with commas alone and an unordered pass asked), the time round h34n (a stay
 /// rounded short, orders read from two timed clauses, a deadline read as an avoidance's window,
-/// orders into a door written as avoidances of it) took them to the counts below.
+/// orders into a door written as avoidances of it) and the terse round h34c on dev9.tsv took them
+/// to the counts below; dev9.tsv's are REFUSE rows whose goals the geometry makes unreachable (a
+/// way round walls too long for the deadline, racks or walls grown by a margin closing the
+/// aisle), which no check of the translator sees yet.
 const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 9}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"heldback10.tsv", 3},
+    {"dev9.tsv", 3}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"heldback10.tsv", 3},
     {"dev4.tsv", 1}, {"dev5.tsv", 4},      {"dev8.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
