@@ -112,6 +112,8 @@ struct reading {
   std::string error;  ///< empty when read
   bool question = false;
   std::vector<word_span> unread;
+  /// Context and reasons skipped, not read as a task ("the paint is still wet"): said back.
+  std::vector<word_span> context;
 };
 
 namespace clauses_detail {
@@ -144,6 +146,7 @@ class parser {
     }
     if (out_.error.empty()) unordered_pass();
     if (out_.error.empty()) back_to_start();
+    if (out_.error.empty()) context_places_named();
     return std::move(out_);
   }
 
@@ -301,6 +304,15 @@ class parser {
         here_len_ = 2;
         return &demonstrative_;
       }
+    }
+    // "rack 1 is in the way, so do not hit it": "it" / "them" in the clause after a context
+    // clause (context_clause()) is the place that clause was about
+    if (context_ref_pending_ && !placeholder() &&
+        ((word("it") && context_ref_.objects.size() == 1) ||
+         (word("them") && context_ref_.objects.size() > 1))) {
+      context_ref_.begin = at()->begin;
+      context_ref_.end = at()->end;
+      return &context_ref_;
     }
     if (!placeholder()) return nullptr;
     return &refs_[static_cast<std::size_t>(at()->value)];
@@ -1854,6 +1866,35 @@ class parser {
     for (auto g : gs) out_.what.goals[g].window = w;
     return true;
   }
+  /// "and be there within 40 seconds", "it should be there by 15 s", "do it in 18 seconds
+  /// max": a time said of the goal said last ("there"; it must be one place) or of the job
+  /// ("do it"; the task must have one goal). Anything else is asked.
+  bool there_time_clause() {
+    const std::size_t save = pos_;
+    any_of({"it", "you", "the drone"});
+    any(lexicon::there_time_modals);
+    const bool there = any(lexicon::be_there_words) > 0;
+    if (!there && any(lexicon::job_words) == 0) return (pos_ = save, false);
+    when w;
+    if (!times(w) || w.hold || w.between) return (pos_ = save, false);
+    any_of({"max", "maximum", "tops", "at most", "at the latest", "latest"});
+    if (!(sentence_end() || punct(",") || word("and") || word("but") || word("then")))
+      return (pos_ = save, false);
+    // "there": the one goal said last (one place, or a choice); "do it": every goal so far
+    std::vector<std::size_t> gs;
+    if (there && last_goals_.size() == 1) gs = last_goals_;
+    if (!there)
+      for (std::size_t g = 0; g < out_.what.goals.size(); ++g) gs.push_back(g);
+    if (gs.empty())
+      return fail(there ? "be there in time: which place?" : "do what in time: which goal?", save,
+                  true);
+    for (auto g : gs) {
+      goal& x = out_.what.goals[g];
+      if (x.at_end || x.near >= 0 || !merge_window(x.window, w))
+        return fail("two times for one goal: which holds?", save, true);
+    }
+    return true;
+  }
   /// "come within 1 m of X", "get within 0.5 m of X": a goal near X, with the distance.
   bool near_goal_clause(bool after, when lead) {
     const std::size_t save = pos_;
@@ -2829,6 +2870,37 @@ class parser {
           until_then_ = last_goals_[0];
         }
       }
+      // "fly to pad d. on the way there, do not touch rack 2", "finish in the stairwell, and on
+      // your way there stop at the vending machine": "there" is the one place said last; a
+      // restriction holds until it is reached, a goal comes before it
+      {
+        const std::size_t s = pos_;
+        if (!last_goals_.empty() && any(lexicon::on_the_way_there) > 0) {
+          if (last_goals_.size() != 1 || out_.what.goals[last_goals_[0]].places.size() != 1)
+            return fail("on the way to which place?", s, true);
+          const std::size_t later = last_goals_[0];
+          const std::size_t y = out_.what.goals[later].places[0];
+          if (punct(",")) ++pos_;
+          const std::size_t n0 = out_.what.goals.size();
+          const std::size_t n_avoid0 = out_.what.avoid.size(), n_stay0 = out_.what.stay.size(),
+                            n_limit0 = out_.what.limits.size();
+          when lead;
+          times(lead);
+          if (!clause(false, lead, std::nullopt))
+            return out_.error.empty() ? fail("words I cannot place", s) : false;
+          if (out_.what.goals.size() == n0) {
+            if (!scope_to_event(n_avoid0, n_stay0, n_limit0, y))
+              return fail(
+                  "'on the way there' before something that is no goal and no restriction "
+                  "without a time of its own",
+                  s);
+            continue;
+          }
+          for (std::size_t g = n0; g < out_.what.goals.size(); ++g) order(g, later);
+          continue;
+        }
+        pos_ = s;
+      }
       // "before going to Y, visit X"
       {
         const std::size_t s = pos_;
@@ -2932,6 +3004,8 @@ class parser {
         pos_ = s0;
       }
       if (remark()) continue;
+      if (context_clause()) continue;
+      if (!out_.error.empty()) return false;
       // "take off, go to X": every flight starts so; said alone before a clause, it says nothing
       if (const std::size_t s0 = pos_;
           any(lexicon::take_off_words) > 0 && (punct(",") || word("and") || word("then"))) {
@@ -2973,6 +3047,7 @@ class parser {
         if (out_.error.empty()) fail("words I cannot place", words_start);
         return false;
       }
+      context_ref_pending_ = false;  // "it" names the context's place in the next clause only
       if (avoid_while_ && out_.what.goals.size() > n_goal)
         return fail(
             "avoid it the whole flight, or only until you get there? (say 'avoid X for "
@@ -3042,14 +3117,9 @@ class parser {
     }
     return true;
   }
-  /// A remark about a thing, skipped whole ("its in the corner", "they are close to it", "its
-  /// only a marker today"): a clause that opens with a pronoun and a copula and, up to its
-  /// end, names no place, says no number, and has no word that could ask anything of the
-  /// drone (a verb of the grammar, a negation, a permission, "you", "target"). Anything more
-  /// is read, or refused.
-  bool remark() {
-    const std::size_t save = pos_;
-    if (!any(lexicon::remark_openings)) return false;
+  /// The words that make a would-be remark or context ask something of the drone: the first
+  /// words of the grammar's verbs, and lexicon::remark_asks.
+  static const std::set<std::string, std::less<>>& asking_words() {
     static const std::set<std::string, std::less<>> asks = [] {
       std::set<std::string, std::less<>> w;
       auto words = [&](const auto& table, bool first_only) {
@@ -3073,6 +3143,179 @@ class parser {
       words(lexicon::remark_asks, false);
       return w;
     }();
+    return asks;
+  }
+  /// Context and reasons, said around the task, skipped and said back (reading::context):
+  /// "the paint is still wet", "we are testing the door sensor", "rack 1 is in the way"
+  /// (before "so do not hit it"), "so the magnet can latch onto it" (a purpose after "so").
+  /// A declarative clause: it opens with a subject that is not the drone or "you"
+  /// (lexicon::context_subjects, or places joined by "and" before a copula), or, after "so",
+  /// with a subject and a modal of ability (lexicon::context_purpose); up to its end (a mark,
+  /// "and", "but", "so", "then") it holds no number and no word that could ask, restrict or
+  /// permit (asking_words(), lexicon::context_asks; "has" / "have" only before "to"). A place
+  /// it names is kept for "it" / "them" in the next clause, and must be named by the task
+  /// (context_places_named()): context about a place nothing else mentions is asked about.
+  bool context_clause() {
+    const std::size_t save = pos_;
+    const auto& asks = asking_words();
+    auto is_word = [&](std::size_t k, std::string_view w) {
+      return k < t_.size() && t_[k].kind == token_kind::word && t_[k].text == w;
+    };
+    auto in = [](const auto& table, std::string_view w) {
+      return std::find(std::begin(table), std::end(table), w) != std::end(table);
+    };
+    const bool purpose = pos_ > 0 && t_[pos_ - 1].kind == token_kind::word &&
+                         (t_[pos_ - 1].text == "so" || t_[pos_ - 1].text == "that") &&
+                         (t_[pos_ - 1].text == "so" || is_word(pos_ - 2, "so"));
+    std::size_t k = pos_;
+    std::vector<std::size_t> places;  // token indices of the places named
+    bool determiner = false;
+    std::size_t subjects = 0;  // how many places open the clause as its subject
+    if (word("the") && placeholder(1)) ++k;
+    if (t_[k].kind == token_kind::placeholder) {
+      // "[rack 1] is in the way", "[obstacle 3] and [obstacle 6] are the two hanging up high"
+      while (k < t_.size() && t_[k].kind == token_kind::placeholder) {
+        places.push_back(k++);
+        if (is_word(k, "and") && k + 1 < t_.size() && t_[k + 1].kind == token_kind::placeholder)
+          ++k;
+      }
+      if (!(k < t_.size() && t_[k].kind == token_kind::word &&
+            in(lexicon::context_copulas, t_[k].text)))
+        return false;
+      subjects = places.size();
+    } else if (const std::size_t n = any(lexicon::context_subjects); n > 0) {
+      k = pos_;
+      pos_ = save;
+      if (is_word(k, "to")) return false;  // "it has to"
+      // a determiner opens a noun that is no place ("the paint"), and a verb must follow it:
+      // "the door, then the chest" is a list of goals, not context
+      determiner = n == 1 && in(lexicon::context_determiners, t_[save].text);
+      if (determiner && !(k < t_.size() && t_[k].kind == token_kind::word)) return false;
+    } else if (purpose && any(lexicon::context_purpose) > 0) {
+      k = pos_;
+      pos_ = save;
+    } else {
+      return false;
+    }
+    const std::size_t first = k;
+    bool modal_ok = purpose;
+    for (; k < t_.size(); ++k) {
+      const token& x = t_[k];
+      if (x.kind == token_kind::punct ||
+          (x.kind == token_kind::word &&
+           (x.text == "and" || x.text == "but" || x.text == "so" || x.text == "then")))
+        break;
+      if (x.kind == token_kind::placeholder) {
+        places.push_back(k);
+        continue;
+      }
+      if (x.kind != token_kind::word) return false;  // a number or a duration
+      if (modal_ok && in(lexicon::context_modals, x.text)) {
+        modal_ok = false;  // one modal of ability in a purpose ("so it can top up")
+        if (is_word(k + 1, "be")) ++k;  // "so the battery can be swapped"
+        continue;
+      }
+      // a copula says what something is ("the walls are made of glass"); "has to" asks
+      const bool copula = in(lexicon::context_copulas, x.text) && !is_word(k + 1, "to");
+      if ((asks.count(x.text) > 0 && !copula) || in(lexicon::context_asks, x.text)) return false;
+    }
+    if (k - save < 2 || k == first) return false;
+    if (determiner) {
+      bool verb = false;
+      for (std::size_t m = first + 1; m < k; ++m)
+        verb = verb || (t_[m].kind == token_kind::word &&
+                        (in(lexicon::context_copulas, t_[m].text) ||
+                         in(lexicon::context_modals, t_[m].text) || t_[m].text.ends_with("ed") ||
+                         (t_[m].text.ends_with("s") && !t_[m].text.ends_with("ss"))));
+      if (!verb) return false;
+    }
+    for (std::size_t p : places) {
+      const reference& r = refs_[static_cast<std::size_t>(t_[p].value)];
+      if (!r.error.empty()) return false;  // read by the grammar, or refused there
+    }
+    contexts_.push_back({{t_[save].begin, t_[k - 1].end}, {}});
+    auto& c = contexts_.back();
+    for (std::size_t p : places) {
+      const reference& r = refs_[static_cast<std::size_t>(t_[p].value)];
+      // a place after a preposition of place only says where the subject is ("parked by the
+      // gate"); it need not be named by the task where another place of the clause is
+      auto word_at = [&](std::size_t m) {
+        return m >= save && t_[m].kind == token_kind::word ? std::string_view(t_[m].text)
+                                                           : std::string_view();
+      };
+      const bool locative =
+          p > save && (in(lexicon::context_locatives, word_at(p - 1)) ||
+                       // "next to", "close to", "in front of", "on top of", "either side of"
+                       (p > save + 1 && (word_at(p - 1) == "to" || word_at(p - 1) == "of") &&
+                        in(lexicon::context_locative_heads, word_at(p - 2))));
+      for (auto o : r.objects) c.places.push_back({o, locative});
+    }
+    // "it" / "them" after it: the places it opens with ("the forklift is parked by the gate, so
+    // keep clear of it"), else all it names
+    if (subjects > 0) places.resize(subjects);
+    context_ref_ = reference{};
+    for (std::size_t p : places)
+      for (auto o : refs_[static_cast<std::size_t>(t_[p].value)].objects)
+        if (std::find(context_ref_.objects.begin(), context_ref_.objects.end(), o) ==
+            context_ref_.objects.end())
+          context_ref_.objects.push_back(o);
+    if (!places.empty()) {
+      context_ref_.begin = refs_[static_cast<std::size_t>(t_[places[0]].value)].begin;
+      context_ref_.end = refs_[static_cast<std::size_t>(t_[places.back()].value)].end;
+    }
+    context_ref_.plural = context_ref_.objects.size() > 1;
+    context_ref_pending_ = !places.empty();
+    pos_ = k;
+    return true;
+  }
+  struct context_said {
+    word_span where;
+    std::vector<std::pair<std::size_t, bool>> places;  ///< (object, after a locative)
+  };
+  std::vector<context_said> contexts_;  ///< the context clauses skipped, in order
+  reference context_ref_;              ///< the places of the context clause said last
+  bool context_ref_pending_ = false;   ///< ... and the clause after it is not read yet
+  /// Every place a context clause names is named by the task too (a goal, an avoidance, a
+  /// stay, an event), but for one after a preposition of place beside a place that is: "the
+  /// forklift is parked by the gate, so keep clear of it" asks nothing of the gate; "somebody
+  /// is working in the blue room. Go to the red room" asks what to do about the blue room.
+  void context_places_named() {
+    const auto& w = out_.what;
+    auto named = [&](std::size_t o) {
+      for (const auto& g : w.goals)
+        if (std::find(g.places.begin(), g.places.end(), o) != g.places.end()) return true;
+      for (const auto& a : w.avoid)
+        if (a.object == o || a.until == o) return true;
+      for (const auto& c : w.stay)
+        if (c.object == o || c.until == o) return true;
+      for (const auto& l : w.limits)
+        if (l.until == o) return true;
+      return false;
+    };
+    for (const auto& c : contexts_) {
+      bool any_named = false;
+      for (const auto& [o, locative] : c.places) any_named = any_named || named(o);
+      for (const auto& [o, locative] : c.places)
+        if (!named(o) && !(locative && any_named)) {
+          const std::string& name = s_.objects[o].name;
+          fail("what should I do about '" + name + "'? I read the words as context, not as a task (say 'avoid " +
+                   name + "' or 'go to " + name + "')",
+               0, true);
+          out_.unread.assign(1, {c.where.begin, c.where.end});
+          return;
+        }
+      out_.context.push_back(c.where);
+    }
+  }
+  /// A remark about a thing, skipped whole ("its in the corner", "they are close to it", "its
+  /// only a marker today"): a clause that opens with a pronoun and a copula and, up to its
+  /// end, names no place, says no number, and has no word that could ask anything of the
+  /// drone (a verb of the grammar, a negation, a permission, "you", "target"). Anything more
+  /// is read, or refused.
+  bool remark() {
+    const std::size_t save = pos_;
+    if (!any(lexicon::remark_openings)) return false;
+    const auto& asks = asking_words();
     std::size_t k = pos_;
     for (; k < t_.size(); ++k) {
       const token& x = t_[k];
@@ -3093,6 +3336,7 @@ class parser {
       pos_ = save;
       return false;
     }
+    out_.context.push_back({t_[save].begin, t_[k - 1].end});
     pos_ = k;
     return true;
   }
@@ -3180,6 +3424,8 @@ class parser {
     if (try_rule([&] { return finish_clause(lead); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return shared_deadline_clause(); })) return true;
+    if (!out_.error.empty()) return false;
+    if (!lead.given && try_rule([&] { return there_time_clause(); })) return true;
     if (!out_.error.empty()) return false;
     if (!lead.given && try_rule([&] { return distance_apposition(); })) return true;
     if (!out_.error.empty()) return false;

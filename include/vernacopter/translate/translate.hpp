@@ -59,6 +59,9 @@ struct translation {
   std::vector<word_span> unread;
   /// When refused: whether the reason is a question a person could answer ("which room?").
   bool question = false;
+  /// The words read as context or a reason, not as a task ("the paint is still wet"), each
+  /// said back in `text` so that nothing is dropped unseen.
+  std::vector<word_span> context;
 };
 
 namespace detail {
@@ -136,6 +139,11 @@ inline translation translate(std::string_view command, const mission::scenario& 
     return refuse(why, {}, false);
   }
   for (const auto& x : out.explanation) out.text += x + "\n";
+  out.context = std::move(r.context);
+  for (const auto& c : out.context)
+    out.text += detail::inert("Context, not read as a task: '" +
+                              std::string(command.substr(c.begin, c.end - c.begin)) + "'.") +
+                "\n";
   out.text += "<" + out.spec_text + ">";
   return out;
 }
