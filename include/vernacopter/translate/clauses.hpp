@@ -307,12 +307,18 @@ class parser {
     }
     // "rack 1 is in the way, so do not hit it": "it" / "them" in the clause after a context
     // clause (context_clause()) is the place that clause was about
-    if (context_ref_pending_ && !placeholder() &&
-        ((word("it") && context_ref_.objects.size() == 1) ||
-         (word("them") && context_ref_.objects.size() > 1))) {
-      context_ref_.begin = at()->begin;
-      context_ref_.end = at()->end;
-      return &context_ref_;
+    if (context_ref_pending_ && !placeholder()) {
+      const bool one = word("it") && context_ref_.objects.size() == 1;
+      // "both of them", "all of them", "each of them"
+      const bool all = context_ref_.objects.size() > 1 &&
+                       (word("them") || ((word("both") || word("all") || word("each")) &&
+                                         word("of", 1) && word("them", 2)));
+      if (one || all) {
+        here_len_ = word("them") || one ? 1 : 3;
+        context_ref_.begin = at()->begin;
+        context_ref_.end = at(here_len_ - 1)->end;
+        return &context_ref_;
+      }
     }
     if (!placeholder()) return nullptr;
     return &refs_[static_cast<std::size_t>(at()->value)];
@@ -3476,6 +3482,10 @@ class parser {
       role = role_of(0);  // "your destination is the dropoff zone"
       pos_ += 2;
       before = true;
+    } else if (!before && (pos_ = save, role_of(0)) && punct(":", 1)) {
+      role = role_of(0);  // "Destination: pickup zone"
+      pos_ += 2;
+      before = true;
     } else if (!before) {
       pos_ = save;
     }
@@ -3497,6 +3507,8 @@ class parser {
         return false;
       }
     }
+    // "i need pad f checked by 70 s": the need is the goal, its participle says nothing more
+    if (before) any(lexicon::participles);
     when w = lead;
     times(w);
     auto g = add_goal(p->items[0], w, 0, p->where);

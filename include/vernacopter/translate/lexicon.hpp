@@ -1023,13 +1023,20 @@ inline constexpr sv copula_goal_after[] = {"is your target",
                                            "is what we are after",
                                            "is what i am after",
                                            "is what we want",
-                                           "is what i want"};
+                                           "is what i want",
+                                           "is where it needs to go",
+                                           "is where it should go",
+                                           "is where it has to go",
+                                           "is where it must go",
+                                           "is where it goes"};
 inline constexpr sv copula_goal_before[] = {
     "your target is",    "the target is",      "your destination is", "the destination is",
     "your objective is", "the objective is",   "where you go is",     "where you need to go is",
     "your goal is",      "the place to go is", "your stop is",
     // bare role words before "is" ("Destination is the goal", "Target is the keycard")
-    "destination is",    "target is",          "objective is"};
+    "destination is",    "target is",          "objective is",
+    // a need said of a place ("we need pad f", "i need pad f checked by 70 s")
+    "we need",           "i need"};
 /// "on the way there, do not touch rack 2": on the way to the place said last.
 inline constexpr sv on_the_way_there[] = {"on the way there",      "on your way there",
                                           "on its way there",      "en route there",
