@@ -60,7 +60,8 @@ const std::map<std::string, double> floors = {
     {"families.tsv", 0.99},
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
-    {"dev8.tsv", 0.55},
+    {"dev8.tsv", 0.66},
+    {"rules_context.tsv", 0.92},
     {"dev9.tsv", 0.49},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
     {"heldback8.tsv", 0.72},
@@ -247,6 +248,31 @@ BOOST_AUTO_TEST_CASE(a_refusal_quoting_brackets_or_fences_is_no_spec_to_the_agen
       BOOST_TEST(t.text.find('\n') + 1 == t.text.find("Phrasings I understand"));
     }
   }
+}
+
+/// Context said around a task is skipped but said back word for word; context about a place
+/// no directive names is a question naming its words, never dropped.
+BOOST_AUTO_TEST_CASE(context_is_said_back_and_a_place_it_names_alone_is_asked_about) {
+  const auto& depot = scenes().at("depot");
+  const std::string c = "Go to pad C, but keep half a metre from the crate, the lid is loose.";
+  const tr::translation t = tr::translate(c, depot);
+  BOOST_TEST_REQUIRE(!t.refused, t.reason);
+  BOOST_TEST_REQUIRE(t.context.size() == 1u);
+  BOOST_TEST(c.substr(t.context[0].begin, t.context[0].end - t.context[0].begin) ==
+             "the lid is loose");
+  BOOST_TEST(t.text.find("Context, not read as a task: 'the lid is loose'") != std::string::npos);
+  const std::string n = "Pillar 1 is in the way. Go to pad E within 50 seconds.";
+  const tr::translation q = tr::translate(n, depot);
+  BOOST_TEST(q.refused);
+  BOOST_TEST(q.question);
+  BOOST_TEST_REQUIRE(q.unread.size() == 1u);
+  BOOST_TEST(n.substr(q.unread[0].begin, q.unread[0].end - q.unread[0].begin) ==
+             "Pillar 1 is in the way");
+  // the directive after "so" is read, and "it" is the place the context was about
+  const tr::translation a =
+      tr::translate("Pillar 1 is in the way, so do not hit it. Go to pad E.", depot);
+  BOOST_TEST_REQUIRE(!a.refused, a.reason);
+  BOOST_TEST(a.spec_text.find("outside(pillar_1)") != std::string::npos, a.spec_text);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -3217,7 +3217,7 @@ class parser {
       }
       if (x.kind != token_kind::word) return false;  // a number or a duration
       if (modal_ok && in(lexicon::context_modals, x.text)) {
-        modal_ok = false;  // one modal of ability in a purpose ("so it can top up")
+        modal_ok = false;               // one modal of ability in a purpose ("so it can top up")
         if (is_word(k + 1, "be")) ++k;  // "so the battery can be swapped"
         continue;
       }
@@ -3279,8 +3279,8 @@ class parser {
     std::vector<std::pair<std::size_t, bool>> places;  ///< (object, after a locative)
   };
   std::vector<context_said> contexts_;  ///< the context clauses skipped, in order
-  reference context_ref_;              ///< the places of the context clause said last
-  bool context_ref_pending_ = false;   ///< ... and the clause after it is not read yet
+  reference context_ref_;               ///< the places of the context clause said last
+  bool context_ref_pending_ = false;    ///< ... and the clause after it is not read yet
   /// Every place a context clause names is named by the task too (a goal, an avoidance, a
   /// stay, an event), but for one after a preposition of place beside a place that is: "the
   /// forklift is parked by the gate, so keep clear of it" asks nothing of the gate; "somebody
@@ -3304,8 +3304,9 @@ class parser {
       for (const auto& [o, locative] : c.places)
         if (!named(o) && !(locative && any_named)) {
           const std::string& name = s_.objects[o].name;
-          fail("what should I do about '" + name + "'? I read the words as context, not as a task (say 'avoid " +
-                   name + "' or 'go to " + name + "')",
+          fail("what should I do about '" + name +
+                   "'? I read the words as context, not as a task (say 'avoid " + name +
+                   "' or 'go to " + name + "')",
                0, true);
           out_.unread.assign(1, {c.where.begin, c.where.end});
           return;

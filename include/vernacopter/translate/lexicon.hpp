@@ -959,25 +959,26 @@ inline constexpr sv remark_asks[] = {
 /// Openings of a context clause said of someone or something other than the drone
 /// (clauses.hpp's context_clause(): "the paint is still wet", "we are testing the sensor").
 inline constexpr sv context_subjects[] = {
-    "the", "a", "an", "our", "my", "his", "her", "their", "these", "those", "we", "we are",
-    "we have", "we have got", "they", "they are", "he", "he is", "she", "she is", "somebody",
-    "somebody is", "someone", "someone is", "people", "people are", "everyone", "everybody",
-    "it has", "it has got", "that one is", "this one is", "i am", "i have"};
+    "the",         "a",           "an",       "our",         "my",      "his",
+    "her",         "their",       "these",    "those",       "we",      "we are",
+    "we have",     "we have got", "they",     "they are",    "he",      "he is",
+    "she",         "she is",      "somebody", "somebody is", "someone", "someone is",
+    "people",      "people are",  "everyone", "everybody",   "it has",  "it has got",
+    "that one is", "this one is", "i am",     "i have"};
 /// The openings of context_subjects that are determiners: a verb must follow their noun.
 inline constexpr sv context_determiners[] = {"the", "a",   "an",    "our",   "my",
                                              "his", "her", "their", "these", "those"};
 /// Words before "to" / "of" that make a preposition of place ("next to", "in front of").
-inline constexpr sv context_locative_heads[] = {"next", "close", "front", "top", "side",
-                                                "sides", "left", "right"};
+inline constexpr sv context_locative_heads[] = {"next", "close", "front", "top",
+                                                "side", "sides", "left",  "right"};
 /// Openings of a purpose after "so" ("so it can top up the battery", "so it registers").
-inline constexpr sv context_purpose[] = {"it",      "they",     "we",  "he", "she", "someone",
-                                         "somebody", "the",     "a",   "an", "our", "my",
-                                         "their"};
+inline constexpr sv context_purpose[] = {"it",  "they", "we", "he",  "she", "someone", "somebody",
+                                         "the", "a",    "an", "our", "my",  "their"};
 /// The one modal a purpose may hold ("so the magnet can latch onto it").
 inline constexpr sv context_modals[] = {"can", "could", "will", "would", "might"};
 /// Verbs after a place that make it the subject of a context clause ("rack 1 is in the way").
-inline constexpr sv context_copulas[] = {"is",    "are",  "was",   "were",  "has",   "have",
-                                         "sits",  "sit",  "hangs", "hang",  "looks", "look",
+inline constexpr sv context_copulas[] = {"is",    "are",  "was",    "were",  "has",   "have",
+                                         "sits",  "sit",  "hangs",  "hang",  "looks", "look",
                                          "seems", "seem", "stands", "stand", "stick", "sticks"};
 /// Words besides remark_asks that keep a clause from being context: they could make a goal
 /// optional, an avoidance or a choice ("pad b is optional", "the key does not count").
@@ -989,9 +990,9 @@ inline constexpr sv context_asks[] = {
     "expects",  "prefer",    "prefers",   "careful", "try",       "please",   "avoid"};
 /// Prepositions of place: a place after one in a context clause only says where its subject
 /// is ("the forklift is parked by the gate").
-inline constexpr sv context_locatives[] = {"by",   "near",  "beside", "in",     "on",
-                                           "at",   "behind", "round", "around", "next",
-                                           "over", "under", "above",  "below",  "inside"};
+inline constexpr sv context_locatives[] = {"by",   "near",   "beside", "in",     "on",
+                                           "at",   "behind", "round",  "around", "next",
+                                           "over", "under",  "above",  "below",  "inside"};
 /// Words of a side or corner said of a place ("the goal in the top left corner").
 inline constexpr sv side_words[] = {
     "top",       "bottom",     "far",        "left",       "right",      "upper",     "lower",
@@ -1030,27 +1031,28 @@ inline constexpr sv copula_goal_after[] = {"is your target",
                                            "is where it must go",
                                            "is where it goes"};
 inline constexpr sv copula_goal_before[] = {
-    "your target is",    "the target is",      "your destination is", "the destination is",
-    "your objective is", "the objective is",   "where you go is",     "where you need to go is",
-    "your goal is",      "the place to go is", "your stop is",
+    "your target is", "the target is", "your destination is", "the destination is",
+    "your objective is", "the objective is", "where you go is", "where you need to go is",
+    "your goal is", "the place to go is", "your stop is",
     // bare role words before "is" ("Destination is the goal", "Target is the keycard")
-    "destination is",    "target is",          "objective is",
+    "destination is", "target is", "objective is",
     // a need said of a place ("we need pad f", "i need pad f checked by 70 s")
-    "we need",           "i need"};
+    "we need", "i need"};
 /// "on the way there, do not touch rack 2": on the way to the place said last.
-inline constexpr sv on_the_way_there[] = {"on the way there",      "on your way there",
-                                          "on its way there",      "en route there",
-                                          "along the way there",   "on the way over there",
+inline constexpr sv on_the_way_there[] = {"on the way there",       "on your way there",
+                                          "on its way there",       "en route there",
+                                          "along the way there",    "on the way over there",
                                           "on your way over there", "on the way there though"};
 /// "be there within 40 s": the place said last, with a time (clauses.hpp's there_time_clause()).
 inline constexpr sv be_there_words[] = {"be there", "get there", "arrive there", "be at it",
-                                     "be in it", "reach it", "make it there"};
+                                        "be in it", "reach it",  "make it there"};
 /// "do it in 18 s max": the one goal of the task, with a time.
-inline constexpr sv job_words[] = {"do it", "do that", "do this", "get it done", "get that done",
-                                   "be done", "finish it"};
+inline constexpr sv job_words[] = {"do it",         "do that", "do this",  "get it done",
+                                   "get that done", "be done", "finish it"};
 /// Modals before "be there" ("it should be there by 15 s", "ideally it would be there").
-inline constexpr sv there_time_modals[] = {"should", "must", "would", "will", "has to", "needs to",
-                                           "need to", "have to", "ideally", "ideally would"};
+inline constexpr sv there_time_modals[] = {"should",  "must",         "would",   "will",
+                                           "has to",  "needs to",     "need to", "have to",
+                                           "ideally", "ideally would"};
 /// "do everything on the ground floor: A, B, C": a place every goal after it lies in.
 inline constexpr sv everything_in[] = {"do everything",  "do it all",       "do all of it",
                                        "do all of this", "do all that",     "do all this",
