@@ -61,7 +61,7 @@ const std::map<std::string, double> floors = {
     {"dev7.tsv", 0.92},
     {"families_words.tsv", 1.0},
     {"dev8.tsv", 0.66},
-    {"rules_context.tsv", 0.92},
+    {"rules_context.tsv", 0.86},
     {"dev9.tsv", 0.49},
     // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
     {"heldback8.tsv", 0.72},

@@ -315,6 +315,7 @@ class parser {
                                          word("of", 1) && word("them", 2)));
       if (one || all) {
         here_len_ = word("them") || one ? 1 : 3;
+        contexts_.back().referred = true;
         context_ref_.begin = at()->begin;
         context_ref_.end = at(here_len_ - 1)->end;
         return &context_ref_;
@@ -3226,6 +3227,22 @@ class parser {
       if ((asks.count(x.text) > 0 && !copula) || in(lexicon::context_asks, x.text)) return false;
     }
     if (k - save < 2 || k == first) return false;
+    // "the robot goes to the red room": the drone by another name, or a verb of the grammar
+    // inflected ("goes", "visiting", "entered") in a clause that names a place, is no context
+    if (determiner) {
+      const std::size_t d = pos_;
+      pos_ = save;
+      const bool drone = any(lexicon::drone_objects) > 0;
+      pos_ = d;
+      if (drone) return false;
+    }
+    if (!places.empty())
+      for (std::size_t m = first; m < k; ++m)
+        // a participle after a copula says a state ("the forklift is parked by the gate")
+        if (t_[m].kind == token_kind::word && inflected_ask(t_[m].text) &&
+            !(t_[m].text.ends_with("ed") && m > 0 && t_[m - 1].kind == token_kind::word &&
+              in(lexicon::context_copulas, t_[m - 1].text)))
+          return false;
     if (determiner) {
       bool verb = false;
       for (std::size_t m = first + 1; m < k; ++m)
@@ -3239,7 +3256,7 @@ class parser {
       const reference& r = refs_[static_cast<std::size_t>(t_[p].value)];
       if (!r.error.empty()) return false;  // read by the grammar, or refused there
     }
-    contexts_.push_back({{t_[save].begin, t_[k - 1].end}, {}});
+    contexts_.push_back({{t_[save].begin, t_[k - 1].end}, {}, {}, false});
     auto& c = contexts_.back();
     for (std::size_t p : places) {
       const reference& r = refs_[static_cast<std::size_t>(t_[p].value)];
@@ -3259,6 +3276,9 @@ class parser {
     // "it" / "them" after it: the places it opens with ("the forklift is parked by the gate, so
     // keep clear of it"), else all it names
     if (subjects > 0) places.resize(subjects);
+    for (std::size_t p = 0; p < subjects; ++p)
+      for (auto o : refs_[static_cast<std::size_t>(t_[places[p]].value)].objects)
+        c.subjects.push_back(o);
     context_ref_ = reference{};
     for (std::size_t p : places)
       for (auto o : refs_[static_cast<std::size_t>(t_[p].value)].objects)
@@ -3277,19 +3297,54 @@ class parser {
   struct context_said {
     word_span where;
     std::vector<std::pair<std::size_t, bool>> places;  ///< (object, after a locative)
+    std::vector<std::size_t> subjects;                 ///< the objects it opens with
+    bool referred = false;  ///< "it" / "them" in the clause after it named its places
   };
   std::vector<context_said> contexts_;  ///< the context clauses skipped, in order
-  reference context_ref_;               ///< the places of the context clause said last
-  bool context_ref_pending_ = false;    ///< ... and the clause after it is not read yet
+  /// Whether `w` is an inflected form of a word of asking_words() ("goes", "visiting",
+  /// "entered", "flies").
+  static bool inflected_ask(std::string_view w) {
+    const auto& asks = asking_words();
+    auto has = [&](std::string_view stem) { return !stem.empty() && asks.count(stem) > 0; };
+    auto strip = [&](std::string_view suffix) -> std::string_view {
+      return w.size() > suffix.size() + 1 && w.ends_with(suffix)
+                 ? w.substr(0, w.size() - suffix.size())
+                 : std::string_view();
+    };
+    for (std::string_view suf : {"s", "es", "ed", "d", "ing"}) {
+      const std::string_view st = strip(suf);
+      if (st.empty()) continue;
+      if (has(st) || has(std::string(st) + "e")) return true;
+      if (st.size() > 2 && st[st.size() - 1] == st[st.size() - 2] &&
+          has(st.substr(0, st.size() - 1)))
+        return true;  // "stopping", "dropped"
+    }
+    if (const std::string_view st = strip("ies"); !st.empty() && has(std::string(st) + "y"))
+      return true;  // "flies"
+    if (const std::string_view st = strip("ied"); !st.empty() && has(std::string(st) + "y"))
+      return true;
+    return false;
+  }
+  reference context_ref_;             ///< the places of the context clause said last
+  bool context_ref_pending_ = false;  ///< ... and the clause after it is not read yet
   /// Every place a context clause names is named by the task too (a goal, an avoidance, a
   /// stay, an event), but for one after a preposition of place beside a place that is: "the
   /// forklift is parked by the gate, so keep clear of it" asks nothing of the gate; "somebody
   /// is working in the blue room. Go to the red room" asks what to do about the blue room.
   void context_places_named() {
     const auto& w = out_.what;
+    // a place of a choice is not named enough: "go to the red room or the blue room; the blue
+    // room is occupied" may mean the red room
+    auto restricted = [&](std::size_t o) {
+      for (const auto& a : w.avoid)
+        if (a.object == o || a.until == o) return true;
+      for (const auto& c : w.stay)
+        if (c.object == o || c.until == o) return true;
+      return false;
+    };
     auto named = [&](std::size_t o) {
       for (const auto& g : w.goals)
-        if (std::find(g.places.begin(), g.places.end(), o) != g.places.end()) return true;
+        if (g.places.size() == 1 && g.places[0] == o) return true;
       for (const auto& a : w.avoid)
         if (a.object == o || a.until == o) return true;
       for (const auto& c : w.stay)
@@ -3301,8 +3356,12 @@ class parser {
     for (const auto& c : contexts_) {
       bool any_named = false;
       for (const auto& [o, locative] : c.places) any_named = any_named || named(o);
-      for (const auto& [o, locative] : c.places)
-        if (!named(o) && !(locative && any_named)) {
+      for (const auto& [o, locative] : c.places) {
+        // what the context says of a place it opens with ("the statue is fragile") bears on
+        // the task only where "it" takes it up after, or a restriction names it
+        const bool subject = std::find(c.subjects.begin(), c.subjects.end(), o) != c.subjects.end();
+        const bool ok = subject ? c.referred || restricted(o) : named(o) || (locative && any_named);
+        if (!ok) {
           const std::string& name = s_.objects[o].name;
           fail("what should I do about '" + name +
                    "'? I read the words as context, not as a task (say 'avoid " + name +
@@ -3311,6 +3370,7 @@ class parser {
           out_.unread.assign(1, {c.where.begin, c.where.end});
           return;
         }
+      }
       out_.context.push_back(c.where);
     }
   }
