@@ -4,7 +4,9 @@
 #include <vernacopter/plan/reach_grid.hpp>
 #include <vernacopter/stl/builders.hpp>
 
+#include <array>
 #include <boost/test/unit_test.hpp>
+#include <random>
 
 namespace plan_reach_grid_test {
 
@@ -87,6 +89,59 @@ BOOST_AUTO_TEST_CASE(distances_are_chebyshev_steps_through_free_cells) {
   for (int c : way) BOOST_TEST(open[static_cast<std::size_t>(c)] == 1);
   for (int k = 0; k < 10; ++k) open[static_cast<std::size_t>(g.index(5, 9, k))] = 0;
   BOOST_TEST(g.distances({from}, open)[static_cast<std::size_t>(goal)] == -1);
+}
+
+BOOST_AUTO_TEST_CASE(distances_match_a_plain_breadth_first_search_on_an_uneven_grid) {
+  // 12 × 9 × 7 cells (no two sides alike, so a stride mixed up shows), a quarter of them
+  // blocked at random: every distance against a breadth-first search over explicit (i, j, k)
+  // neighbours, inner cells and cells on the faces alike; asked twice (the second answer is
+  // the kept one).
+  const vpd::reach_grid g(stl::box{0, 12, 0, 9, 0, 7}, 12 * 9 * 7);  // 1 m cells
+  BOOST_REQUIRE(g.nx == 12);
+  BOOST_REQUIRE(g.ny == 9);
+  BOOST_REQUIRE(g.nz == 7);
+  std::mt19937 rng(7);
+  std::vector<char> open(static_cast<std::size_t>(g.size()));
+  for (auto& c : open) c = rng() % 4 != 0;
+  auto reference = [&](int from) {
+    std::vector<int> d(open.size(), -1);
+    std::vector<std::array<int, 3>> q{{from % 12, (from / 12) % 9, from / 108}};
+    d[static_cast<std::size_t>(from)] = 0;
+    for (std::size_t h = 0; h < q.size(); ++h) {
+      const auto [i, j, k] = q[h];
+      for (int a = i - 1; a <= i + 1; ++a)
+        for (int b = j - 1; b <= j + 1; ++b)
+          for (int e = k - 1; e <= k + 1; ++e) {
+            if (a < 0 || b < 0 || e < 0 || a >= 12 || b >= 9 || e >= 7) continue;
+            const auto n = static_cast<std::size_t>(a + 12 * (b + 9 * e));
+            if (d[n] >= 0 || !open[n]) continue;
+            d[n] = d[static_cast<std::size_t>(i + 12 * (j + 9 * k))] + 1;
+            q.push_back({a, b, e});
+          }
+    }
+    return d;
+  };
+  for (int from : {g.index(0, 0, 0), g.index(5, 4, 3), g.index(11, 8, 6), g.index(6, 0, 2)}) {
+    const auto want = reference(from);
+    BOOST_TEST(g.distances({from}, open) == want);
+    BOOST_TEST(g.distances({from}, open) == want);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_shared_grid_is_one_per_workspace_and_budget) {
+  const auto a = vpd::shared_reach_grid(unit, 1000);
+  BOOST_TEST(vpd::shared_reach_grid(unit, 1000).get() == a.get());  // asked again: the same
+  const auto b = vpd::shared_reach_grid(unit, 8000);                // another budget
+  BOOST_TEST(b.get() != a.get());
+  BOOST_TEST(b->nx == 20);
+  BOOST_TEST(a->nx == 10);  // the first one lives on with its holder
+  const auto c = vpd::shared_reach_grid(stl::box{0, 2, 0, 1, 0, 1}, 8000);  // another room
+  BOOST_TEST(c.get() != b.get());
+  BOOST_TEST(c->space.xmax == 2.0);
+  // where() asked twice gives the same cells (the second is the kept answer).
+  const stl::formula left = stl::formula(stl::predicate({-1.0}, -0.5));
+  BOOST_TEST(count(a->where(left)) == 500u);
+  BOOST_TEST(count(a->where(left)) == 500u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -94,12 +95,12 @@ inline std::vector<stl::formula> fixed_choices(const scenario& s, const normal_f
   const std::vector<stl::formula>& parts = spec.parts;
   // The grid's earliest step at a temporal-free goal from the start, through the cells the
   // whole-horizon temporal-free guards allow; −1 if none (or no speed to tell).
-  std::optional<detail::reach_grid> grid;
+  std::shared_ptr<const detail::reach_grid> grid;
   std::vector<int> from_start;
   auto steps_to = [&](const stl::formula& goal) {
     if (!(s.max_speed > 0) || !(s.dt > 0)) return -1;
     if (!grid) {
-      grid.emplace(s.workspace, tune.grid_cells);
+      grid = detail::shared_reach_grid(s.workspace, tune.grid_cells);
       std::vector<char> free(static_cast<std::size_t>(grid->size()), 1);
       for (const auto& f : parts)
         if (const auto* g = std::get_if<stl::nodes::always<stl::formula>>(&f.node().value))

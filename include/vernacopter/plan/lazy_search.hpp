@@ -89,11 +89,12 @@ struct lazy_context {
 };
 
 /// The repair of a path whose samples pass every lazy conjunct (lazy.hpp): commit the safe
-/// segments, solve the small MILP around the unsafe ones, widen the free neighbourhood
-/// (doubling it, three tries) when that fails. Feasibility only: cheaper plans are the local
-/// search's (improve_near). `round` is the result that gave `path`. On success `split` has the
-/// repair's enforced steps (and no commitments) and the repaired path with its round's result
-/// is returned; it violates nothing with segment safety. On failure `split` is as it was.
+/// segments, solve the small MILP around the unsafe ones (first with the path fixed outside
+/// them, then free), widen the free neighbourhood (doubling it, three tries) when that fails.
+/// Feasibility only: cheaper plans are the local search's (improve_near). `round` is the result
+/// that gave `path`. On success `split` has the repair's enforced steps (and no commitments) and
+/// the repaired path with its round's result is returned; it violates nothing with segment safety.
+/// On failure `split` is as it was.
 inline std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const lazy_context& c,
                                                                       lazy_split& split,
                                                                       const Eigen::MatrixXd& path,
@@ -103,13 +104,32 @@ inline std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const lazy
   o.segment_safety = true;
   milp::options mo = c.quiet();
   mo.feasibility_only = true;
-  for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 3; ++attempt, spread *= 2) {
+  // First the neighbourhoods alone: the path's positions fixed elsewhere (as complete() fixes
+  // them), so that the MILP keeps their choices only, not every goal's witness and the whole
+  // path's dynamics (nested_stay of benchmarks/specs: 0.35 s of its 0.5); a cut corner is
+  // mostly mended by moving the samples near it. Then the whole path, wider and wider.
+  for (int attempt = 0, spread = std::max(1, o.lazy_spread); attempt < 4; ++attempt) {
+    const bool local = attempt == 0;
+    if (attempt > 1) spread *= 2;
     lazy_split trial = split;
     const int unsafe = commit_segments(trial, path, pass, spread);
     if (unsafe == 0) return std::pair{path, round};  // already segment-safe
     if (c.remaining() <= 0) break;
     ++c.stats.lazy_rounds;
     problem q = build_problem(c.s, relaxed_spec(trial), o);
+    if (local) {
+      std::vector<char> open(static_cast<std::size_t>(path.cols()), 0);
+      for (const auto& l : trial.lazy)
+        for (int i = 0; i < static_cast<int>(l.enforced.size()); ++i)
+          if (l.enforced[static_cast<std::size_t>(i)] && !l.held(i) && l.window.a + i < path.cols())
+            open[static_cast<std::size_t>(l.window.a + i)] = 1;
+      for (std::size_t k = 0; k < q.vars.state.size() && k < open.size(); ++k)
+        if (!open[k])
+          for (std::size_t i = 0; i < 3; ++i) {
+            auto& v = q.model.var(q.vars.state[k][i]);
+            v.lower = v.upper = path(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
+          }
+    }
     mo.time_limit = c.remaining();
     const milp::result rr = milp::solve(q.model, mo);
     c.count(rr);
@@ -118,16 +138,17 @@ inline std::optional<std::pair<Eigen::MatrixXd, milp::result>> repair(const lazy
     clear_commitments(trial);
     const bool ok = st && enforce_violations(trial, *st, pass, true, 0) == 0;
     if (o.verbosity > 0)
-      c.log() << "repair round " << c.stats.lazy_rounds << ": " << unsafe << " unsafe segments, "
-              << q.model.num_integer() << " binaries within " << spread << " steps, "
+      c.log() << (local ? "local repair round " : "repair round ") << c.stats.lazy_rounds << ": "
+              << unsafe << " unsafe segments, " << q.model.num_integer() << " binaries within "
+              << spread << " steps" << (local ? ", the path fixed elsewhere, " : ", ")
               << (ok ? "repaired, L1 " + std::to_string(rr.objective)
                      : std::string(milp::to_string(rr.status)))
-              << "\n";
+              << ", " << c.elapsed() << " s\n";
     if (ok) {
       split = std::move(trial);
       return std::pair{std::move(*st), rr};
     }
-    if (rr.status != milp::status::infeasible) break;  // out of time or trouble
+    if (!local && rr.status != milp::status::infeasible) break;  // out of time or trouble
   }
   return std::nullopt;
 }

@@ -82,7 +82,8 @@ inline std::optional<lazy_outcome> legs_first_plan(
           if (goals[k]->child == right && goals[k]->window.b == guards[i]->window.b)
             ended_by[i] = static_cast<int>(k);
   }
-  const reach_grid grid(s.workspace, c.o.tuning.grid_cells);
+  const auto shared = shared_reach_grid(s.workspace, c.o.tuning.grid_cells);
+  const reach_grid& grid = *shared;
   std::vector<char> free(static_cast<std::size_t>(grid.size()), 1);
   for (const G* g : guards)
     if (g->window.a == 0 && g->window.b >= N) {

@@ -11,7 +11,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "../stl/box.hpp"
@@ -26,17 +27,17 @@ struct reach_grid {
   stl::box space;
   double h = 0.1;
   int nx = 1, ny = 1, nz = 1;
-  /// The cells' centres at rest, one sample per cell: a trace for stl::robustness_signal.
-  Eigen::MatrixXd centres;
-
   reach_grid(const stl::box& w, double max_cells) : space(w) {
     const double vol = std::max(1e-9, (w.xmax - w.xmin) * (w.ymax - w.ymin) * (w.zmax - w.zmin));
     h = std::max(0.1, std::cbrt(vol / max_cells));
     nx = std::max(1, static_cast<int>(std::ceil((w.xmax - w.xmin) / h)));
     ny = std::max(1, static_cast<int>(std::ceil((w.ymax - w.ymin) / h)));
     nz = std::max(1, static_cast<int>(std::ceil((w.zmax - w.zmin) / h)));
-    centres.resize(6, size());
-    for (int c = 0; c < size(); ++c) centres.col(c) = centre(c);
+    std::size_t n = 0;  // an inner cell's neighbours, in around()'s order
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di)
+          if (di || dj || dk) step_[n++] = (dk * ny + dj) * nx + di;
   }
   int size() const { return nx * ny * nz; }
   int index(int i, int j, int k) const { return (k * ny + j) * nx + i; }
@@ -57,10 +58,16 @@ struct reach_grid {
   /// Where the temporal-free f holds (robustness ≥ 0 at the cell's centre, at rest): the
   /// robustness evaluator over the centres as one trace, whose sample k is cell k (a
   /// temporal-free formula reads only its own sample).
+  /// Kept for the next call with an equal formula (the untils' deadlines, the legs and the
+  /// choices ask for the same guards and goals).
   std::vector<char> where(const stl::formula& f) const {
-    const Eigen::VectorXd rho = stl::robustness_signal(f, centres);
+    for (const auto& [g, mask] : where_)
+      if (g == f) return mask;
+    const Eigen::VectorXd rho = stl::robustness_signal(f, centres());
     std::vector<char> out(static_cast<std::size_t>(size()));
     for (int c = 0; c < size(); ++c) out[static_cast<std::size_t>(c)] = rho[c] >= 0;
+    if (where_.size() >= where_entries) where_.erase(where_.begin());
+    where_.emplace_back(f, out);
     return out;
   }
 
@@ -68,6 +75,10 @@ struct reach_grid {
   template <class F>
   void around(int c, F&& f) const {
     const int i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
+    if (i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz) {
+      for (int d : step_) f(c + d);  // no bounds to check: the visit-order proofs' hot loop
+      return;
+    }
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
@@ -96,25 +107,69 @@ struct reach_grid {
 
   /// Cell steps from `sources` to every cell through cells with `free` set (sources are
   /// entered whatever `free` says); −1 where none.
+  /// Kept for the next call with equal arguments, as where() is.
   std::vector<int> distances(const std::vector<int>& sources, const std::vector<char>& free) const {
+    for (const auto& m : distances_)
+      if (m.sources == sources && m.free == free) return m.d;
     std::vector<int> d(static_cast<std::size_t>(size()), -1);
-    std::deque<int> q;
+    std::vector<int> q;  // breadth first: every cell enters once
+    q.reserve(static_cast<std::size_t>(size()));
     for (int s : sources)
       if (d[static_cast<std::size_t>(s)] < 0) {
         d[static_cast<std::size_t>(s)] = 0;
         q.push_back(s);
       }
-    while (!q.empty()) {
-      const int c = q.front();
-      q.pop_front();
+    for (std::size_t head = 0; head < q.size(); ++head) {
+      const int c = q[head];
+      const int next = d[static_cast<std::size_t>(c)] + 1;
       around(c, [&](int n) {
         if (d[static_cast<std::size_t>(n)] >= 0 || !free[static_cast<std::size_t>(n)]) return;
-        d[static_cast<std::size_t>(n)] = d[static_cast<std::size_t>(c)] + 1;
+        d[static_cast<std::size_t>(n)] = next;
         q.push_back(n);
       });
     }
+    if (distances_.size() >= distances_entries) distances_.erase(distances_.begin());
+    distances_.push_back({sources, free, d});
     return d;
   }
+
+ private:
+  /// The cells' centres at rest, one sample per cell: a trace for stl::robustness_signal,
+  /// made on the first where() (6 doubles a cell: 7 MB at the default budget, which the
+  /// visit-order proofs, reading distances only, need not fill).
+  const Eigen::MatrixXd& centres() const {
+    if (centres_.cols() == 0) {
+      centres_.resize(6, size());
+      for (int c = 0; c < size(); ++c) centres_.col(c) = centre(c);
+    }
+    return centres_;
+  }
+  mutable Eigen::MatrixXd centres_;
+  std::array<int, 26> step_{};
+  /// where() and distances() already answered, the oldest dropped first.
+  static constexpr std::size_t where_entries = 32, distances_entries = 8;  // 5 and 6 MB
+  struct distances_memo {
+    std::vector<int> sources;
+    std::vector<char> free;
+    std::vector<int> d;
+  };
+  mutable std::vector<std::pair<stl::formula, std::vector<char>>> where_;
+  mutable std::vector<distances_memo> distances_;
 };
+
+/// The grid of `w` at about `max_cells` that the steps of a solve share (the visit-order
+/// proof, the untils' deadlines, the legs, the choices' windows: each made its own, and
+/// asked it the same where() and distances(), most of a small spec's planning time): the
+/// last one made on this thread, with what it was asked. Not for concurrent use of one
+/// grid: each thread has its own.
+inline std::shared_ptr<const reach_grid> shared_reach_grid(const stl::box& w, double max_cells) {
+  thread_local std::shared_ptr<const reach_grid> last;
+  thread_local double last_cells = 0;
+  if (!last || !(last->space == w) || last_cells != max_cells) {
+    last = std::make_shared<const reach_grid>(w, max_cells);
+    last_cells = max_cells;
+  }
+  return last;
+}
 
 }  // namespace vernacopter::plan::detail

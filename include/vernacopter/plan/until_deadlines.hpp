@@ -136,7 +136,8 @@ inline std::optional<stl::formula> until_deadlines(const scenario& s, const norm
     }
   if (untils.empty() || !(s.max_speed > 0) || !(s.dt > 0)) return std::nullopt;
   const int N = s.steps();
-  const detail::reach_grid grid(s.workspace, tune.grid_cells);
+  const auto shared = detail::shared_reach_grid(s.workspace, tune.grid_cells);
+  const detail::reach_grid& grid = *shared;
   // The cells every whole-horizon temporal-free `always` allows.
   std::vector<char> free(static_cast<std::size_t>(grid.size()), 1);
   for (const auto& f : parts)

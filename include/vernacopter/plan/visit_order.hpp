@@ -141,6 +141,11 @@ class element_grid {
       c.erase(std::unique(c.begin(), c.end()), c.end());
       n_[i] = 2 * static_cast<int>(c.size()) - 1;
     }
+    std::size_t n = 0;  // an inner element's neighbours, in around()'s order
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di)
+          if (di || dj || dk) step_[n++] = (static_cast<long>(dk) * n_[1] + dj) * n_[0] + di;
   }
   long size() const { return static_cast<long>(n_[0]) * n_[1] * n_[2]; }
   int count(int axis) const { return n_[static_cast<std::size_t>(axis)]; }
@@ -176,6 +181,11 @@ class element_grid {
   template <class F>
   void around(long e, F&& f) const {
     const auto a = axes(e);
+    if (a[0] > 0 && a[1] > 0 && a[2] > 0 && a[0] + 1 < n_[0] && a[1] + 1 < n_[1] &&
+        a[2] + 1 < n_[2]) {
+      for (long d : step_) f(e + d);
+      return;
+    }
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
@@ -188,6 +198,7 @@ class element_grid {
  private:
   std::array<std::vector<double>, 3> c_;
   std::array<int, 3> n_{};
+  std::array<long, 26> step_{};
 };
 
 inline bool in_union(const std::vector<position_box>& set, const std::array<double, 3>& p) {
@@ -337,7 +348,8 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
   const detail::element_grid cells(s.workspace, sets, s.start);
   if (cells.size() > 4'000'000) return std::nullopt;
   const long start = cells.element_of(s.start);
-  const detail::reach_grid grid(s.workspace, o.tuning.grid_cells);
+  const auto shared = detail::shared_reach_grid(s.workspace, o.tuning.grid_cells);
+  const detail::reach_grid& grid = *shared;
   const double v_max = std::max({s.max_speed, std::abs(s.start_velocity[0]),
                                  std::abs(s.start_velocity[1]), std::abs(s.start_velocity[2])});
   // A grid cell's index range along `axis` for the closed interval [lo, hi].
