@@ -192,7 +192,9 @@ def no_later(r):
     if h.get("first") is None:
         return True, True
     cpu = h.get("first_cpu")
-    return fp["first"] <= h["first"], (fp["cpu"] <= cpu if cpu is not None else None)
+    # CPU seconds are whole 0.01 s ticks (os.times), differences of sums: 0.02 against
+    # 0.019999999999996 is a tie, not a loss.
+    return fp["first"] <= h["first"], (round(fp["cpu"], 2) <= round(cpu, 2) if cpu is not None else None)
 
 
 def tables(rows, before=None):

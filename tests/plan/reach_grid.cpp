@@ -131,11 +131,11 @@ BOOST_AUTO_TEST_CASE(distances_match_a_plain_breadth_first_search_on_an_uneven_g
 BOOST_AUTO_TEST_CASE(the_shared_grid_is_one_per_workspace_and_budget) {
   const auto a = vpd::shared_reach_grid(unit, 1000);
   BOOST_TEST(vpd::shared_reach_grid(unit, 1000).get() == a.get());  // asked again: the same
-  const auto b = vpd::shared_reach_grid(unit, 8000);                // another budget
+  const auto b = vpd::shared_reach_grid(unit, 125);                 // another budget: 0.2 m
   BOOST_TEST(b.get() != a.get());
-  BOOST_TEST(b->nx == 20);
+  BOOST_TEST(b->nx == 5);
   BOOST_TEST(a->nx == 10);  // the first one lives on with its holder
-  const auto c = vpd::shared_reach_grid(stl::box{0, 2, 0, 1, 0, 1}, 8000);  // another room
+  const auto c = vpd::shared_reach_grid(stl::box{0, 2, 0, 1, 0, 1}, 125);  // another room
   BOOST_TEST(c.get() != b.get());
   BOOST_TEST(c->space.xmax == 2.0);
   // where() asked twice gives the same cells (the second is the kept answer).
