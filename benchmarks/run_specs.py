@@ -194,7 +194,8 @@ def no_later(r):
     cpu = h.get("first_cpu")
     # CPU seconds are whole 0.01 s ticks (os.times), differences of sums: 0.02 against
     # 0.019999999999996 is a tie, not a loss.
-    return fp["first"] <= h["first"], (round(fp["cpu"], 2) <= round(cpu, 2) if cpu is not None else None)
+    by_cpu = round(fp["cpu"], 2) <= round(cpu, 2) if cpu is not None else None
+    return fp["first"] <= h["first"], by_cpu
 
 
 def tables(rows, before=None):
