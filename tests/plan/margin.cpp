@@ -1,8 +1,9 @@
 // Plans with a margin (plan::options::margin, largest_margin.hpp): a plan at margin M keeps
 // robustness >= M by the robustness evaluator on its states, on specs of every first-plan route
 // (legs, lazy avoidance, untils, choices); a margin the scene does not allow is planned at the
-// largest one it does and said so; the largest margin agrees with a brute-force scan and with
-// the hand-computed width of a goal.
+// largest one it does and said so; a margin the margin-0 plan's choices leave no room for is
+// still planned at it; the largest margin agrees with a brute-force scan and with the
+// hand-computed width of a goal.
 #include <vernacopter/mission/scenario_json.hpp>
 #include <vernacopter/plan/planner.hpp>
 #include <vernacopter/stl/parse.hpp>
@@ -84,6 +85,42 @@ BOOST_AUTO_TEST_CASE(a_plan_at_margin_m_keeps_robustness_m) {
       // The evaluator's word on the states, not the planner's.
       BOOST_TEST(stl::robustness(f, r.states) >= m);
     }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_margin_the_margin_zero_choices_leave_no_room_for_is_planned_at_it) {
+  // The depot's key and door (benchmarks/specs' depot/door): the margin-0 plan's choices keep
+  // 0.047 m at most (its QP at 0.05 m fails, checked first, so that this case is what it says),
+  // but the routes at 0.05 m plan it: the answer is a plan at 0.05 m, no smaller margin and no
+  // message, in first-plan mode and in the default run.
+  const vp::scenario sc = paper("depot");
+  const std::string spec =
+      "(!inside(gate) U[0s,80s] inside(badge)) & F[0s,80s] inside(badge) & F[0s,80s] "
+      "inside(pad_e) & G[0s,80s] outside(rack_1) & G[0s,80s] outside(rack_2) & G[0s,80s] "
+      "outside(rack_3) & G[0s,80s] outside(wall_low) & G[0s,80s] outside(wall_high) & G[0s,80s] "
+      "outside(pillar_1) & G[0s,80s] outside(pillar_2) & G[0s,80s] outside(crate) & G[0s,80s] "
+      "inside(hall)";
+  const stl::formula f = stl::parse(spec, sc.scene(), sc.parse_options());
+  const double m = 0.05;
+  {
+    const vp::normal_form nf(f);
+    vp::solver_stats stats;
+    const vp::options o = first(m);
+    const auto point = vp::detail::margin_zero_point(sc, nf, o, 60, stats);
+    BOOST_REQUIRE(point.has_value());
+    const vp::detail::stopwatch w{60};
+    BOOST_TEST(!vp::detail::plan_with_choices(sc, nf, o, *point, w, stats).has_value());
+  }
+  for (const bool first_only : {true, false}) {
+    vp::options o = first(m);
+    o.first_plan_only = first_only;  // the default run ends when its plan stops improving
+    const vp::result r = vp::solve(sc, f, o);
+    BOOST_TEST_INFO((first_only ? "first plan: " : "default run: ") << r.message);
+    BOOST_REQUIRE((r.status == vp::status::satisfied));
+    BOOST_TEST(r.margin == m);
+    BOOST_TEST(r.margin_asked == m);
+    BOOST_TEST(r.message.empty());
+    BOOST_TEST(stl::robustness(f, r.states) >= m);  // the evaluator's word
   }
 }
 

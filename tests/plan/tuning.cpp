@@ -31,7 +31,8 @@ BOOST_AUTO_TEST_CASE(the_defaults_are_the_numbers_the_planner_was_tuned_with) {
                              .stall_rounds = 3.0,
                              .stall_seconds = 0.3,
                              .choices_share = 0.6,
-                             .margin_zero_share = 0.5};
+                             .margin_zero_share = 0.5,
+                             .margin_share = 0.5};
   BOOST_CHECK(vp::tuning{} == tuned);
   BOOST_CHECK(vp::options{}.tuning == tuned);
   vp::tuning other = tuned;  // and == sees every field

@@ -8,6 +8,11 @@
 /// more than it was asked), and `hi`, a margin no plan keeps: at the start the margin the caller
 /// proved infeasible, or the interval bound of ρ(φ, 0) over the plan's column bounds
 /// (encode/bounds.hpp: the workspace and the speed limit); then each probe proved infeasible.
+///  0. a margin asked (not the largest): planned by the spec's own routes at that margin (legs,
+///     deadlines, lazy rounds: as quick at M as at 0), its first plan within
+///     tuning::margin_share of the time and improved in the same search unless only a first
+///     plan was asked. That plan is the answer; infeasible proves `hi`; out of time leaves it
+///     undecided, and step 3 does not probe it again;
 ///  1. the first plan at margin 0, as a point of the MILP (planner.hpp, margin_zero_point); none:
 ///     plan::solve's answer at margin 0 (diagnosed) is the answer;
 ///  2. bisection with that plan's choices fixed (plan_with_choices: a QP each): the largest
@@ -29,6 +34,7 @@
 
 #include "../encode/bounds.hpp"
 #include "../stl/nnf.hpp"
+#include "../text/number.hpp"
 #include "planner.hpp"
 
 namespace vernacopter::plan {
@@ -89,19 +95,50 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
   result best;
   best.dt = s.dt;
   best.steps = s.steps();
-  // 1. The margin-0 plan's point.
   solver_stats stats;
+  int probes = 0;
+  // 0. The margin asked, by the routes at that margin. Before, the margin-0 plan came first and
+  // its choices were bisected by QPs when they left no room for M (depot/door: the QPs took
+  // three times the margin-0 plan, and this plan came after them).
+  if (target && !hi_proved) {
+    options d = o;
+    d.largest_margin = d.margin_fallback = d.margin_from_zero = false;
+    d.diagnose = false;
+    d.time_limit = w.remaining();
+    d.first_plan_by = o.tuning.margin_share * w.remaining();
+    result r = solve(s, spec, d);
+    ++probes;
+    if (o.verbosity > 0)
+      log << "margin " << o.margin << " by the routes at it: " << to_string(r.status) << ", "
+          << r.stats.seconds << " s\n";
+    if (r.status == status::satisfied && r.robustness >= o.margin) {
+      r.margin = r.margin_asked = o.margin;  // the margin asked, planned: no search, no message
+      r.stats.seconds = w.elapsed();
+      return r;
+    }
+    stats.nodes += r.stats.nodes;
+    stats.lazy_rounds += r.stats.lazy_rounds;
+    stats.lp_iterations += r.stats.lp_iterations;
+    if (r.status == status::infeasible) {
+      asked_proved = hi_proved = true;
+      why = "no plan keeps it (proved infeasible)";
+    } else {
+      why = "no plan found there within " + text::format_fixed(d.first_plan_by, 1) + " s";
+    }
+  }
+  // 1. The margin-0 plan's point.
   const normal_form nf(spec);
   const auto point = detail::margin_zero_point(s, nf, o, 0.5 * w.remaining(), stats);
   std::optional<detail::candidate> cand;
   if (point) {
     options o0 = o;
-    o0.margin = target ? o.margin : 0;  // the margin asked, with those choices, first
+    // The margin asked, with those choices, first (unless proved out of reach).
+    o0.margin = target && !asked_proved ? o.margin : 0;
     cand = detail::plan_with_choices(s, nf, o0, *point, w, stats);
-    if (!cand && target) {
+    if (!cand && o0.margin > 0) {
       o0.margin = 0;
       cand = detail::plan_with_choices(s, nf, o0, *point, w, stats);
-    } else if (cand && target) {
+    } else if (cand && o0.margin > 0) {
       // The margin asked, from the margin-0 plan's choices: a first plan, or the seed of
       // the search at that margin.
       if (o.first_plan_only) {
@@ -132,14 +169,14 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
   }
   stats.first_plan_seconds = w.elapsed();
   double lo = std::min(cand->checked(), hi);
-  int probes = 0;
   // 2. The margin-0 plan's choices, by bisection over QPs.
   double choice_hi = hi;
+  int qps = 0;
   while (choice_hi - lo > tol && w.remaining() > 0.02) {
     const double mid = 0.5 * (lo + choice_hi);
     options om = o;
     om.margin = mid;
-    ++probes;
+    ++probes, ++qps;
     if (auto c = detail::plan_with_choices(s, nf, om, *point, w, stats)) {
       lo = std::min(c->checked(), hi);
       cand = std::move(c);
@@ -148,11 +185,12 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
     }
   }
   if (o.verbosity > 0)
-    log << "margin: " << lo << " with the margin-0 plan's choices (" << probes << " QPs), "
+    log << "margin: " << lo << " with the margin-0 plan's choices (" << qps << " QPs), "
         << w.elapsed() << " s\n";
   detail::verify(std::move(*cand), best);
   best.stats = stats;
-  // 3. Other choices, by first plans of the spec at the margin: the one asked first.
+  // 3. Other choices, by first plans of the spec at the margins between (the one asked was
+  // step 0's).
   std::string undecided;
   options probe = o;
   probe.largest_margin = probe.margin_fallback = probe.margin_from_zero = false;
@@ -160,12 +198,11 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
   probe.first_plan_only = true;
   probe.verbosity = 0;
   probe.on_progress = nullptr;
-  bool first_probe = target && !hi_proved;
-  while ((first_probe || hi - lo > tol) && w.remaining() > 0.05) {
-    const double mid = first_probe ? hi : 0.5 * (lo + hi);
+  while (hi - lo > tol && w.remaining() > 0.05) {
+    const double mid = 0.5 * (lo + hi);
     const int steps = std::max(1, static_cast<int>(std::ceil(std::log2((hi - lo) / tol))));
     probe.margin = mid;
-    probe.time_limit = first_probe ? 0.5 * w.remaining() : w.remaining() / steps;
+    probe.time_limit = w.remaining() / steps;
     result r = solve(s, spec, probe);
     ++probes;
     best.stats.nodes += r.stats.nodes;
@@ -177,32 +214,15 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
       r.stats.nodes = best.stats.nodes;
       r.stats.lazy_rounds = best.stats.lazy_rounds;
       best = std::move(r);
-      if (first_probe) {  // the margin asked, planned: no search, no message
-        best.margin = best.margin_asked = o.margin;
-        if (!o.first_plan_only && w.remaining() > 0.05) {
-          options f = o;
-          f.margin_fallback = false;
-          f.time_limit = w.remaining();
-          if (result g = solve(s, spec, f); g.status == status::satisfied) best = std::move(g);
-        }
-        best.stats.seconds = w.elapsed();
-        return best;
-      }
     } else if (r.status == status::infeasible) {
-      asked_proved = asked_proved || first_probe;
       hi = mid;
       why = "no plan keeps it (proved infeasible)";
       hi_proved = true;
-    } else if (first_probe) {
-      why = "no plan found there within half the time left";
-      hi_proved = false;
-      // then the margins between, by bisection
     } else {
       undecided = "; between " + detail::margin_text(mid) + " and " + detail::margin_text(hi) +
                   " not decided within the time limit";
       break;
     }
-    first_probe = false;
   }
   // 4. The plan at lo, improved with the time left unless only a first plan was asked.
   if (!o.first_plan_only && w.remaining() > 0.05) {

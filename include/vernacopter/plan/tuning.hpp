@@ -36,6 +36,10 @@ struct tuning {
   /// taking choices_share / (n − i) of what the earlier left; and what the margin-0 first
   /// plan of a plan at a margin may take (planner.hpp's first_plan_from_margin_zero).
   double choices_share = 0.6, margin_zero_share = 0.5;
+  /// Of the time limit, what a margin asked may take to find its first plan by the routes at
+  /// that margin, before the search falls back to the margin-0 plan's choices and smaller
+  /// margins (largest_margin.hpp).
+  double margin_share = 0.5;
 
   bool operator==(const tuning&) const = default;
 };
