@@ -111,6 +111,14 @@ BOOST_AUTO_TEST_CASE(a_margin_the_margin_zero_choices_leave_no_room_for_is_plann
     const vp::detail::stopwatch w{60};
     BOOST_TEST(!vp::detail::plan_with_choices(sc, nf, o, *point, w, stats).has_value());
   }
+  // The search at 0.05 m alone (no fallback, no margin-0 plan) and the margin-0 plan alone:
+  // the first plan at 0.05 m is the former's, with no margin-0 plan's rounds before it.
+  vp::options strict = first(m);
+  strict.margin_fallback = strict.margin_from_zero = false;
+  const vp::result direct = vp::solve(sc, f, strict);
+  const vp::result zero = vp::solve(sc, f, first(0));
+  BOOST_REQUIRE((direct.status == vp::status::satisfied));
+  BOOST_REQUIRE((zero.status == vp::status::satisfied));
   for (const bool first_only : {true, false}) {
     vp::options o = first(m);
     o.first_plan_only = first_only;  // the default run ends when its plan stops improving
@@ -121,6 +129,12 @@ BOOST_AUTO_TEST_CASE(a_margin_the_margin_zero_choices_leave_no_room_for_is_plann
     BOOST_TEST(r.margin_asked == m);
     BOOST_TEST(r.message.empty());
     BOOST_TEST(stl::robustness(f, r.states) >= m);  // the evaluator's word
+    BOOST_TEST_MESSAGE("lazy rounds: at 0.05 m " << r.stats.lazy_rounds << ", its search alone "
+                                                 << direct.stats.lazy_rounds << ", at 0 "
+                                                 << zero.stats.lazy_rounds);
+    // The margin-0 plan and its QPs first (before 2026-12-25) added its rounds to the search's.
+    if (first_only)
+      BOOST_TEST(r.stats.lazy_rounds < direct.stats.lazy_rounds + zero.stats.lazy_rounds);
   }
 }
 
