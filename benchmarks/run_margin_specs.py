@@ -80,10 +80,23 @@ def table(rows, margin, side=""):
 
 
 def tables(rows, margin):
-    if rows and "m0a" in rows[0]:
-        return "\n\n".join(f"{name}: {rows[0]['binaries'][i]}\n\n" + table(rows, margin, side)
-                           for i, (name, side) in enumerate((("a", "a"), ("b", "b"))))
-    return table(rows, margin)
+    if not (rows and "m0a" in rows[0]):
+        return table(rows, margin)
+    out = "\n\n".join(f"{name}: {rows[0]['binaries'][i]}\n\n" + table(rows, margin, side)
+                      for i, (name, side) in enumerate((("a", "a"), ("b", "b"))))
+    # The two binaries' first plans at M side by side, where both planned at M.
+    both = [r for r in rows if all(r["mm" + x]["status"] == "satisfied"
+                                   and (r["mm" + x]["margin"] or 0) >= margin - 1e-12
+                                   for x in "ab")]
+    if both:
+        wall = [(r["mmb"]["solve_seconds"] or 0) / max(1e-3, r["mma"]["solve_seconds"] or 0)
+                for r in both]
+        cpu = [r["mmb"]["cpu"] / max(1e-3, r["mma"]["cpu"]) for r in both]
+        out += (f"\n\nFirst plan at {margin}, b over a, {len(both)} members planned at it by "
+                f"both: solve seconds median {statistics.median(wall):.2f} (worst "
+                f"{max(wall):.2f}, best {min(wall):.2f}), CPU median {statistics.median(cpu):.2f} "
+                f"(worst {max(cpu):.2f}, best {min(cpu):.2f})")
+    return out
 
 
 def main():
