@@ -994,6 +994,7 @@ class parser {
   void place_goals(const std::vector<std::size_t>& gs, bool after) {
     if (after && not_before_)
       for (auto g : gs) {
+        if (out_.what.goals[g].at_end) continue;  // the end is after any time
         when& w = out_.what.goals[g].window;
         if (w.lo < *not_before_) w.lo = *not_before_;
         w.given = true;
@@ -1006,6 +1007,15 @@ class parser {
     else
       frontier_.insert(frontier_.end(), gs.begin(), gs.end());
     last_goals_ = gs;
+  }
+  /// A goal held at the end of the flight ("finish at X"). The end comes after every goal; said
+  /// after an order word ("A, then finish at X") it is a step of the order too, X not entered
+  /// before A (the sets' convention: one until per step, the last included). A place already
+  /// ordered before another ("X, then Y, then back to X") is not ordered again: it would go round.
+  void place_end_goal(std::size_t g, bool after) {
+    bool ordered_before = std::find(frontier_.begin(), frontier_.end(), g) != frontier_.end();
+    for (const auto& e : out_.what.order) ordered_before = ordered_before || e.first == g;
+    place_goals({g}, after && !ordered_before);
   }
   /// Goals of a list of places: each item one goal; an ordered list chains them.
   std::vector<std::size_t> goals_of(const places& p, const when& w, double d) {
@@ -1115,6 +1125,7 @@ class parser {
   /// A goal clause (see the file comment). `after`: a then-word came before it.
   bool goal_clause(bool after, when lead) {
     const std::size_t save = pos_;
+    const bool said_after = after;  // an order word, not "and" ("X and finish at Y": any order)
     bool from = false;
     {
       const std::size_t s0 = pos_;
@@ -1500,7 +1511,7 @@ class parser {
         return true;
       }
       auto g = add_goal(p->items[0], when{}, 0, p->where, true);
-      place_goals({g}, false);  // the end comes after every goal
+      place_end_goal(g, said_after);
       return true;
     }
     std::vector<std::size_t> gs;
@@ -1541,10 +1552,7 @@ class parser {
       }
       if (any_of({"first", "before that", "beforehand", "before it", "before this"}) &&
           (sentence_end() || punct(",") || word("and") || word("then"))) {
-        // The end of the flight is after every goal: "X at the end, Y before that" orders nothing.
-        others.erase(std::remove_if(others.begin(), others.end(),
-                                    [&](std::size_t b) { return out_.what.goals[b].at_end; }),
-                     others.end());
+        // "X at the end, Y before that": Y a step before the end, as any step (the convention)
         if (others.empty() && !before_clause_.empty()) {
           goal_clause_last_ = true;
           return out_.error.empty();
@@ -1714,7 +1722,7 @@ class parser {
     return true;
   }
   /// "finish at X", "be back at X at the end", "return to X at the end".
-  bool finish_clause(when lead) {
+  bool finish_clause(bool after, when lead) {
     const std::size_t save = pos_;
     any(lexicon::at_the_end);
     if (punct(",")) ++pos_;
@@ -1751,7 +1759,7 @@ class parser {
             g.near = *d;
             g.where = p->where;
             out_.what.goals.push_back(std::move(g));
-            place_goals({out_.what.goals.size() - 1}, false);
+            place_end_goal(out_.what.goals.size() - 1, after);
             goal_clause_last_ = true;
             return true;
           }
@@ -1792,7 +1800,7 @@ class parser {
       }
       if (lead.given) return fail("a time for the end of the flight", save);
       auto g = add_goal(p->items[0], when{}, 0, p->where, true);
-      place_goals({g}, false);
+      place_end_goal(g, after);
       return true;
     }
     // "finish in there", "end up there": the goal said last
@@ -1827,7 +1835,7 @@ class parser {
     if (any(lexicon::at_the_end) == 0) any(lexicon::by_the_end);
     if (lead.given) return fail("a time for the end of the flight", save);
     auto g = add_goal(p->items[0], when{}, 0, p->where, true);
-    place_goals({g}, false);   // the end comes after every goal: no order of its own
+    place_end_goal(g, after);
     goal_clause_last_ = true;  // "finish in the chest, key first": a place after it is a goal
     return true;
   }
@@ -2860,8 +2868,7 @@ class parser {
               const auto later = last_goals_;
               std::vector<std::size_t> gs = goals_of(*p, w, 0);
               for (auto g : gs)
-                for (auto l : later)
-                  if (!out_.what.goals[l].at_end) order(g, l);
+                for (auto l : later) order(g, l);
               continue;
             }
             std::vector<std::size_t> gs = goals_of(*p, w, 0);
@@ -3008,8 +3015,7 @@ class parser {
             return out_.error.empty() ? fail("words I cannot place", s) : false;
           if (out_.what.goals.size() == n0) return fail("before that: which goal?", s, true);
           for (auto l : later)
-            if (!out_.what.goals[l].at_end)
-              for (std::size_t g = n0; g < out_.what.goals.size(); ++g) order(g, l);
+            for (std::size_t g = n0; g < out_.what.goals.size(); ++g) order(g, l);
           continue;
         }
         pos_ = s;
@@ -3272,7 +3278,7 @@ class parser {
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return ignore_clause(); })) return true;
     if (!out_.error.empty()) return false;
-    if (try_rule([&] { return finish_clause(lead); })) return true;
+    if (try_rule([&] { return finish_clause(after, lead); })) return true;
     if (!out_.error.empty()) return false;
     if (try_rule([&] { return shared_deadline_clause(); })) return true;
     if (!out_.error.empty()) return false;
