@@ -86,11 +86,15 @@ const std::map<std::string, double> floors = {
 /// dev6.tsv's 6 to 1, dev7.tsv's 1 and families.tsv's 1 to 0 (steps "A and B, then C", a
 /// group's "in this order:" list, a verb of passing after a comma, "before that" chained,
 /// "then" before a stay, a door named as a step only not entered; lists with commas alone and
-/// an unordered pass asked).
+/// an unordered pass asked). The round h34f ordered a finish said after an order word ("X,
+/// then land on Y": one until per step, the last included) and took dev4.tsv's 1 to 0, dev5.tsv's
+/// 5 to 1 and dev8.tsv's 4 to 2 measured (nine intents written unordered against the convention
+/// corrected). dev8.tsv stays at 3: its row "Be at the reception in the first 15 seconds, ..."
+/// (an order read in, a window rounded to 14.4 s) is still translated so, but the judge's paths
+/// are seeded by the line number and find it only at some lines (at 204, not at 205).
 const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 10},    {"heldback8.tsv", 9}, {"heldback9.tsv", 7},
-    {"commands.tsv", 1}, {"dev3.tsv", 1},      {"dev4.tsv", 1},
-    {"dev5.tsv", 5},     {"dev6.tsv", 1},      {"dev8.tsv", 4}};
+    {"dev9.tsv", 10}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"commands.tsv", 1},
+    {"dev3.tsv", 1},  {"dev5.tsv", 1},      {"dev6.tsv", 1},      {"dev8.tsv", 3}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
