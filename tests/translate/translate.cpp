@@ -90,13 +90,18 @@ const std::map<std::string, double> floors = {
 /// "in this order:" list, a verb of passing after a comma, "before that" chained, "then" before
 /// a stay; lists with commas alone and an unordered pass asked), the time round h34n (a stay
 /// rounded short, orders read from two timed clauses, a deadline read as an avoidance's window,
-/// orders into a door written as avoidances of it) and the terse round h34c on dev9.tsv took them
-/// to the counts below; dev9.tsv's are REFUSE rows whose goals the geometry makes unreachable (a
-/// way round walls too long for the deadline, racks or walls grown by a margin closing the
-/// aisle), which no check of the translator sees yet.
-const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 3}, {"heldback8.tsv", 9}, {"heldback9.tsv", 7}, {"heldback10.tsv", 3},
-    {"dev4.tsv", 1}, {"dev5.tsv", 4},      {"dev8.tsv", 1}};
+/// orders into a door written as avoidances of it), the terse round h34c on dev9.tsv and h34f (a
+/// finish said after an order word is a step too: "X, then land on Y"; nine intents written
+/// unordered against the convention corrected) took them to the counts below. dev9.tsv's are
+/// REFUSE rows whose goals the geometry makes unreachable (a way round walls too long for the
+/// deadline, racks or walls grown by a margin closing the aisle), which no check of the
+/// translator sees yet. The judge's paths are seeded by the line number, so a count can move
+/// when lines move.
+const std::map<std::string, int> wrong_known = {{"dev9.tsv", 3},
+                                                {"heldback8.tsv", 9},
+                                                {"heldback9.tsv", 7},
+                                                {"heldback10.tsv", 3},
+                                                {"dev8.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
