@@ -50,25 +50,26 @@ std::vector<fs::path> set_files() {
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.98},
-    {"dev.tsv", 0.96},
-    {"dev2.tsv", 0.96},
+    {"commands.tsv", 0.99},
+    {"dev.tsv", 0.98},
+    {"dev2.tsv", 0.98},
     {"dev3.tsv", 0.97},
     {"dev4.tsv", 0.96},
-    {"dev5.tsv", 0.90},
-    {"dev6.tsv", 0.93},
-    {"families.tsv", 0.99},
-    {"dev7.tsv", 0.92},
+    {"dev5.tsv", 0.94},
+    {"dev6.tsv", 0.96},
+    {"families.tsv", 1.0},
+    {"dev7.tsv", 0.94},
     {"families_words.tsv", 1.0},
-    {"dev8.tsv", 0.66},
+    {"dev8.tsv", 0.68},
     {"dev9.tsv", 0.83},
     {"rules_order.tsv", 1.0},
     {"rules_times.tsv", 0.96},
     {"rules_terse.tsv", 1.0},
     {"rules_context.tsv", 0.86},
-    // measured once each, 2026-12-25, after that day's rounds (see wrong_known)
-    {"heldback8.tsv", 0.72},
-    {"heldback9.tsv", 0.50}};
+    // measured once each at the end of the rounds of 2026-12-25 evening (see wrong_known)
+    {"heldback8.tsv", 0.73},
+    {"heldback9.tsv", 0.55},
+    {"heldback10.tsv", 0.41}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
@@ -96,7 +97,9 @@ const std::map<std::string, double> floors = {
 /// REFUSE rows whose goals the geometry makes unreachable (a way round walls too long for the
 /// deadline, racks or walls grown by a margin closing the aisle), which no check of the
 /// translator sees yet. The judge's paths are seeded by the line number, so a count can move
-/// when lines move.
+/// when lines move. After these rounds the held-back sets measured, once in aggregate,
+/// heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and heldback10.tsv
+/// 70 / 96 / 3 of 169.
 const std::map<std::string, int> wrong_known = {{"dev9.tsv", 3},
                                                 {"heldback8.tsv", 9},
                                                 {"heldback9.tsv", 7},
