@@ -163,6 +163,9 @@ BOOST_AUTO_TEST_CASE(optimum_matches_cbc_on_the_exported_model) {
   vp::options o;
   o.relative_gap = 1e-6;
   o.polish = false;
+  // The optimum, not the speed, is under test: a budget a sanitizer build on a busy machine
+  // keeps (the first step at the margin takes tuning::margin_share of the limit).
+  o.time_limit = 120.0;
   const vp::problem p = vp::build_problem(s, f, o);
   const auto c = et::run_cbc(p.model);
   BOOST_REQUIRE(c.optimal);

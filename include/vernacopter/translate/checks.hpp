@@ -8,8 +8,9 @@
 /// must be avoided from take-off, outside what must not be left, or beyond a limit; limits
 /// that exclude each other; an order that loops, or whose later goal is due before the earlier
 /// one can be reached; a later goal the drone starts in (it is there before the first); a
-/// place kept closed until a goal that is ordered after it; a goal farther from the start than
-/// the drone can fly by its time.
+/// place kept closed until a goal that is ordered after it. A goal too far for its time is not
+/// refused here: the words are clear, and the planner proves it infeasible and offers the
+/// nearest plan (plan/relax.hpp), which a refusal would take from the person.
 ///
 /// Boxes are compared as the formulas read them: a goal is reached inside its box shrunk by
 /// the tolerance, an avoided box is kept out of grown by it.
@@ -92,37 +93,6 @@ inline std::optional<std::string> contradiction(const task& t, const mission::sc
     }
     if (!reachable) return name(g.places[0]) + " is to be reached, but " + why;
   }
-  // A goal too far for its time: at most max_speed along each axis at every moment, so
-  // (max_speed · dt) a step, from the start ("reach the goal within 10 s", 7.5 m away at
-  // 0.5 m/s). The box is grown by the tolerance: what is refused is out of reach for sure.
-  if (s.max_speed > 0 && s.dt > 0)
-    for (const goal& g : t.goals) {
-      const bool hold = g.window.hold && !g.at_end;
-      const double by = g.at_end ? T : hold ? g.window.lo : g.window.hi.value_or(T);
-      const double k = hold ? std::ceil(by / s.dt - 1e-9) : std::floor(by / s.dt + 1e-9);
-      const double reach = k * s.dt * s.max_speed;
-      std::optional<std::string> why;
-      bool some = false;
-      for (auto p : g.places) {
-        const stl::box b = grown(o[p].box, (g.near >= 0 ? g.near : 0) + tolerance);
-        int far_axis = -1;
-        double far = 0;
-        for (int i = 0; i < 3; ++i) {
-          const double x = st[static_cast<std::size_t>(i)];
-          const double d = std::max({b.min(i) - x, x - b.max(i), 0.0});
-          if (d > far) far = d, far_axis = i;
-        }
-        if (far <= reach + 1e-9) {
-          some = true;
-          break;
-        }
-        if (!why)
-          why = name(p) + " is " + text::format_number(std::floor(far * 100) / 100) +
-                " m from the start along " + "xyz"[far_axis] + ", more than the drone can fly by " +
-                text::format_number(by) + " s at " + text::format_number(s.max_speed) + " m/s";
-      }
-      if (!some && why) return *why;
-    }
   for (const auto& a : t.avoid) {
     if ((a.until || from_takeoff(a.window)) &&
         grown(o[a.object].box, a.margin >= 0 ? a.margin : tolerance).contains(st[0], st[1], st[2]))
