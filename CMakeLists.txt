@@ -89,9 +89,15 @@ endif()
 # compiles in the order they are defined (tests/CMakeLists.txt puts test_planning first too).
 if(VERNACOPTER_BUILD_TOOLS)
   add_subdirectory(tools)
-  # `vernacopter plan` (tools/vernacopter/plan.cpp) uses the HTTP backend when it is built.
+  # `vernacopter plan` (tools/vernacopter/plan.cpp) uses the HTTP backend when it is built. The
+  # tool opens libcurl when it makes one (agent/curl_api.hpp): `solve` and the other commands
+  # start without loading libcurl and its 30 libraries.
   if(TARGET vernacopter_http)
-    target_link_libraries(vernacopter_cli PRIVATE vernacopter::http)
+    target_link_libraries(vernacopter_cli PRIVATE vernacopter::json ${CMAKE_DL_LIBS})
+    target_include_directories(vernacopter_cli SYSTEM PRIVATE
+                               $<TARGET_PROPERTY:CURL::libcurl,INTERFACE_INCLUDE_DIRECTORIES>)
+    target_compile_definitions(vernacopter_cli PRIVATE VERNACOPTER_AGENT_HTTP=1
+                                                       VERNACOPTER_CURL_DLOPEN=1)
   endif()
 endif()
 if(VERNACOPTER_PYTHON)

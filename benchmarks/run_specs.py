@@ -77,7 +77,7 @@ def highs_native(binary, mps, limit, extra_options=""):
                      "--options_file", opts], limit + 60, cwd=tempfile.gettempdir())  # its Highs.log
     cpu = children_cpu() - c0
     os.unlink(opts)
-    first = None
+    first, digits = None, None
     for line in out.splitlines():
         f = line.split()
         if f and re.fullmatch(r"[A-Za-z]", f[0]):
@@ -90,6 +90,7 @@ def highs_native(binary, mps, limit, extra_options=""):
             continue
         if best == best and abs(best) != float("inf"):
             first = t
+            digits = len(f[-1][:-1].partition(".")[2])  # the log line's: 0.1 s
             break
     # 'Model status : X' in older builds, the solving report's 'Status  X' in 1.15
     m = re.search(r"Model status\s*:\s*(.+)", out) or re.search(r"^\s*Status\s+(\S.*)$", out, re.M)
@@ -97,9 +98,12 @@ def highs_native(binary, mps, limit, extra_options=""):
     m = re.search(r"Primal bound\s+(\S+)", out)
     obj = float(m.group(1)) if m and m.group(1) not in ("inf", "-inf") else None
     if status == "Solution limit reached" and first is not None:  # stopped at it: the report's
-        m = re.search(r"^\s*Timing\s+([0-9.]+)", out, re.M)  # total, to 0.01 s (the log line: 0.1 s)
-        first = float(m.group(1)) if m else first
-    return {"status": status, "first": first, "objective": obj, "wall": wall, "cpu": cpu}
+        m = re.search(r"^\s*Timing\s+([0-9.]+)", out, re.M)  # total, printed %.2f
+        if m:
+            first, digits = float(m.group(1)), len(m.group(1).partition(".")[2])
+    # first_digits: the decimals HiGHS printed its time with (rounded, printf's %.*f)
+    return {"status": status, "first": first, "first_digits": digits, "objective": obj,
+            "wall": wall, "cpu": cpu}
 
 
 def highs_first(binary, mps, limit):
@@ -195,7 +199,13 @@ def no_later(r):
     # CPU seconds are whole 0.01 s ticks (os.times), differences of sums: 0.02 against
     # 0.019999999999996 is a tie, not a loss.
     by_cpu = round(fp["cpu"], 2) <= round(cpu, 2) if cpu is not None else None
-    return fp["first"] <= h["first"], by_cpu
+    # Wall: HiGHS prints its time rounded to 0.01 s (the solving report; its log lines 0.1 s),
+    # ours is to the microsecond. Both sides at the coarser resolution, ours rounded as HiGHS
+    # rounds (%.2f): 0.004 against HiGHS's 0.00 is a tie, 0.006 a loss. Rows saved before
+    # first_digits was recorded compare unrounded.
+    digits = h.get("first_digits")
+    ours_wall = float(f"{fp['first']:.{digits}f}") if digits is not None else fp["first"]
+    return ours_wall <= h["first"], by_cpu
 
 
 def tables(rows, before=None):

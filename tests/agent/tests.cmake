@@ -15,6 +15,11 @@ if(VERNACOPTER_BUILD_TOOLS AND Python3_FOUND)
                        --work ${CMAKE_CURRENT_BINARY_DIR}/agent_cli)
       set_tests_properties(tool_${group} PROPERTIES LABELS "tool;agent" TIMEOUT 300)
     endforeach()
+    # Issue 29: libcurl opened only for an HTTP backend (agent/curl_api.hpp).
+    add_test(NAME tool_curl_on_demand
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/agent/curl_on_demand_cli.py
+                     --tool $<TARGET_FILE:vernacopter_cli>)
+    set_tests_properties(tool_curl_on_demand PROPERTIES LABELS "tool;agent" TIMEOUT 300)
     # Issue 25 (hardening, second pass): secrets hidden in every output, option ranges, JSON
     # errors, unwritable output, messages, the diagnosis printed once.
     foreach(group harden_secrets harden_values harden_json harden_stdout harden_messages

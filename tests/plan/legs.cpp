@@ -184,6 +184,23 @@ BOOST_AUTO_TEST_CASE(a_goal_the_waypoints_made_late_is_flown_to_without_them) {
   BOOST_TEST(vp::enforce_violations(split, out->best_states, 0.0, true, 0) == 0);
 }
 
+BOOST_AUTO_TEST_CASE(a_guard_that_ends_before_the_next_goal_is_waited_out) {
+  // The door kept shut until 4 s, the key within 4 s (met at about 3 s, just before the door's
+  // end), b beyond the wall after 4 s: from the key the door still holds for a step or two,
+  // and with it the wall closes the whole hall, so the way to b is planned through the door
+  // and the legs wait for it (before: no way, no plan from legs; treasure_hunt/corpus11).
+  const auto f = spec("F[0s,4s] inside(key) & F[4s,20s] inside(b) & G[0s,4s] outside(door)");
+  const vp::options o = first_plan();
+  vp::solver_stats stats;
+  vernacopter::milp::options mo;
+  const vp::detail::lazy_context c{hall(), o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
+  const auto out = vp::detail::legs_first_plan(c, f);
+  BOOST_REQUIRE(out.has_value());
+  BOOST_TEST(stl::robustness(f, out->best_states) >= 0.0);
+  auto split = vp::split_lazy(f);
+  BOOST_TEST(vp::enforce_violations(split, out->best_states, 0.0, true, 0) == 0);
+}
+
 BOOST_AUTO_TEST_CASE(a_stalled_round_hands_over_and_resumes_where_it_stopped) {
   // A first-plan route's lazy search (the strengthened until; c lies beyond the wall, so the
   // first round's path crosses it and a second round follows) with a stall limit of 0 s: the

@@ -23,7 +23,8 @@
 /// (the tool's streams, transcripts) hides it even when a server echoes it back; its own
 /// messages are redacted as they are made.
 ///
-/// Link `vernacopter::http` (libcurl). Thread-safe: each call uses its own curl handle.
+/// Link `vernacopter::http` (libcurl; or define VERNACOPTER_CURL_DLOPEN: curl_api.hpp).
+/// Thread-safe: each call uses its own curl handle.
 
 #include <curl/curl.h>
 
@@ -48,6 +49,7 @@
 
 #include "../io/json.hpp"
 #include "backend.hpp"
+#include "curl_api.hpp"
 
 namespace vernacopter::agent {
 
@@ -76,9 +78,14 @@ struct openai_config {
 
 namespace detail {
 
+/// libcurl loaded (curl_api.hpp) and initialised once; a backend_error if it cannot be loaded.
 inline void curl_init_once() {
-  static std::once_flag once;
-  std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+  try {
+    static std::once_flag once;
+    std::call_once(once, [] { curl().global_init(CURL_GLOBAL_DEFAULT); });
+  } catch (const std::runtime_error& e) {
+    throw backend_error(e.what());
+  }
 }
 
 /// The first `n` bytes of `s`, made printable (control characters as spaces).
@@ -115,7 +122,7 @@ inline std::optional<double> parse_retry_after(std::string_view v) {
     }
   }
   const std::string date(v);
-  const time_t when = curl_getdate(date.c_str(), nullptr);
+  const time_t when = detail::curl().getdate(date.c_str(), nullptr);
   if (when < 0) return std::nullopt;
   return std::max(0.0, std::difftime(when, std::time(nullptr)));
 }
@@ -236,7 +243,7 @@ class openai_backend : public backend {
         problem = a.code == CURLE_OPERATION_TIMEDOUT
                       ? "no reply within the timeout of " + seconds_text(o.timeout) + " s (" +
                             a.curl_error + ")"
-                      : std::string(curl_easy_strerror(a.code)) +
+                      : std::string(detail::curl().easy_strerror(a.code)) +
                             (a.curl_error.empty() ? "" : ": " + a.curl_error);
       } else if (a.status >= 200 && a.status < 300) {
         chat_reply r = read_completion(a.body, display_url());
@@ -339,50 +346,51 @@ class openai_backend : public backend {
   }
 
   detail::http_answer post(const std::string& url, const std::string& body, double timeout) const {
+    const detail::curl_api& c = detail::curl();
     detail::http_answer a;
-    CURL* h = curl_easy_init();
+    CURL* h = c.easy_init();
     if (!h) {
       a.code = CURLE_FAILED_INIT;
       return a;
     }
     char err[CURL_ERROR_SIZE] = {0};
     curl_slist* headers = nullptr;
-    headers = curl_slist_append(headers, "Content-Type: application/json");
-    headers = curl_slist_append(headers, "Accept: application/json");
+    headers = c.slist_append(headers, "Content-Type: application/json");
+    headers = c.slist_append(headers, "Accept: application/json");
     std::string auth;
     if (!cfg_.api_key.empty()) {
       auth = "Authorization: Bearer " + cfg_.api_key;
-      headers = curl_slist_append(headers, auth.c_str());
+      headers = c.slist_append(headers, auth.c_str());
     }
     // 1e9 s or more (or inf) is no limit, as for the planner: curl's 0.
     const long total_ms =
         timeout >= milp::no_time_limit_seconds ? 0L : std::max(1L, std::lround(timeout * 1000));
     const long connect_ms = std::max(1L, std::lround(cfg_.connect_timeout * 1000));
-    curl_easy_setopt(h, CURLOPT_URL, url.c_str());
-    curl_easy_setopt(h, CURLOPT_HTTPHEADER, headers);
-    curl_easy_setopt(h, CURLOPT_POST, 1L);
-    curl_easy_setopt(h, CURLOPT_POSTFIELDS, body.c_str());
-    curl_easy_setopt(h, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));
-    curl_easy_setopt(h, CURLOPT_WRITEFUNCTION, detail::on_body);
-    curl_easy_setopt(h, CURLOPT_WRITEDATA, &a);
-    curl_easy_setopt(h, CURLOPT_HEADERFUNCTION, detail::on_header);
-    curl_easy_setopt(h, CURLOPT_HEADERDATA, &a);
-    curl_easy_setopt(h, CURLOPT_TIMEOUT_MS, total_ms);
-    curl_easy_setopt(h, CURLOPT_CONNECTTIMEOUT_MS,
-                     total_ms == 0 ? connect_ms : std::min(total_ms, connect_ms));
-    curl_easy_setopt(h, CURLOPT_NOSIGNAL, 1L);  // timeouts without signals: safe in threads
-    curl_easy_setopt(h, CURLOPT_ERRORBUFFER, err);
-    curl_easy_setopt(h, CURLOPT_USERAGENT, "vernacopter/0.1");
-    curl_easy_setopt(h, CURLOPT_ACCEPT_ENCODING, "");  // whatever libcurl can decode
-    a.code = curl_easy_perform(h);
-    curl_easy_getinfo(h, CURLINFO_RESPONSE_CODE, &a.status);
+    c.easy_setopt(h, CURLOPT_URL, url.c_str());
+    c.easy_setopt(h, CURLOPT_HTTPHEADER, headers);
+    c.easy_setopt(h, CURLOPT_POST, 1L);
+    c.easy_setopt(h, CURLOPT_POSTFIELDS, body.c_str());
+    c.easy_setopt(h, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));
+    c.easy_setopt(h, CURLOPT_WRITEFUNCTION, detail::on_body);
+    c.easy_setopt(h, CURLOPT_WRITEDATA, &a);
+    c.easy_setopt(h, CURLOPT_HEADERFUNCTION, detail::on_header);
+    c.easy_setopt(h, CURLOPT_HEADERDATA, &a);
+    c.easy_setopt(h, CURLOPT_TIMEOUT_MS, total_ms);
+    c.easy_setopt(h, CURLOPT_CONNECTTIMEOUT_MS,
+                  total_ms == 0 ? connect_ms : std::min(total_ms, connect_ms));
+    c.easy_setopt(h, CURLOPT_NOSIGNAL, 1L);  // timeouts without signals: safe in threads
+    c.easy_setopt(h, CURLOPT_ERRORBUFFER, err);
+    c.easy_setopt(h, CURLOPT_USERAGENT, "vernacopter/0.1");
+    c.easy_setopt(h, CURLOPT_ACCEPT_ENCODING, "");  // whatever libcurl can decode
+    a.code = c.easy_perform(h);
+    c.easy_getinfo(h, CURLINFO_RESPONSE_CODE, &a.status);
     if (char* where = nullptr; a.status >= 300 && a.status < 400 &&
-                               curl_easy_getinfo(h, CURLINFO_REDIRECT_URL, &where) == CURLE_OK &&
+                               c.easy_getinfo(h, CURLINFO_REDIRECT_URL, &where) == CURLE_OK &&
                                where)
       a.location = where;
     a.curl_error = err;
-    curl_slist_free_all(headers);
-    curl_easy_cleanup(h);
+    c.slist_free_all(headers);
+    c.easy_cleanup(h);
     // An interrupted transfer's partial Retry-After or body must not be mistaken for an answer.
     if (a.code != CURLE_OK) a.retry_after.reset();
     return a;

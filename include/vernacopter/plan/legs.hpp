@@ -152,21 +152,27 @@ inline std::optional<lazy_outcome> legs_first_plan(
     if (lo > goal->window.b) return std::nullopt;
     if (lo == t0 && stl::robustness(goal->child, path, t0) >= asked_margin(c.o))
       continue;  // met here
-    // The grid's way from here to the goal, through the guards that hold from now until the
-    // goal's deadline (one that ends sooner, the door's before the key, may be waited out).
-    std::vector<char> open = free;
-    for (std::size_t i = 0; i < guards.size(); ++i)
-      if (guards[i]->window.a <= t0 && guard_end[i] >= std::min(goal->window.b, t0 + 1)) {
-        const auto ok = grid.where(guards[i]->child);
-        for (std::size_t k = 0; k < open.size(); ++k) open[k] = open[k] && ok[k];
-      }
+    // The grid's way from here to the goal, through the guards that hold from now on. If
+    // there is none, through those that hold until the goal's deadline: one that ends sooner
+    // (the door's kept until step 30, the key met at 29, the chest behind the door) is waited
+    // out, the legs keeping it to its end.
     const std::array<double, 3> here{path(0, t0), path(1, t0), path(2, t0)};
-    const std::vector<int> d = grid.distances({grid.cell_of(here)}, open);
     const std::vector<char> target = grid.where(goal->child);
+    std::vector<int> d;
     int best = -1;
-    for (std::size_t k = 0; k < d.size(); ++k)
-      if (target[k] && d[k] >= 0 && (best < 0 || d[k] < d[static_cast<std::size_t>(best)]))
-        best = static_cast<int>(k);
+    for (const int until : {std::min(goal->window.b, t0 + 1), goal->window.b}) {
+      std::vector<char> open = free;
+      for (std::size_t i = 0; i < guards.size(); ++i)
+        if (guards[i]->window.a <= t0 && guard_end[i] >= until) {
+          const auto ok = grid.where(guards[i]->child);
+          for (std::size_t k = 0; k < open.size(); ++k) open[k] = open[k] && ok[k];
+        }
+      d = grid.distances({grid.cell_of(here)}, open);
+      for (std::size_t k = 0; k < d.size(); ++k)
+        if (target[k] && d[k] >= 0 && (best < 0 || d[k] < d[static_cast<std::size_t>(best)]))
+          best = static_cast<int>(k);
+      if (best >= 0 || until == goal->window.b) break;
+    }
     if (best < 0) return std::nullopt;
     // Waypoints: every stride-th cell of the way back from the goal (a detour round a wall
     // becomes short, nearly straight legs, each a round or two of the lazy search).

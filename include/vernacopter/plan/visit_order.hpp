@@ -445,6 +445,22 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
     // Grid distances through the usable cells from `init` (a cost per cell, −1: not a
     // source), and the least at an end cell.
     auto distances = [&](std::vector<int> d) {
+      auto least = [&](const std::vector<int>& e) {
+        int best = -1;
+        for (std::size_t c = 0; c < e.size(); ++c)
+          if (ends[c] && e[c] >= 0 && (best < 0 || e[c] < best)) best = e[c];
+        return best;
+      };
+      // Every source at 0 (the first leg's start cell): the grid's own breadth-first search,
+      // without the buckets (on a small spec, most of this proof's time went to them).
+      if (std::all_of(d.begin(), d.end(), [](int x) { return x <= 0; })) {
+        std::vector<int> zero;
+        for (std::size_t c = 0; c < d.size(); ++c)
+          if (d[c] == 0) zero.push_back(static_cast<int>(c));
+        std::vector<int> e = grid.distances(zero, usable);
+        const int best = least(e);
+        return std::pair{std::move(e), best};
+      }
       std::vector<std::vector<int>> bucket(1);
       for (std::size_t c = 0; c < d.size(); ++c)
         if (d[c] >= 0) {
@@ -464,9 +480,7 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
             bucket[b + 1].push_back(x);
           });
         }
-      int best = -1;
-      for (std::size_t c = 0; c < d.size(); ++c)
-        if (ends[c] && d[c] >= 0 && (best < 0 || d[c] < best)) best = d[c];
+      const int best = least(d);
       return std::pair{std::move(d), best};
     };
     std::vector<int> init(usable.size(), -1);
