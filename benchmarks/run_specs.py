@@ -6,7 +6,9 @@ CPU seconds of the process), the default run (`--no-polish`, so that its cost is
 effort, comparable to the other solvers' objective; when it returns and why), and HiGHS
 (native binary if given, else the npm WebAssembly build) and cbc on the very model the planner
 builds (`--export-mps`), each with the same time limit; native HiGHS also once stopped at its
-first incumbent, for its CPU seconds to it (with --no-final only that run). Writes one JSON
+first incumbent, for its CPU seconds to it (with --no-final only that run). Ours' first plan
+is timed in a run without exports (the model files come from a second run, whose CPU is kept
+as cpu_with_exports). Writes one JSON
 line per member to --out and prints the tables of benchmarks/README.md (--table-only FILE
 [FILE2] prints them from saved results, FILE2 being the baseline to compare with).
 
@@ -184,8 +186,9 @@ def family_group(f):
 
 def no_later(r):
     """(wall, CPU): is ours' first verified plan no later than HiGHS's first incumbent? Wall:
-    the planner's first_plan_seconds against the time on HiGHS's log line; CPU: our
-    --first-plan process against a HiGHS process stopped at its first incumbent (None if not
+    the planner's first_plan_seconds against the time HiGHS reports, at HiGHS's resolution;
+    CPU: our --first-plan process (without exports, since rows have cpu_with_exports) against
+    a HiGHS process stopped at its first incumbent (None if not
     measured). A plan of ours and none of HiGHS within the limit counts as no later. None, None
     without a HiGHS run."""
     h, fp = r.get("highs"), r["first_plan"]
@@ -327,8 +330,14 @@ def main():
             mps = os.path.join(work, "m.mps")
             lp = os.path.join(work, "m.lp")
             r = dict(m, limit=a.time_limit)
+            # The first plan as a user asks for it, without exports: its wall and CPU seconds
+            # are those compared (HiGHS's process writes no model either). The model for the
+            # other solvers comes from a second run, whose CPU is kept as cpu_with_exports.
             r["first_plan"] = ours(a.vernacopter, m["scene"], m["spec"], a.time_limit,
-                                   ["--first-plan", "--export-mps", mps, "--export-lp", lp])
+                                   ["--first-plan"])
+            exported = ours(a.vernacopter, m["scene"], m["spec"], a.time_limit,
+                            ["--first-plan", "--export-mps", mps, "--export-lp", lp])
+            r["first_plan"]["cpu_with_exports"] = exported["cpu"]
             if not a.no_final and r["first_plan"]["status"] not in ("invalid_spec", "crash"):
                 r["final"] = ours(a.vernacopter, m["scene"], m["spec"], a.time_limit, ["--no-polish"])
             if not a.no_others and os.path.exists(mps):
