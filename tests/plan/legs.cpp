@@ -81,6 +81,22 @@ void infeasible(const std::string& text, const std::string& culprit) {
   }
 }
 
+/// legs_first_plan on its own in `s` (60 s), its counts into `stats`.
+std::optional<vp::detail::lazy_outcome> legs_alone(const vp::scenario& s, const stl::formula& f,
+                                                   vp::solver_stats& stats) {
+  const vp::options o = first_plan();
+  vernacopter::milp::options mo;
+  const vp::detail::lazy_context c{s, o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
+  return vp::detail::legs_first_plan(c, f);
+}
+
+/// A plan of f by the evaluator, and safe on the segments.
+void plan_of(const stl::formula& f, const Eigen::MatrixXd& states) {
+  BOOST_TEST(stl::robustness(f, states) >= 0.0);
+  auto split = vp::split_lazy(f);
+  BOOST_TEST(vp::enforce_violations(split, states, 0.0, true, 0) == 0);
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(legs)
@@ -142,11 +158,8 @@ BOOST_AUTO_TEST_CASE(legs_plan_meets_every_goal_and_guard) {
   // legs_first_plan on its own: a path of the dynamics from the start that satisfies the
   // goals-and-guards spec (the evaluator's verdict), each goal in its window.
   const auto f = spec("F[0s,10s] inside(a) & F[0s,20s] inside(c) & G[0s,20s] z >= 0.3");
-  const vp::options o = first_plan();
   vp::solver_stats stats;
-  vernacopter::milp::options mo;
-  const vp::detail::lazy_context c{hall(), o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
-  const auto out = vp::detail::legs_first_plan(c, f);
+  const auto out = legs_alone(hall(), f, stats);
   BOOST_REQUIRE(out.has_value());
   BOOST_REQUIRE(out->best_states.cols() == hall().steps() + 1);
   BOOST_TEST(stl::robustness(f, out->best_states) >= 0.0);
@@ -173,15 +186,10 @@ BOOST_AUTO_TEST_CASE(a_goal_the_waypoints_made_late_is_flown_to_without_them) {
   std::stringstream text;
   text << in.rdbuf();
   const stl::formula f = stl::parse(text.str(), s.scene());
-  const vp::options o = first_plan();
   vp::solver_stats stats;
-  vernacopter::milp::options mo;
-  const vp::detail::lazy_context c{s, o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
-  const auto out = vp::detail::legs_first_plan(c, f);
+  const auto out = legs_alone(s, f, stats);
   BOOST_REQUIRE(out.has_value());
-  BOOST_TEST(stl::robustness(f, out->best_states) >= 0.0);
-  auto split = vp::split_lazy(f);  // and safe on the segments
-  BOOST_TEST(vp::enforce_violations(split, out->best_states, 0.0, true, 0) == 0);
+  plan_of(f, out->best_states);
 }
 
 BOOST_AUTO_TEST_CASE(a_guard_that_ends_before_the_next_goal_is_waited_out) {
@@ -190,15 +198,10 @@ BOOST_AUTO_TEST_CASE(a_guard_that_ends_before_the_next_goal_is_waited_out) {
   // and with it the wall closes the whole hall, so the way to b is planned through the door
   // and the legs wait for it (before: no way, no plan from legs; treasure_hunt/corpus11).
   const auto f = spec("F[0s,4s] inside(key) & F[4s,20s] inside(b) & G[0s,4s] outside(door)");
-  const vp::options o = first_plan();
   vp::solver_stats stats;
-  vernacopter::milp::options mo;
-  const vp::detail::lazy_context c{hall(), o, mo, [] { return 60.0; }, [] { return 0.0; }, stats};
-  const auto out = vp::detail::legs_first_plan(c, f);
+  const auto out = legs_alone(hall(), f, stats);
   BOOST_REQUIRE(out.has_value());
-  BOOST_TEST(stl::robustness(f, out->best_states) >= 0.0);
-  auto split = vp::split_lazy(f);
-  BOOST_TEST(vp::enforce_violations(split, out->best_states, 0.0, true, 0) == 0);
+  plan_of(f, out->best_states);
 }
 
 BOOST_AUTO_TEST_CASE(a_stalled_round_hands_over_and_resumes_where_it_stopped) {
