@@ -136,8 +136,8 @@ option(VERNACOPTER_HEADER_CHECK "Compile every public header on its own" ON)
 if(VERNACOPTER_HEADER_CHECK)
   file(GLOB_RECURSE vernacopter_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/vernacopter/*.hpp)
-  if(NOT TARGET vernacopter_http)  # the HTTP backend's header needs libcurl's target
-    list(FILTER vernacopter_headers EXCLUDE REGEX "agent/openai\\.hpp$")
+  if(NOT TARGET vernacopter_http)  # the HTTP backend's headers need libcurl's target
+    list(FILTER vernacopter_headers EXCLUDE REGEX "agent/(openai|curl_api)\\.hpp$")
   endif()
   set(header_check_sources)
   foreach(header IN LISTS vernacopter_headers)
