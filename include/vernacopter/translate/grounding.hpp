@@ -397,6 +397,17 @@ inline object_match match_objects(const english::reader& r, const mission::scena
           numbers.push_back(l->text);
           ++q.pos;
           list_end = q.pos;
+          // A range of letters: "pads a through f", "every pad b to d" (with "to" after a
+          // plural or a quantifier only: "pad a to f" may be a way from one to the other)
+          if (q.is_word("through") || ((quantified || singular_of(p.back())) && q.is_word("to")))
+            if (const english::token* z = q.at(1);
+                z && z->kind == token_kind::word && z->text.size() == 1 &&
+                z->text[0] > l->text[0] && z->text[0] <= 'z' && l->text[0] >= 'a') {
+              for (char c = static_cast<char>(l->text[0] + 1); c <= z->text[0]; ++c)
+                numbers.push_back(std::string(1, c));
+              q.pos += 2;
+              list_end = q.pos;
+            }
           const std::size_t s1 = q.pos;
           if (q.is_punct(",")) ++q.pos;
           if (q.is_word("and") || q.is_word("or")) {
@@ -444,7 +455,11 @@ inline object_match match_objects(const english::reader& r, const mission::scena
         if (q.is_punct(",")) ++q.pos;
         if (q.is_word("and") || q.is_word("or")) ++q.pos;
         // "obstacles 1 2 or 7": numbers side by side
-        if (q.pos == s1 && !(q.at() && q.at()->kind == token_kind::number)) break;
+        // (and in words: "obstacles one two and seven")
+        if (q.pos == s1 && !(q.at() && (q.at()->kind == token_kind::number ||
+                                        (q.at()->kind == token_kind::word &&
+                                         english::small_number_word(q.at()->text)))))
+          break;
       }
       if (side_by_side && !joined) numbers.clear();  // "pads A-F" is no list of two
       if (!numbers.empty() && (numbers.size() > 1 || singular_of(p.back()) || marked)) {
@@ -597,6 +612,9 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::copula_goal_before);
     all(lexicon::everything_in);
     all(lexicon::group_modifiers);
+    all(lexicon::hedges);
+    all(lexicon::repair_markers);
+    for (const auto& l : lexicon::letter_names) w.emplace(l.first);
     for (std::string_view x :
          {"half", "quarter", "mark", "time", "runs", "see", "find", "choose", "spend", "pass"})
       w.emplace(x);
@@ -927,16 +945,26 @@ inline std::optional<std::size_t> start_floor(const mission::scenario& s) {
 namespace lift_detail {
 
 /// "the pick up zone", "the drop off": two words after "the" that make one word of a name
-/// are read as it ("pickup", "dropoff").
+/// are read as it ("pickup", "dropoff"); so anywhere when the next word of that name follows
+/// ("drop off zone please", "key card" of a key_card_reader).
 inline std::vector<english::token> compounds(std::vector<english::token> t,
-                                             const std::set<std::string, std::less<>>& scene) {
+                                             const std::set<std::string, std::less<>>& scene,
+                                             const object_parts_t& all) {
   using english::token_kind;
+  auto followed = [&](const std::string& joined, std::size_t k) {
+    if (k >= t.size() || t[k].kind != token_kind::word) return false;
+    for (const auto& p : all)
+      for (std::size_t a = 0; a + 1 < p.size(); ++a)
+        if (p[a] == joined && p[a + 1] == t[k].text) return true;
+    return false;
+  };
   std::vector<english::token> out;
   out.reserve(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (!out.empty() && out.back().kind == token_kind::word && out.back().text == "the" &&
-        i + 1 < t.size() && t[i].kind == token_kind::word && t[i + 1].kind == token_kind::word &&
-        scene.count(t[i].text + t[i + 1].text)) {
+    if (i + 1 < t.size() && t[i].kind == token_kind::word && t[i + 1].kind == token_kind::word &&
+        scene.count(t[i].text + t[i + 1].text) &&
+        ((!out.empty() && out.back().kind == token_kind::word && out.back().text == "the") ||
+         followed(t[i].text + t[i + 1].text, i + 2))) {
       english::token j = t[i];
       j.text += t[i + 1].text;
       j.end = t[i + 1].end;
@@ -947,6 +975,101 @@ inline std::vector<english::token> compounds(std::vector<english::token> t,
     out.push_back(std::move(t[i]));
   }
   return out;
+}
+
+/// Words as a voice transcript writes them, read where the scene confirms them: a letter said
+/// as a word after a noun whose objects are named by letters ("pad dee" is pad d), a number
+/// misheard at a phrase's end after a noun whose objects are numbered ("obstacle for" is
+/// obstacle 4, "shelf too" shelf 2) or between "all" / "the" and a plural of the scene ("all
+/// for rooms"); a "too" that is none of these is the filler it is elsewhere (normalise.hpp kept
+/// it). And a self-repair's words ("i mean", "no wait": `lexicon::repair_markers`) after a name
+/// made one mark no phrase reads, so that the name before stops at it (see `repaired`).
+inline std::vector<english::token> spoken(std::vector<english::token> t,
+                                          const object_parts_t& all,
+                                          const std::set<std::string, std::less<>>& scene) {
+  using english::token_kind;
+  auto named = [&](const std::string& head, const std::string& tail) {
+    for (const auto& p : all)
+      if (p.size() == 2 && p[0] == head && p[1] == tail) return true;
+    return false;
+  };
+  auto word = [&](std::size_t k, std::string_view w) {
+    return k < t.size() && t[k].kind == token_kind::word && t[k].text == w;
+  };
+  std::vector<english::token> out;
+  out.reserve(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    english::token x = t[i];
+    if (x.kind == token_kind::word && !out.empty() && out.back().kind == token_kind::word) {
+      const std::string& head = out.back().text;
+      for (auto [said, letter] : lexicon::letter_names)
+        if (x.text == said && named(head, std::string(letter))) x.text = std::string(letter);
+      const bool phrase_end = i + 1 == t.size() || t[i + 1].kind == token_kind::punct ||
+                              word(i + 1, "and") || word(i + 1, "or") || word(i + 1, "then") ||
+                              word(i + 1, "but");
+      for (auto [said, n] : lexicon::number_homophones)
+        if (x.text == said && ((phrase_end && named(head, std::to_string(n))) ||
+                               ((head == "all" || head == "the") && i + 1 < t.size() &&
+                                t[i + 1].kind == token_kind::word && singular_of(t[i + 1].text) &&
+                                scene.count(*singular_of(t[i + 1].text))))) {
+          x.kind = token_kind::number;
+          x.value = n;
+          x.text = std::to_string(n);
+        }
+    }
+    if (x.kind == token_kind::word && x.text == "too") continue;
+    if (!out.empty() &&
+        (out.back().kind == token_kind::word || out.back().kind == token_kind::number)) {
+      std::size_t k = 0;
+      for (std::string_view m : lexicon::repair_markers) {
+        std::size_t n = 0, b = 0;
+        bool same = true;
+        while (same && b < m.size()) {
+          std::size_t e = m.find(' ', b);
+          if (e == std::string_view::npos) e = m.size();
+          same = word(i + n, m.substr(b, e - b));
+          ++n;
+          b = e + 1;
+        }
+        if (same) k = std::max(k, n);
+      }
+      if (k > 0) {
+        english::token mark = x;
+        mark.kind = token_kind::other;
+        mark.text = "i mean";
+        mark.end = t[i + k - 1].end;
+        out.push_back(std::move(mark));
+        i += k - 1;
+        continue;
+      }
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+/// A self-repair placed: the name said after the mark replaces the one before it ("obstacle
+/// four no wait obstacle five", "the drop off zone i mean the pick up zone sorry"), and a name
+/// said again before it does too ("the chest the treasure chest i mean"). A mark between no
+/// two names is left for the grammar, which cannot read it and refuses, naming its words.
+inline void repaired(lifted& l) {
+  using english::token_kind;
+  auto& t = l.tokens;
+  auto is = [&](std::size_t k, token_kind kind) { return k < t.size() && t[k].kind == kind; };
+  auto mark = [&](std::size_t k) { return is(k, token_kind::other) && t[k].text == "i mean"; };
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (!mark(k) || !is(k - 1, token_kind::placeholder)) continue;
+    const auto at = [&](std::size_t a) { return t.begin() + static_cast<std::ptrdiff_t>(a); };
+    if (is(k + 1, token_kind::placeholder)) {
+      if (mark(k + 2) && !is(k + 3, token_kind::placeholder)) t.erase(at(k + 2));  // "... sorry"
+      t.erase(at(k - 1), at(k + 1));
+      k = 0;
+    } else if (k >= 2 && is(k - 2, token_kind::placeholder)) {
+      t.erase(at(k));
+      t.erase(at(k - 2));
+      k = 0;
+    }
+  }
 }
 
 /// "the fourth and fifth obstacles" → "the obstacles 4 and 5": ordinals joined by "and" or
@@ -1456,7 +1579,8 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
   t = ordinal_lists(std::move(t), scene);
   lifted out;
   const object_parts_t parts = object_parts(s);
-  t = distribute(compounds(std::move(t), scene), s, parts);
+  t = spoken(std::move(t), parts, scene);
+  t = distribute(compounds(std::move(t), scene, parts), s, parts);
   t = pronoun_one(std::move(t), s, parts);
   std::vector<std::size_t> owner;
   const mission::scenario aliases = alias_scene(s, owner);
@@ -1727,6 +1851,7 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
       ++i;
     if (i < t.size() && t[i].kind == token_kind::other && t[i].text.empty()) ++i;
   }
+  repaired(out);
   return out;
 }
 

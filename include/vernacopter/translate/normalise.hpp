@@ -114,6 +114,56 @@ inline bool than_meant(const std::vector<english::token>& in, std::size_t i) {
            n.text == "half"));
 }
 
+/// Whether "than" at `i` is a misheard "then": not after a comparative ("higher than", "more
+/// than", "other than"), where "than" is a word of its own ("go to X, than to Y").
+inline bool then_meant(const std::vector<english::token>& in, std::size_t i) {
+  if (i == 0) return false;
+  const english::token& p = in[i - 1];
+  if (p.kind == english::token_kind::punct) return p.text == ",";
+  if (p.kind != english::token_kind::word) return false;
+  for (std::string_view c : {"more", "less", "rather", "other", "else", "different", "sooner",
+                             "later", "fewer", "worse", "better", "further", "farther"})
+    if (p.text == c) return false;
+  return !(p.text.size() > 3 && p.text.ends_with("er"));
+}
+
+/// Whether "their" at `i` is a misheard "there": after a verb of staying ("remain their for the
+/// rest", "stay their until the end"), where no noun follows it.
+inline bool there_meant(const std::vector<english::token>& in, std::size_t i,
+                        const std::vector<english::token>& before) {
+  if (before.empty() || before.back().kind != english::token_kind::word) return false;
+  const std::string& v = before.back().text;
+  bool staying = v == "remain" || v == "be";
+  for (std::string_view d : lexicon::dwell_verbs) staying = staying || d.substr(0, d.find(' ')) == v;
+  if (!staying) return false;
+  if (i + 1 >= in.size() || in[i + 1].kind != english::token_kind::word) return true;
+  for (std::string_view w : {"for", "until", "till", "and", "then", "forever", "while", "to",
+                             "at", "after", "indefinitely", "from", "during", "through"})
+    if (in[i + 1].text == w) return true;
+  return false;
+}
+
+/// Whether a verb of the grammar's tables (or a negation) starts at `i`: what a hedge before
+/// it may be dropped for.
+inline bool verb_at(const std::vector<english::token>& t, std::size_t i) {
+  if (i >= t.size() || t[i].kind != english::token_kind::word) return false;
+  static const auto firsts = [] {
+    std::vector<std::string_view> out;
+    auto add = [&](const auto& table) {
+      for (std::string_view v : table) out.push_back(v.substr(0, v.find(' ')));
+    };
+    add(lexicon::motion_verbs);
+    add(lexicon::avoid_verbs);
+    add(lexicon::stay_verbs);
+    add(lexicon::dwell_verbs);
+    add(lexicon::negations);
+    add(lexicon::finish_verbs);
+    add(lexicon::pickup_verbs);
+    return out;
+  }();
+  return std::find(firsts.begin(), firsts.end(), t[i].text) != firsts.end();
+}
+
 /// "make sure you are in X", "ensure that the drone is at X": "be in X" (not before a
 /// negation, which is left for the grammar to refuse or read).
 inline std::vector<english::token> be_phrases(std::vector<english::token> t) {
@@ -382,6 +432,40 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
         t.push_back(word_like(x, "than"));
         continue;
       }
+      // Slips a transcript makes of words that sound alike: "than" for "then" ("the blue room,
+      // than the yellow room"), "their" for "there" after a stay, "too" for "to" before an
+      // article ("fly too the goal"), "in to" for "into" before one, a word said twice ("to the
+      // the goal").
+      if (x.text == "than" && then_meant(in, i)) {
+        t.push_back(word_like(x, "then"));
+        continue;
+      }
+      if (x.text == "their" && there_meant(in, i, t)) {
+        t.push_back(word_like(x, "there"));
+        continue;
+      }
+      const bool article_next = is_word(in, i + 1, "the") || is_word(in, i + 1, "a") ||
+                                is_word(in, i + 1, "an");
+      if (x.text == "too" && article_next && !t.empty() && t.back().kind == token_kind::word) {
+        t.push_back(word_like(x, "to"));
+        continue;
+      }
+      if (x.text == "in" && is_word(in, i + 1, "to") &&
+          (is_word(in, i + 2, "the") || is_word(in, i + 2, "a") || is_word(in, i + 2, "an"))) {
+        english::token into = word_like(x, "into");
+        into.end = in[i + 1].end;
+        t.push_back(std::move(into));
+        ++i;
+        continue;
+      }
+      if (!t.empty() && t.back().kind == token_kind::word && t.back().text == x.text &&
+          t.back().end < x.begin) {
+        bool function_word = false;
+        for (std::string_view f : {"the", "a", "an", "to", "at", "in", "on", "into", "of", "and",
+                                   "then", "from", "with"})
+          function_word = function_word || x.text == f;
+        if (function_word) continue;  // "go to the the goal"
+      }
       if (x.text == "w" && i + 2 < in.size() && in[i + 1].text == "/" && in[i + 1].begin == x.end &&
           in[i + 2].kind == token_kind::word && in[i + 2].begin == in[i + 1].end &&
           (in[i + 2].text == "o" || in[i + 2].text == "out")) {
@@ -536,6 +620,19 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
           const bool comma = t[i + k].kind == token_kind::punct && t[i + k].text == ",";
           take = std::max(take, comma ? k + 1 : k);
         }
+    // "too" after a word at a phrase's end may be a misheard "two" ("avoid shelf too and shelf
+    // three"): kept for grounding.hpp, which reads it after a numbered noun and drops it elsewhere
+    if (take == 1 && is_word(t, i, "too") && !out.empty() && out.back().kind == token_kind::word &&
+        (i + 1 == t.size() || t[i + 1].kind == token_kind::punct || is_word(t, i + 1, "and") ||
+         is_word(t, i + 1, "or") || is_word(t, i + 1, "then")))
+      take = 0;
+    // A hedge at a clause's start, before a verb ("and like hover there", "like do not fly
+    // above 2 m"): dropped ("things like shelves" keeps it)
+    if (take == 0 && (sentence_start || (out.back().kind == token_kind::punct) ||
+                      is_word(out, out.size() - 1, "and") || is_word(out, out.size() - 1, "so") ||
+                      is_word(out, out.size() - 1, "then") || is_word(out, out.size() - 1, "but")))
+      for (auto h : lexicon::hedges)
+        if (std::size_t k = phrase_at(t, i, h); k > 0 && verb_at(t, i + k)) take = std::max(take, k);
     if (take > 0) {
       i += take;
       continue;
