@@ -468,12 +468,13 @@ class parser {
         else
           pos_ = s0;
       }
-      {  // "the goal in the top corner": where the place is, said of it (no other place)
+      {  // "the goal on the far side": where the place is, said of it (no other place; a
+         // corner is read in grounding.hpp's `described`, where the box confirms it)
         const std::size_t s0 = pos_;
         if (any_of({"in the", "at the", "on the", "over in the"})) {
           while (any(lexicon::side_words) > 0) {
           }
-          if (!any_of({"corner", "side", "middle", "centre", "center", "far end"})) pos_ = s0;
+          if (!any_of({"side", "middle", "centre", "center", "far end"})) pos_ = s0;
         }
       }
       if (one_place_) break;  // an event is one place ("till you have the key, then ...")

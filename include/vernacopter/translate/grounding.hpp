@@ -20,7 +20,11 @@
 /// written as one word ("watercooler"), a possessive without its apostrophe ("obstacle7s"),
 /// common synonyms of a name's word ("doorway" for a door, "hallway" for a corridor), and an
 /// indefinite in an avoidance as every one ("never hit a shelf", "no wall collisions"; in a
-/// goal, "go to a shelf" stays a question).
+/// goal, "go to a shelf" stays a question). Slips of speech too (`spoken`, `repaired`): letters
+/// and numbers misheard after a noun whose names they complete ("pad dee", "obstacle for"),
+/// number words side by side in a list, ranges of letters ("pads a through f"), and self-repairs
+/// ("pad d i mean pad e": the name after the repair replaces the one before); and a corner said
+/// of a thing where its box stands there (`described`).
 ///
 /// Longest match first: the words "the west inside wall" are one name, not "the west" and
 /// more. An ambiguous singular ("the wall" when there are five) is an error that lists the
@@ -361,6 +365,10 @@ inline object_match match_objects(const english::reader& r, const mission::scena
       return r.at(k) && r.at(k)->kind == token_kind::word && r.at(k)->text.size() == 1;
     };
     if (len >= 2 && letter(len - 1) && (letter(len - 2) || letter(len))) continue;
+    // "every pad a through f": the noun before a range of letters, not its first name
+    if (len == 2 && letter(1) && letter(3) && r.at(2)->kind == token_kind::word &&
+        (r.at(2)->text == "through" || (quantified && r.at(2)->text == "to")))
+      continue;
     std::vector<std::string> p;
     for (std::size_t k = 0; k < len; ++k) {
       auto tp = detail::token_parts(*r.at(k));
@@ -390,6 +398,8 @@ inline object_match match_objects(const english::reader& r, const mission::scena
         if (const english::token* l = q.at();
             l && l->kind == token_kind::word && l->text.size() == 1 &&
             (l->text != "a" ||
+             ((q.is_word("through", 1) || (quantified && q.is_word("to", 1))) && q.at(2) &&
+              q.at(2)->kind == token_kind::word && q.at(2)->text.size() == 1) ||
              (singular_of(p.back()) &&
               (q.is_word("and", 1) || q.is_word("or", 1) || q.is_punct(",", 1) ||
                (q.at(1) && q.at(1)->kind == token_kind::word && q.at(1)->text.size() == 1))))) {
@@ -400,9 +410,9 @@ inline object_match match_objects(const english::reader& r, const mission::scena
           // A range of letters: "pads a through f", "every pad b to d" (with "to" after a
           // plural or a quantifier only: "pad a to f" may be a way from one to the other)
           if (q.is_word("through") || ((quantified || singular_of(p.back())) && q.is_word("to")))
-            if (const english::token* z = q.at(1);
-                z && z->kind == token_kind::word && z->text.size() == 1 &&
-                z->text[0] > l->text[0] && z->text[0] <= 'z' && l->text[0] >= 'a') {
+            if (const english::token* z = q.at(1); z && z->kind == token_kind::word &&
+                                                   z->text.size() == 1 && z->text[0] > l->text[0] &&
+                                                   z->text[0] <= 'z' && l->text[0] >= 'a') {
               for (char c = static_cast<char>(l->text[0] + 1); c <= z->text[0]; ++c)
                 numbers.push_back(std::string(1, c));
               q.pos += 2;
@@ -964,7 +974,11 @@ inline std::vector<english::token> compounds(std::vector<english::token> t,
     if (i + 1 < t.size() && t[i].kind == token_kind::word && t[i + 1].kind == token_kind::word &&
         scene.count(t[i].text + t[i + 1].text) &&
         ((!out.empty() && out.back().kind == token_kind::word && out.back().text == "the") ||
-         followed(t[i].text + t[i + 1].text, i + 2))) {
+         followed(t[i].text + t[i + 1].text, i + 2) ||
+         // "go to pickup then drop off": a name's word as a step of its own at a clause's end
+         (!out.empty() && out.back().kind == token_kind::word &&
+          (out.back().text == "then" || out.back().text == "to") &&
+          (i + 2 == t.size() || t[i + 2].kind == token_kind::punct)))) {
       english::token j = t[i];
       j.text += t[i + 1].text;
       j.end = t[i + 1].end;
@@ -984,8 +998,7 @@ inline std::vector<english::token> compounds(std::vector<english::token> t,
 /// for rooms"); a "too" that is none of these is the filler it is elsewhere (normalise.hpp kept
 /// it). And a self-repair's words ("i mean", "no wait": `lexicon::repair_markers`) after a name
 /// made one mark no phrase reads, so that the name before stops at it (see `repaired`).
-inline std::vector<english::token> spoken(std::vector<english::token> t,
-                                          const object_parts_t& all,
+inline std::vector<english::token> spoken(std::vector<english::token> t, const object_parts_t& all,
                                           const std::set<std::string, std::less<>>& scene) {
   using english::token_kind;
   auto named = [&](const std::string& head, const std::string& tail) {
@@ -1046,6 +1059,60 @@ inline std::vector<english::token> spoken(std::vector<english::token> t,
     out.push_back(std::move(x));
   }
   return out;
+}
+
+/// How many tokens from `i` on only say where the one object `o` stands, confirmed by its box,
+/// at a clause's end: a corner ("in the corner", "up in the top corner": within a tenth of the
+/// workspace of two of its sides across; "top" / "bottom" at the north or south side, or high or
+/// low, "far" the corner farthest from the start, "up" above the start). 0 when a word is not
+/// confirmed: the grammar then refuses, naming it. (Not yet a shape, "the goal cube": dev10.tsv:31
+/// would then read "reach Y without hitting X", whose convention the sets disagree on.)
+inline std::size_t described(const std::vector<english::token>& t, std::size_t i,
+                             const mission::scenario& s, std::size_t o,
+                             const std::set<std::string, std::less<>>& scene) {
+  using english::token_kind;
+  const stl::box& b = s.objects[o].box;
+  const stl::box& w = s.workspace;
+  auto word = [&](std::size_t k, std::string_view x) {
+    return k < t.size() && t[k].kind == token_kind::word && t[k].text == x;
+  };
+  const std::size_t k = i;
+  std::size_t c = k;
+  bool ok = true;
+  if (word(c, "up")) {
+    ok = b.zmin > s.start[2];
+    ++c;
+  }
+  if (word(c, "in") || word(c, "at")) ++c;
+  if (word(c, "the")) ++c;
+  std::string where;
+  for (std::string_view x : lexicon::corner_words)
+    if (word(c, x)) where = x;
+  if (!where.empty()) ++c;
+  if (c > k && word(c, "corner") && !scene.count("corner") &&
+      (c + 1 == t.size() || t[c + 1].kind == token_kind::punct || word(c + 1, "and") ||
+       word(c + 1, "then") || word(c + 1, "but"))) {
+    const double near_x = 0.1 * (w.xmax - w.xmin), near_y = 0.1 * (w.ymax - w.ymin),
+                 near_z = 0.1 * (w.zmax - w.zmin);
+    const bool east = w.xmax - b.xmax <= near_x, west = b.xmin - w.xmin <= near_x;
+    const bool north = w.ymax - b.ymax <= near_y, south = b.ymin - w.ymin <= near_y;
+    ok = ok && (east || west) && (north || south);
+    // (in height only for a thing that does not span it: a room's corner is a side's)
+    const bool high = w.zmax - b.zmax <= near_z && b.zmin - w.zmin > near_z,
+               low = b.zmin - w.zmin <= near_z && w.zmax - b.zmax > near_z;
+    if (where == "top") ok = ok && (north || high);
+    if (where == "bottom") ok = ok && (south || low);
+    if (where == "far") {
+      const double cx = east ? w.xmax : w.xmin, cy = north ? w.ymax : w.ymin;
+      auto d = [&](double x, double y) {
+        return (x - s.start[0]) * (x - s.start[0]) + (y - s.start[1]) * (y - s.start[1]);
+      };
+      for (double x : {w.xmin, w.xmax})
+        for (double y : {w.ymin, w.ymax}) ok = ok && d(cx, cy) >= d(x, y);
+    }
+    if (ok) return c + 1 - i;
+  }
+  return 0;
 }
 
 /// A self-repair placed: the name said after the mark replaces the one before it ("obstacle
@@ -1813,9 +1880,12 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     ref.count = count;
     ref.begin = t[i].begin;
     ref.end = t[j + len - 1].end;
-    // "pad b pad d pad e": names of one noun side by side are a list
+    // "pad b pad d pad e": names of one noun side by side are a list (not before a repair's
+    // mark: "the blue room the yellow room i mean")
+    const bool repair_next =
+        j + len < t.size() && t[j + len].kind == token_kind::other && t[j + len].text == "i mean";
     if (!out.tokens.empty() && out.tokens.back().kind == token_kind::placeholder &&
-        ref.objects.size() == 1 && ref.error.empty()) {
+        ref.objects.size() == 1 && ref.error.empty() && !repair_next) {
       const reference& prev = out.refs.back();
       if (prev.objects.size() == 1 && prev.error.empty() && prev.objects[0] != ref.objects[0] &&
           parts[prev.objects[0]].size() > 1 && parts[ref.objects[0]].size() > 1 &&
@@ -1830,6 +1900,9 @@ inline lifted lift(std::vector<english::token> t, const mission::scenario& s) {
     }
     push_placeholder(out, std::move(ref));
     i = j + len;
+    // "the goal up in the top corner": where its box confirms it stands says no more
+    if (out.refs.back().error.empty() && out.refs.back().objects.size() == 1)
+      i += described(t, i, s, out.refs.back().objects[0], scene);
     // "the table in there", "the middle walls on both sides": where the named thing is, said
     // after a name that is already one thing or group, says no more (only at a clause's end)
     {

@@ -179,22 +179,25 @@ inline constexpr sv position_participles[] = {"sitting", "waiting",   "hovering"
 inline constexpr sv position_particles[] = {"at", "on", "in", "inside", "over", "above", "back"};
 /// Words that only say a number is not exact ("for about 4 s", "around 2 m"), dropped before
 /// a number with its unit; and after a unit ("10 s or so", "2 m give or take").
-inline constexpr sv approximations[] = {"about",  "around", "roughly", "approximately",
-                                        "approx", "some",   "circa",   "say", "like"};
+inline constexpr sv approximations[] = {"about", "around", "roughly", "approximately", "approx",
+                                        "some",  "circa",  "say",     "like"};
 /// Hedges of speech ("like", "kind of"), dropped at a clause's start before a verb ("and like
 /// hover there", "like do not fly above 2 m"); "things like shelves" keeps its word.
 inline constexpr sv hedges[] = {"like", "kind of", "sort of", "you know"};
 /// Words that take back what was just said and say it again ("obstacle four no wait obstacle
 /// five", "pad d i mean pad e", "the chest the treasure chest i mean"): the place said after
 /// them replaces the one before (grounding.hpp); one they cannot place is refused.
-inline constexpr sv repair_markers[] = {"i mean",     "no wait",    "no wait i mean", "wait no",
-                                        "sorry i mean", "i mean sorry", "no sorry",     "sorry",
-                                        "or rather",  "no i mean",  "oops",           "oops i mean"};
+inline constexpr sv repair_markers[] = {
+    "i mean",   "no wait", "no wait i mean", "wait no",   "sorry i mean", "i mean sorry",
+    "no sorry", "sorry",   "or rather",      "no i mean", "oops",         "oops i mean"};
+/// Words before "corner" after a name that say where it stands ("the goal up in the top
+/// corner"): read when its box stands there.
+inline constexpr sv corner_words[] = {"top", "bottom", "far"};
 /// Letters as spoken and transcribed ("pad dee"), read as the letter after a noun whose objects
 /// are named by letters.
 inline constexpr std::pair<sv, sv> letter_names[] = {
-    {"ay", "a"},  {"bee", "b"}, {"cee", "c"}, {"see", "c"}, {"sea", "c"}, {"dee", "d"},
-    {"ee", "e"},  {"eff", "f"}, {"ef", "f"},  {"gee", "g"}, {"aitch", "h"}};
+    {"ay", "a"}, {"bee", "b"}, {"cee", "c"}, {"see", "c"}, {"sea", "c"},  {"dee", "d"},
+    {"ee", "e"}, {"eff", "f"}, {"ef", "f"},  {"gee", "g"}, {"aitch", "h"}};
 /// Number words as a voice transcript mishears them ("obstacle for", "shelf too", "all for
 /// rooms"), read as the number only after a noun that names a numbered object, or before a
 /// plural after "all" / "the".

@@ -8,6 +8,10 @@
 /// after a comparative and before an amount read as "than" ("no later then 40 s"), emoji and
 /// stray marks ("#5", "*", curly quotes) dropped, "make sure you are" read as "be", and the
 /// words after a deadline that only say it is one dropped ("in 10 seconds flat", "20 s tops").
+/// Slips of speech: "like" before an amount and a hedge before a verb at a clause's start
+/// dropped ("for like 5 s", "and like hover there"), words that sound alike read as meant
+/// ("their" after a stay, "than" not after a comparative, "too" before an article, "in to"),
+/// a function word said twice once ("the the").
 /// Every token keeps the byte span of the words it came from, so a refusal still points into the
 /// command as typed.
 ///
@@ -134,11 +138,12 @@ inline bool there_meant(const std::vector<english::token>& in, std::size_t i,
   if (before.empty() || before.back().kind != english::token_kind::word) return false;
   const std::string& v = before.back().text;
   bool staying = v == "remain" || v == "be";
-  for (std::string_view d : lexicon::dwell_verbs) staying = staying || d.substr(0, d.find(' ')) == v;
+  for (std::string_view d : lexicon::dwell_verbs)
+    staying = staying || d.substr(0, d.find(' ')) == v;
   if (!staying) return false;
   if (i + 1 >= in.size() || in[i + 1].kind != english::token_kind::word) return true;
-  for (std::string_view w : {"for", "until", "till", "and", "then", "forever", "while", "to",
-                             "at", "after", "indefinitely", "from", "during", "through"})
+  for (std::string_view w : {"for", "until", "till", "and", "then", "forever", "while", "to", "at",
+                             "after", "indefinitely", "from", "during", "through"})
     if (in[i + 1].text == w) return true;
   return false;
 }
@@ -444,8 +449,8 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
         t.push_back(word_like(x, "there"));
         continue;
       }
-      const bool article_next = is_word(in, i + 1, "the") || is_word(in, i + 1, "a") ||
-                                is_word(in, i + 1, "an");
+      const bool article_next =
+          is_word(in, i + 1, "the") || is_word(in, i + 1, "a") || is_word(in, i + 1, "an");
       if (x.text == "too" && article_next && !t.empty() && t.back().kind == token_kind::word) {
         t.push_back(word_like(x, "to"));
         continue;
@@ -632,7 +637,8 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
                       is_word(out, out.size() - 1, "and") || is_word(out, out.size() - 1, "so") ||
                       is_word(out, out.size() - 1, "then") || is_word(out, out.size() - 1, "but")))
       for (auto h : lexicon::hedges)
-        if (std::size_t k = phrase_at(t, i, h); k > 0 && verb_at(t, i + k)) take = std::max(take, k);
+        if (std::size_t k = phrase_at(t, i, h); k > 0 && verb_at(t, i + k))
+          take = std::max(take, k);
     if (take > 0) {
       i += take;
       continue;
