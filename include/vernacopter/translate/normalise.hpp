@@ -148,24 +148,24 @@ inline bool there_meant(const std::vector<english::token>& in, std::size_t i,
   return false;
 }
 
+/// The first words of the phrases of `tables` (the verbs a table's phrases start with).
+template <class... Tables>
+std::vector<std::string_view> first_words(const Tables&... tables) {
+  std::vector<std::string_view> out;
+  auto add = [&](const auto& table) {
+    for (std::string_view v : table) out.push_back(v.substr(0, v.find(' ')));
+  };
+  (add(tables), ...);
+  return out;
+}
+
 /// Whether a verb of the grammar's tables (or a negation) starts at `i`: what a hedge before
 /// it may be dropped for.
 inline bool verb_at(const std::vector<english::token>& t, std::size_t i) {
   if (i >= t.size() || t[i].kind != english::token_kind::word) return false;
-  static const auto firsts = [] {
-    std::vector<std::string_view> out;
-    auto add = [&](const auto& table) {
-      for (std::string_view v : table) out.push_back(v.substr(0, v.find(' ')));
-    };
-    add(lexicon::motion_verbs);
-    add(lexicon::avoid_verbs);
-    add(lexicon::stay_verbs);
-    add(lexicon::dwell_verbs);
-    add(lexicon::negations);
-    add(lexicon::finish_verbs);
-    add(lexicon::pickup_verbs);
-    return out;
-  }();
+  static const auto firsts = first_words(
+      lexicon::motion_verbs, lexicon::avoid_verbs, lexicon::stay_verbs, lexicon::dwell_verbs,
+      lexicon::negations, lexicon::finish_verbs, lexicon::pickup_verbs);
   return std::find(firsts.begin(), firsts.end(), t[i].text) != firsts.end();
 }
 
@@ -339,19 +339,9 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
 /// flies above 5 m", "it should always stays"): the base form, as the grammar's tables spell
 /// it, when that is the first word of one of its verbs ("never flies" → "never fly").
 inline std::vector<english::token> third_person(std::vector<english::token> t) {
-  static const auto verbs = [] {
-    std::vector<std::string_view> out;
-    auto add = [&](const auto& table) {
-      for (std::string_view v : table) out.push_back(v.substr(0, v.find(' ')));
-    };
-    add(lexicon::motion_verbs);
-    add(lexicon::negated_verbs);
-    add(lexicon::avoid_verbs);
-    add(lexicon::stay_verbs);
-    add(lexicon::dwell_verbs);
-    add(lexicon::leave_verbs);
-    return out;
-  }();
+  static const auto verbs =
+      first_words(lexicon::motion_verbs, lexicon::negated_verbs, lexicon::avoid_verbs,
+                  lexicon::stay_verbs, lexicon::dwell_verbs, lexicon::leave_verbs);
   auto known = [&](const std::string& v) {
     return std::find(verbs.begin(), verbs.end(), v) != verbs.end();
   };
