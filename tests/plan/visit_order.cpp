@@ -8,6 +8,8 @@
 #include <boost/test/unit_test.hpp>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -151,22 +153,120 @@ BOOST_AUTO_TEST_CASE(the_order_the_door_forbids_is_diagnosed) {
   BOOST_TEST(d.culprits == (std::vector<std::size_t>{0, 3}), boost::test_tools::per_element());
   BOOST_TEST(d.conflict == (std::vector<std::size_t>{0, 3, 4, 5}),
              boost::test_tools::per_element());
-  // The planner: no plan keeps the margin; the proof says why (culprits not planned here).
+  // The planner at a margin: no plan keeps it, the proof says why (before any solver).
   o.diagnose = false;
-  o.time_limit = 0.5;
-  const auto r = vp::solve(hall(), f, o);
-  BOOST_TEST_INFO(r.message);
+  o.time_limit = 5;
+  vp::options om = o;
+  om.margin = 0.05;
+  om.margin_fallback = false;
+  const auto r = vp::solve(hall(), f, om);
   BOOST_TEST_CONTEXT(vp::to_string(r.status) << ": " << r.message) {
-    BOOST_TEST((r.status != vp::status::satisfied));
-    BOOST_REQUIRE(r.diagnosis.has_value());
+    BOOST_TEST((r.status == vp::status::infeasible));
+    BOOST_TEST(r.message.find("No way leads from the start to inside(b)") != std::string::npos);
   }
-  BOOST_TEST(r.message.find("No way leads from the start to inside(b)") != std::string::npos);
+  // Without one (margin 0, only the MILP's cushion of 1e-4): the proof holds at the cushion,
+  // but a path with a sample on the key's face meets the spec with robustness exactly 0 (see
+  // below), so the planner retries at zero margin and says so. A plan found is such a path;
+  // a slow build may run out of time before it (limit), never call the spec infeasible. (This
+  // asked "not satisfied" with 0.5 s, which held only where the retry ran out of time: the
+  // sanitizer builds.)
+  const auto z = vp::solve(hall(), f, o);
+  BOOST_TEST_MESSAGE("the zero-margin retry: " << vp::to_string(z.status) << ", " << z.message);
+  BOOST_TEST_CONTEXT(vp::to_string(z.status) << ": " << z.message) {
+    BOOST_TEST((z.status == vp::status::satisfied || z.status == vp::status::limit));
+    if (z.status == vp::status::satisfied) {
+      BOOST_TEST(z.message.find("satisfiable only with zero margin") != std::string::npos);
+      // The proof holds at every margin > 0, so no plan does better than 0 (up to rounding).
+      const double rho = stl::robustness(f, z.states);
+      BOOST_TEST(rho >= 0.0);
+      BOOST_TEST(rho <= 1e-9);
+    }
+  }
   // With margin 0 a sample on the key's face is inside it and outside it (robustness 0
   // both): the order is not forced, and nothing is proven.
   vp::options o0 = o;
   o0.margin = o0.cushion = 0;
   o0.bound_margin = 0;
   BOOST_TEST(!vp::visit_order_conflict(hall(), vp::conjuncts_of(f), o0).has_value());
+}
+
+BOOST_AUTO_TEST_CASE(the_key_one_step_too_late_is_proved_per_sample) {
+  // The treasure hunt (GPT-4o's spec): the key by step 30 of 0.35 m per axis. Rounding the NE
+  // wall north takes ceil((7.5 + E) / 0.35) = 22 steps and east ceil((1.75 + 2E) / 0.35) = 7
+  // (E = margin + 0.1, the box tolerance), after the still first step: 30 up to E = 0.2, 31
+  // beyond. The per-sample bound proves margin 0.1 (0.1001 with the cushion) and 0.125
+  // infeasible, which the grid's continuous bound alone proves only from a margin of 0.3.
+  const vp::scenario s = vp::load_scenario(std::filesystem::path(VERNACOPTER_SHARE_DIR) /
+                                           "scenarios" / "treasure_hunt.json");
+  std::ifstream in(std::filesystem::path(VERNACOPTER_TEST_DATA_DIR) / "specs" /
+                   "treasure_hunt_gpt4o.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto f = stl::parse(text, s.scene());
+  const auto parts = vp::conjuncts_of(f);
+  auto proof_at = [&](double m) {
+    vp::options o;
+    o.margin = m;
+    return vp::visit_order_conflict(s, parts, o);
+  };
+  for (double m : {0.1, 0.106, 0.125}) {
+    const auto p = proof_at(m);
+    BOOST_TEST_INFO("margin " << m);
+    BOOST_REQUIRE(p.has_value());
+    BOOST_TEST(p->text.find("no sample can meet the last by step 30") != std::string::npos);
+  }
+  // Sound: at 0.0985 a path exists, built by hand (corner to corner at 0.35 m per axis and
+  // step), checked by the evaluator on the samples and the segments, and a point of the
+  // planning MILP (the cushion included) with its positions fixed.
+  const double m = 0.0985, e = m + 0.1 + 5e-4;
+  Eigen::MatrixXd path = Eigen::MatrixXd::Zero(6, s.steps() + 1);
+  std::array<double, 3> p{3.0, -4.0, 0.5};
+  int k = 1;  // sample 1 = sample 0: the start's velocity is 0
+  auto go = [&](double x, double y, double z) {
+    const std::array<double, 3> to{x, y, z};
+    for (bool moved = true; moved && k < s.steps();) {
+      moved = false;
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double d = std::clamp(to[i] - p[i], -0.35, 0.35);
+        moved = moved || std::abs(d) > 1e-12;
+        p[i] += d;
+      }
+      if (moved) ++k;
+      for (int i = 0; i < 3; ++i) path(i, k) = p[static_cast<std::size_t>(i)];
+    }
+  };
+  for (int i = 0; i < 3; ++i) path(i, 0) = path(i, 1) = p[static_cast<std::size_t>(i)];
+  go(2 - e, 3.5 + e, 1.5);
+  go(3.75 + e, 3.75 + e, 1.5);  // the key, at sample 30
+  BOOST_TEST(k == 30);
+  for (auto [x, y, z] : {std::array<double, 3>{2 - e, 3.5 + e, 1.5},
+                         {0.5 + e, -1 - e, 1.0},
+                         {-e, -1 - e, 1.0},
+                         {-1.75 + e, 3.5 + e, 1.0},
+                         {-2.25 - e, 3.5 + e, 0.5},
+                         {-3 - e, -3.75 - e, 0.5}})
+    go(x, y, z);
+  for (int j = k + 1; j <= s.steps(); ++j) path.col(j) = path.col(k);
+  for (int j = 0; j < s.steps(); ++j)
+    path.block(3, j, 3, 1) = (path.block(0, j + 1, 3, 1) - path.block(0, j, 3, 1)) / s.dt;
+  BOOST_TEST(stl::robustness(f, path) >= m + 1e-4);
+  BOOST_TEST(stl::robustness(enc::segment_reading(stl::to_nnf(f)), path) >= m + 1e-4);
+  vp::options o;
+  o.margin = m;
+  BOOST_TEST(vp::detail::complete(vp::build_problem(s, f, o), path, {}).has_value());
+  BOOST_TEST(!proof_at(m).has_value());
+  // The key's own model at 0.1 by cbc, where installed: infeasible too.
+  namespace oracle = vernacopter::encode::testing;
+  if (oracle::have_cbc()) {
+    const auto g = stl::parse(
+        "F[0,30] inside(door_key) & G[0,100] outside(NE_inside_wall) & "
+        "G[0,100] outside(south_mid_inside_wall) & G[0,100] outside(north_mid_inside_wall) & "
+        "G[0,100] outside(west_inside_wall) & G[0,100] outside(above_door_wall) & "
+        "G[0,100] inside(room_bounds)",
+        s.scene());
+    vp::options o1;
+    o1.margin = 0.1;
+    BOOST_TEST(oracle::run_cbc(vp::build_problem(s, g, o1).model).infeasible);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(the_order_the_door_allows_plans_and_keeps_the_door_shut) {

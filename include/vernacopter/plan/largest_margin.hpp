@@ -17,8 +17,11 @@
 ///     plan::solve's answer at margin 0 (diagnosed) is the answer;
 ///  2. bisection with that plan's choices fixed (plan_with_choices: a QP each): the largest
 ///     margin those choices allow, to the tolerance — quick, and a lower bound;
-///  3. bisection above it with first plans of the spec at the margin (other choices), each in a
-///     share of the time left: infeasible lowers `hi` (a proof), a plan raises `lo`, a probe
+///  3. `hi` lowered to the smallest margin the visit-order proof refutes without a solver
+///     (visit_order.hpp: the samples' reach; a bisection of tens of ms per step), then
+///     bisection above `lo` with first plans of the spec at the margin (other choices), each in
+///     a share of the time left (a first plan only: at most five times the margin-0 plan's
+///     time, 1 s at least): infeasible lowers `hi` (a proof), a plan raises `lo`, a probe
 ///     that runs out of time ends the search, and the result says the margins between were not
 ///     decided;
 ///  4. unless only a first plan was asked, the plan at `lo` improved in the time left.
@@ -128,7 +131,9 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
   }
   // 1. The margin-0 plan's point.
   const normal_form nf(spec);
+  const double zero_from = w.elapsed();
   const auto point = detail::margin_zero_point(s, nf, o, 0.5 * w.remaining(), stats);
+  const double zero_seconds = w.elapsed() - zero_from;
   std::optional<detail::candidate> cand;
   if (point) {
     options o0 = o;
@@ -191,6 +196,24 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
   best.stats = stats;
   // 3. Other choices, by first plans of the spec at the margins between (the one asked was
   // step 0's).
+  // The geometry's bound first (visit_order.hpp, per sample: no solver, tens of ms): the
+  // smallest margin it refutes, by bisection, so that no probe is spent above it (the
+  // treasure hunt's GPT-4o spec at 0.125 m: refuted from 0.1 m; probes above it ran out of time).
+  if (o.fixed_past.size() == 0 && o.segment_safety) {
+    options g = o;
+    double refuted = hi, open = lo;
+    while (refuted - open > tol && w.remaining() > 0.05) {
+      g.margin = 0.5 * (open + refuted);
+      (visit_order_conflict(s, nf.conjuncts, g) ? refuted : open) = g.margin;
+    }
+    if (refuted < hi) {
+      hi = refuted;
+      hi_proved = true;
+      why = "no plan keeps it (proved without a solver: the samples' reach, visit_order.hpp)";
+    }
+    if (o.verbosity > 0)
+      log << "margin: not " << hi << " by the geometry, " << w.elapsed() << " s\n";
+  }
   std::string undecided;
   options probe = o;
   probe.largest_margin = probe.margin_fallback = probe.margin_from_zero = false;
@@ -203,6 +226,10 @@ inline result largest_margin(const scenario& s, const stl::formula& spec, const 
     const int steps = std::max(1, static_cast<int>(std::ceil(std::log2((hi - lo) / tol))));
     probe.margin = mid;
     probe.time_limit = w.remaining() / steps;
+    // A first plan only: a probe gets at most five times the margin-0 plan's time (1 s at
+    // least); a margin that takes longer is left undecided rather than the limit spent on it.
+    if (o.first_plan_only)
+      probe.time_limit = std::min(probe.time_limit, std::max(1.0, 5 * zero_seconds));
     result r = solve(s, spec, probe);
     ++probes;
     best.stats.nodes += r.stats.nodes;

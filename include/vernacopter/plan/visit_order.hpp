@@ -38,6 +38,19 @@
 /// by its deadline b·dt is a proof. Acceleration is not used, so the bound is loose by the
 /// time to speed up, and sound.
 ///
+/// Time, per sample (the grid's bound is continuous: it misses a goal that needs one step
+/// more than the deadline because a corner must fall on a sample): the positions the samples
+/// can take, propagated step by step on the elements. The model moves a sample by dt·v_k
+/// with |v_k| ≤ max_speed per axis (the first move dt·v_0 exactly); with segment safety both
+/// ends of each segment lie in one box of every constraint's union (a convex disjunct at
+/// both ends), and the elements lie wholly in or out of each box, so a move from element e to
+/// e' is allowed or not for every pair of their points alike. Each element keeps the bounding
+/// box of what reaches it (a superset), each layer the positions after t goals met; a goal
+/// that no sample reaches by its deadline is a proof. Acceleration is dropped (a relaxation)
+/// and a move is widened by 1e-7 m against rounding. The treasure hunt's key: 30 steps of
+/// 0.35 m at margin 0.1 need 31 (22 north to round the wall, 7 east), which the grid's bound
+/// proves only from a margin of 0.3. Run only for a margin > 0 (its cost; see below).
+///
 /// A nested eventually `F[a,b] (X ∧ F[c,d] Y ∧ …)` (X, Y temporal-free; the other parts of
 /// the conjunction dropped, a relaxation) is two goals: X by b, then Y by b + d, and within d
 /// steps of X's witness. With X ∧ Y nowhere at the margin, Y comes strictly after X, so it
@@ -51,6 +64,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <limits>
@@ -238,6 +252,158 @@ inline std::optional<std::tuple<stl::formula, stl::formula, int>> nested_goals(
   return std::tuple{stl::conjunction(here), inner->child, inner->window.b};
 }
 
+/// One leg of a chain for sample_reach: the constraints that hold on it, its goal, the
+/// goal's deadline (a step).
+struct sample_leg {
+  std::vector<const std::vector<position_box>*> keep;
+  const std::vector<position_box>* goal = nullptr;
+  int deadline = 0;
+};
+
+/// The first leg of `legs` (flown in order from `start`) whose goal no sample meets by its
+/// deadline (see the file comment), or nullopt: every goal met in time, or the check too
+/// large to run (`budget` element moves). `first_move`: dt·v_0; `step`: dt·max_speed.
+inline std::optional<std::size_t> sample_reach(const element_grid& cells,
+                                               const std::vector<sample_leg>& legs,
+                                               const std::array<double, 3>& start,
+                                               const std::array<double, 3>& first_move, double step,
+                                               long budget = 30'000'000) {
+  const long n = cells.size();
+  const std::size_t t_n = legs.size();
+  if (t_n == 0 || n * static_cast<long>(t_n) > 2'000'000) return std::nullopt;
+  auto at = [](long e) { return static_cast<std::size_t>(e); };
+  // Per leg: each element's boxes of each constraint (bit b: in box b), and whether it is free.
+  std::vector<std::vector<std::uint64_t>> in(t_n);
+  std::vector<std::vector<char>> free(t_n), goal(t_n);
+  for (std::size_t t = 0; t < t_n; ++t) {
+    const auto& keep = legs[t].keep;
+    in[t].assign(at(n) * keep.size(), 0);
+    free[t].assign(at(n), 1);
+    goal[t].assign(at(n), 0);
+    for (long e = 0; e < n; ++e) {
+      const auto p = cells.point(e);
+      for (std::size_t j = 0; j < keep.size(); ++j) {
+        if (keep[j]->size() > 64) return std::nullopt;
+        std::uint64_t bits = 0;
+        for (std::size_t b = 0; b < keep[j]->size(); ++b)
+          if ((*keep[j])[b].holds(p)) bits |= std::uint64_t{1} << b;
+        in[t][at(e) * keep.size() + j] = bits;
+        if (!bits) free[t][at(e)] = 0;
+      }
+      goal[t][at(e)] = in_union(*legs[t].goal, p);
+    }
+  }
+  // to_goal[t][e]: the L∞ distance from e to leg t's goal, obstacles ignored; an element
+  // farther than the steps left allow cannot lead to the goal in time and is not expanded.
+  std::vector<std::vector<double>> to_goal(
+      t_n, std::vector<double>(at(n), std::numeric_limits<double>::infinity()));
+  for (std::size_t t = 0; t < t_n; ++t)
+    for (long e = 0; e < n; ++e) {
+      const auto a = cells.axes(e);
+      for (const auto& g : *legs[t].goal) {
+        double d = 0;
+        for (int i = 0; i < 3; ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          d = std::max({d, g.lo[u] - cells.hi(i, a[u]), cells.lo(i, a[u]) - g.hi[u]});
+        }
+        to_goal[t][at(e)] = std::min(to_goal[t][at(e)], d);
+      }
+    }
+  auto allowed = [&](std::size_t t, long a, long b) {
+    const std::size_t m = legs[t].keep.size();
+    for (std::size_t j = 0; j < m; ++j)
+      if (!(in[t][at(a) * m + j] & in[t][at(b) * m + j])) return false;
+    return true;
+  };
+  // layer[t][e]: the bounding box of the positions in e after goals 0..t-1 are met.
+  struct reach {
+    position_box box;
+    bool any = false;
+  };
+  std::vector<std::vector<reach>> layer(t_n, std::vector<reach>(at(n)));
+  std::vector<std::vector<long>> grown(t_n);
+  std::vector<std::vector<char>> marked(t_n, std::vector<char>(at(n), 0));
+  auto add = [&](std::size_t t, long e, const position_box& b) {
+    reach& r = layer[t][at(e)];
+    bool more = !r.any;
+    if (r.any)
+      for (std::size_t i = 0; i < 3; ++i) {
+        more = more || b.lo[i] < r.box.lo[i] || b.hi[i] > r.box.hi[i];
+        r.box.lo[i] = std::min(r.box.lo[i], b.lo[i]);
+        r.box.hi[i] = std::max(r.box.hi[i], b.hi[i]);
+      }
+    else
+      r.box = b, r.any = true;
+    if (more && !marked[t][at(e)]) marked[t][at(e)] = 1, grown[t].push_back(e);
+  };
+  std::vector<char> met(t_n, 0);
+  // Goal t met at this step where layer t reached it: layer t+1 begins there.
+  auto arrive = [&](int k) {
+    for (std::size_t t = 0; t < t_n; ++t) {
+      if (k > legs[t].deadline) continue;
+      for (long e : grown[t])
+        if (goal[t][at(e)]) {
+          met[t] = 1;
+          if (t + 1 < t_n && free[t + 1][at(e)]) add(t + 1, e, layer[t][at(e)].box);
+        }
+    }
+  };
+  const long e0 = cells.element_of(start);
+  if (!free[0][at(e0)]) return std::nullopt;  // the start breaks a constraint: not this proof
+  add(0, e0, position_box{start, start});
+  arrive(0);
+  int last = 0;
+  for (const auto& l : legs) last = std::max(last, l.deadline);
+  constexpr double widen = 1e-7;
+  for (int k = 0; k < last; ++k) {
+    if (met[t_n - 1]) return std::nullopt;
+    for (std::size_t t = 0; t < t_n; ++t)
+      if (!met[t] && k >= legs[t].deadline) return t;
+    for (std::size_t t = 0; t < t_n; ++t) {
+      std::vector<std::pair<long, position_box>> from;
+      for (long e : grown[t]) from.emplace_back(e, layer[t][at(e)].box), marked[t][at(e)] = 0;
+      grown[t].clear();
+      if (k >= legs[t].deadline) continue;  // this goal can no longer be met: nothing follows
+      const double reach = (legs[t].deadline - k - 1) * step + 2 * widen;  // after this move
+      for (const auto& [e, b] : from) {
+        position_box d;
+        std::array<std::pair<int, int>, 3> range{};
+        for (int i = 0; i < 3; ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          d.lo[u] = b.lo[u] + (k == 0 ? first_move[u] : -step) - widen;
+          d.hi[u] = b.hi[u] + (k == 0 ? first_move[u] : step) + widen;
+          int a0 = 0, a1 = cells.count(i) - 1;
+          while (a0 < a1 && cells.hi(i, a0) < d.lo[u]) ++a0;
+          while (a1 > a0 && cells.lo(i, a1) > d.hi[u]) --a1;
+          range[u] = {a0, a1};
+        }
+        for (int z = range[2].first; z <= range[2].second; ++z)
+          for (int y = range[1].first; y <= range[1].second; ++y)
+            for (int x = range[0].first; x <= range[0].second; ++x) {
+              if (--budget < 0) return std::nullopt;
+              const long f = cells.index(x, y, z);
+              if (!free[t][at(f)] || to_goal[t][at(f)] > reach || !allowed(t, e, f)) continue;
+              position_box c;
+              const std::array<int, 3> a{x, y, z};
+              bool empty = false;
+              for (int i = 0; i < 3; ++i) {
+                const auto u = static_cast<std::size_t>(i);
+                c.lo[u] = std::max(d.lo[u], cells.lo(i, a[u]));
+                c.hi[u] = std::min(d.hi[u], cells.hi(i, a[u]));
+                empty = empty || c.lo[u] > c.hi[u];
+              }
+              if (!empty) add(t, f, c);
+            }
+      }
+    }
+    arrive(k + 1);
+  }
+  if (met[t_n - 1]) return std::nullopt;
+  for (std::size_t t = 0; t < t_n; ++t)
+    if (!met[t]) return t;
+  return std::nullopt;
+}
+
 }  // namespace detail
 
 /// The proof of the file comment for the top-level conjuncts `parts` (those with `use` set,
@@ -366,6 +532,10 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
   // each leg flown once for all the chains that share the legs before it.
   int legs = 0;
   std::vector<std::size_t> ch;
+  std::vector<detail::sample_leg> chain;  // the legs of ch, for the per-sample bound
+  const double step = s.max_speed * s.dt;
+  const std::array<double, 3> first_move{s.dt * s.start_velocity[0], s.dt * s.start_velocity[1],
+                                         s.dt * s.start_velocity[2]};
   auto fly = [&](auto&& self, std::vector<long> sources, const std::vector<int>& cost,
                  std::vector<std::size_t> used) -> std::optional<visit_proof> {
     if (++legs > 256) return std::nullopt;
@@ -384,6 +554,11 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
         used.push_back(g.part);
       }
     used.push_back(goal.part);
+    chain.push_back({keep, &goal.psi_boxes, goal.deadline});
+    struct pop {
+      std::vector<detail::sample_leg>& c;
+      ~pop() { c.pop_back(); }
+    } popped{chain};
     std::vector<char> ok(static_cast<std::size_t>(cells.size()));
     for (long e = 0; e < cells.size(); ++e) {
       const auto p = cells.point(e);
@@ -509,6 +684,29 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
       for (std::size_t u = 0; u <= t; ++u)
         order += (u ? " then " : "") + stl::to_string(visits[ch[u]].psi, names);
       return too_slow("Visiting " + order, metres, have, "");
+    }
+    // Per sample only where a margin is asked: there it decides whether the margin fits; at
+    // margin 0 the grid's bound alone keeps the first plans' time.
+    // And only where the grid's bound comes within 15 % of the deadline: the rounding to
+    // samples costs about a step per corner, not more (the treasure hunt's chest, 31 s of 70
+    // by the grid, cost 21 ms of CPU more per call; its key, 18.8 s of 21, 12 ms).
+    if (auto late = o.margin > 0 && need >= 0.85 * have
+                        ? detail::sample_reach(cells, chain, s.start, first_move, step)
+                        : std::nullopt) {
+      visit_proof p;
+      p.conjuncts = used;
+      std::string order;
+      for (std::size_t u = 0; u <= *late; ++u)
+        order += (u ? " then " : "") + stl::to_string(visits[ch[u]].psi, names);
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    ": no sample can meet the last by step %d (%.1f s), moving at most %.3g m per "
+                    "step and axis (%.2f m/s) with the constraints on the segments too (with "
+                    "margin %g):\n",
+                    chain[*late].deadline, chain[*late].deadline * s.dt, step, s.max_speed, m);
+      p.text = "Visiting " + order + buf;
+      for (std::size_t u : used) p.text += "  " + said(u) + '\n';
+      return p;
     }
     sources.clear();
     for (long e : targets) sources.push_back(e);
