@@ -687,9 +687,10 @@ inline std::optional<visit_proof> visit_order_conflict(const scenario& s,
     }
     // Per sample only where a margin is asked: there it decides whether the margin fits; at
     // margin 0 the grid's bound alone keeps the first plans' time.
-    // And only where the grid's bound comes within 15 % of the deadline: the rounding to
-    // samples costs about a step per corner, not more (the treasure hunt's chest, 31 s of 70
-    // by the grid, cost 21 ms of CPU more per call; its key, 18.8 s of 21, 12 ms).
+    // And only where the grid's bound comes within 15 % of the deadline, a heuristic (the
+    // rounding to samples costs about a step per corner; a leg with more slack is not tried,
+    // which loses proofs, never soundness): the treasure hunt's chest, 31 s of 70 by the
+    // grid, cost 21 ms of CPU more per call; its key, 18.8 s of 21, 12 ms.
     if (auto late = o.margin > 0 && need >= 0.85 * have
                         ? detail::sample_reach(cells, chain, s.start, first_move, step)
                         : std::nullopt) {
