@@ -105,9 +105,9 @@ const std::map<std::string, double> floors = {
 /// heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and heldback10.tsv
 /// 70 / 96 / 3 of 169. heldback8.tsv and heldback9.tsv were then retired as dev10.tsv and
 /// dev11.tsv (measured four and three times) so that their wrongs and refusals can be read.
-const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},      {"dev10.tsv", 8},
-                                                {"dev11.tsv", 3},     {"heldback10.tsv", 3},
-                                                {"dev8.tsv", 1},      {"commands.tsv", 1}};
+const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},  {"dev10.tsv", 8},
+                                                {"dev11.tsv", 3}, {"heldback10.tsv", 3},
+                                                {"dev8.tsv", 1},  {"commands.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
@@ -129,7 +129,7 @@ bool print_refused() {
 }
 
 struct tally {
-  int right = 0, refused = 0, wrong = 0, refused_as_meant = 0;
+  int right = 0, refused = 0, wrong = 0, refused_as_meant = 0, diagnosed_as_meant = 0;
   int meant() const { return right + refused + wrong; }  // rows with an intended spec
 };
 
@@ -172,6 +172,19 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
         BOOST_TEST_REQUIRE(t.spec.has_value());
         BOOST_TEST((reparse(t.spec_text, s) == *t.spec));
         const bool tolerated = wrong_known.count(name) == 1;  // counted below instead
+        // A REFUSE row asks that the task not be flown: a spec the translator diagnoses as
+        // infeasible says so before any plan (the planner then offers the nearest one).
+        if (r.refuse() && t.infeasible) {
+          ++n.diagnosed_as_meant;
+          continue;
+        }
+        // A diagnosis of a task meant to fly (check_set.py proves each intent feasible) is a
+        // false alarm: wrong.
+        if (t.infeasible) {
+          ++n.wrong;
+          if (!unseen) BOOST_TEST(false, "diagnosed infeasible: " << *t.infeasible);
+          continue;
+        }
         if (r.refuse()) {
           ++n.wrong;
           if (!unseen && !tolerated)
@@ -193,6 +206,8 @@ BOOST_AUTO_TEST_CASE(every_set_is_translated_without_a_wrong_spec) {
     std::cout << "translate " << name << ": " << n.meant() << " meant a spec: right " << n.right
               << ", refused " << n.refused << ", wrong " << n.wrong << " (right " << 100 * rate
               << " %); " << n.refused_as_meant << " refusals meant, refused";
+    if (n.diagnosed_as_meant > 0)
+      std::cout << ", " << n.diagnosed_as_meant << " diagnosed infeasible";
     std::cout << "\n";
     const auto known = wrong_known.find(name);
     BOOST_TEST(n.wrong <= (known != wrong_known.end() ? known->second : 0), name);

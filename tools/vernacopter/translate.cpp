@@ -44,7 +44,10 @@ What it reads (from the translator's own tables, include/vernacopter/translate/l
 constexpr const char* help_middle = R"(
 It refuses times beyond the horizon, unknown or ambiguous names, "near X" without a
 distance, contradictions it can see (a start inside what must be avoided, a goal beyond a
-limit), and any word it cannot place.
+limit), and any word it cannot place. A task whose words are clear but which cannot be
+flown (a goal farther than max_speed allows by its deadline, or walled off by what is to be
+kept clear) keeps its specification, so that `plan` can prove it and offer the nearest
+plan, and says why first ("This cannot be flown as asked: ...").
 
 options:
 )";
@@ -57,11 +60,12 @@ const cli::option_table options = {
     {"--json", "",
      "print one JSON object instead:\n"
      "  {\"refused\": false, \"spec\": \"...\", \"explanation\": [...], \"reason\": \"\",\n"
-     "   \"question\": false, \"unread\": [], \"text\": \"...\"}\n"
+     "   \"question\": false, \"unread\": [], \"infeasible\": null, \"text\": \"...\"}\n"
      "  {\"refused\": true, \"spec\": null, \"reason\": \"...\", \"explanation\": [],\n"
      "   \"question\": true, \"unread\": [{\"begin\": B, \"end\": E, \"words\": \"...\"}],\n"
-     "   \"text\": \"...\"}\n"
-     "(unread spans are byte offsets into COMMAND)"},
+     "   \"infeasible\": null, \"text\": \"...\"}\n"
+     "(unread spans are byte offsets into COMMAND; infeasible: why a spec cannot be\n"
+     "flown, or null)"},
     {"--help", "", "this text"},
 };
 
@@ -122,6 +126,7 @@ int run(std::span<const std::string> argv) {
                        {"end", u.end},
                        {"words", command.substr(u.begin, u.end - u.begin)}});
     out["unread"] = spans;
+    out["infeasible"] = t.infeasible ? nlohmann::json(*t.infeasible) : nlohmann::json(nullptr);
     out["text"] = t.text;
     std::cout << cli::dump(out) << '\n';
   } else {

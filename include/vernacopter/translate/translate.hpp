@@ -9,6 +9,7 @@
 ///     lexicon.hpp    the tables of words every rule reads (and the phrasings listed)
 ///     clauses.hpp    the grammar over lifted clauses, into a task
 ///     checks.hpp     contradictions in the task
+///     feasibility.hpp  goals too far for their time or walled off: said, the spec kept
 ///     emission.hpp   the task as a formula built with the stl builders, and as sentences
 ///
 ///     mission::scenario s = ...;  // warehouse
@@ -31,6 +32,7 @@
 #include "checks.hpp"
 #include "clauses.hpp"
 #include "emission.hpp"
+#include "feasibility.hpp"
 #include "grounding.hpp"
 #include "lexicon.hpp"
 #include "normalise.hpp"
@@ -62,6 +64,10 @@ struct translation {
   /// The words read as context or a reason, not as a task ("the paint is still wet"), each
   /// said back in `text` so that nothing is dropped unseen.
   std::vector<word_span> context;
+  /// When translated: why the task cannot be flown though the words are clear (a goal too far
+  /// for its deadline, or walled off by what is to be kept clear), said in `text` before the
+  /// spec; the spec is kept so that the planner can prove it and offer the nearest plan.
+  std::optional<std::string> infeasible;
 };
 
 namespace detail {
@@ -144,6 +150,9 @@ inline translation translate(std::string_view command, const mission::scenario& 
     out.text += detail::inert("Context, not read as a task: '" +
                               std::string(command.substr(c.begin, c.end - c.begin)) + "'.") +
                 "\n";
+  out.infeasible = infeasibility(r.what, s);
+  if (out.infeasible)
+    out.text += detail::inert("This cannot be flown as asked: " + *out.infeasible + ".") + "\n";
   out.text += "<" + out.spec_text + ">";
   return out;
 }
