@@ -219,6 +219,25 @@ BOOST_AUTO_TEST_CASE(the_reply_reads_like_a_model_reply) {
   BOOST_TEST(r.text == t.text);
 }
 
+// A task that cannot be flown is no refusal: the reply keeps the spec (the loop plans it and
+// offers the nearest plan) and says why before it, so that the conversation says it first.
+BOOST_AUTO_TEST_CASE(a_task_that_cannot_be_flown_is_said_before_the_spec) {
+  const auto& s = scene("reach_avoid");
+  agent::offline_backend b(s);
+  agent::conversation m;
+  agent::message msg;
+  msg.role = agent::role::user;
+  msg.origin = agent::origin::person;
+  msg.content = "Reach the goal in 10 seconds.";  // 7.6 m away, 4.9 m at 0.5 m/s by then
+  m.push_back(msg);
+  const auto r = b.chat(agent::purpose::planner, m, {});
+  BOOST_TEST(!r.refused);
+  BOOST_TEST(agent::extract_spec(r.text).spec == "F[0s,9.8s] inside(goal)");
+  const auto why = r.text.find("This cannot be flown as asked: 'goal' is 7.6 m from the start");
+  BOOST_TEST(why != std::string::npos, r.text);
+  BOOST_TEST(why < r.text.find('<'));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace agent_offline_test

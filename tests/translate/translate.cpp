@@ -50,7 +50,7 @@ std::vector<fs::path> set_files() {
 /// commands.tsv and dev4.tsv lost a row each to a question ("avoid X while you go to Y": the
 /// whole flight there, only on the way in dev5.tsv), which is why they stand below 1 and 0.97.
 const std::map<std::string, double> floors = {
-    {"commands.tsv", 0.98},
+    {"commands.tsv", 0.99},
     {"dev.tsv", 0.98},
     {"dev2.tsv", 0.98},
     {"dev3.tsv", 0.97},
@@ -61,13 +61,14 @@ const std::map<std::string, double> floors = {
     {"dev7.tsv", 0.94},
     {"families_words.tsv", 1.0},
     {"dev8.tsv", 0.68},
-    {"dev9.tsv", 0.82},
+    {"dev9.tsv", 0.84},
     {"rules_order.tsv", 1.0},
     {"rules_times.tsv", 0.96},
     {"rules_terse.tsv", 1.0},
     {"rules_context.tsv", 0.86},
+    {"rules_feasible.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.73},
+    {"dev10.tsv", 0.74},
     {"dev11.tsv", 0.55},
     // measured once in aggregate at the end of the rounds of 2026-12-25 evening
     {"heldback10.tsv", 0.41}};
@@ -98,16 +99,19 @@ const std::map<std::string, double> floors = {
 /// REFUSE rows whose goals the geometry makes unreachable (a way round walls too long for the
 /// deadline, racks or walls grown by a margin closing the aisle), which no check of the
 /// translator sees yet. The judge's paths are seeded by the line number, so a count can move
-/// when lines move. Four REFUSE rows of dev9.tsv and commands.tsv:49 ask for a goal too far for
+/// when lines move. Four REFUSE rows of dev9.tsv and commands.tsv:54 ask for a goal too far for
 /// its deadline: the words are clear and the planner proves the spec infeasible and offers the
-/// nearest plan (the relax flow), so the translator does not refuse them; their labels ask for
-/// a refusal. After these rounds the held-back sets measured, once in aggregate,
-/// heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and heldback10.tsv
-/// 70 / 96 / 3 of 169. heldback8.tsv and heldback9.tsv were then retired as dev10.tsv and
-/// dev11.tsv (measured four and three times) so that their wrongs and refusals can be read.
-const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},  {"dev10.tsv", 8},
-                                                {"dev11.tsv", 3}, {"heldback10.tsv", 3},
-                                                {"dev8.tsv", 1},  {"commands.tsv", 1}};
+/// nearest plan (the relax flow), so the translator does not refuse them; since h35x it gives
+/// the spec with a diagnosis (translate/feasibility.hpp), which a REFUSE row counts as right,
+/// and so do dev9.tsv:105/189 and dev10.tsv:108/185 (goals walled off or a way round too long).
+/// dev9.tsv:167 stays: its racks grown by 1 m leave a crack of zero width (robustness 0 on it),
+/// which the diagnosis, sound, leaves open. After these rounds the held-back sets measured, once in
+/// aggregate, heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and
+/// heldback10.tsv 70 / 96 / 3 of 169. heldback8.tsv and heldback9.tsv were then retired as
+/// dev10.tsv and dev11.tsv (measured four and three times) so that their wrongs and refusals can be
+/// read.
+const std::map<std::string, int> wrong_known = {
+    {"dev9.tsv", 1}, {"dev10.tsv", 6}, {"dev11.tsv", 3}, {"heldback10.tsv", 3}, {"dev8.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

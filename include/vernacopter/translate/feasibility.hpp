@@ -69,9 +69,10 @@ inline double chebyshev_gap(const std::array<double, 3>& p, const stl::box& b, i
 /// Whether every point of the closed box `c` lies in one of the open boxes `open`. The faces
 /// of the boxes that cross `c` cut each axis into points and open intervals on which every
 /// box's membership is constant, so one sample of each (the point, the middle) decides it.
-inline bool covered(const stl::box& c, const std::vector<stl::box>& open) {
+inline bool covered(const stl::box& c, const std::vector<const stl::box*>& open) {
   std::vector<const stl::box*> near;
-  for (const auto& b : open) {
+  for (const auto* o : open) {
+    const stl::box& b = *o;
     bool cuts = true;
     for (int i = 0; i < 3 && cuts; ++i) cuts = lo(b, i) < hi(c, i) && hi(b, i) > lo(c, i);
     if (!cuts) continue;
@@ -110,6 +111,27 @@ inline bool covered(const stl::box& c, const std::vector<stl::box>& open) {
   return true;
 }
 
+/// Whether the straight segment from a to b meets the open box `o` (grown by a hair, so that
+/// a miss is one for sure).
+inline bool crosses(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                    const stl::box& o) {
+  double t0 = 0, t1 = 1;
+  for (int i = 0; i < 3; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const double l = lo(o, i) - 1e-9, h = hi(o, i) + 1e-9, d = b[u] - a[u];
+    if (d == 0) {
+      if (!(l < a[u] && a[u] < h)) return false;
+      continue;
+    }
+    double e0 = (l - a[u]) / d, e1 = (h - a[u]) / d;
+    if (e0 > e1) std::swap(e0, e1);
+    t0 = std::max(t0, e0);
+    t1 = std::min(t1, e1);
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
 /// The free region as cubes of side h over `bound` (closed), with breadth-first hops over the
 /// 26 neighbours from the cubes whose closure holds the start.
 struct cube_grid {
@@ -127,11 +149,29 @@ struct cube_grid {
     // Each pass grows h: ends once the cubes fit (at the latest when one cube holds it all).
     while (count(0) * count(1) * count(2) > max_cells) h *= 1.25;
     for (int i = 0; i < 3; ++i) n[static_cast<std::size_t>(i)] = count(i);
-    free.assign(static_cast<std::size_t>(n[0] * n[1] * n[2]), 0);
+    // Each box is tested against the cubes it reaches only (the rest are free).
+    const auto cells = static_cast<std::size_t>(n[0] * n[1] * n[2]);
+    free.assign(cells, 1);
+    std::vector<std::vector<const stl::box*>> by_cell(cells);
+    for (const auto& b : open) {
+      std::array<std::pair<long, long>, 3> r;
+      bool none = false;
+      for (int a = 0; a < 3; ++a) {
+        none = none || hi(b, a) < lo(bound, a) || lo(b, a) > hi(bound, a);
+        r[static_cast<std::size_t>(a)] = span(a, lo(b, a), hi(b, a));
+      }
+      if (none) continue;
+      for (long k = r[2].first; k <= r[2].second; ++k)
+        for (long j = r[1].first; j <= r[1].second; ++j)
+          for (long i = r[0].first; i <= r[0].second; ++i)
+            by_cell[static_cast<std::size_t>(index(i, j, k))].push_back(&b);
+    }
     for (long k = 0; k < n[2]; ++k)
       for (long j = 0; j < n[1]; ++j)
-        for (long i = 0; i < n[0]; ++i)
-          free[static_cast<std::size_t>(index(i, j, k))] = !covered(cell(i, j, k), open);
+        for (long i = 0; i < n[0]; ++i) {
+          const auto c = static_cast<std::size_t>(index(i, j, k));
+          if (!by_cell[c].empty()) free[c] = !covered(cell(i, j, k), by_cell[c]);
+        }
   }
   long index(long i, long j, long k) const { return (k * n[1] + j) * n[0] + i; }
   stl::box cell(long i, long j, long k) const {
@@ -228,7 +268,8 @@ inline std::optional<std::string> infeasibility(const task& t, const mission::sc
       by = *g.window.hi;
     }
     if (k < 0) continue;
-    const double reach = static_cast<double>(k) * s.dt * s.max_speed * (1 + 1e-9) + 1e-9;
+    const double flown = static_cast<double>(k) * s.dt * s.max_speed;  // along an axis
+    const double reach = flown * (1 + 1e-9) + 1e-9;  // what is claimed beyond it, for sure
     std::vector<stl::box> places;
     for (auto p : g.places) places.push_back(grown(o[p].box, g.near >= 0 ? g.near : -tolerance));
     // Too far along a straight line.
@@ -244,7 +285,7 @@ inline std::optional<std::string> infeasibility(const task& t, const mission::sc
       if (far_why.empty())
         far_why = name(g.places[i]) + " is " + metres(d) + " m from the start along " +
                   "xyz"[axis] + ", and at " + said(s.max_speed) + " m/s the drone flies at most " +
-                  metres(reach, true) + " m along an axis by " + said(by) + " s";
+                  metres(flown, true) + " m along an axis by " + said(by) + " s";
     }
     if (!near_enough) return far_why;
     // Walled off, or a way round too long: what holds from take-off through sample k.
@@ -285,6 +326,23 @@ inline std::optional<std::string> infeasibility(const task& t, const mission::sc
       if (b.xmin < s.start[0] && s.start[0] < b.xmax && b.ymin < s.start[1] &&
           s.start[1] < b.ymax && b.zmin < s.start[2] && s.start[2] < b.zmax)
         return std::nullopt;  // checks.hpp refuses it
+    // A straight way to the nearest point of a place, clear of every box and in the region
+    // (convex), is a way: nothing to prove, and most tasks end here without the grid.
+    bool straight = false;
+    for (const auto& p : places) {
+      const stl::box q = meet(p, bound);
+      if (!q.valid()) continue;
+      std::array<double, 3> to{};
+      for (int i = 0; i < 3; ++i)
+        to[static_cast<std::size_t>(i)] =
+            std::clamp(s.start[static_cast<std::size_t>(i)], lo(q, i), hi(q, i));
+      int axis = 0;
+      straight = chebyshev_gap(s.start, q, &axis) <= reach &&
+                 std::none_of(open.begin(), open.end(),
+                              [&](const stl::box& b) { return crosses(s.start, to, b); });
+      if (straight) break;
+    }
+    if (straight) continue;
     const cube_grid grid(bound, open, max_cells);
     long best = -1;
     for (const auto& p : places) {
@@ -302,7 +360,7 @@ inline std::optional<std::string> infeasibility(const task& t, const mission::sc
     const double way = static_cast<double>(best - 1) * grid.h;
     if (way > reach)
       return goals + " is at least " + metres(way) + " m away by any way " + by_what + ", and at " +
-             said(s.max_speed) + " m/s the drone flies at most " + metres(reach, true) + " m by " +
+             said(s.max_speed) + " m/s the drone flies at most " + metres(flown, true) + " m by " +
              said(by) + " s";
   }
   return std::nullopt;
