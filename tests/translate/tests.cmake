@@ -21,6 +21,17 @@ if(VERNACOPTER_BUILD_TOOLS)
                    "-DARGS=translate|--scenario|reach_avoid|Reach the goal within 30 seconds."
                    "-DEXPECT_STDOUT=^I cannot translate this: a time of 30 s is past the end of the flight \\(25 s\\)"
                    -P ${check_cli})
+  # A task that cannot be flown keeps its spec (plan offers the nearest plan) and says why.
+  add_test(NAME tool_translate_infeasible_text
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DARGS=translate|--scenario|reach_avoid|Reach the goal in 10 seconds."
+                   "-DEXPECT_STDOUT=This cannot be flown as asked: 'goal' is 7.6 m from the start along x, and at 0.5 m/s the drone flies at most 4.9 m along an axis by 10 s.\n<F\\[0s,9.8s\\] inside\\(goal\\)>\n$"
+                   -P ${check_cli})
+  add_test(NAME tool_translate_infeasible_json
+           COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=0
+                   "-DARGS=translate|--scenario|depot|--json|never leave the hall, avoid the walls and the gate, and go to pad F"
+                   "-DEXPECT_STDOUT=\"infeasible\":\"'pad_f' cannot be reached at all keeping clear of 'wall_low', 'wall_high', 'gate' and staying in 'hall'\".*\"refused\":false,\"spec\":\"F\\[0s,80s\\] inside\\(pad_f\\)"
+                   -P ${check_cli})
   add_test(NAME tool_translate_unknown_scenario
            COMMAND ${CMAKE_COMMAND} ${tool} -DEXPECT_EXIT=2
                    "-DARGS=translate|--scenario|nowhere|Reach the goal."

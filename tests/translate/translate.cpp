@@ -1,7 +1,8 @@
 // The second-generation translator (include/vernacopter/translate/) over every test set in
 // tests/data/translate/*.tsv and every scene in share/scenarios: right / refused / wrong per
 // file (wrong: a translation whose behaviour differs from the intended spec on random paths,
-// or a translation where a refusal was intended). It fails on any wrong, and on a right-rate
+// a translation where a refusal was intended without a diagnosis that the task cannot be flown,
+// or such a diagnosis where a spec was intended). It fails on any wrong, and on a right-rate
 // below the floor measured for the file. Also: the spec text parses back as the formula, every
 // refusal names its words by span, and translating the translation's own explanation gives
 // the same spec.

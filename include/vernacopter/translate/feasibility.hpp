@@ -34,6 +34,7 @@
 #include "../mission/scenario.hpp"
 #include "../stl/box.hpp"
 #include "../text/number.hpp"
+#include "checks.hpp"
 #include "clauses.hpp"
 #include "emission.hpp"
 
@@ -41,9 +42,7 @@ namespace vernacopter::translate {
 
 namespace feasibility_detail {
 
-inline stl::box grown(const stl::box& b, double t) {
-  return {b.xmin - t, b.xmax + t, b.ymin - t, b.ymax + t, b.zmin - t, b.zmax + t};
-}
+using checks_detail::grown;
 inline stl::box meet(const stl::box& a, const stl::box& b) {
   return {std::max(a.xmin, b.xmin), std::min(a.xmax, b.xmax), std::max(a.ymin, b.ymin),
           std::min(a.ymax, b.ymax), std::max(a.zmin, b.zmin), std::min(a.zmax, b.zmax)};
