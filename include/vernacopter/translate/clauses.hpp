@@ -150,6 +150,7 @@ class parser {
       if (!sentence()) break;
     }
     if (out_.error.empty()) unordered_pass();
+    if (out_.error.empty()) return_at_end();
     if (out_.error.empty()) back_to_start();
     if (out_.error.empty()) doors_passed();
     if (out_.error.empty()) timed_order();
@@ -182,6 +183,54 @@ class parser {
   /// "visit the red room, then return to the corridor (where you started), be there at the
   /// end": a place the drone starts in, held at the end, comes after the other goals by being
   /// the end; "not before them" cannot hold (it is there at take-off) and is not meant.
+  /// A return said after other goals: "visit the rooms and come back to the corridor" (where
+  /// the drone starts, so no "not before" can hold) ends the flight there by dev10.tsv's
+  /// header but is refused by families.tsv's row 45: the sets disagree, so it is asked ("and
+  /// finish there" settles it). "Go to pad a, then pad f, then come back to pad a and finish
+  /// there" visits pad a twice, the second time at the end: the goal held at the end is a goal
+  /// of its own, after every other by being the end, and the order round is cut there.
+  void return_at_end() {
+    auto& w = out_.what;
+    const auto& st = s_.start;
+    const std::size_t n = w.goals.size();
+    auto has_out = [&](std::size_t g) {
+      return std::any_of(w.order.begin(), w.order.end(),
+                         [&](const auto& e) { return e.first == g; });
+    };
+    auto has_in = [&](std::size_t g) {
+      return std::any_of(w.order.begin(), w.order.end(),
+                         [&](const auto& e) { return e.second == g; });
+    };
+    for (std::size_t g = 0; g < n; ++g) {
+      goal& x = w.goals[g];
+      if (x.at_end || x.window.given || x.dwell != 0 || x.near >= 0 || x.places.size() != 1 ||
+          !s_.objects[x.places[0]].box.contains(st[0], st[1], st[2]) || has_out(g) || !has_in(g))
+        continue;
+      const std::string name = s_.objects[x.places[0]].name;
+      fail("back to '" + name + "', where the drone starts: and stay there at the end? (say " +
+               "'and finish in " + name + "')",
+           0, true);
+      out_.unread.assign(1, {x.where.begin, x.where.end});
+      return;
+    }
+    for (std::size_t g = 0; g < n; ++g) {
+      if (!w.goals[g].at_end || !has_out(g)) continue;
+      // the goals after g's first visit (reachable from g)
+      std::vector<bool> later(n, false);
+      std::vector<std::size_t> todo{g};
+      while (!todo.empty()) {
+        const std::size_t v = todo.back();
+        todo.pop_back();
+        for (const auto& [a, b] : w.order)
+          if (a == v && !later[b]) later[b] = true, todo.push_back(b);
+      }
+      if (!later[g]) continue;  // no loop through it
+      goal end = w.goals[g];
+      w.goals[g].at_end = false;
+      std::erase_if(w.order, [&](const auto& e) { return e.second == g && later[e.first]; });
+      w.goals.push_back(std::move(end));
+    }
+  }
   void back_to_start() {
     auto& w = out_.what;
     const auto& st = s_.start;
@@ -491,9 +540,12 @@ class parser {
       } else if (pos_ == save) {
         break;
       }
+      // "pad c or to pad d", "go to the key or go to the chest": a choice says its verb again
+      if (sep_or) {
+        any(lexicon::motion_verbs);
+        any(lexicon::particles);
+      }
       // "X and then go to Y": the next clause, not this list.
-      std::size_t k = pos_;
-      (void)k;
       any(lexicon::locatives);
       if (word("the") && placeholder(1)) ++pos_;
       const reference* n = place();
@@ -550,6 +602,11 @@ class parser {
       return std::nullopt;
     }
     if (saw_or) {
+      // "..., either one is fine", "..., whichever you like": the choice left to the drone
+      const std::size_t s0 = pos_;
+      if (punct(",") || punct(";")) ++pos_;
+      if (!(any(lexicon::choice_tails) > 0 && (sentence_end() || punct(",") || word("and"))))
+        pos_ = s0;
       std::vector<std::size_t> all;
       for (auto& i : p.items) all.insert(all.end(), i.begin(), i.end());
       p.items = {all};
@@ -1215,6 +1272,14 @@ class parser {
   }
   /// A goal clause (see the file comment). `after`: a then-word came before it.
   bool goal_clause(bool after, when lead) {
+    // "either go to the key or go to the chest": a choice of two goals, each with its verb
+    bool either = false;
+    if (word("either")) {
+      ++pos_;
+      const std::size_t s = pos_;
+      either = motion_verb();
+      pos_ = either ? s : s - 1;
+    }
     const std::size_t save = pos_;
     const bool said_after = after;  // an order word, not "and" ("X and finish at Y": any order)
     bool from = false;
@@ -1251,8 +1316,12 @@ class parser {
                               "down through", "over"}) ||
                       (goal_before_ && any_of({"at", "in", "inside", "on"})) || true) &&
                      (placeholder() || locative_next()) && !subject_next_at(1)) {
-        // "and back to pad a": a sequence like a verb of motion
-        if (pos_ > save) after = after || and_sequence_;
+        // "and back to pad a": a sequence like a verb of motion; "stop at pad b and at pad
+        // d": a place said again with its preposition of place alone is one more of a list
+        const bool place_only = pos_ == save + 1 && t_[save].kind == token_kind::word &&
+                                (t_[save].text == "at" || t_[save].text == "in" ||
+                                 t_[save].text == "inside" || t_[save].text == "on");
+        if (pos_ > save && !place_only) after = after || and_sequence_;
         // "..., then the dropoff zone within 35 s": the verb of the clause before
       } else {
         pos_ = save;
@@ -1312,6 +1381,7 @@ class parser {
     }
     // "go through X to Y", "pass X on the way to Y"
     auto p = goal_places();
+    if (p && either && !p->choice) return fail("either this or what?", save, true);
     if (p) any(lexicon::passive_goal);  // "the goal must be reached after 16 s"
     if (!p) {
       if (!out_.error.empty()) return false;
@@ -1367,6 +1437,13 @@ class parser {
       }
       // "go there", "go back there"
       if (any(lexicon::there_words) > 0 && !last_goals_.empty()) {
+        // "do not enter X until you have been to Y, then go there": X or Y? (the place kept
+        // clear until the event is as near to "there" as the event)
+        for (std::size_t k = prev_avoid_.first; k < prev_avoid_.second; ++k)
+          if (const auto& a = out_.what.avoid[k]; a.until && a.object != *a.until)
+            return fail("'there': '" + s_.objects[a.object].name + "' or '" +
+                            s_.objects[*a.until].name + "'? (name the place)",
+                        save, true);
         when w = lead;
         times(w);
         const double d = dwell();
@@ -3578,7 +3655,8 @@ class parser {
       words(lexicon::stay_verbs, true);
       words(lexicon::dwell_verbs, true);
       words(lexicon::leave_verbs, true);
-      words(lexicon::negated_verbs, true);
+      // (the verbs of negated_verbs ask only after a negation, itself a word that asks: "i
+      // run the shop floor" is context)
       words(lexicon::remark_asks, false);
       return w;
     }();

@@ -998,6 +998,13 @@ inline std::vector<english::token> pronoun_one(std::vector<english::token> t,
     if (t[k].kind != token_kind::word || t[k].text != "one" || t[k - 1].kind != token_kind::word ||
         detail::is_head_noun(t[k - 1].text, all))
       continue;
+    // "pad d and pad e one after the other", "one by one": no pronoun
+    auto w = [&](std::size_t j, std::string_view x) {
+      return j < t.size() && t[j].kind == token_kind::word && t[j].text == x;
+    };
+    if ((w(k + 1, "after") && (w(k + 2, "another") || (w(k + 2, "the") && w(k + 3, "other")))) ||
+        (w(k + 1, "by") && w(k + 2, "one")))
+      continue;
     for (std::size_t n = k - 1; n-- > 0;) {
       if (t[n].kind != token_kind::word) continue;
       const std::string noun = singular_of(t[n].text).value_or(t[n].text);

@@ -188,6 +188,14 @@ inline constexpr sv approximation_tails[] = {"or so", "ish", "or thereabouts", "
 inline constexpr sv drone_objects[] = {
     "it",         "the drone", "the robot",    "the uav",    "the quadcopter",
     "the copter", "yourself",  "the aircraft", "your drone", "the vehicle"};
+/// Verbs that have the drone do what the verb after it says ("then have it fly to X", "get
+/// the drone to wait at Y", "let it hover on pad a"): the drone and the verb before it are
+/// dropped (normalise.hpp's drone_verbs(); only before a verb of the grammar).
+inline constexpr sv causative_verbs[] = {"have", "let", "make", "get", "tell", "ask"};
+/// Subjects before a verb: after one, a causative verb is a verb of its own ("once you have it").
+inline constexpr sv subject_pronouns[] = {"i",          "you", "we",      "they",    "he",
+                                          "she",        "it",  "drone",   "robot",   "copter",
+                                          "quadcopter", "uav", "vehicle", "aircraft"};
 /// Labels that head a list of tasks ("patrol: pad b, then pad d", "inspection round: ..."),
 /// dropped with the colon after them at a sentence start (never without it: "patrol the
 /// corridor" is a verb).
@@ -854,6 +862,30 @@ inline constexpr sv locked_words[] = {
 /// Words of choice between goals.
 inline constexpr sv or_words[] = {"or",       "or else",    "or alternatively", "alternatively",
                                   "or maybe", "or perhaps", "whichever of"};
+/// Remarks after a choice that leave it to the drone ("pad c or pad d, either one is fine",
+/// "the statue or the reception, whichever you like"): read only after places joined by "or".
+inline constexpr sv choice_tails[] = {"whichever",
+                                      "whichever you like",
+                                      "whichever you prefer",
+                                      "whichever you want",
+                                      "whichever is easier",
+                                      "whichever is closer",
+                                      "whichever is nearer",
+                                      "whichever is best",
+                                      "either one is fine",
+                                      "either is fine",
+                                      "either one will do",
+                                      "either will do",
+                                      "either one",
+                                      "either works",
+                                      "either one works",
+                                      "any of them is fine",
+                                      "it does not matter which",
+                                      "does not matter which",
+                                      "your choice",
+                                      "your pick",
+                                      "you choose",
+                                      "you pick"};
 /// Quantifiers: a choice ("any of the rooms") or all ("all the rooms").
 inline constexpr sv choice_quantifiers[] = {"any of the", "any one of the",
                                             "one of the", "either of the",
@@ -888,6 +920,13 @@ inline constexpr sv any_order[] = {"in any order",
                                    "the order does not matter",
                                    "whatever order",
                                    "in whichever order",
+                                   "in whichever order is easier",
+                                   "in whichever order is easiest",
+                                   "in whichever order is best",
+                                   "in whichever order you like",
+                                   "in whichever order you prefer",
+                                   "in whatever order is easiest",
+                                   "in whatever order is easier",
                                    "any order",
                                    "any order you like",
                                    "in any order you like",
@@ -971,7 +1010,7 @@ inline constexpr sv remark_asks[] = {
     "you", "your", "drone", "target", "goal", "destination", "must", "should", "need", "needs",
     "have", "has", "first", "last", "after", "before", "until", "till", "end", "finish", "start",
     "time", "then", "once", "when", "while", "if", "unless", "except", "only if", "be", "want",
-    "wanted", "required",
+    "without", "wanted", "required",
     // negations, permissions, prohibitions, doors
     "never", "not", "no", "nothing", "nowhere", "may", "can", "allowed", "permitted", "free", "ok",
     "okay", "fine", "off", "limits", "forbidden", "prohibited", "bounds", "banned", "dangerous",
@@ -985,7 +1024,7 @@ inline constexpr sv context_subjects[] = {
     "we have",     "we have got", "they",     "they are",    "he",      "he is",
     "she",         "she is",      "somebody", "somebody is", "someone", "someone is",
     "people",      "people are",  "everyone", "everybody",   "it has",  "it has got",
-    "that one is", "this one is", "i am",     "i have"};
+    "that one is", "this one is", "i am",     "i have",      "i"};
 /// The openings of context_subjects that are determiners: a verb must follow their noun.
 inline constexpr sv context_determiners[] = {"the", "a",   "an",    "our",   "my",
                                              "his", "her", "their", "these", "those"};

@@ -236,6 +236,16 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
     }
     return false;
   };
+  // the first word of a verb of the grammar, after a causative verb and the drone
+  auto causes_verb = [&](std::string_view w) {
+    auto first = [&](const auto& table) {
+      return std::any_of(std::begin(table), std::end(table),
+                         [&](std::string_view v) { return v.substr(0, v.find(' ')) == w; });
+    };
+    return first(lexicon::motion_verbs) || first(lexicon::dwell_verbs) ||
+           first(lexicon::finish_heads) || first(lexicon::stay_verbs) ||
+           first(lexicon::avoid_verbs) || first(lexicon::pass_verbs);
+  };
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (is_word(t, i, "keep"))
       if (const std::size_t k = object_at(i + 1);
@@ -249,6 +259,22 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
       if (const std::size_t k = object_at(i + 1); k > 0) {
         i += k + (is_word(t, i + 1 + k, "to") ? 1 : 0);
         continue;
+      }
+    // "then have it fly to X", "get the drone to wait at Y": "then fly to X", "wait at Y"
+    // (not after a subject: "once you have it go to X" is an event, then a goal)
+    const bool subject_before =
+        !out.empty() && out.back().kind == english::token_kind::word &&
+        std::find(std::begin(lexicon::subject_pronouns), std::end(lexicon::subject_pronouns),
+                  out.back().text) != std::end(lexicon::subject_pronouns);
+    if (!subject_before && i + 1 < t.size() && t[i].kind == english::token_kind::word &&
+        std::find(std::begin(lexicon::causative_verbs), std::end(lexicon::causative_verbs),
+                  t[i].text) != std::end(lexicon::causative_verbs))
+      if (const std::size_t k = object_at(i + 1); k > 0) {
+        const std::size_t v = i + 1 + k + (is_word(t, i + 1 + k, "to") ? 1 : 0);
+        if (v < t.size() && t[v].kind == english::token_kind::word && causes_verb(t[v].text)) {
+          i = v - 1;
+          continue;
+        }
       }
     // "end the flight there", "finish the mission there": "end there" (the place said last)
     if (!out.empty() && out.back().kind == english::token_kind::word) {
