@@ -1663,6 +1663,9 @@ class parser {
         p->ordered = true;
         p->stage.clear();
         for (std::size_t i = 0; i < p->items.size(); ++i) p->stage.push_back(i);
+        // "one after the other in that order": the order said twice
+        while (any(lexicon::in_order) > 0) {
+        }
       } else if (any(lexicon::any_order) > 0) {
         any_order = true;
       } else {
@@ -1704,7 +1707,9 @@ class parser {
         return true;
       }
       auto g = add_goal(p->items[0], when{}, 0, p->where, true);
-      place_end_goal(g, said_after);
+      // "go through the gate and land on pad f": "land" is a verb of motion, and two of them
+      // joined by "and" are a sequence ("and finish at Y" is not: h34f)
+      place_end_goal(g, landing ? after : said_after);
       return true;
     }
     std::vector<std::size_t> gs;

@@ -308,9 +308,11 @@ inline constexpr sv on_the_way[] = {
     "and then continue to", "and on to",           "on the way up to",     "on your way up to",
     "on the way down to",   "on your way down to", "on the way over to",   "on your way over to"};
 /// Verbs that mean "pass through X" on their own (a stop on the way once an order is said).
-inline constexpr sv pass_verbs[] = {"pass through", "go through",     "fly through",  "pass",
-                                    "cross",        "travel through", "move through", "go via",
-                                    "fly via",      "pass by"};
+inline constexpr sv pass_verbs[] = {
+    "pass through",  "go through",     "fly through",    "pass",
+    "go in through", "fly in through", "get in through", "come in through",
+    "go in via",     "fly in via",     "cross",          "travel through",
+    "move through",  "go via",         "fly via",        "pass by"};
 
 /// Verbs of avoidance (no negation needed); terse writers drop the preposition ("keep clear
 /// obstacle 5", "keep out obstacle 5", "clear of walls", "outside all walls").
@@ -593,6 +595,10 @@ inline constexpr sv then_words[] = {"then",
                                     "second",
                                     "third",
                                     "then after that",
+                                    "after it",
+                                    "and after it",
+                                    "after this",
+                                    "and after this",
                                     "only then",
                                     "and only then"};
 /// Words that open the first of an ordered list ("first go to X, then ...").
