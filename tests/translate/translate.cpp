@@ -66,9 +66,10 @@ const std::map<std::string, double> floors = {
     {"rules_times.tsv", 0.96},
     {"rules_terse.tsv", 1.0},
     {"rules_context.tsv", 0.86},
+    {"rules_structure.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.73},
-    {"dev11.tsv", 0.55},
+    {"dev10.tsv", 0.75},
+    {"dev11.tsv", 0.62},
     // measured once in aggregate at the end of the rounds of 2026-12-25 evening
     {"heldback10.tsv", 0.41}};
 
@@ -105,9 +106,9 @@ const std::map<std::string, double> floors = {
 /// heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and heldback10.tsv
 /// 70 / 96 / 3 of 169. heldback8.tsv and heldback9.tsv were then retired as dev10.tsv and
 /// dev11.tsv (measured four and three times) so that their wrongs and refusals can be read.
-const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},      {"dev10.tsv", 8},
-                                                {"dev11.tsv", 3},     {"heldback10.tsv", 3},
-                                                {"dev8.tsv", 1},      {"commands.tsv", 1}};
+const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},  {"dev10.tsv", 8},
+                                                {"dev11.tsv", 1}, {"heldback10.tsv", 3},
+                                                {"dev8.tsv", 1},  {"commands.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
