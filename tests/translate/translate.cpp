@@ -68,7 +68,7 @@ const std::map<std::string, double> floors = {
     {"rules_context.tsv", 0.86},
     {"rules_structure.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.75},
+    {"dev10.tsv", 0.76},
     {"dev11.tsv", 0.62},
     // measured once in aggregate at the end of the rounds of 2026-12-25 evening
     {"heldback10.tsv", 0.41}};

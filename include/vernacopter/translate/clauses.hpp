@@ -525,6 +525,14 @@ class parser {
           if (!any_of({"corner", "side", "middle", "centre", "center", "far end"})) pos_ = s0;
         }
       }
+      {  // "take the stairs up and go to the printer": the way a flight of stairs is taken
+        const std::size_t s0 = pos_;
+        const bool stairs = r->objects.size() == 1 &&
+                            s_.objects[r->objects[0]].name.find("stair") != std::string::npos;
+        if (!(stairs && any_of({"up", "down", "upstairs", "downstairs"}) &&
+              (sentence_end() || punct(",") || word("and") || word("then"))))
+          pos_ = s0;
+      }
       if (one_place_) break;  // an event is one place ("till you have the key, then ...")
       const std::size_t save = pos_;
       bool sep_or = false, sep_then = false, sep_and_word = false;
