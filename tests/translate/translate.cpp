@@ -60,15 +60,16 @@ const std::map<std::string, double> floors = {
     {"families.tsv", 1.0},
     {"dev7.tsv", 0.94},
     {"families_words.tsv", 1.0},
-    {"dev8.tsv", 0.68},
+    {"dev8.tsv", 0.69},
     {"dev9.tsv", 0.82},
     {"rules_order.tsv", 1.0},
     {"rules_times.tsv", 0.96},
     {"rules_terse.tsv", 1.0},
     {"rules_context.tsv", 0.86},
+    {"rules_holds.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.73},
-    {"dev11.tsv", 0.55},
+    {"dev10.tsv", 0.82},
+    {"dev11.tsv", 0.63},
     // measured once in aggregate at the end of the rounds of 2026-12-25 evening
     {"heldback10.tsv", 0.41}};
 
@@ -105,9 +106,11 @@ const std::map<std::string, double> floors = {
 /// heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and heldback10.tsv
 /// 70 / 96 / 3 of 169. heldback8.tsv and heldback9.tsv were then retired as dev10.tsv and
 /// dev11.tsv (measured four and three times) so that their wrongs and refusals can be read.
-const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},      {"dev10.tsv", 8},
-                                                {"dev11.tsv", 3},     {"heldback10.tsv", 3},
-                                                {"dev8.tsv", 1},      {"commands.tsv", 1}};
+/// The holds round h35h corrected dev8.tsv:93 and dev10.tsv:31, 56 and 200 to the conventions
+/// their headers adopt ("then finish at": one until per step; "reach Y without X": until Y).
+const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},  {"dev10.tsv", 6},
+                                                {"dev11.tsv", 3}, {"heldback10.tsv", 3},
+                                                {"dev8.tsv", 0},  {"commands.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {

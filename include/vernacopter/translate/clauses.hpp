@@ -300,6 +300,11 @@ class parser {
     return best;
   }
   bool any_of(std::initializer_list<std::string_view> table) { return any(table) > 0; }
+  /// A verb of staying next (lexicon::hold_verbs, then dwell_verbs), taken; its length.
+  std::size_t dwell_verb() {
+    const std::size_t n = any(lexicon::hold_verbs);
+    return n > 0 ? n : any(lexicon::dwell_verbs);
+  }
 
   // ---- errors ----------------------------------------------------------------------------
   /// Refuses with `why`; the words from `from` to the end of the clause are unread.
@@ -781,11 +786,14 @@ class parser {
       w.by_end = true;
       return true;
     }
-    // "at 35 s", "at t = 21 s": that moment
-    if (word("at")) {
-      ++pos_;
+    // "at 35 s", "at t = 21 s", "at the 35 second mark", "when the clock says 21 seconds":
+    // that moment
+    if (word("at") || any(lexicon::clock_words) > 0) {
+      if (word("at")) ++pos_;
       skip_t_equals();
-      if (auto d = duration()) {
+      auto d = the_mark();
+      if (!d) d = duration();
+      if (d) {
         any_of({"into the flight", "after take off", "after takeoff", "exactly"});
         w.lo = *d;
         w.hi = *d;
@@ -796,7 +804,7 @@ class parser {
     }
     // "for the last 4 seconds (of the flight)": the whole end of the flight
     if (any_of({"for the last", "for the final", "during the last", "during the final",
-                "throughout the last", "throughout the final"})) {
+                "throughout the last", "throughout the final", "the last", "the final"})) {
       if (auto d = duration()) {
         any_of({"of the flight", "of flight", "of the mission"});
         w.lo = s_.steps() * s_.dt - *d;
@@ -881,6 +889,7 @@ class parser {
         w.hi = *d;
         w.given = true;
         w.deadline = event;
+        any(lexicon::from_take_off);  // "within one minute of take-off"
         any_of({"into the flight",
                 "from now",
                 "from take off",
@@ -1011,9 +1020,14 @@ class parser {
         any(lexicon::negations) > 0 && (any(lexicon::leave_verbs) > 0 || any_of({"come out"}))) {
       any_of({"it", "there", "of it", "from there"});
       if (any(lexicon::until_end) > 0) return -1;
+      // "go up to the goal and then do not leave it": there to the end (the sets' convention)
+      if (pos_ > s1 && t_[pos_ - 1].kind == token_kind::word &&
+          (t_[pos_ - 1].text == "it" || t_[pos_ - 1].text == "there") &&
+          (sentence_end() || punct(",")))
+        return -1;
       pos_ = s1;
     }
-    if (any(lexicon::dwell_verbs) > 0) {
+    if (dwell_verb() > 0) {
       const bool there = any(lexicon::there_words) > 0;
       if (there && (any(lexicon::until_end) > 0 || sentence_end() || punct(","))) return -1;
       any_of({"for at least", "for", "at least", "for a minimum of", "for about"});
@@ -1515,8 +1529,7 @@ class parser {
       if (punct(",")) ++pos_;
       if (word("and") || word("then")) ++pos_;
       when h;
-      if (any(lexicon::dwell_verbs) > 0 && (any(lexicon::there_words), true) && time_words(h) &&
-          h.hold) {
+      if (dwell_verb() > 0 && (any(lexicon::there_words), true) && time_words(h) && h.hold) {
         if (w.given) return fail("a time for arriving and a time for staying", s5, true);
         w = h;
       } else {
@@ -1839,6 +1852,20 @@ class parser {
     g.at_end = true;
     return true;
   }
+  /// "be in it when the flight ends": the one place said last, held at the end; a goal there
+  /// with a time of its own ("reach it within 22 s") stays, and the end is a goal beside it.
+  bool there_at_end(const when& lead, std::size_t save, bool after) {
+    if (last_goals_.size() != 1 || lead.given)
+      return fail("there at the end: which place?", save, true);
+    const goal& g = out_.what.goals[last_goals_[0]];
+    if (g.dwell > 0 || g.places.size() != 1 || g.near >= 0)
+      return fail("there at the end, or at its time?", save, true);
+    if (!g.window.given) return *last_goal_at_end(lead, save);
+    const std::vector<std::size_t> places = g.places;
+    const word_span where = g.where;
+    place_end_goal(add_goal(places, when{}, 0, where, true), after);
+    return true;
+  }
   /// "finish at X", "be back at X at the end", "return to X at the end".
   bool finish_clause(bool after, when lead) {
     const std::size_t save = pos_;
@@ -1854,6 +1881,12 @@ class parser {
       pos_ = s1;
     }
     bool verb = any(lexicon::finish_verbs, true) > 0;
+    // "the flight should end on pad d", "the mission ends in the red room": the flight said
+    // as the subject ("should" is filler)
+    if (const std::size_t s0 = pos_; !verb && any(lexicon::flight_words) > 0) {
+      verb = any(lexicon::flight_end_verbs) > 0;
+      if (!verb) pos_ = s0;
+    }
     if (const std::size_t s2 = pos_; !verb) {
       // "wrap up the mission in X", "end your flight back at X": a verb of ending, what is
       // ended, and where
@@ -1892,6 +1925,17 @@ class parser {
       const bool end_first = any(lexicon::at_the_end) > 0;
       if (punct(",")) ++pos_;
       any(lexicon::still_words);  // "and still be up there when the flight ends"
+      // "reach the goal within 22 s, and be in it when the flight ends": "be" with a word
+      // for the place said last ("in it"), then the end
+      if (const std::size_t s1 = pos_; word("be")) {
+        ++pos_;
+        any(lexicon::still_words);
+        if (any(lexicon::there_words) > 0) {
+          if (punct(",")) ++pos_;
+          if (end_first || any(lexicon::at_the_end) > 0) return there_at_end(lead, save, after);
+        }
+        pos_ = s1;
+      }
       if (!(motion_verb() || any_of({"be back at", "be back in", "be back on", "be at", "be in",
                                      "be on", "be inside", "be"}))) {
         pos_ = save;
@@ -1967,15 +2011,75 @@ class parser {
     if (d) pos_ = r.pos;
     return d;
   }
+  /// The distance of a berth, taken: "a 1 m berth", "half a metre of space", "a berth of 1 m"
+  /// (lexicon::berth_words, berth_of_words); nullopt with pos unchanged.
+  std::optional<double> berth() {
+    const std::size_t save = pos_;
+    if (any(lexicon::berth_of_words) > 0) {
+      any_of({"at least", "a minimum of", "no less than"});
+      if (auto d = length_with_unit()) return d;
+      pos_ = save;
+      return std::nullopt;
+    }
+    auto d = length_with_unit();
+    if (!d && any_of({"a", "an"})) d = length_with_unit();  // "a 1 m berth"
+    if (d && any(lexicon::berth_words) > 0) return d;
+    pos_ = save;
+    return std::nullopt;
+  }
+  /// "give the pillars a 1 m berth", "give every obstacle half a metre of space": the places
+  /// kept at that distance (lexicon::give_verbs); a berth with no distance is asked.
+  bool give_berth_clause(when lead) {
+    const std::size_t save = pos_;
+    if (any(lexicon::give_verbs) == 0 || !placeholder()) return (pos_ = save, false);
+    if (const reference& r = refs_[static_cast<std::size_t>(at()->value)];
+        !r.error.empty() && !r.parts)
+      return (pos_ = save, false);  // no berth read: another rule says what is wrong
+    avoiding_ = true;
+    auto objs = object_list();
+    avoiding_ = false;
+    if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
+    any_of({"at least", "a minimum of", "no less than"});
+    auto d = berth();
+    if (!d) {
+      if (const std::size_t s1 = pos_;
+          any_of({"a", "an", "some", "plenty of", "lots of", "enough"}),
+          any(lexicon::berth_words) > 0)
+        return fail("how much room? (say 'give X 1 m of space')", save, true);
+      else
+        pos_ = s1;
+      return (pos_ = save, false);
+    }
+    when w = lead;
+    times(w);
+    std::optional<std::size_t> until;
+    if (!restriction_event(until)) return false;
+    when event_window;
+    if (until) {
+      if (w.given) return fail("a window and an event for one restriction", save);
+      times(event_window);
+    }
+    for (auto o : *objs)
+      out_.what.avoid.push_back(
+          {o, w, until, event_window, {t_[save].begin, t_[pos_ - 1].end}, *d});
+    return true;
+  }
   /// "keep 1 m away from X", "stay at least 0.5 m from X", "keep 0.3 m clearance from X".
   bool clearance_clause(when lead) {
     const std::size_t save = pos_;
+    if (give_berth_clause(lead)) return true;
+    if (!out_.error.empty()) return false;
+    pos_ = save;
     any_of({"keep", "stay", "remain", "fly", "be", "maintain", "keeping", "staying", "remaining",
             "maintaining", "keeping a distance of", "keep a distance of", "keep a clearance of",
             "keep a margin of", "maintain a distance of", "maintain a clearance of",
             "keep a gap of", "keep a safe distance of"});
     any_of({"at least", "a minimum of", "no less than", "a distance of", "a clearance of"});
     auto d = length_with_unit();
+    if (const std::size_t s0 = pos_; !d && pos_ > save && any_of({"a", "an"})) {
+      d = length_with_unit();  // "keep a 1 meter gap to X"
+      if (!d) pos_ = s0;
+    }
     // "shelf 3 clearance 0.5 m", "crate and pillars 0.5 m clearance", "walls 0.2 m clear":
     // with no verb, a word of clearance in the clause says the distance is a margin
     auto clearance_ahead = [&] {
@@ -2014,8 +2118,7 @@ class parser {
       pos_ = save;
       return false;
     }
-    any_of({"of clearance", "clearance", "away", "clear", "of distance", "distance", "of space",
-            "apart", "safety margin", "margin"});
+    if (any(lexicon::berth_words) == 0) any_of({"away", "clear", "apart"});
     if (!any_of({"from", "of", "off", "to", "away from", "around"})) {
       pos_ = save;
       return false;
@@ -2068,7 +2171,7 @@ class parser {
         x.window.given = true;
       }
       return true;
-    } else if (d && last_goals_.size() == 1 && any(lexicon::dwell_verbs) > 0 &&
+    } else if (d && last_goals_.size() == 1 && dwell_verb() > 0 &&
                (sentence_end() || punct(",") || word("and") || word("then"))) {
       // "charging pad, 10 s hover"
       goal& x = out_.what.goals[last_goals_[0]];
@@ -2133,7 +2236,7 @@ class parser {
   /// "come within 1 m of X", "get within 0.5 m of X": a goal near X, with the distance.
   bool near_goal_clause(bool after, when lead) {
     const std::size_t save = pos_;
-    if (!motion_verb()) any(lexicon::dwell_verbs);  // "hover within 1 m of X for 5 s"
+    if (!motion_verb()) dwell_verb();  // "hover within 1 m of X for 5 s"
     any_of({"to"});
     if (!word("within")) {
       pos_ = save;
@@ -2324,6 +2427,7 @@ class parser {
     bool ok = false, to_goal = false;
     if (any(lexicon::avoid_verbs, true) > 0) {
       any(lexicon::negated_verbs, true);
+      any(lexicon::part_words);  // "avoid every part of the east wall"
       ok = true;
     } else if (word("no") && placeholder(1)) {
       ++pos_;  // "no walls"
@@ -2354,7 +2458,7 @@ class parser {
       }
       any_of({"ever", "at any time", "at any point"});
       if (any(lexicon::negated_verbs, true) > 0) {
-        any_of({"any of", "any part of", "into"});
+        if (any(lexicon::part_words) == 0) any_of({"any of", "into"});  // "touch any part of X"
         ok = true;
       } else if (placeholder()) {
         ok = true;  // "visit pad a but not pad c", "never the corridor", "not via X"
@@ -2364,6 +2468,7 @@ class parser {
       // "without ever entering X": "ever" stretches it over the whole flight, not the way
       const bool ever = any_of({"ever", "once", "at any point", "at any time"});
       if (any(lexicon::negated_verbs, true) > 0) ok = true;
+      if (ok) any(lexicon::part_words);
       to_goal = !ever;
     } else if (any_of({"collisions with", "collision with", "no collisions with",
                        "no collision with", "contact with", "no contact with", "crashing into",
@@ -2448,10 +2553,22 @@ class parser {
   /// "X is off limits", "X are forbidden", "X must be avoided" (a place first).
   bool passive_avoid(when lead) {
     const std::size_t save = pos_;
+    // "none of the walls may be touched", "no part of the east wall may be hit": all of them
+    const bool none = any(lexicon::none_words) > 0;
+    if (none) avoiding_ = true;
     auto objs = object_list();
+    avoiding_ = false;
     if (!objs) {
+      if (!out_.error.empty()) return false;
       pos_ = save;
       return false;
+    }
+    if (none) {
+      if (any(lexicon::none_passive) == 0) return (pos_ = save, false);
+      when w = lead;
+      times(w);
+      add_avoid(*objs, w, std::nullopt, {t_[save].begin, t_[pos_ - 1].end});
+      return true;
     }
     any_of({"is", "are", "be", "must be", "should be", "remain", "remains", "stay", "stays"});
     // "obst1, obst2 avoid", "walls avoid": the verb after its places, ending the clause
@@ -2627,6 +2744,21 @@ class parser {
         return true;
       }
     }
+    // "only use the ground floor", "stick to the hall": containment in the place the drone
+    // starts in; a place elsewhere is a way ("only use the stairwell") and is not read here
+    if (const std::size_t s0 = pos_; any(lexicon::only_use_words) > 0 && placeholder()) {
+      const reference& r = refs_[static_cast<std::size_t>(at()->value)];
+      const auto& st = s_.start;
+      if (r.error.empty() && r.objects.size() == 1 &&
+          s_.objects[r.objects[0]].box.contains(st[0], st[1], st[2])) {
+        ++pos_;
+        when w = lead;
+        times(w);
+        out_.what.stay.push_back({r.objects[0], w, {t_[save].begin, t_[pos_ - 1].end}, {}});
+        return true;
+      }
+      pos_ = s0;
+    }
     const bool everything =
         any(lexicon::everything_in) > 0 ||
         (word("do") && placeholder(1) && refs_[static_cast<std::size_t>(at(1)->value)].all &&
@@ -2788,7 +2920,10 @@ class parser {
     bool ceiling = false;
     if (!verb && any_of({"ceiling", "ceiling of", "a ceiling of", "altitude ceiling", "max height",
                          "max altitude", "maximum height", "maximum altitude", "height max",
-                         "altitude max", "max alt"})) {
+                         "altitude max", "max alt", "ceiling is", "the ceiling is",
+                         "the max height is", "max height is", "the maximum height is",
+                         "the max altitude is", "the maximum altitude is", "the height limit is",
+                         "height limit is", "the altitude limit is"})) {
       const std::size_t s0 = pos_;
       ceiling = length_with_unit().has_value();
       pos_ = s0;
@@ -2896,6 +3031,14 @@ class parser {
     r.pos = pos_;
     auto v = r.length();
     if (!v) {
+      // "ceiling is 4.5 m so never above that": the limit said last, said again
+      if (limit_last_ && !out_.what.limits.empty() &&
+          any_of({"that", "it", "this", "that height", "that level", "this height"})) {
+        const limit& l = out_.what.limits.back();
+        if (l.axis == axis && l.upper == (negated ? !upper : upper) && !lead.given &&
+            (sentence_end() || punct(",") || word("and")))
+          return true;
+      }
       pos_ = save;
       return false;
     }
@@ -2982,7 +3125,7 @@ class parser {
       goal_clause_last_ = true;
       return out_.error.empty();
     }
-    if (any(lexicon::dwell_verbs) == 0) return false;
+    if (dwell_verb() == 0) return false;
     if (any(lexicon::there_words) > 0) {
       // "then stay on that floor until the end": the goal said last, held at the end
       if (any(lexicon::until_end) > 0 && last_goals_.size() == 1) {
@@ -2995,6 +3138,12 @@ class parser {
       if (when h; time_words(h) && h.hold && !last_goals_.empty()) {
         goal& g = out_.what.goals[last_goals_.back()];
         if (g.window.given || g.dwell > 0) return fail("a stay there with two times", save);
+        if (g.at_end) {
+          // "end up at the chest and be inside it the final 7 s": held to the end, which
+          // the end says again; any other window beside the end is asked
+          if (h.hi) return fail("there at the end, and at another time?", save, true);
+          g.at_end = false;
+        }
         g.window = h;
         return true;
       }
@@ -3270,6 +3419,33 @@ class parser {
         }
         pos_ = s;
       }
+      // "until you reach the goal steer clear of all the obstacles", "until the drone has
+      // arrived in the goal, obstacles 3 and 6 are off limits": the restrictions of the clause
+      // after the event hold until it (a goal there is asked: until then, or after?)
+      {
+        const std::size_t s = pos_;
+        if (any(lexicon::until_words) > 0) {
+          const std::size_t at_event = pos_;
+          if (auto e = event(); e && pos_ > at_event) {
+            if (punct(",")) ++pos_;
+            const std::size_t n0 = out_.what.goals.size();
+            const std::size_t n_avoid0 = out_.what.avoid.size(), n_stay0 = out_.what.stay.size(),
+                              n_limit0 = out_.what.limits.size();
+            when lead;
+            times(lead);
+            if (!clause(false, lead, std::nullopt))
+              return out_.error.empty() ? fail("words I cannot place", s) : false;
+            if (out_.what.goals.size() != n0)
+              return fail("a goal until an event: before it, or instead of it?", s, true);
+            if (!scope_to_event(n_avoid0, n_stay0, n_limit0, *e))
+              return fail(
+                  "'until' before something that is no restriction without a time of its own", s);
+            continue;
+          }
+          if (!out_.error.empty()) return false;
+        }
+        pos_ = s;
+      }
       // "by way of the door, go to the chest": stops first, then the clause's goals
       {
         const std::size_t s = pos_;
@@ -3320,7 +3496,7 @@ class parser {
           any(lexicon::negations) == 0 && (pos_ = s0, true) && any_of({"you", "the drone", "we"})) {
         const std::size_t s1 = pos_;
         const bool verb = any(lexicon::motion_verbs) > 0 || any(lexicon::avoid_verbs) > 0 ||
-                          any(lexicon::stay_verbs) > 0 || any(lexicon::dwell_verbs) > 0 ||
+                          any(lexicon::stay_verbs) > 0 || dwell_verb() > 0 ||
                           any(lexicon::negations) > 0;
         pos_ = verb ? s1 : s0;
       } else {
@@ -3904,6 +4080,15 @@ class parser {
           return fail("two times for one goal: which holds?", pos_ > 0 ? pos_ - 1 : 0, true);
       }
       return true;
+    }
+    // "stay at the statue for 16 seconds, just hanging around": a stay said again
+    if (!lead.given && !last_goals_.empty()) {
+      const goal& g = out_.what.goals[last_goals_.back()];
+      const std::size_t s0 = pos_;
+      if ((g.dwell > 0 || g.at_end || g.window.hold) && any(lexicon::dwell_restatements) > 0 &&
+          (sentence_end() || punct(",")))
+        return true;
+      pos_ = s0;
     }
     const std::size_t n_avoid = out_.what.avoid.size();
     auto try_rule = [&](auto&& rule) {

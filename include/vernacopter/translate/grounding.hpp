@@ -597,6 +597,18 @@ inline const vocabulary& lexicon_vocabulary() {
     all(lexicon::copula_goal_before);
     all(lexicon::everything_in);
     all(lexicon::group_modifiers);
+    all(lexicon::none_passive);
+    all(lexicon::hold_verbs);
+    all(lexicon::none_words);
+    all(lexicon::part_words);
+    all(lexicon::dwell_restatements);
+    all(lexicon::give_verbs);
+    all(lexicon::berth_words);
+    all(lexicon::berth_of_words);
+    all(lexicon::only_use_words);
+    all(lexicon::flight_end_verbs);
+    all(lexicon::clock_words);
+    all(lexicon::from_take_off);
     for (std::string_view x :
          {"half", "quarter", "mark", "time", "runs", "see", "find", "choose", "spend", "pass"})
       w.emplace(x);

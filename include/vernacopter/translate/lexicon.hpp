@@ -161,7 +161,7 @@ inline constexpr sv asides[] = {"of course", "honestly", "really", "today", "for
                                 "hmm",       "ah",       "at all"};
 /// Words that only make the next one stronger ("keep well clear of X", "stay safely below
 /// 3 m"), dropped before one of `intensified`.
-inline constexpr sv intensifiers[] = {"well", "safely", "comfortably"};
+inline constexpr sv intensifiers[] = {"well", "safely", "comfortably", "low"};
 inline constexpr sv intensified[] = {"clear", "away",   "below",   "above",  "under",
                                      "over",  "out",    "outside", "inside", "within",
                                      "off",   "beyond", "back",    "behind", "clear of"};
@@ -418,14 +418,16 @@ inline constexpr sv negated_verbs[] = {
     "knock", "knock into", "scratch",
     // the past after "it would be great if it never ...": the same ask
     "bumped into", "touched", "hit any", "entered", "crashed into", "went into", "collided with",
-    "flew into", "ran into"};
+    "flew into", "ran into", "crash in to", "bump in to", "run in to", "smash in to", "knock in to",
+    "fly in to", "go in to"};
 /// After "without": avoidance gerunds.
 inline constexpr sv without_verbs[] = {
-    "entering",      "touching",       "hitting",        "going into",    "going in",
-    "going through", "flying into",    "flying through", "flying in",     "passing through",
-    "crossing",      "colliding with", "bumping into",   "crashing into", "running into",
-    "visiting",      "getting into",   "moving through", "flying over",   "hitting any",
-    "touching any",  "coming into",    "crashing"};
+    "entering",      "touching",       "hitting",        "going into",     "going in",
+    "going through", "flying into",    "flying through", "flying in",      "passing through",
+    "crossing",      "colliding with", "bumping into",   "crashing into",  "running into",
+    "visiting",      "getting into",   "moving through", "flying over",    "hitting any",
+    "touching any",  "coming into",    "crashing",       "crashing in to", "bumping in to",
+    "running in to"};
 /// "X is off limits", "X are forbidden": the place before these is avoided.
 inline constexpr sv forbidden_words[] = {
     "off limits", "forbidden", "not allowed", "prohibited", "out of bounds", "a no go",
@@ -434,7 +436,45 @@ inline constexpr sv forbidden_words[] = {
     // the passive negated ("the walls must not be touched": "must" is filler)
     "not be touched", "not be entered", "not be hit", "never be touched", "never be entered",
     "not to be touched", "be left alone", "not be crossed", "not to be hit", "is not to be touched",
-    "are not to be touched", "are not to be entered"};
+    "are not to be touched", "are not to be entered", "may not be touched", "can not be touched",
+    "may not be entered", "can not be entered", "may not be hit", "can not be hit",
+    "may never be touched", "may not be crossed"};
+/// "none of the walls may be touched", "no part of the east wall": every one of the places
+/// after them (never a choice: "none" is no misspelling of "one").
+inline constexpr sv none_words[] = {"none of", "no part of", "not one of", "no one of",
+                                    "none of the parts of"};
+/// What follows "none of" and its places (the modal, then the passive): every one avoided.
+inline constexpr sv none_passive[] = {"may be touched",
+                                      "can be touched",
+                                      "should be touched",
+                                      "shall be touched",
+                                      "be touched",
+                                      "are to be touched",
+                                      "is to be touched",
+                                      "may be hit",
+                                      "can be hit",
+                                      "be hit",
+                                      "may be entered",
+                                      "can be entered",
+                                      "be entered",
+                                      "may be crossed",
+                                      "be crossed",
+                                      "may be flown into",
+                                      "may be bumped into",
+                                      "get touched",
+                                      "gets touched",
+                                      "is touched",
+                                      "are touched",
+                                      "is hit",
+                                      "are hit",
+                                      "get hit",
+                                      "is entered",
+                                      "are entered"};
+/// Words before a place to avoid that say every part of it ("do not touch any part of the
+/// east wall", "avoid every part of it").
+inline constexpr sv part_words[] = {
+    "any part of", "part of",    "every part of",  "all parts of",   "any parts of",
+    "parts of",    "any bit of", "any section of", "any portion of", "the whole of"};
 /// After "stay there": to the end of the flight.
 inline constexpr sv until_end[] = {"until the end",
                                    "till the end",
@@ -522,7 +562,22 @@ inline constexpr sv dwell_verbs[] = {"stay",          "wait",          "hover",
                                      "hang out",      "hang about",    "hover around",
                                      "wait around",   "sit tight",     "chill",
                                      "loiter around", "stick around",  "stay put",
-                                     "keep"};
+                                     "keep",          "hold still",    "stay still",
+                                     "keep still",    "remain still",  "sit still",
+                                     "hover still",   "hold steady",   "float",
+                                     "float around",  "hover in place"};
+/// Holding a position, said longer ("hold its position there for 6 s"; "its" is spelled out
+/// as "it is" before the grammar reads it): read as `dwell_verbs` are.
+inline constexpr sv hold_verbs[] = {
+    "hold it is position", "keep it is position", "hold it is place", "keep your position",
+    "hold the position",   "stay stationary",     "remain stationary"};
+/// Participles after a stay that only say it again ("stay at the statue for 16 s, just
+/// hanging around"): read as nothing after a clause that said a stay.
+inline constexpr sv dwell_restatements[] = {
+    "hanging around",  "hanging out",      "hanging about",  "hovering",       "hovering there",
+    "hovering around", "waiting",          "waiting there",  "waiting around", "sitting there",
+    "sitting tight",   "holding position", "holding still",  "staying put",    "loitering",
+    "idling",          "floating",         "floating there", "chilling",       "hovering in place"};
 /// Words that refer back to the last place ("stay there", "hover in it").
 inline constexpr sv there_words[] = {"there",
                                      "in it",
@@ -669,7 +724,28 @@ inline constexpr sv after_words[] = {"after",
                                      "once inside",
                                      "after passing through",
                                      "after going through",
-                                     "after you pass through"};
+                                     "after you pass through",
+                                     "once the drone is in",
+                                     "once the drone is at",
+                                     "once the drone is on",
+                                     "once it is in",
+                                     "once it is at",
+                                     "once you are in",
+                                     "once you are at",
+                                     "once you are on",
+                                     "when the drone is in",
+                                     "when the drone is at",
+                                     "when you are in",
+                                     "when you are at",
+                                     "once the drone reaches",
+                                     "once the drone has reached",
+                                     "once the drone gets to",
+                                     "once the drone arrives at",
+                                     "once the drone arrives in",
+                                     "when the drone reaches",
+                                     "when the drone gets to",
+                                     "once the drone has arrived at",
+                                     "once the drone has arrived in"};
 /// Participles after "once you have", "after you have" before the place ("once you have got
 /// the key").
 inline constexpr sv participles[] = {
@@ -825,7 +901,21 @@ inline constexpr sv release_words[] = {"you can go anywhere",
                                        "it can do whatever it wants",
                                        "it can do what it likes",
                                        "it can do whatever it likes",
-                                       "do whatever"};
+                                       "do whatever",
+                                       "you can fly wherever",
+                                       "you may fly wherever",
+                                       "you can fly wherever you like",
+                                       "you can fly wherever you want",
+                                       "fly wherever",
+                                       "fly wherever you like",
+                                       "fly wherever you want",
+                                       "you can fly where you like",
+                                       "you can go where you like",
+                                       "you can go where you want",
+                                       "you can fly around freely",
+                                       "you can roam freely",
+                                       "it can fly wherever",
+                                       "it can go wherever"};
 /// Releases of one direction ("then you may climb"): read only where every restriction said
 /// before already ends at that event (they say it again).
 inline constexpr sv release_again_words[] = {
@@ -949,6 +1039,14 @@ inline constexpr sv finish_verbs[] = {"finish at",
                                       "park on",
                                       "park in",
                                       "be back"};
+/// The end said with the flight as its subject ("the flight should end on pad d", "the mission
+/// ends in the red room"; "should" is filler): after one of `flight_words`.
+inline constexpr sv flight_end_verbs[] = {
+    "end at",       "end in",        "end on",      "end inside",   "ends at",     "ends in",
+    "ends on",      "ends inside",   "finish at",   "finish in",    "finish on",   "finishes at",
+    "finishes in",  "finishes on",   "end up at",   "end up in",    "end up on",   "ends up at",
+    "ends up in",   "ends up on",    "conclude at", "concludes at", "conclude in", "concludes in",
+    "terminate at", "terminates at", "wrap up at",  "wraps up at",  "wrap up in",  "wraps up in"};
 /// Verbs of ending, with what is ended after them ("wrap up the mission in X"): the end.
 inline constexpr sv finish_heads[] = {"finish",    "end",      "wrap up",   "finish up",
                                       "end up",    "conclude", "terminate", "complete",
@@ -1137,6 +1235,22 @@ inline constexpr sv passive_goal[] = {
     "gets reached", "be entered",   "be touched",   "be collected",     "be picked up",
     "be checked",   "be inspected", "gets visited", "is to be reached", "is to be visited",
     "visited",      "reached"};
+/// A moment said of a clock ("when the clock says 21 seconds", "once the timer reads 30 s"):
+/// that moment, as "at T" (clauses.hpp's time_words()).
+inline constexpr sv clock_words[] = {
+    "when the clock says",    "when the clock reads",   "when the clock shows",
+    "when the clock hits",    "when the clock is at",   "when the timer says",
+    "when the timer reads",   "when the timer shows",   "when the timer hits",
+    "when the timer is at",   "once the clock says",    "once the clock reads",
+    "once the timer reads",   "once the timer says",    "as the clock hits",
+    "when the clock strikes", "when the clock gets to", "when the timer gets to"};
+/// After a deadline's time, the event it is counted from, which is the start of the flight
+/// ("within one minute of take-off", "in 20 s from launch").
+inline constexpr sv from_take_off[] = {
+    "of take off",   "of takeoff",     "of taking off",   "of launch",
+    "of launching",  "of the launch",  "of the start",    "of starting",
+    "of lift off",   "of liftoff",     "from launch",     "after launch",
+    "from lift off", "after lift off", "from the launch", "after the launch"};
 /// "sometime after 16 s", "at some point in the last 5 s": once in the window, not all of it.
 inline constexpr sv sometime_words[] = {"sometime",       "some time",       "at some point",
                                         "at some time",   "at some stage",   "at one point",
@@ -1171,7 +1285,8 @@ inline constexpr sv deadline_words[] = {"not after",
                                         "by the time",
                                         "before the",
                                         "in the first",
-                                        "up to"};
+                                        "up to",
+                                        "the first"};
 /// The deadline words that place an event ("reach X within 20 s"), not a span a restriction
 /// could hold for ("avoid X for the first 20 s", "... before 20 s"): said of an avoidance, a
 /// containment or a limit, they are a goal's deadline or a question.
@@ -1266,6 +1381,28 @@ inline constexpr sv altitude_words[] = {"altitude",
                                         "the elevation",
                                         "flight level",
                                         "the flight level"};
+
+/// Verbs that give a place room ("give the pillars a 1 m berth", "give every obstacle half a
+/// metre of space"): with a distance and one of `berth_words`, a distance kept from it
+/// (clauses.hpp's give_berth_clause()).
+inline constexpr sv give_verbs[] = {"give", "always give", "give each of", "give all of"};
+/// The room a distance is said as ("a 1 m berth", "half a metre of space", "a 1 meter gap").
+inline constexpr sv berth_words[] = {
+    "berth",         "wide berth", "of berth",     "of space",       "space",
+    "of room",       "room",       "of clearance", "clearance",      "gap",
+    "of gap",        "buffer",     "of buffer",    "of margin",      "margin",
+    "of distance",   "distance",   "of air",       "of clear space", "clear space",
+    "of separation", "separation", "safety gap",   "safety margin",  "safety buffer",
+    "of free space", "free space", "of headroom",  "cushion",        "of cushion"};
+/// Said before the distance of a berth ("give X a berth of 1 m", "keep a gap of 1 m to X").
+inline constexpr sv berth_of_words[] = {
+    "a berth of",  "a wide berth of", "a gap of", "a clearance of", "a margin of",
+    "a buffer of", "a distance of",   "space of", "room of",        "a safety margin of"};
+/// "only use the ground floor", "stick to the hall": containment in the one place the drone
+/// starts in (clauses.hpp's stay_clause(); elsewhere "use" is a way: "use the door").
+inline constexpr sv only_use_words[] = {"only use",     "use only",    "stick to",
+                                        "keep to only", "only fly on", "stick to only",
+                                        "only stay on", "only stay in"};
 
 /// "near X", "close to X": no box of its own; read only with a distance.
 inline constexpr sv near_words[] = {

@@ -236,7 +236,44 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
     }
     return false;
   };
+  // The first word of a verb of `table` is `w`.
+  auto verb_of = [&](const auto& table, const std::string& w) {
+    for (std::string_view v : table)
+      if (v.substr(0, v.find(' ')) == w) return true;
+    return false;
+  };
+  // Where a clause starts: the words before it join clauses or carry nothing.
+  auto clause_start = [&] {
+    if (out.empty() || out.back().kind == english::token_kind::punct) return true;
+    for (std::string_view c : {"and", "then", "so", "please", "just", "now", "also", "but"})
+      if (out.back().text == c) return true;
+    return false;
+  };
   for (std::size_t i = 0; i < t.size(); ++i) {
+    // "let it wait there for 10 s", "have it finish on pad f", "let the drone spend 10 s in X":
+    // said of the drone itself, at the start of a clause ("once you have it, go" keeps it)
+    if ((is_word(t, i, "let") || is_word(t, i, "have")) && clause_start())
+      if (const std::size_t k = object_at(i + 1); k > 0 && i + 1 + k < t.size()) {
+        const english::token& v = t[i + 1 + k];
+        if (v.kind == english::token_kind::word &&
+            (verb_of(lexicon::dwell_verbs, v.text) || verb_of(lexicon::finish_heads, v.text) ||
+             verb_of(lexicon::motion_verbs, v.text) || v.text == "spend")) {
+          i += k;
+          continue;
+        }
+      }
+    // "get yourself up into the goal", "take yourself to X": the verb said of the drone
+    if ((is_word(t, i, "yourself") || is_word(t, i, "itself")) && !out.empty() &&
+        out.back().kind == english::token_kind::word &&
+        verb_of(lexicon::motion_verbs, out.back().text))
+      continue;
+    // "leave it there until the flight is over": the drone stays there
+    if (is_word(t, i, "leave") && clause_start())
+      if (const std::size_t k = object_at(i + 1); k > 0 && is_word(t, i + 1 + k, "there")) {
+        out.push_back(word_like(t[i], "stay"));
+        i += k;
+        continue;
+      }
     if (is_word(t, i, "keep"))
       if (const std::size_t k = object_at(i + 1);
           k > 0 && i + 1 + k < t.size() && t[i + 1 + k].kind != english::token_kind::punct) {
@@ -547,14 +584,31 @@ inline std::vector<english::token> normalise(const std::vector<english::token>& 
                         (out.back().text == "it" || out.back().text == "drone") &&
                         (out[out.size() - 2].text == "want" || out[out.size() - 2].text == "need" ||
                          out[out.size() - 2].text == "like" || out[out.size() - 2].text == "the");
+    // So after a verb of ending ("the flight should end sitting on pad d", "finish the
+    // flight landed on X").
+    auto ended = [&] {
+      std::size_t k = out.size();
+      for (std::string_view f : lexicon::flight_words) {  // "the flight", "your mission"
+        std::size_t n = 1 + static_cast<std::size_t>(std::count(f.begin(), f.end(), ' '));
+        if (f != "it" && n <= k && phrase_at(out, k - n, f) == n) {
+          k -= n;
+          break;
+        }
+      }
+      for (std::string_view h : lexicon::finish_heads) {
+        std::size_t n = 1 + static_cast<std::size_t>(std::count(h.begin(), h.end(), ' '));
+        if (n <= k && phrase_at(out, k - n, h) == n) return true;
+      }
+      return false;
+    };
     if (t[i].kind == token_kind::word && !out.empty() && out.back().kind == token_kind::word &&
-        (out.back().text == "be" || wanted) && i + 1 < t.size() &&
-        t[i + 1].kind == token_kind::word &&
+        i + 1 < t.size() && t[i + 1].kind == token_kind::word &&
         std::find(std::begin(lexicon::position_participles),
                   std::end(lexicon::position_participles),
                   t[i].text) != std::end(lexicon::position_participles) &&
         std::find(std::begin(lexicon::position_particles), std::end(lexicon::position_particles),
-                  t[i + 1].text) != std::end(lexicon::position_particles)) {
+                  t[i + 1].text) != std::end(lexicon::position_particles) &&
+        (out.back().text == "be" || wanted || ended())) {
       ++i;
       continue;
     }
