@@ -2918,12 +2918,27 @@ class parser {
     }
     // "ceiling 5 m", "max height 2 m": the upper limit said as a noun
     bool ceiling = false;
-    if (!verb && any_of({"ceiling", "ceiling of", "a ceiling of", "altitude ceiling", "max height",
-                         "max altitude", "maximum height", "maximum altitude", "height max",
-                         "altitude max", "max alt", "ceiling is", "the ceiling is",
-                         "the max height is", "max height is", "the maximum height is",
-                         "the max altitude is", "the maximum altitude is", "the height limit is",
-                         "height limit is", "the altitude limit is"})) {
+    if (!verb && any_of({"ceiling",
+                         "ceiling of",
+                         "a ceiling of",
+                         "altitude ceiling",
+                         "max height",
+                         "max altitude",
+                         "maximum height",
+                         "maximum altitude",
+                         "height max",
+                         "altitude max",
+                         "max alt",
+                         "ceiling is",
+                         "the ceiling is",
+                         "the max height is",
+                         "max height is",
+                         "the maximum height is",
+                         "the max altitude is",
+                         "the maximum altitude is",
+                         "the height limit is",
+                         "height limit is",
+                         "the altitude limit is"})) {
       const std::size_t s0 = pos_;
       ceiling = length_with_unit().has_value();
       pos_ = s0;
@@ -3031,8 +3046,8 @@ class parser {
     r.pos = pos_;
     auto v = r.length();
     if (!v) {
-      // "ceiling is 4.5 m so never above that": the limit said last, said again
-      if (limit_last_ && !out_.what.limits.empty() &&
+      // "ceiling is 4.5 m so never above that": the limit of the clause before, said again
+      if (restriction_last_ && !out_.what.limits.empty() &&
           any_of({"that", "it", "this", "that height", "that level", "this height"})) {
         const limit& l = out_.what.limits.back();
         if (l.axis == axis && l.upper == (negated ? !upper : upper) && !lead.given &&
