@@ -2011,6 +2011,22 @@ class parser {
     if (d) pos_ = r.pos;
     return d;
   }
+  /// `objs` kept `d` m away, in the window of the time words next ("stay 1 m from the door
+  /// until the key", "keep 2 m from X on the way to Y"); `save` opens the clause.
+  bool kept_away(const std::vector<std::size_t>& objs, double d, when lead, std::size_t save) {
+    when w = lead;
+    times(w);
+    std::optional<std::size_t> until;
+    if (!restriction_event(until)) return false;
+    when event_window;
+    if (until) {
+      if (w.given) return fail("a window and an event for one restriction", save);
+      times(event_window);
+    }
+    for (auto o : objs)
+      out_.what.avoid.push_back({o, w, until, event_window, {t_[save].begin, t_[pos_ - 1].end}, d});
+    return true;
+  }
   /// The distance of a berth, taken: "a 1 m berth", "half a metre of space", "a berth of 1 m"
   /// (lexicon::berth_words, berth_of_words); nullopt with pos unchanged.
   std::optional<double> berth() {
@@ -2050,19 +2066,7 @@ class parser {
         pos_ = s1;
       return (pos_ = save, false);
     }
-    when w = lead;
-    times(w);
-    std::optional<std::size_t> until;
-    if (!restriction_event(until)) return false;
-    when event_window;
-    if (until) {
-      if (w.given) return fail("a window and an event for one restriction", save);
-      times(event_window);
-    }
-    for (auto o : *objs)
-      out_.what.avoid.push_back(
-          {o, w, until, event_window, {t_[save].begin, t_[pos_ - 1].end}, *d});
-    return true;
+    return kept_away(*objs, *d, lead, save);
   }
   /// "keep 1 m away from X", "stay at least 0.5 m from X", "keep 0.3 m clearance from X".
   bool clearance_clause(when lead) {
@@ -2127,20 +2131,7 @@ class parser {
     auto objs = object_list();
     avoiding_ = false;
     if (!objs) return out_.error.empty() ? (pos_ = save, false) : false;
-    when w = lead;
-    times(w);
-    // "stay 1 m from the door until the key", "keep 2 m from X on the way to Y"
-    std::optional<std::size_t> until;
-    if (!restriction_event(until)) return false;
-    when event_window;
-    if (until) {
-      if (w.given) return fail("a window and an event for one restriction", save);
-      times(event_window);
-    }
-    for (auto o : *objs)
-      out_.what.avoid.push_back(
-          {o, w, until, event_window, {t_[save].begin, t_[pos_ - 1].end}, *d});
-    return true;
+    return kept_away(*objs, *d, lead, save);
   }
   /// "..., all within 40 s", "both in 30 s", "you have a minute (for that)", "20 s max": one
   /// deadline for the goals said so far, or with "for that" for the goals of the clause before.
@@ -3443,16 +3434,12 @@ class parser {
           const std::size_t at_event = pos_;
           if (auto e = event(); e && pos_ > at_event) {
             if (punct(",")) ++pos_;
-            const std::size_t n0 = out_.what.goals.size();
-            const std::size_t n_avoid0 = out_.what.avoid.size(), n_stay0 = out_.what.stay.size(),
-                              n_limit0 = out_.what.limits.size();
-            when lead;
-            times(lead);
-            if (!clause(false, lead, std::nullopt))
-              return out_.error.empty() ? fail("words I cannot place", s) : false;
-            if (out_.what.goals.size() != n0)
+            const task_counts n{out_.what.goals.size(), out_.what.avoid.size(),
+                                out_.what.stay.size(), out_.what.limits.size()};
+            if (!led_clause(s)) return false;
+            if (out_.what.goals.size() != n.goals)
               return fail("a goal until an event: before it, or instead of it?", s, true);
-            if (!scope_to_event(n_avoid0, n_stay0, n_limit0, *e))
+            if (!scope_to_event(n.avoid, n.stay, n.limits, *e))
               return fail(
                   "'until' before something that is no restriction without a time of its own", s);
             continue;
@@ -3723,6 +3710,18 @@ class parser {
         restriction_last_ || limit_last_ ||
         (avoid_last_ && !out_.what.avoid.empty() && out_.what.avoid.back().margin >= 0);
     return closed || goals;
+  }
+  /// How many goals and restrictions the task held before a clause.
+  struct task_counts {
+    std::size_t goals, avoid, stay, limits;
+  };
+  /// The clause after a phrase that leads it ("until you reach Y, ..."), with its own time
+  /// words; false when refused (`s` opens the phrase: what is unread).
+  bool led_clause(std::size_t s) {
+    when lead;
+    times(lead);
+    if (clause(false, lead, std::nullopt)) return true;
+    return out_.error.empty() ? fail("words I cannot place", s) : false;
   }
   /// The restrictions added since the counts given end when `e` is reached; false when
   /// there is none, or one with a window, an event or a distance of its own.
