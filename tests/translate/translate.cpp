@@ -67,9 +67,10 @@ const std::map<std::string, double> floors = {
     {"rules_terse.tsv", 1.0},
     {"rules_context.tsv", 0.86},
     {"rules_holds.tsv", 1.0},
+    {"rules_speech.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.82},
-    {"dev11.tsv", 0.63},
+    {"dev10.tsv", 0.87},
+    {"dev11.tsv", 0.77},
     // measured once in aggregate at the end of the rounds of 2026-12-25 evening
     {"heldback10.tsv", 0.41}};
 
@@ -109,7 +110,7 @@ const std::map<std::string, double> floors = {
 /// The holds round h35h corrected dev8.tsv:93 and dev10.tsv:31, 56 and 200 to the conventions
 /// their headers adopt ("then finish at": one until per step; "reach Y without X": until Y).
 const std::map<std::string, int> wrong_known = {{"dev9.tsv", 7},  {"dev10.tsv", 6},
-                                                {"dev11.tsv", 3}, {"heldback10.tsv", 3},
+                                                {"dev11.tsv", 2}, {"heldback10.tsv", 3},
                                                 {"dev8.tsv", 0},  {"commands.tsv", 1}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
