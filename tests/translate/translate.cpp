@@ -61,18 +61,19 @@ const std::map<std::string, double> floors = {
     {"families.tsv", 1.0},
     {"dev7.tsv", 0.94},
     {"families_words.tsv", 1.0},
-    {"dev8.tsv", 0.68},
+    {"dev8.tsv", 0.69},
     {"dev9.tsv", 0.84},
     {"rules_order.tsv", 1.0},
     {"rules_times.tsv", 0.96},
     {"rules_terse.tsv", 1.0},
     {"rules_context.tsv", 0.86},
+    {"rules_holds.tsv", 1.0},
     {"rules_speech.tsv", 1.0},
     {"rules_feasible.tsv", 1.0},
     {"rules_structure.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.74},
-    {"dev11.tsv", 0.62},
+    {"dev10.tsv", 0.80},
+    {"dev11.tsv", 0.75},
     // measured once in aggregate at the end of the rounds of 2026-12-25 evening
     {"heldback10.tsv", 0.41}};
 
@@ -112,9 +113,11 @@ const std::map<std::string, double> floors = {
 /// aggregate, heldback8.tsv 127 / 37 / 8 of 172, heldback9.tsv 97 / 74 / 3 of 174 and
 /// heldback10.tsv 70 / 96 / 3 of 169. heldback8.tsv and heldback9.tsv were then retired as
 /// dev10.tsv and dev11.tsv (measured four and three times) so that their wrongs and refusals can be
-/// read.
+/// read. The holds round h35h corrected dev8.tsv:93 and dev10.tsv:31, 56 and 200 to the
+/// conventions their headers adopt ("then finish at": one until per step; "reach Y without X":
+/// until Y).
 const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 1}, {"dev10.tsv", 6}, {"dev11.tsv", 2}, {"heldback10.tsv", 3}, {"dev8.tsv", 1}};
+    {"dev9.tsv", 1}, {"dev10.tsv", 6}, {"dev11.tsv", 2}, {"heldback10.tsv", 3}, {"dev8.tsv", 0}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
