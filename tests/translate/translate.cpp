@@ -72,10 +72,11 @@ const std::map<std::string, double> floors = {
     {"rules_feasible.tsv", 1.0},
     {"rules_structure.tsv", 1.0},
     // heldback8.tsv and heldback9.tsv until 2026-12-25 late (see wrong_known)
-    {"dev10.tsv", 0.80},
-    {"dev11.tsv", 0.75},
-    // measured once in aggregate at the end of the rounds of 2026-12-25 evening
-    {"heldback10.tsv", 0.41}};
+    {"dev10.tsv", 0.90},
+    {"dev11.tsv", 0.82},
+    // measured once in aggregate after the rounds of 2026-12-25 night (see wrong_known)
+    {"heldback10.tsv", 0.44},
+    {"heldback11.tsv", 0.23}};
 
 /// Wrong translations a set is known to hold (issue 26's target is 0 everywhere): a set being
 /// worked on prints its rows but does not fail them one by one; a held-back set is never looked
@@ -115,9 +116,14 @@ const std::map<std::string, double> floors = {
 /// dev10.tsv and dev11.tsv (measured four and three times) so that their wrongs and refusals can be
 /// read. The holds round h35h corrected dev8.tsv:93 and dev10.tsv:31, 56 and 200 to the
 /// conventions their headers adopt ("then finish at": one until per step; "reach Y without X":
-/// until Y).
-const std::map<std::string, int> wrong_known = {
-    {"dev9.tsv", 1}, {"dev10.tsv", 6}, {"dev11.tsv", 2}, {"heldback10.tsv", 3}, {"dev8.tsv", 0}};
+/// until Y). heldback11.tsv (h35w11, blind, committed alone) measured 31 / 132 / 6 of 169 before
+/// the rounds of that night (h35s, h35h, h35o, h35x on dev10.tsv and dev11.tsv), and after them,
+/// once in aggregate, heldback10.tsv 75 / 91 / 3 and heldback11.tsv 39 / 123 / 7 of 169 each.
+const std::map<std::string, int> wrong_known = {{"dev9.tsv", 1},
+                                                {"dev10.tsv", 4},
+                                                {"dev11.tsv", 1},
+                                                {"heldback10.tsv", 3},
+                                                {"heldback11.tsv", 7}};
 
 /// heldback3.tsv, ...: the sets the grammar is never tuned on (there may be none).
 bool held_back(const fs::path& file) {
