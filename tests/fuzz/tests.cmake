@@ -30,7 +30,9 @@ endif()
 
 # The fuzz target (clang only, always ASan+UBSan like fuzz_parse) starts from the commands of
 # the test set, one seed file each, the first byte picking the scene ('0' reach_avoid, '1'
-# treasure_hunt, '2' warehouse); 30k executions with the grammar's words as a dictionary.
+# treasure_hunt, '2' warehouse); 4,000 executions with the grammar's words as a dictionary
+# (the feasibility check's flood fill, translate/feasibility.hpp, costs some 40 ms an input under
+# ASan: 10,000 ran past the 300 s limit).
 if(TARGET vernacopter_fuzz)
   set(fuzz_translate_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_translate_seeds)
   file(MAKE_DIRECTORY ${fuzz_translate_seeds})
@@ -48,5 +50,5 @@ if(TARGET vernacopter_fuzz)
       file(WRITE ${fuzz_translate_seeds}/seed_${translate_seed} "${scene_byte}${CMAKE_MATCH_2}")
     endif()
   endforeach()
-  vernacopter_fuzz_test(translate 10000 1024 "fuzz;agent" ${fuzz_translate_seeds})
+  vernacopter_fuzz_test(translate 4000 1024 "fuzz;agent" ${fuzz_translate_seeds})
 endif()

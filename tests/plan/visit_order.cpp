@@ -167,18 +167,22 @@ BOOST_AUTO_TEST_CASE(the_order_the_door_forbids_is_diagnosed) {
   // Without one (margin 0, only the MILP's cushion of 1e-4): the proof holds at the cushion,
   // but a path with a sample on the key's face meets the spec with robustness exactly 0 (see
   // below), so the planner retries at zero margin and says so. A plan found is such a path;
-  // a slow build may run out of time before it (limit), never call the spec infeasible. (This
-  // asked "not satisfied" with 0.5 s, which held only where the retry ran out of time: the
-  // sanitizer builds.)
+  // a slow build may run out of time before it (limit), and a plan found may miss 0 by the
+  // solver's rounding (unverified, said as such: the clang sanitizer build's); never is the
+  // spec called infeasible. (This asked "not satisfied" with 0.5 s, which held only where the
+  // retry ran out of time: the sanitizer builds.)
   const auto z = vp::solve(hall(), f, o);
   BOOST_TEST_MESSAGE("the zero-margin retry: " << vp::to_string(z.status) << ", " << z.message);
   BOOST_TEST_CONTEXT(vp::to_string(z.status) << ": " << z.message) {
-    BOOST_TEST((z.status == vp::status::satisfied || z.status == vp::status::limit));
-    if (z.status == vp::status::satisfied) {
+    BOOST_TEST((z.status == vp::status::satisfied || z.status == vp::status::limit ||
+                z.status == vp::status::unverified));
+    if (z.status == vp::status::unverified)
+      BOOST_TEST(z.message.find("within the solver's tolerances") != std::string::npos);
+    if (z.status == vp::status::satisfied || z.status == vp::status::unverified) {
       BOOST_TEST(z.message.find("satisfiable only with zero margin") != std::string::npos);
       // The proof holds at every margin > 0, so no plan does better than 0 (up to rounding).
       const double rho = stl::robustness(f, z.states);
-      BOOST_TEST(rho >= 0.0);
+      BOOST_TEST(rho >= (z.status == vp::status::satisfied ? 0.0 : -1e-6));
       BOOST_TEST(rho <= 1e-9);
     }
   }
