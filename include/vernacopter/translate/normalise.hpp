@@ -308,21 +308,9 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
   auto causes_verb = [&](const std::string& w) {
     return verb_of(lexicon::motion_verbs, w) || verb_of(lexicon::dwell_verbs, w) ||
            verb_of(lexicon::finish_heads, w) || verb_of(lexicon::stay_verbs, w) ||
-           verb_of(lexicon::avoid_verbs, w) || verb_of(lexicon::pass_verbs, w);
+           verb_of(lexicon::avoid_verbs, w) || verb_of(lexicon::pass_verbs, w) || w == "spend";
   };
   for (std::size_t i = 0; i < t.size(); ++i) {
-    // "let it wait there for 10 s", "have it finish on pad f", "let the drone spend 10 s in X":
-    // said of the drone itself, at the start of a clause ("once you have it, go" keeps it)
-    if ((is_word(t, i, "let") || is_word(t, i, "have")) && clause_start())
-      if (const std::size_t k = object_at(i + 1); k > 0 && i + 1 + k < t.size()) {
-        const english::token& v = t[i + 1 + k];
-        if (v.kind == english::token_kind::word &&
-            (verb_of(lexicon::dwell_verbs, v.text) || verb_of(lexicon::finish_heads, v.text) ||
-             verb_of(lexicon::motion_verbs, v.text) || v.text == "spend")) {
-          i += k;
-          continue;
-        }
-      }
     // "get yourself up into the goal", "take yourself to X": the verb said of the drone
     if ((is_word(t, i, "yourself") || is_word(t, i, "itself")) && !out.empty() &&
         out.back().kind == english::token_kind::word &&
@@ -348,7 +336,8 @@ inline std::vector<english::token> drone_verbs(std::vector<english::token> t) {
         i += k + (is_word(t, i + 1 + k, "to") ? 1 : 0);
         continue;
       }
-    // "then have it fly to X", "get the drone to wait at Y": "then fly to X", "wait at Y"
+    // "then have it fly to X", "get the drone to wait at Y", "let the drone spend 10 s in X":
+    // "then fly to X", "wait at Y", "spend 10 s in X"
     // (not after a subject: "once you have it go to X" is an event, then a goal)
     const bool subject_before =
         !out.empty() && out.back().kind == english::token_kind::word &&
